@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.25)
+project(mechgen VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(MECHGEN_BUILD_TESTS "Build the test suites" ON)
+
+# The project's own code is warning-free; so is the code it emits (compiled with the same flags).
+set(MECHGEN_WARNINGS -Wall -Wextra -Werror)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
+add_library(kainjow_mustache INTERFACE)
+target_include_directories(kainjow_mustache SYSTEM INTERFACE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
+
+add_subdirectory(generator)
+
+# ---- generated kernels -------------------------------------------------------------------
+# Every description in mechanisms/ has its kernels committed in generated/. The build emits
+# them afresh into the build folder (again whenever the description, a template or the
+# generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
+# copy differs, and `cmake --build build --target regenerate` refreshes it.
+set(MECHGEN_MECHANISMS point_mass rr)
+file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
+set(MECHGEN_BUILD_GENERATED ${CMAKE_BINARY_DIR}/generated)
+set(MECHGEN_GENERATED_SOURCES)
+foreach(name IN LISTS MECHGEN_MECHANISMS)
+  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml)
+  add_custom_command(
+    OUTPUT ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
+    COMMAND mechgen ${desc} -o ${MECHGEN_BUILD_GENERATED} --templates ${CMAKE_SOURCE_DIR}/templates
+    COMMAND ${CMAKE_COMMAND} -E touch ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
+    DEPENDS mechgen ${desc} ${MECHGEN_TEMPLATES}
+    COMMENT "mechgen ${name}.yaml"
+    VERBATIM)
+  list(APPEND MECHGEN_GENERATED_SOURCES ${MECHGEN_BUILD_GENERATED}/${name}.cpp)
+endforeach()
+add_library(mechgen_models STATIC ${MECHGEN_GENERATED_SOURCES})
+target_include_directories(mechgen_models PUBLIC ${MECHGEN_BUILD_GENERATED})
+target_compile_options(mechgen_models PRIVATE ${MECHGEN_WARNINGS})
+
+add_custom_target(regenerate
+  COMMENT "refresh the committed kernels in generated/")
+foreach(name IN LISTS MECHGEN_MECHANISMS)
+  add_custom_command(TARGET regenerate POST_BUILD
+    COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml -o ${CMAKE_SOURCE_DIR}/generated
+            --templates ${CMAKE_SOURCE_DIR}/templates
+    VERBATIM)
+endforeach()
+add_dependencies(regenerate mechgen)
+
+add_subdirectory(runtime)
+
+if(MECHGEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,129 @@
+// description.hpp — a mechanism description as plain values, after parsing and validation.
+//
+// Every element carries the Mark (file, line, column) it came from, so that later stages
+// (derivation, balancing) can still point a user at the offending YAML. Expressions are
+// GiNaC expressions over the symbols of one SymbolTable: the same name is always the same
+// symbol, so that terms cancel.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+struct Mark {
+  std::string file;
+  int line = 0;    // 1-based; 0 = unknown
+  int column = 0;  // 1-based
+};
+
+struct Expr {
+  GiNaC::ex value;
+  Mark mark;
+};
+
+// Vectors are always stored with three components; planar descriptions give two and the
+// third is 0 (the kinematics core is 3D; planar is the case where every rotation is about z).
+struct Vec3 {
+  Expr x, y, z;
+  Mark mark;
+};
+
+struct Parameter {
+  std::string name;
+  GiNaC::symbol symbol;
+  GiNaC::numeric default_value;  // exact (decimals are read as fractions)
+  Mark mark;
+};
+
+struct Coordinate {
+  std::string name;
+  GiNaC::symbol symbol;       // q
+  GiNaC::symbol rate;         // q' (dq/dt)
+  GiNaC::symbol acceleration; // q'' (d2q/dt2)
+  Mark mark;
+};
+
+// A quasi-velocity p#_i = expression linear in the coordinate rates (METHOD.md §1.3).
+struct Speed {
+  std::string name;
+  Expr definition;
+};
+
+enum class JointKind { fixed, revolute, prismatic };
+
+// A frame placed in its parent: translate by origin (+ offset * direction), then rotate by
+// angle about axis. Position of the frame's origin and the direction are in the parent's basis.
+struct Frame {
+  std::string name;
+  std::string parent;  // "ground" for the inertial frame
+  Vec3 origin;
+  std::optional<Expr> angle;       // rotation about axis (revolute-like; any expression)
+  Vec3 axis;                       // unit vector, parent basis; planar: [0, 0, 1]
+  std::optional<Expr> offset;      // translation along direction (prismatic-like)
+  Vec3 direction;                  // unit vector, parent basis
+  Mark mark;
+};
+
+struct RigidBody {
+  std::string name;
+  std::string frame;
+  Expr mass;
+  Vec3 com;      // centre of mass in the frame's coordinates
+  Expr inertia;  // central moment of inertia about z (planar)
+  Mark mark;
+};
+
+struct PointMass {
+  std::string name;
+  std::string frame;
+  Expr mass;
+  Vec3 at;  // position in the frame's coordinates
+  Mark mark;
+};
+
+struct Point {
+  std::string name;
+  std::string frame;
+  Vec3 at;
+  Mark mark;
+};
+
+struct Subsystem {
+  std::string name;
+  std::vector<Coordinate> coordinates;
+  std::vector<Speed> speeds;  // empty: p# = q'
+  std::vector<Frame> frames;  // in dependency order (a parent before its children)
+  std::vector<RigidBody> bodies;
+  std::vector<PointMass> masses;
+  std::vector<Point> points;
+  Mark mark;
+};
+
+struct Actuator {
+  std::string name;
+  std::string coordinate;
+  Mark mark;
+};
+
+struct Description {
+  std::string file;
+  std::string name;     // C identifier; the kernels' namespace
+  std::string summary;
+  bool planar = true;   // every rotation about z, every vector in the x-y plane
+  std::vector<Parameter> parameters;
+  Vec3 gravity;
+  std::vector<Subsystem> subsystems;
+  std::vector<Actuator> actuators;
+  std::vector<std::string> independent;  // coordinate names; default: all
+  Mark mark;
+
+  // The one symbol table of this description (parameters, coordinates, rates).
+  GiNaC::symtab symbols;
+};
+
+}  // namespace mechgen

@@ -1,0 +1,196 @@
+#include "emit.hpp"
+
+#include "trig.hpp"
+
+#include <kainjow/mustache.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace mechgen {
+
+using GiNaC::ex;
+using GiNaC::matrix;
+using kainjow::mustache::data;
+using kainjow::mustache::mustache;
+
+namespace {
+
+// One emitted function: its outputs are row-major arrays named after the matrices.
+struct KernelSpec {
+  std::string name, doc;
+  bool uses_rates = false;
+  std::vector<std::pair<std::string, const matrix*>> outputs;
+};
+
+std::string read_template(const std::string& dir, const std::string& file) {
+  std::ifstream in(dir + "/" + file, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read template " + dir + "/" + file);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string render(const std::string& text, const data& context) {
+  mustache tmpl{text};
+  if (!tmpl.is_valid()) throw std::runtime_error("template error: " + tmpl.error_message());
+  tmpl.set_custom_escape([](const std::string& s) { return s; });  // C++, not HTML
+  return tmpl.render(context);
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", \"" : "\"") + names[i] + "\"";
+  return s;
+}
+
+std::string int_list(const std::vector<int>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s;
+}
+
+std::string default_literal(const GiNaC::numeric& v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v.to_double();
+  std::string t = s.str();
+  if (t.find_first_of(".en") == std::string::npos) t += ".0";
+  return t;
+}
+
+}  // namespace
+
+EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options) {
+  const Description& d = *m.description;
+
+  const std::vector<KernelSpec> specs = {
+      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", &m.M}}},
+      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", &m.v}}},
+      {"gravity", "g(q), n_coordinates", false, {{"g", &m.g}}},
+      {"model", "M, v and g together", true, {{"M", &m.M}, {"v", &m.v}, {"g", &m.g}}},
+      {"constraints", "phi(q), n_constraints", false, {{"phi", &m.phi}}},
+      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {{"A", &m.A}}},
+      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {{"b", &m.b}}},
+      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {{"C", &m.C}}},
+      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {{"D", &m.D}}},
+      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {{"Q", &m.Q}}},
+      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", &m.Mr}}},
+      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", &m.vr}}},
+      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.gr}}},
+      {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}}},
+      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
+  };
+
+  // One graph over every distinct output matrix: one common-subexpression pass for all.
+  std::vector<GiNaC::symbol> angles;
+  ExpressionGraph graph;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+    angles.push_back(m.coordinates[i]->symbol);
+    graph.bind(m.coordinates[i]->symbol, "q[" + std::to_string(i) + "]");
+    graph.bind(m.coordinates[i]->rate, "qd[" + std::to_string(i) + "]");
+  }
+  for (const Parameter& p : d.parameters) graph.bind(p.symbol, "P." + p.name);
+
+  std::vector<const matrix*> matrices;
+  for (const KernelSpec& s : specs)
+    for (const auto& o : s.outputs)
+      if (std::find(matrices.begin(), matrices.end(), o.second) == matrices.end()) matrices.push_back(o.second);
+  std::vector<ex> entries;
+  for (const matrix* mat : matrices)
+    for (unsigned i = 0; i < mat->rows(); ++i)
+      for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
+  entries = share_angle_sums(entries, angles);
+  std::map<const matrix*, std::vector<int>> nodes;
+  std::size_t next = 0;
+  for (const matrix* mat : matrices) {
+    std::vector<int>& ids = nodes[mat];
+    for (unsigned k = 0; k < mat->rows() * mat->cols(); ++k) ids.push_back(graph.add(entries[next++]));
+  }
+
+  EmittedKernels out;
+  out.header_name = d.name + ".hpp";
+  out.source_name = d.name + ".cpp";
+
+  data ctx;
+  ctx.set("mechanism", d.name);
+  ctx.set("source", options.source_name);
+  ctx.set("summary", d.summary.empty() ? d.name : d.summary);
+  ctx.set("n_coordinates", std::to_string(m.coordinates.size()));
+  ctx.set("n_independent", std::to_string(m.independent.size()));
+  ctx.set("n_constraints", std::to_string(m.phi.rows()));
+  ctx.set("n_actuators", std::to_string(d.actuators.size()));
+  ctx.set("n_parameters", std::to_string(d.parameters.size()));
+  ctx.set("n_points", std::to_string(m.point_names.size()));
+  ctx.set("n_dimensions", std::to_string(m.dimensions));
+  std::vector<std::string> names;
+  for (const Coordinate* c : m.coordinates) names.push_back(c->name);
+  ctx.set("coordinate_names", quoted_list(names));
+  ctx.set("independent_indices", int_list(m.independent));
+  names.clear();
+  for (const Actuator& a : d.actuators) names.push_back(a.name);
+  ctx.set("actuator_names", quoted_list(names));
+  ctx.set("actuator_coordinates", int_list(m.actuator_coordinate));
+  names.clear();
+  data params{data::type::list};
+  for (std::size_t i = 0; i < d.parameters.size(); ++i) {
+    names.push_back(d.parameters[i].name);
+    data p;
+    p.set("index", std::to_string(i));
+    p.set("field", d.parameters[i].name);
+    p.set("value", default_literal(d.parameters[i].default_value));
+    params << p;
+  }
+  ctx.set("parameter_names", quoted_list(names));
+  ctx.set("parameters", params);
+  ctx.set("point_names", quoted_list(m.point_names));
+
+  data functions{data::type::list};
+  for (const KernelSpec& s : specs) {
+    std::string signature = "const Params& P, const double* q";
+    std::string definition = "[[maybe_unused]] const Params& P, [[maybe_unused]] const double* q";
+    std::string arguments = "P, q";
+    if (s.uses_rates) {
+      signature += ", const double* qd";
+      definition += ", [[maybe_unused]] const double* qd";
+      arguments += ", qd";
+    }
+    std::vector<std::pair<std::string, int>> targets;
+    for (const auto& [array, mat] : s.outputs) {
+      signature += ", double* " + array;
+      definition += ", [[maybe_unused]] double* " + array;
+      arguments += ", " + array;
+      const std::vector<int>& ids = nodes.at(mat);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+        targets.emplace_back(array + "[" + std::to_string(k) + "]", ids[k]);
+    }
+    OperationCounts counts;
+    const auto code = graph.emit(targets, counts);
+    data body{data::type::list};
+    for (const auto& st : code) {
+      data line;
+      line.set("line", st.lhs + " = " + st.rhs + ";");
+      body << line;
+    }
+    data f;
+    f.set("function", s.name);
+    f.set("doc", s.doc);
+    f.set("signature", signature);
+    f.set("definition", definition);
+    f.set("arguments", arguments);
+    f.set("operations", counts.text());
+    f.set("body", body);
+    functions << f;
+    out.stats.push_back({s.name, counts});
+  }
+  ctx.set("functions", functions);
+
+  out.header = render(read_template(options.template_dir, "kernel.hpp.mustache"), ctx);
+  out.source = render(read_template(options.template_dir, "kernel.cpp.mustache"), ctx);
+  return out;
+}
+
+}  // namespace mechgen

@@ -1,0 +1,31 @@
+// emit.hpp — a derived mechanism as C++ text: the kernels of DESIGN.md §5, from the Mustache
+// templates in templates/. Deterministic: the same model gives the same bytes.
+#pragma once
+
+#include "cse.hpp"
+#include "mechanism_model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+struct EmitOptions {
+  std::string template_dir;
+  std::string source_name;  // how the header names its description (no machine-specific path)
+};
+
+struct FunctionStats {
+  std::string name;
+  OperationCounts counts;
+};
+
+struct EmittedKernels {
+  std::string header_name, source_name;  // <mechanism>.hpp, <mechanism>.cpp
+  std::string header, source;
+  std::vector<FunctionStats> stats;
+};
+
+EmittedKernels emit_kernels(const MechanismModel& model, const EmitOptions& options);
+
+}  // namespace mechgen

@@ -1,0 +1,364 @@
+// expression_parser.cpp — pre-lexer + GiNaC's strict parser.
+//
+// The pre-lexer checks the whole grammar itself, so GiNaC only ever sees well-formed text in
+// which every operand is a hidden identifier (mg_0, mg_1, ...) bound in a private table to a
+// symbol or an exact number. GiNaC's own lexer therefore never reads a user's name (it would
+// treat `Pi` or `I` as literals) nor a number (it reads 0.25 as a float).
+#include "expression_parser.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <exception>
+#include <vector>
+
+namespace mechgen {
+
+namespace {
+
+struct Token {
+  enum Kind { number, name, op, open, close, comma, end };
+  Kind kind;
+  std::string text;   // for names: without the primes
+  std::size_t offset; // byte offset in the expression text
+  int primes = 0;     // th1' -> 1, th1'' -> 2
+};
+
+std::string describe(const Token& t) {
+  switch (t.kind) {
+    case Token::end: return "the end of the expression";
+    case Token::name:  // a rate is shown bare: th1' rather than 'th1''
+      return t.primes ? t.text + std::string(t.primes, '\'') : "'" + t.text + "'";
+    default: return "'" + t.text + "'";
+  }
+}
+
+bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+
+// A readable form of a character the lexer does not know (the file is valid UTF-8).
+std::string show_char(const std::string& text, std::size_t i) {
+  auto c = static_cast<unsigned char>(text[i]);
+  if (c >= 0x80) {
+    std::size_t n = 1;
+    while (i + n < text.size() && (static_cast<unsigned char>(text[i + n]) & 0xC0) == 0x80) ++n;
+    std::string shown = "'";  // built in steps: GCC 12 warns falsely (-Wrestrict) on a + chain
+    shown += text.substr(i, n);
+    shown += '\'';
+    return shown;
+  }
+  if (std::isprint(c)) return std::string("'") + text[i] + "'";
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02x", c);
+  return buf;
+}
+
+[[noreturn]] void fail(const Mark& start, std::size_t offset, const std::string& message) {
+  throw DescriptionError(Mark{start.file, start.line, start.column + static_cast<int>(offset)},
+                         message);
+}
+
+// "0.25" -> 1/4, "2.5E+2" -> 250: decimals as exact fractions. Null when the exponent is
+// beyond any physical value (and would make CLN build enormous integers).
+std::optional<GiNaC::numeric> exact_decimal(const std::string& text) {
+  auto e = text.find_first_of("eE");
+  std::string mantissa = text.substr(0, e);
+  long exponent = 0;
+  if (e != std::string::npos) {
+    std::string written = text.substr(e + 1);
+    if (written.size() > 6) return std::nullopt;
+    exponent = std::stol(written);  // accepts a leading sign
+  }
+  std::string digits;
+  for (char c : mantissa)
+    if (c == '.')
+      exponent -= static_cast<long>(mantissa.size() - mantissa.find('.') - 1);
+    else
+      digits += c;
+  if (exponent > 1000 || exponent < -1000) return std::nullopt;
+  auto nonzero = digits.find_first_not_of('0');
+  digits = nonzero == std::string::npos ? "0" : digits.substr(nonzero);
+  return GiNaC::numeric(digits.c_str()) * GiNaC::numeric(10).power(exponent);
+}
+
+}  // namespace
+
+const std::map<std::string, int>& ExpressionParser::functions() {
+  // The subset of GiNaC's functions that the emitted C++ (<cmath>) can evaluate.
+  static const std::map<std::string, int> table = {
+      {"sin", 1},  {"cos", 1},  {"tan", 1},  {"asin", 1}, {"acos", 1},
+      {"atan", 1}, {"atan2", 2}, {"sinh", 1}, {"cosh", 1}, {"tanh", 1},
+      {"sqrt", 1}, {"exp", 1},  {"log", 1},
+  };
+  return table;
+}
+
+ExpressionParser::ExpressionParser(const Description& d) {
+  std::map<std::string, const Coordinate*> coordinates;
+  std::map<std::string, std::string> owner;
+  for (const auto& s : d.subsystems)
+    for (const auto& c : s.coordinates) {
+      coordinates[c.name] = &c;
+      owner[c.name] = s.name;
+    }
+  for (const auto& [name, value] : d.symbols) {
+    if (name == "pi" || name.find('\'') != std::string::npos) continue;
+    auto c = coordinates.find(name);
+    if (c == coordinates.end()) {
+      names_[name] = Name{Kind::parameter, value, GiNaC::ex(), ""};
+      continue;
+    }
+    auto rate = d.symbols.find(name + "'");
+    names_[name] = Name{Kind::coordinate, value,
+                        rate != d.symbols.end() ? rate->second : GiNaC::ex(c->second->rate),
+                        owner[name]};
+  }
+}
+
+ExpressionParser::ExpressionParser(const Description& d, const Subsystem& scope)
+    : ExpressionParser(d) {
+  scope_ = scope.name;
+}
+
+GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Allowed allowed,
+                                  const std::string& what) const {
+  // ---- lexing ------------------------------------------------------------------------------
+  std::vector<Token> tokens;
+  for (std::size_t i = 0; i < text.size();) {
+    char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      ++i;
+    } else if (is_name_start(c)) {
+      std::size_t j = i;
+      while (j < text.size() && is_name_char(text[j])) ++j;
+      Token t{Token::name, text.substr(i, j - i), i};
+      while (j < text.size() && text[j] == '\'') ++t.primes, ++j;
+      tokens.push_back(t);
+      i = j;
+    } else if (is_digit(c) || (c == '.' && i + 1 < text.size() && is_digit(text[i + 1]))) {
+      // digits [. digits] [e [+-] digits]; the exponent only when digits follow it.
+      std::size_t j = i;
+      while (j < text.size() && is_digit(text[j])) ++j;
+      if (j < text.size() && text[j] == '.') {
+        ++j;
+        while (j < text.size() && is_digit(text[j])) ++j;
+      }
+      if (j < text.size() && (text[j] == 'e' || text[j] == 'E')) {
+        std::size_t k = j + 1;
+        if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+        if (k < text.size() && is_digit(text[k])) {
+          while (k < text.size() && is_digit(text[k])) ++k;
+          j = k;
+        }
+      }
+      tokens.push_back({Token::number, text.substr(i, j - i), i});
+      i = j;
+    } else if (c == '+' || c == '-' || c == '*' || c == '/' || c == '^') {
+      tokens.push_back({Token::op, std::string(1, c), i++});
+    } else if (c == '(') {
+      tokens.push_back({Token::open, "(", i++});
+    } else if (c == ')') {
+      tokens.push_back({Token::close, ")", i++});
+    } else if (c == ',') {
+      tokens.push_back({Token::comma, ",", i++});
+    } else {
+      fail(start, i, "unexpected character " + show_char(text, i) + " in expression");
+    }
+  }
+  tokens.push_back({Token::end, "", text.size()});
+
+  // ---- grammar check and translation -------------------------------------------------------
+  // Output: the same expression over hidden identifiers, bound in `table`.
+  std::string out;
+  GiNaC::symtab table;
+  std::map<std::string, std::string> hidden_of;  // user name (with primes) -> hidden identifier
+  auto bind = [&](const GiNaC::ex& value) {
+    std::string id = "mg_" + std::to_string(table.size());
+    table[id] = value;
+    return id;
+  };
+
+  auto resolve = [&](const Token& t) -> GiNaC::ex {
+    if (t.text == "pi" && t.primes == 0) return GiNaC::Pi;
+    auto it = names_.find(t.text);
+    if (it == names_.end()) fail(start, t.offset, "unknown symbol '" + t.text + "' in expression");
+    const Name& n = it->second;
+    if (n.kind == Kind::parameter) {
+      if (t.primes > 0)
+        fail(start, t.offset, "'" + t.text + "' is a parameter and has no rate; only coordinates do");
+      if (allowed < Allowed::parameters)
+        fail(start, t.offset, what + " must not depend on parameter '" + t.text + "'");
+      return n.symbol;
+    }
+    if (t.primes > 1)
+      fail(start, t.offset, "accelerations such as " + describe(t) + " are not allowed in expressions");
+    if (t.primes == 1 && allowed < Allowed::rates)
+      fail(start, t.offset, what + " must not depend on the rate " + describe(t) +
+                         " (rates are allowed only in speeds)");
+    if (allowed < Allowed::coordinates)
+      fail(start, t.offset, what + " must not depend on coordinate '" + t.text + "'");
+    if (scope_ && n.subsystem != *scope_)
+      fail(start, t.offset, "coordinate '" + t.text + "' belongs to subsystem '" + n.subsystem +
+                         "'; " + what + " may only use coordinates of subsystem '" + *scope_ +
+                         "'");
+    return t.primes == 1 ? n.rate : n.symbol;
+  };
+
+  // One level of parentheses: a plain group or a function's argument list.
+  struct Group {
+    std::size_t open;          // offset of '('
+    const Token* function;     // the called function, or null
+    int arguments = 1;         // commas seen + 1
+    bool after_power = false;  // a '^' was seen since the last + - * / or ','
+  };
+  std::vector<Group> groups{{0, nullptr}};
+  const Token* previous = nullptr;  // null at the start
+  bool want_operand = true;
+  const auto& known_functions = functions();
+
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    const Token& t = tokens[k];
+    Group& group = groups.back();
+    bool after_open = previous == nullptr || previous->kind == Token::open ||
+                      previous->kind == Token::comma;
+    if (want_operand) {
+      switch (t.kind) {
+        case Token::number: {
+          auto value = exact_decimal(t.text);
+          if (!value) fail(start, t.offset, "number '" + t.text + "' is out of range");
+          out += bind(*value);
+          want_operand = false;
+          break;
+        }
+        case Token::name: {
+          auto f = known_functions.find(t.text);
+          if (tokens[k + 1].kind == Token::open) {
+            if (f == known_functions.end()) {
+              if (names_.count(t.text) || t.text == "pi")
+                fail(start, t.offset, "'" + t.text + "' is not a function");
+              fail(start, t.offset, "unknown function '" + t.text + "'");
+            }
+            if (t.primes > 0) fail(start, t.offset, "a function call cannot have a rate");
+            groups.push_back({tokens[k + 1].offset, &t});
+            out += t.text + "(";
+            ++k;  // the '(' is consumed with the name
+            previous = &tokens[k];
+            continue;
+          }
+          if (f != known_functions.end())
+            fail(start, t.offset, "function '" + t.text + "' needs an argument list, as in " + t.text +
+                               "(x)");
+          auto key = t.text + std::string(t.primes, '\'');
+          auto h = hidden_of.find(key);
+          out += h != hidden_of.end() ? h->second : (hidden_of[key] = bind(resolve(t)));
+          want_operand = false;
+          break;
+        }
+        case Token::open:
+          groups.push_back({t.offset, nullptr});
+          out += "(";
+          break;
+        case Token::op:
+          if (t.text == "+" || t.text == "-") {
+            // GiNaC lets a sign after an operator swallow the rest of the expression
+            // (2*-a+b would be 2*(b-a)), so signs are only accepted where that is harmless.
+            if (!after_open)
+              fail(start, t.offset, "a sign cannot follow an operator: put the signed term in "
+                             "parentheses, as in x*(-y)");
+            out += t.text;
+            break;
+          }
+          if (t.text == "*" && previous && previous->kind == Token::op && previous->text == "*")
+            fail(start, previous->offset, "'**' is not an operator; write x^2 for a power");
+          [[fallthrough]];
+        case Token::comma:
+          fail(start, t.offset, "expected a number, a name or '(' before " + describe(t));
+          break;
+        case Token::close:
+          if (previous && previous->kind == Token::open) {
+            if (group.function) {
+              int n = known_functions.at(group.function->text);
+              fail(start, group.function->offset, "function '" + group.function->text + "' needs " +
+                                               std::to_string(n) + " argument" +
+                                               (n == 1 ? "" : "s") + ", got none");
+            }
+            fail(start, t.offset, "empty parentheses");
+          }
+          fail(start, t.offset, "expected a number, a name or '(' before ')'");
+          break;
+        case Token::end:
+          if (!previous) fail(start, 0, "empty expression");
+          fail(start, previous->offset, "expression ends after " + describe(*previous));
+          break;
+      }
+    } else {
+      switch (t.kind) {
+        case Token::op:
+          if (t.text == "^") {
+            // GiNaC rejects a^b^c; say how to write it.
+            if (group.after_power)
+              fail(start, t.offset, "a^b^c is ambiguous: write a^(b^c) or (a^b)^c");
+            group.after_power = true;
+          } else {
+            group.after_power = false;
+          }
+          out += t.text;
+          want_operand = true;
+          break;
+        case Token::comma:
+          if (!group.function) fail(start, t.offset, "',' outside a function's argument list");
+          ++group.arguments;
+          group.after_power = false;
+          out += ",";
+          want_operand = true;
+          break;
+        case Token::close: {
+          if (groups.size() == 1) fail(start, t.offset, "unmatched ')'");
+          if (group.function) {
+            int n = known_functions.at(group.function->text);
+            if (group.arguments != n)
+              fail(start, group.function->offset,
+                   "function '" + group.function->text + "' takes " + std::to_string(n) +
+                       " argument" + (n == 1 ? "" : "s") + ", got " +
+                       std::to_string(group.arguments));
+          }
+          groups.pop_back();
+          out += ")";
+          break;
+        }
+        case Token::end:
+          if (groups.size() > 1) fail(start, groups.back().open, "unclosed '('");
+          break;
+        case Token::number:
+        case Token::name:
+        case Token::open:
+          fail(start, t.offset, "expected an operator (such as '*') before " + describe(t));
+          break;
+      }
+    }
+    previous = &t;
+  }
+
+  // ---- GiNaC -------------------------------------------------------------------------------
+  // The text is well formed, so what GiNaC can still throw is an evaluation error (1/0, 0^0,
+  // log(0), tan(pi/2)); its messages read "power::eval(): division by zero".
+  auto first_line = [](const char* s) {
+    std::string m(s);
+    m = m.substr(0, m.find('\n'));
+    auto colon = m.find("): ");
+    return colon == std::string::npos ? m : m.substr(colon + 3);
+  };
+  try {
+    GiNaC::parser reader(table, true);
+    return reader(out);
+  } catch (const std::domain_error& e) {  // includes GiNaC::pole_error
+    fail(start, 0, "expression cannot be evaluated: " + first_line(e.what()));
+  } catch (const std::exception& e) {  // parse_error, invalid_argument, CLN's exceptions
+    fail(start, 0, "invalid expression: " + first_line(e.what()));
+  } catch (...) {
+    fail(start, 0, "invalid expression");
+  }
+  return {};  // not reached: fail(start, ) throws
+}
+
+}  // namespace mechgen

@@ -1,0 +1,239 @@
+#include "gibbs_appell.hpp"
+
+#include "diagnostic.hpp"
+#include "trig.hpp"
+
+namespace mechgen {
+
+using GiNaC::ex;
+using GiNaC::exmap;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+namespace {
+
+matrix map_entries(const matrix& m, const std::function<ex(const ex&)>& f) {
+  matrix r(m.rows(), m.cols());
+  for (unsigned i = 0; i < m.rows(); ++i)
+    for (unsigned j = 0; j < m.cols(); ++j) r(i, j) = f(m(i, j));
+  return r;
+}
+
+matrix expanded(const matrix& m) {
+  return map_entries(m, [](const ex& e) { return e.expand(); });
+}
+
+matrix substituted(const matrix& m, const exmap& s) {
+  return map_entries(m, [&](const ex& e) { return e.subs(s); });
+}
+
+ex dot(const matrix& a, const matrix& b) {
+  ex d = 0;
+  for (unsigned i = 0; i < a.rows(); ++i) d += a(i, 0) * b(i, 0);
+  return d;
+}
+
+// One component of the absolute velocities w of the bodies (METHOD.md §1.2).
+struct VelocityComponent {
+  std::string name;
+  ex definition;  // linear in the coordinate rates
+};
+
+}  // namespace
+
+SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
+  if (!planar) throw DescriptionError(sub.mark, "spatial subsystems are not supported yet");
+  const SubsystemKinematics kin = compute_kinematics(sub);
+  const auto& coords = sub.coordinates;
+  const unsigned n = static_cast<unsigned>(coords.size());
+
+  SubsystemModel m;
+  m.subsystem = &sub;
+  m.n_independent = n;
+
+  // p# = Psi q#' (seed eq. 23): the description's speeds, or the coordinate rates.
+  for (unsigned i = 0; i < n; ++i) {
+    QuasiVelocity qv;
+    if (sub.speeds.empty()) {
+      qv.name = coords[i].name + "'";
+      qv.definition = coords[i].rate;
+    } else {
+      qv.name = sub.speeds[i].name;
+      qv.definition = sub.speeds[i].definition.value;
+    }
+    qv.p = symbol("p_" + qv.name);
+    qv.p_rate = symbol("p_" + qv.name + "'");
+    m.p.push_back(qv);
+  }
+  m.Psi = matrix(n, n);
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = 0; j < n; ++j) m.Psi(i, j) = m.p[i].definition.diff(coords[j].rate);
+  if (GiNaC::normal(m.Psi.determinant()).is_zero()) {
+    const Mark at = sub.speeds.empty() ? sub.mark : sub.speeds.front().definition.mark;
+    throw DescriptionError(at, "speeds of subsystem '" + sub.name +
+                                   "' are not independent: Psi = d(speeds)/d(rates) is singular");
+  }
+  m.Psi_inv = map_entries(m.Psi.inverse(), [](const ex& e) { return GiNaC::normal(e); });
+
+  // w = [w_omega; w_v]: angular velocities of the rigid bodies, then their CoM velocities
+  // (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3).
+  std::vector<VelocityComponent> w;
+  for (const RigidBody& b : sub.bodies)
+    w.push_back({"wz_" + b.name, kin.frames.at(b.frame).omega(2, 0)});
+  std::vector<matrix> body_velocity;
+  for (const RigidBody& b : sub.bodies) {
+    const matrix vG = expanded(kin.velocity_in_frame(b.frame, column(b.com), coords));
+    body_velocity.push_back(vG);
+    w.push_back({"vx_" + b.name, vG(0, 0)});
+    w.push_back({"vy_" + b.name, vG(1, 0)});
+  }
+  for (const PointMass& pm : sub.masses) {
+    const matrix v0 =
+        expanded(kin.frames.at(pm.frame).R.mul(kin.velocity_in_frame(pm.frame, column(pm.at), coords)));
+    w.push_back({"vx_" + pm.name, v0(0, 0)});
+    w.push_back({"vy_" + pm.name, v0(1, 0)});
+  }
+
+  // Each component of w is either one of p# (the seed's p# = [wz1; wz2]) or a new entry of p°.
+  std::vector<symbol> w_symbol, w_rate;
+  for (const VelocityComponent& c : w) {
+    const QuasiVelocity* same = nullptr;
+    for (unsigned i = 0; i < n; ++i)
+      if ((c.definition - m.p[i].definition).expand().is_zero()) same = &m.p[i];
+    if (same == nullptr) {
+      QuasiVelocity qv{c.name, symbol("p_" + c.name), symbol("p_" + c.name + "'"), c.definition};
+      m.p.push_back(qv);
+      same = &m.p.back();
+    }
+    w_symbol.push_back(same->p);
+    w_rate.push_back(same->p_rate);
+  }
+  const unsigned np = static_cast<unsigned>(m.p.size());
+  const unsigned nd = np - n;
+
+  // Upsilon (26), A (28), C (29).
+  m.Upsilon = matrix(nd, n);
+  for (unsigned i = 0; i < nd; ++i)
+    for (unsigned j = 0; j < n; ++j) m.Upsilon(i, j) = m.p[n + i].definition.diff(coords[j].rate);
+  const matrix UP = expanded(m.Upsilon.mul(m.Psi_inv));
+  m.A = matrix(nd, np);
+  m.C = matrix(np, n);
+  for (unsigned i = 0; i < n; ++i) m.C(i, i) = 1;
+  for (unsigned i = 0; i < nd; ++i) {
+    for (unsigned j = 0; j < n; ++j) {
+      m.A(i, j) = UP(i, j);
+      m.C(n + i, j) = UP(i, j);
+    }
+    m.A(i, n + i) = -1;
+  }
+
+  // b = A' p with q#' = Psi^-1 p# (§1.6).
+  matrix p_vec(np, 1), p_sharp(n, 1), p_rate_vec(np, 1);
+  for (unsigned i = 0; i < np; ++i) {
+    p_vec(i, 0) = m.p[i].p;
+    p_rate_vec(i, 0) = m.p[i].p_rate;
+  }
+  for (unsigned i = 0; i < n; ++i) p_sharp(i, 0) = m.p[i].p;
+  const matrix q_rate = m.Psi_inv.mul(p_sharp);
+  matrix A_rate(nd, np);
+  for (unsigned k = 0; k < n; ++k)
+    A_rate = A_rate.add(map_entries(m.A, [&](const ex& e) { return e.diff(coords[k].symbol); })
+                            .mul_scalar(q_rate(k, 0)));
+  m.b = expanded(A_rate.mul(p_vec));
+
+  // q = [q#; q°] with q° the CoM coordinates; Gamma = d q'*/dp (§1.7).
+  std::vector<ex> q_rate_star;
+  for (unsigned i = 0; i < n; ++i) q_rate_star.push_back(q_rate(i, 0));
+  std::size_t wi = sub.bodies.size();  // index in w of the first CoM velocity component
+  for (const RigidBody& b : sub.bodies) {
+    const matrix vB(3, 1, GiNaC::lst{w_symbol[wi], w_symbol[wi + 1], 0});
+    const matrix v0 = kin.frames.at(b.frame).R.mul(vB);
+    for (const char* axis : {"x_", "y_"}) m.q_dependent.emplace_back(axis + b.name);
+    q_rate_star.push_back(v0(0, 0));
+    q_rate_star.push_back(v0(1, 0));
+    wi += 2;
+  }
+  for (const PointMass& pm : sub.masses) {
+    for (const char* axis : {"x_", "y_"}) m.q_dependent.emplace_back(axis + pm.name);
+    q_rate_star.push_back(w_symbol[wi]);
+    q_rate_star.push_back(w_symbol[wi + 1]);
+    wi += 2;
+  }
+  const unsigned nq = static_cast<unsigned>(q_rate_star.size());
+  m.Gamma = matrix(nq, np);
+  for (unsigned i = 0; i < nq; ++i)
+    for (unsigned j = 0; j < np; ++j) m.Gamma(i, j) = q_rate_star[i].diff(m.p[j].p);
+
+  // Acceleration energy (§2.2, §2.3) in p and p'.
+  m.S = 0;
+  wi = 0;
+  for (const RigidBody& b : sub.bodies) {
+    const ex wz = w_symbol[wi], wz_rate = w_rate[wi];
+    const std::size_t vi = sub.bodies.size() + 2 * wi;
+    const ex vx = w_symbol[vi], vy = w_symbol[vi + 1];
+    const ex ax = w_rate[vi] - wz * vy, ay = w_rate[vi + 1] + wz * vx;
+    m.S += ex(1) / 2 * b.mass.value * (ax * ax + ay * ay) + ex(1) / 2 * b.inertia.value * wz_rate * wz_rate;
+    ++wi;
+  }
+  wi = 3 * sub.bodies.size();
+  for (const PointMass& pm : sub.masses) {
+    m.S += ex(1) / 2 * pm.mass.value * (w_rate[wi] * w_rate[wi] + w_rate[wi + 1] * w_rate[wi + 1]);
+    wi += 2;
+  }
+
+  // M = d2S/dp'2 (33), v = dS/dp' at p' = 0 (34: S is quadratic in p').
+  exmap no_acceleration;
+  for (const QuasiVelocity& qv : m.p) no_acceleration[qv.p_rate] = 0;
+  m.M = matrix(np, np);
+  m.v = matrix(np, 1);
+  for (unsigned i = 0; i < np; ++i) {
+    const ex dS = m.S.diff(m.p[i].p_rate);
+    m.v(i, 0) = dS.subs(no_acceleration).expand();
+    for (unsigned j = 0; j < np; ++j) m.M(i, j) = dS.diff(m.p[j].p_rate).expand();
+  }
+
+  // Ep in q° (37) and g = Gamma^T dEp/dq (35).
+  const matrix gvec = column(gravity);
+  m.Ep = 0;
+  m.Ep_joint = 0;
+  std::size_t qi = 0;
+  auto add_mass = [&](const ex& mass, const std::string& frame, const matrix& at) {
+    const matrix rq(3, 1, GiNaC::lst{m.q_dependent[qi], m.q_dependent[qi + 1], 0});
+    m.Ep -= mass * dot(gvec, rq);
+    m.Ep_joint -= mass * dot(gvec, kin.position(frame, at));
+    qi += 2;
+  };
+  for (const RigidBody& b : sub.bodies) add_mass(b.mass.value, b.frame, column(b.com));
+  for (const PointMass& pm : sub.masses) add_mass(pm.mass.value, pm.frame, column(pm.at));
+  matrix grad(nq, 1);
+  for (unsigned i = 0; i < n; ++i) grad(i, 0) = m.Ep.diff(coords[i].symbol);
+  for (unsigned i = n; i < nq; ++i) grad(i, 0) = m.Ep.diff(m.q_dependent[i - n]);
+  m.g = expanded(m.Gamma.transpose().mul(grad));
+
+  // Joint space (§5): p = C Psi q#', p' = C (Psi q#'' + Psi' q#') + D, D = [0; b].
+  exmap on_motion;
+  matrix qd(n, 1);
+  for (unsigned i = 0; i < n; ++i) qd(i, 0) = coords[i].rate;
+  const matrix CPsi = m.C.mul(m.Psi);
+  const matrix p_on_motion = CPsi.mul(qd);
+  for (unsigned i = 0; i < np; ++i) on_motion[m.p[i].p] = p_on_motion(i, 0).expand();
+  matrix Psi_rate(n, n);
+  for (unsigned i = 0; i < n; ++i)
+    for (unsigned j = 0; j < n; ++j) Psi_rate(i, j) = time_derivative(m.Psi(i, j), coords);
+  matrix D(np, 1);
+  for (unsigned i = 0; i < nd; ++i) D(n + i, 0) = m.b(i, 0);
+  const matrix CPsiT = CPsi.transpose();
+  m.Mr = map_entries(CPsiT.mul(m.M).mul(CPsi), [](const ex& e) { return fold_squares(e.expand()); });
+  const matrix inner = m.M.mul(m.C.mul(Psi_rate).mul(qd).add(D)).add(m.v);
+  m.vr = map_entries(substituted(CPsiT.mul(inner), on_motion),
+                     [](const ex& e) { return fold_squares(e.expand()); });
+  // g# = Psi^T C^T g equals dEp/dq# on the motion (the tests check it); the gradient of Ep in
+  // q# is the shorter expression (no sin^2 + cos^2 to fold).
+  m.gr = matrix(n, 1);
+  for (unsigned i = 0; i < n; ++i) m.gr(i, 0) = m.Ep_joint.diff(coords[i].symbol).expand();
+
+  for (const Point& pt : sub.points) m.points.push_back(kin.position(pt.frame, column(pt.at)));
+  return m;
+}
+
+}  // namespace mechgen

@@ -1,0 +1,53 @@
+// gibbs_appell.hpp — the model of one subsystem by the seed's steps i-xi (METHOD.md §1-§5).
+//
+// p-space: quasi-velocities p = [p#; p°], p# = Psi q#' (the description's speeds, default q#'),
+// p° the components of the bodies' absolute velocities w (angular velocities and CoM
+// velocities, both in body bases; point masses: inertial velocity) that are not already in p#.
+//   p° = Upsilon q#',  A = [Upsilon Psi^-1, -I],  C = [I; Upsilon Psi^-1],  A p' + b = 0
+//   S = sum of the bodies' acceleration energies (in p, p'),  M = d2S/dp'2,  v = dS/dp' - M p'
+//   q = [q#; q°] with q° the CoM coordinates,  g = Gamma^T dEp/dq
+// joint space (§5): M# q#'' + v# + g# = f, with M# = Psi^T C^T M C Psi and so on.
+#pragma once
+
+#include "description.hpp"
+#include "kinematics.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+struct QuasiVelocity {
+  std::string name;       // a speed's name, or e.g. "wz_link1", "vx_link1", "vy_M1"
+  GiNaC::symbol p;        // p_i
+  GiNaC::symbol p_rate;   // p_i'
+  GiNaC::ex definition;   // in the coordinate rates
+};
+
+struct SubsystemModel {
+  const Subsystem* subsystem = nullptr;
+  std::vector<QuasiVelocity> p;  // [p#; p°]
+  std::size_t n_independent = 0; // size of p# (= number of coordinates)
+
+  GiNaC::matrix Psi, Psi_inv;    // n x n
+  GiNaC::matrix Upsilon;         // n° x n
+  GiNaC::matrix A, b, C;         // n° x np, n° x 1, np x n
+  std::vector<GiNaC::symbol> q_dependent;  // q°: CoM coordinates, 2 per body or mass (planar)
+  GiNaC::matrix Gamma;           // (n + n°_q) x np
+  GiNaC::ex S;                   // acceleration energy (acceleration-free terms omitted)
+  GiNaC::ex Ep;                  // potential energy in q° (as the seed writes it, eq. 37)
+  GiNaC::matrix M, v, g;         // p-space: np x np, np x 1, np x 1
+
+  // Joint space, over the subsystem's coordinates (all independent for a serial subsystem).
+  GiNaC::matrix Mr, vr, gr;
+  GiNaC::ex Ep_joint;            // potential energy in q#
+
+  // Named points in ground coordinates (3 x 1 each), in the description's order.
+  std::vector<GiNaC::matrix> points;
+};
+
+SubsystemModel derive_subsystem(const Subsystem& subsystem, const Vec3& gravity, bool planar);
+
+}  // namespace mechgen

@@ -1,0 +1,720 @@
+// load_description.cpp — YAML -> Description, validated, with file:line:col errors.
+//
+// Reading happens in two passes: first every name that expressions can use (parameters,
+// coordinates of all subsystems), then the values, so that an expression's error can tell an
+// unknown name from one used where it is not allowed.
+#include "load_description.hpp"
+
+#include "expression_parser.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace mechgen {
+
+namespace {
+
+// ---- file-level checks ---------------------------------------------------------------------
+
+Mark position_in(const std::string& file, const std::string& text, std::size_t offset) {
+  int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
+  auto newline = text.rfind('\n', offset == 0 ? std::string::npos : offset - 1);
+  std::size_t line_start = (offset == 0 || newline == std::string::npos) ? 0 : newline + 1;
+  return {file, line, static_cast<int>(offset - line_start) + 1};
+}
+
+std::string hex_byte(unsigned char c) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "0x%02x", c);
+  return buf;
+}
+
+// yaml-cpp reads invalid UTF-8 or binary junk as something (a UTF-16 file, a scalar of
+// garbage); refuse it first, at the first bad byte.
+void check_text(const std::string& file, const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80) {
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        throw DescriptionError(position_in(file, text, i),
+                               "file contains the control character " + hex_byte(c) +
+                                   "; is it a binary file?");
+      ++i;
+      continue;
+    }
+    // Length and smallest code point of the sequence (no overlong forms, no surrogates).
+    std::size_t n = c >= 0xF0 ? 4 : c >= 0xE0 ? 3 : c >= 0xC2 ? 2 : 0;
+    bool ok = n != 0 && c <= 0xF4 && i + n <= text.size();
+    char32_t code = ok ? (c & (0x7F >> n)) : 0;
+    for (std::size_t k = 1; ok && k < n; ++k) {
+      auto d = static_cast<unsigned char>(text[i + k]);
+      ok = (d & 0xC0) == 0x80;
+      code = (code << 6) | (d & 0x3F);
+    }
+    ok = ok && !(n == 3 && code < 0x800) && !(n == 4 && (code < 0x10000 || code > 0x10FFFF)) &&
+         !(code >= 0xD800 && code <= 0xDFFF);
+    if (!ok)
+      throw DescriptionError(position_in(file, text, i),
+                             "file is not UTF-8 text (invalid byte " + hex_byte(c) + ")");
+    i += n;
+  }
+}
+
+// ---- names ---------------------------------------------------------------------------------
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+}
+
+bool is_cpp_keyword(const std::string& s) {
+  static const std::set<std::string> keywords = {
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
+      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
+      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
+      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  return keywords.count(s) != 0;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string at(const Mark& m) { return std::to_string(m.line) + ":" + std::to_string(m.column); }
+
+std::string kind_of(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a map";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Scalar: return "a scalar";
+    default: return "nothing";
+  }
+}
+
+// True when e contains no symbol (numbers, pi, functions of them).
+bool is_constant(const GiNaC::ex& e) {
+  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::symbol>(*it)) return false;
+  return true;
+}
+
+Expr zero(const Mark& m) { return {0, m}; }
+Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) { return {std::move(x), std::move(y), std::move(z), m}; }
+
+// ---- reading -------------------------------------------------------------------------------
+
+// One key: value pair of a YAML map.
+struct Entry {
+  std::string key;
+  Mark mark;  // of the key
+  YAML::Node value;
+};
+
+// What a name is, for the clash checks of one namespace.
+struct Declared {
+  std::string kind;  // "parameter", "coordinate", ...
+  Mark mark;
+};
+
+class Reader {
+ public:
+  Reader(std::string file, std::string source) : file_(std::move(file)), source_(std::move(source)) {}
+
+  Description read(const YAML::Node& root);
+
+ private:
+  // The keys of one map, checked against the ones it may have.
+  class Fields {
+   public:
+    Fields(Reader& r, const YAML::Node& map, const Mark& where, const std::string& owner,
+           const std::vector<std::string>& known, const std::vector<std::string>& required);
+    const Entry* find(const std::string& key) const {
+      for (const auto& e : entries_)
+        if (e.key == key) return &e;
+      return nullptr;
+    }
+    const Entry& get(const std::string& key) const { return *find(key); }  // for required keys
+   private:
+    std::vector<Entry> entries_;
+  };
+
+  Mark mark(const YAML::Node& n, const Mark& fallback) const {
+    auto m = n.Mark();
+    if (m.line < 0) return fallback;
+    return {file_, m.line + 1, m.column + 1};
+  }
+  [[noreturn]] void fail(const Mark& m, const std::string& message) const {
+    throw DescriptionError(m, message);
+  }
+
+  std::vector<Entry> map_entries(const YAML::Node& map, const Mark& where, const std::string& what,
+                                 const std::string& item);
+  std::string scalar(const YAML::Node& n, const Mark& where, const std::string& what);
+  void check_name(const std::string& name, const Mark& m, const std::string& kind);
+  void declare_symbol(const std::string& name, const Mark& m, const std::string& kind);
+  Expr expression(const YAML::Node& n, const Mark& where, const std::string& what,
+                  Allowed allowed, const ExpressionParser& parser);
+  Vec3 vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
+              const ExpressionParser& parser);
+  void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
+
+  void read_parameter_default(const Entry& e, Parameter& p);
+  void read_coordinates(const Fields& f, Subsystem& s);
+  void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  void read_actuators(const Entry& e);
+  void read_independent(const Entry& e);
+
+  std::string file_;
+  std::string source_;
+  Description d_;
+  std::map<std::string, Declared> symbols_;       // parameters, coordinates, speeds: one namespace
+  std::map<std::string, std::string> owner_of_;   // coordinate -> subsystem
+};
+
+Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
+                       const std::string& owner, const std::vector<std::string>& known,
+                       const std::vector<std::string>& required) {
+  if (!map.IsMap()) r.fail(r.mark(map, where), owner + " must be a map, got " + kind_of(map));
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    Mark m = r.mark(it->first, where);
+    if (!it->first.IsScalar()) r.fail(m, "keys must be names, got " + kind_of(it->first));
+    std::string key = it->first.Scalar();
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string best;
+      std::size_t best_distance = 3;
+      for (const auto& k : known) {
+        auto dist = edit_distance(key, k);
+        if (dist < best_distance && dist < k.size()) best = k, best_distance = dist;
+      }
+      r.fail(m, "unknown key '" + key + "' in " + owner +
+                    (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+    }
+    if (const Entry* first = find(key))
+      r.fail(m, "duplicate key '" + key + "' in " + owner + " (first at " + at(first->mark) + ")");
+    entries_.push_back({key, m, it->second});
+  }
+  for (const auto& k : required)
+    if (!find(k)) r.fail(r.mark(map, where), owner + " is missing the key '" + k + "'");
+}
+
+// The entries of a map of named items (parameters, frames, ...); null is an empty map.
+std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
+                                       const std::string& what, const std::string& item) {
+  std::vector<Entry> entries;
+  if (map.IsNull()) return entries;
+  if (!map.IsMap()) fail(mark(map, where), what + " must be a map, got " + kind_of(map));
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    Mark m = mark(it->first, where);
+    if (!it->first.IsScalar()) fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
+    std::string key = it->first.Scalar();
+    for (const auto& e : entries)
+      if (e.key == key) fail(m, "duplicate " + item + " '" + key + "' (first at " + at(e.mark) + ")");
+    entries.push_back({key, m, it->second});
+  }
+  return entries;
+}
+
+std::string Reader::scalar(const YAML::Node& n, const Mark& where, const std::string& what) {
+  if (n.IsNull()) fail(where, what + " has no value");
+  if (!n.IsScalar()) fail(mark(n, where), what + " must be a scalar, got " + kind_of(n));
+  return n.Scalar();
+}
+
+void Reader::check_name(const std::string& name, const Mark& m, const std::string& kind) {
+  if (!is_identifier(name))
+    fail(m, "'" + name + "' is not a valid " + kind +
+                " name (letters, digits and '_', not starting with a digit)");
+  if (is_cpp_keyword(name)) fail(m, "'" + name + "' is a C++ keyword and cannot name a " + kind);
+  if (name.rfind("mg_", 0) == 0)
+    fail(m, "'" + name + "' is reserved: names starting with 'mg_' belong to mechgen");
+}
+
+// Parameters, coordinates and speeds share one namespace, free of the expression language's
+// own names.
+void Reader::declare_symbol(const std::string& name, const Mark& m, const std::string& kind) {
+  check_name(name, m, kind);
+  static const std::set<std::string> reserved = {"pi", "t", "e", "I"};
+  if (reserved.count(name) || ExpressionParser::functions().count(name))
+    fail(m, "'" + name + "' is reserved in expressions and cannot name a " + kind);
+  auto [it, inserted] = symbols_.emplace(name, Declared{kind, m});
+  if (!inserted && it->second.kind == kind)
+    fail(m, "duplicate " + kind + " '" + name + "' (first at " + at(it->second.mark) + ")");
+  if (!inserted)
+    fail(m, kind + " '" + name + "' has the same name as the " + it->second.kind + " at " +
+                at(it->second.mark));
+}
+
+Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::string& what,
+                        Allowed allowed, const ExpressionParser& parser) {
+  std::string text = scalar(n, where, what);
+  Mark start = mark(n, where);
+  // yaml-cpp marks a quoted scalar at its quote. Columns inside the text are exact only when the
+  // scalar is written verbatim (no escapes, no line folding); otherwise point at its start.
+  auto pos = static_cast<std::size_t>(std::max(n.Mark().pos, 0));
+  bool quoted = pos < source_.size() && (source_[pos] == '"' || source_[pos] == '\'');
+  std::size_t text_pos = pos + (quoted ? 1 : 0);
+  bool verbatim = n.Mark().pos >= 0 && text_pos <= source_.size() &&
+                  source_.compare(text_pos, text.size(), text) == 0;
+  if (verbatim && quoted) ++start.column;
+  try {
+    return {parser.parse(text, start, allowed, what), start};
+  } catch (const DescriptionError& e) {
+    if (verbatim) throw;
+    throw DescriptionError(mark(n, where), e.what());
+  }
+}
+
+// A planar vector [x, y]; absent: [0, 0].
+Vec3 Reader::vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
+                    const ExpressionParser& parser) {
+  if (!e) return vec(zero(where), zero(where), zero(where), where);
+  const YAML::Node& n = e->value;
+  Mark m = mark(n, e->mark);
+  if (n.IsNull()) fail(e->mark, what + " has no value");
+  if (!n.IsSequence()) fail(m, what + " must be a vector [x, y], got " + kind_of(n));
+  if (n.size() == 3)
+    fail(m, "spatial vectors are not supported yet: planar descriptions have 2 components");
+  if (n.size() != 2)
+    fail(m, what + " must have 2 components [x, y], got " + std::to_string(n.size()));
+  Expr x = expression(n[0], m, what, allowed, parser);
+  Expr y = expression(n[1], m, what, allowed, parser);
+  return vec(std::move(x), std::move(y), zero(m), m);
+}
+
+// A mass or an inertia that is a plain number must be positive.
+void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
+  if (!is_constant(e.value)) return;
+  GiNaC::ex v = e.value.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    fail(e.mark, what + " must be a real number, got '" + n.Scalar() + "'");
+  if (GiNaC::ex_to<GiNaC::numeric>(v) <= 0)
+    fail(e.mark, what + " must be positive, got '" + n.Scalar() + "'");
+}
+
+// ---- the description -----------------------------------------------------------------------
+
+Description Reader::read(const YAML::Node& root) {
+  Mark top{file_, 1, 1};
+  d_.file = file_;
+  d_.mark = top;
+  Fields f(*this, root, top, "the description",
+           {"mechanism", "summary", "parameters", "gravity", "subsystems", "actuators",
+            "independent"},
+           {"mechanism", "subsystems"});
+
+  const Entry& mechanism = f.get("mechanism");
+  d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
+  check_name(d_.name, mark(mechanism.value, mechanism.mark), "mechanism");
+  if (const Entry* e = f.find("summary")) d_.summary = scalar(e->value, e->mark, "summary");
+
+  // Pass 1: the names expressions may use.
+  d_.symbols["pi"] = GiNaC::Pi;
+  std::vector<Entry> parameters;
+  if (const Entry* e = f.find("parameters"))
+    parameters = map_entries(e->value, e->mark, "parameters", "parameter");
+  for (const auto& p : parameters) {
+    declare_symbol(p.key, p.mark, "parameter");
+    d_.parameters.push_back({p.key, GiNaC::symbol(p.key), 0, p.mark});
+    d_.symbols[p.key] = d_.parameters.back().symbol;
+  }
+
+  const Entry& subsystems = f.get("subsystems");
+  auto subsystem_entries = map_entries(subsystems.value, subsystems.mark, "subsystems", "subsystem");
+  if (subsystem_entries.empty()) fail(subsystems.mark, "subsystems must list at least one subsystem");
+  std::vector<Fields> subsystem_fields;
+  for (const auto& e : subsystem_entries) {
+    check_name(e.key, e.mark, "subsystem");
+    Subsystem s;
+    s.name = e.key;
+    s.mark = e.mark;
+    subsystem_fields.emplace_back(*this, e.value, e.mark, "subsystem '" + e.key + "'",
+                                  std::vector<std::string>{"coordinates", "speeds", "frames",
+                                                           "bodies", "masses", "points"},
+                                  std::vector<std::string>{"coordinates"});
+    read_coordinates(subsystem_fields.back(), s);
+    d_.subsystems.push_back(std::move(s));
+  }
+
+  // Pass 2: the values.
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    read_parameter_default(parameters[i], d_.parameters[i]);
+
+  ExpressionParser everywhere(d_);
+  if (const Entry* e = f.find("gravity"))
+    d_.gravity = vector(e, e->mark, "gravity", Allowed::parameters, everywhere);
+  else
+    d_.gravity = vector(nullptr, top, "gravity", Allowed::parameters, everywhere);
+
+  for (std::size_t i = 0; i < d_.subsystems.size(); ++i) {
+    Subsystem& s = d_.subsystems[i];
+    ExpressionParser parser(d_, s);
+    read_speeds(subsystem_fields[i], s, parser);
+    read_frames(subsystem_fields[i], s, parser);
+    read_elements(subsystem_fields[i], s, parser);
+  }
+
+  if (const Entry* e = f.find("actuators")) read_actuators(*e);
+  if (const Entry* e = f.find("independent")) {
+    read_independent(*e);
+  } else {
+    for (const auto& s : d_.subsystems)
+      for (const auto& c : s.coordinates) d_.independent.push_back(c.name);
+  }
+  return std::move(d_);
+}
+
+void Reader::read_parameter_default(const Entry& e, Parameter& p) {
+  std::string what = "the default of parameter '" + p.name + "'";
+  Expr value = expression(e.value, e.mark, what, Allowed::constants, ExpressionParser(d_));
+  // Rational values stay exact; others (pi/2, sqrt(2)) are evaluated.
+  if (GiNaC::is_a<GiNaC::numeric>(value.value) &&
+      GiNaC::ex_to<GiNaC::numeric>(value.value).is_rational()) {
+    p.default_value = GiNaC::ex_to<GiNaC::numeric>(value.value);
+    return;
+  }
+  GiNaC::ex v = value.value.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+    fail(value.mark, what + " is not a real number");
+  p.default_value = GiNaC::ex_to<GiNaC::numeric>(v);
+}
+
+void Reader::read_coordinates(const Fields& f, Subsystem& s) {
+  const Entry& e = f.get("coordinates");
+  const YAML::Node& list = e.value;
+  std::string owner = "the coordinates of subsystem '" + s.name + "'";
+  if (!list.IsNull() && !list.IsSequence())
+    fail(mark(list, e.mark), owner + " must be a sequence [q1, q2, ...], got " + kind_of(list));
+  if (list.IsNull() || list.size() == 0) fail(e.mark, "subsystem '" + s.name + "' has no coordinates");
+  for (const auto& item : list) {
+    Mark m = mark(item, e.mark);
+    std::string name = scalar(item, m, "a coordinate");
+    declare_symbol(name, m, "coordinate");
+    Coordinate c{name, GiNaC::symbol(name), GiNaC::symbol(name + "'"), GiNaC::symbol(name + "''"), m};
+    d_.symbols[name] = c.symbol;
+    d_.symbols[name + "'"] = c.rate;
+    owner_of_[name] = s.name;
+    s.coordinates.push_back(std::move(c));
+  }
+}
+
+// Quasi-velocities: one per coordinate, linear and homogeneous in the rates, independent.
+void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser) {
+  const Entry* e = f.find("speeds");
+  if (!e) return;
+  std::string owner = "subsystem '" + s.name + "'";
+  auto entries = map_entries(e->value, e->mark, "speeds", "speed");
+  if (entries.size() != s.coordinates.size())
+    fail(e->mark, owner + " has " + std::to_string(s.coordinates.size()) + " coordinate" +
+                      (s.coordinates.size() == 1 ? "" : "s") + " but " +
+                      std::to_string(entries.size()) + " speed" + (entries.size() == 1 ? "" : "s") +
+                      "; give one speed per coordinate");
+  GiNaC::matrix jacobian(s.coordinates.size(), s.coordinates.size());
+  GiNaC::exmap no_rates;
+  for (const auto& c : s.coordinates) no_rates[c.rate] = 0;
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    declare_symbol(entries[i].key, entries[i].mark, "speed");
+    std::string what = "speed '" + entries[i].key + "'";
+    Expr def = expression(entries[i].value, entries[i].mark, what, Allowed::rates, parser);
+    try {
+      for (const auto& a : s.coordinates)
+        for (const auto& b : s.coordinates)
+          if (!def.value.diff(a.rate).diff(b.rate).normal().is_zero())
+            fail(def.mark, what + " must be linear in the rates, but " + a.name +
+                               "' appears nonlinearly");
+      if (!def.value.subs(no_rates).normal().is_zero())
+        fail(def.mark, what + " has a term without a rate; a speed combines rates, as in " +
+                           s.coordinates[0].name + "' + ...");
+      for (std::size_t j = 0; j < s.coordinates.size(); ++j)
+        jacobian(i, j) = def.value.diff(s.coordinates[j].rate);
+    } catch (const DescriptionError&) {
+      throw;
+    } catch (const std::exception& x) {
+      fail(def.mark, what + " cannot be checked: " + x.what());
+    }
+    s.speeds.push_back({entries[i].key, def});
+  }
+  if (jacobian.determinant().normal().is_zero())
+    fail(e->mark, "the speeds of " + owner +
+                      " are not independent (their Jacobian with respect to the rates is "
+                      "singular)");
+}
+
+void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser) {
+  const Entry* e = f.find("frames");
+  if (!e) return;
+  std::vector<Frame> frames;
+  std::vector<Mark> parent_marks;
+  for (const auto& entry : map_entries(e->value, e->mark, "frames", "frame")) {
+    check_name(entry.key, entry.mark, "frame");
+    if (entry.key == "ground")
+      fail(entry.mark, "'ground' is reserved: it is the fixed frame every chain starts from");
+    std::string owner = "frame '" + entry.key + "'";
+    Fields k(*this, entry.value, entry.mark, owner,
+             {"parent", "origin", "angle", "offset", "direction", "axis"}, {"parent"});
+    if (const Entry* axis = k.find("axis"))
+      fail(axis->mark, "axis is not supported yet: planar frames rotate about z");
+    Frame fr;
+    fr.name = entry.key;
+    fr.mark = entry.mark;
+    const Entry& parent = k.get("parent");
+    fr.parent = scalar(parent.value, parent.mark, "the parent of " + owner);
+    parent_marks.push_back(mark(parent.value, parent.mark));
+    fr.origin = vector(k.find("origin"), entry.mark, "the origin of " + owner,
+                       Allowed::coordinates, parser);
+    if (const Entry* a = k.find("angle"))
+      fr.angle = expression(a->value, a->mark, "the angle of " + owner, Allowed::coordinates, parser);
+    if (const Entry* o = k.find("offset"))
+      fr.offset = expression(o->value, o->mark, "the offset of " + owner, Allowed::coordinates, parser);
+    fr.axis = vec(zero(entry.mark), zero(entry.mark), {1, entry.mark}, entry.mark);
+    const Entry* dir = k.find("direction");
+    if (dir && !fr.offset)
+      fail(dir->mark, owner + " has a direction but no offset (direction is the axis of a "
+                              "prismatic joint)");
+    if (dir) {
+      fr.direction = vector(dir, entry.mark, "the direction of " + owner, Allowed::parameters, parser);
+      // A numeric direction is normalised; a symbolic one must already be a unit vector.
+      GiNaC::ex n2 = (fr.direction.x.value * fr.direction.x.value +
+                      fr.direction.y.value * fr.direction.y.value).expand();
+      if (is_constant(n2)) {
+        GiNaC::ex v = n2.evalf();
+        if (!GiNaC::is_a<GiNaC::numeric>(v) || GiNaC::ex_to<GiNaC::numeric>(v) <= 0)
+          fail(fr.direction.mark, "the direction of " + owner + " must be a nonzero real vector");
+        if (!(n2 - 1).is_zero() && abs(GiNaC::ex_to<GiNaC::numeric>(v) - 1) > 1e-14) {
+          fr.direction.x.value = fr.direction.x.value / sqrt(n2);
+          fr.direction.y.value = fr.direction.y.value / sqrt(n2);
+        }
+      }
+    } else {
+      fr.direction = vec({1, entry.mark}, zero(entry.mark), zero(entry.mark), entry.mark);
+    }
+    frames.push_back(std::move(fr));
+  }
+
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < frames.size(); ++i) index[frames[i].name] = i;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const Frame& fr = frames[i];
+    if (fr.parent == fr.name) fail(parent_marks[i], "frame '" + fr.name + "' is its own parent");
+    if (fr.parent != "ground" && !index.count(fr.parent))
+      fail(parent_marks[i], "frame '" + fr.name + "' has unknown parent '" + fr.parent + "'");
+  }
+  // A frame is on a cycle when following its parents leads back to it.
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    std::string path = frames[i].name;
+    std::size_t j = i;
+    for (std::size_t steps = 0; steps < frames.size() && frames[j].parent != "ground"; ++steps) {
+      j = index[frames[j].parent];
+      path += " -> " + frames[j].name;
+      if (j == i)
+        fail(parent_marks[i], "frames form a cycle: " + path +
+                                  " (every chain of parents must end at 'ground')");
+    }
+  }
+  // Parents before children; otherwise in the order written.
+  std::vector<bool> placed(frames.size(), false);
+  auto place = [&](auto&& self, std::size_t i) -> void {
+    if (placed[i]) return;
+    if (frames[i].parent != "ground") self(self, index[frames[i].parent]);
+    placed[i] = true;
+    s.frames.push_back(frames[i]);
+  };
+  for (std::size_t i = 0; i < frames.size(); ++i) place(place, i);
+}
+
+// Bodies, point masses and named points: one namespace per subsystem.
+void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser) {
+  std::map<std::string, Declared> names;
+  auto declare = [&](const Entry& e, const std::string& kind) {
+    check_name(e.key, e.mark, kind);
+    auto [it, inserted] = names.emplace(e.key, Declared{kind, e.mark});
+    if (!inserted)
+      fail(e.mark, kind + " '" + e.key + "' has the same name as the " + it->second.kind +
+                       " at " + at(it->second.mark));
+  };
+  auto frame_of = [&](const Fields& k, const std::string& owner, bool ground_ok) {
+    const Entry& e = k.get("frame");
+    std::string frame = scalar(e.value, e.mark, "the frame of " + owner);
+    Mark m = mark(e.value, e.mark);
+    if (frame == "ground") {
+      if (!ground_ok)
+        fail(m, owner + " is on 'ground', which never moves; attach it to a frame of subsystem '" +
+                    s.name + "'");
+      return frame;
+    }
+    bool known = std::any_of(s.frames.begin(), s.frames.end(),
+                             [&](const Frame& fr) { return fr.name == frame; });
+    if (!known) fail(m, owner + " is on unknown frame '" + frame + "'");
+    return frame;
+  };
+
+  if (const Entry* e = f.find("bodies"))
+    for (const auto& entry : map_entries(e->value, e->mark, "bodies", "body")) {
+      declare(entry, "body");
+      std::string owner = "body '" + entry.key + "'";
+      Fields k(*this, entry.value, entry.mark, owner, {"frame", "mass", "com", "inertia"},
+               {"frame", "mass", "inertia"});
+      RigidBody b;
+      b.name = entry.key;
+      b.mark = entry.mark;
+      b.frame = frame_of(k, owner, false);
+      const Entry& mass = k.get("mass");
+      b.mass = expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
+      check_positive(b.mass, mass.value, "the mass of " + owner);
+      b.com = vector(k.find("com"), entry.mark, "the com of " + owner, Allowed::coordinates, parser);
+      const Entry& inertia = k.get("inertia");
+      b.inertia = expression(inertia.value, inertia.mark, "the inertia of " + owner,
+                             Allowed::parameters, parser);
+      check_positive(b.inertia, inertia.value, "the inertia of " + owner);
+      s.bodies.push_back(std::move(b));
+    }
+
+  if (const Entry* e = f.find("masses"))
+    for (const auto& entry : map_entries(e->value, e->mark, "masses", "point mass")) {
+      declare(entry, "point mass");
+      std::string owner = "point mass '" + entry.key + "'";
+      Fields k(*this, entry.value, entry.mark, owner, {"frame", "mass", "at"}, {"frame", "mass"});
+      PointMass pm;
+      pm.name = entry.key;
+      pm.mark = entry.mark;
+      pm.frame = frame_of(k, owner, false);
+      const Entry& mass = k.get("mass");
+      pm.mass = expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
+      check_positive(pm.mass, mass.value, "the mass of " + owner);
+      pm.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates, parser);
+      s.masses.push_back(std::move(pm));
+    }
+
+  if (const Entry* e = f.find("points"))
+    for (const auto& entry : map_entries(e->value, e->mark, "points", "point")) {
+      declare(entry, "point");
+      std::string owner = "point '" + entry.key + "'";
+      Fields k(*this, entry.value, entry.mark, owner, {"frame", "at"}, {"frame"});
+      Point p;
+      p.name = entry.key;
+      p.mark = entry.mark;
+      p.frame = frame_of(k, owner, true);
+      p.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates, parser);
+      s.points.push_back(std::move(p));
+    }
+}
+
+void Reader::read_actuators(const Entry& e) {
+  std::map<std::string, const Actuator*> by_coordinate;
+  for (const auto& entry : map_entries(e.value, e.mark, "actuators", "actuator")) {
+    check_name(entry.key, entry.mark, "actuator");
+    std::string owner = "actuator '" + entry.key + "'";
+    std::string coordinate = scalar(entry.value, entry.mark, "the coordinate of " + owner);
+    Mark m = mark(entry.value, entry.mark);
+    if (!owner_of_.count(coordinate))
+      fail(m, owner + " acts on unknown coordinate '" + coordinate + "'");
+    d_.actuators.push_back({entry.key, coordinate, entry.mark});
+  }
+  for (const auto& a : d_.actuators) {
+    auto [it, inserted] = by_coordinate.emplace(a.coordinate, &a);
+    if (!inserted)
+      fail(a.mark, "coordinate '" + a.coordinate + "' already has actuator '" + it->second->name +
+                       "' (at " + at(it->second->mark) + ")");
+  }
+}
+
+void Reader::read_independent(const Entry& e) {
+  const YAML::Node& list = e.value;
+  if (!list.IsNull() && !list.IsSequence())
+    fail(mark(list, e.mark), "independent must be a sequence of coordinates, got " + kind_of(list));
+  if (list.IsNull() || list.size() == 0) fail(e.mark, "independent must list at least one coordinate");
+  std::map<std::string, Mark> seen;
+  for (const auto& item : list) {
+    Mark m = mark(item, e.mark);
+    std::string name = scalar(item, m, "an independent coordinate");
+    if (!owner_of_.count(name)) fail(m, "unknown coordinate '" + name + "' in independent");
+    auto [it, inserted] = seen.emplace(name, m);
+    if (!inserted)
+      fail(m, "coordinate '" + name + "' is listed twice in independent (first at " +
+                  at(it->second) + ")");
+    d_.independent.push_back(name);
+  }
+}
+
+}  // namespace
+
+Description parse_description(const std::string& text, const std::string& file) {
+  check_text(file, text);
+  // A UTF-8 byte order mark: yaml-cpp skips it without counting it in its marks' positions.
+  std::string source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(source);
+  } catch (const YAML::Exception& e) {
+    Mark m{file, 1, 1};
+    if (e.mark.line >= 0) m = {file, e.mark.line + 1, e.mark.column + 1};
+    // yaml-cpp reports a tab in indentation as some later structural error; name the tab.
+    std::size_t line_start = 0;
+    for (int line = 1; line <= m.line && line_start < source.size(); ++line) {
+      auto indent_end = source.find_first_not_of(" \t", line_start);
+      auto tab = source.find('\t', line_start);
+      if (tab != std::string::npos && tab < indent_end)
+        throw DescriptionError({file, line, static_cast<int>(tab - line_start) + 1},
+                               "invalid YAML: tabs cannot indent; use spaces");
+      auto newline = source.find('\n', line_start);
+      if (newline == std::string::npos) break;
+      line_start = newline + 1;
+    }
+    throw DescriptionError(m, "invalid YAML: " + e.msg);
+  }
+  if (documents.empty() || documents[0].IsNull())
+    throw DescriptionError({file, 1, 1}, "file is empty: expected a mechanism description");
+  if (documents.size() > 1) {
+    auto m = documents[1].Mark();
+    throw DescriptionError(m.line >= 0 ? Mark{file, m.line + 1, m.column + 1} : Mark{file, 1, 1},
+                           "file holds " + std::to_string(documents.size()) +
+                               " YAML documents; a description is one");
+  }
+  try {
+    return Reader(file, source).read(documents[0]);
+  } catch (const YAML::Exception& e) {  // not expected: the reader only inspects nodes
+    throw DescriptionError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  }
+}
+
+Description load_description(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw DescriptionError({path, 1, 1}, "cannot read the file: it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DescriptionError({path, 1, 1}, std::string("cannot open the file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw DescriptionError({path, 1, 1}, "cannot read the file");
+  return parse_description(text.str(), path);
+}
+
+}  // namespace mechgen

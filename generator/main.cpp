@@ -1,0 +1,60 @@
+// mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
+//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats]
+#include "diagnostic.hpp"
+#include "emit.hpp"
+#include "load_description.hpp"
+#include "mechanism_model.hpp"
+#include "write_files.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
+  std::string description_path, out_dir = ".", template_dir = MECHGEN_TEMPLATE_DIR;
+  bool check = false, stats = false;
+  app.add_option("description", description_path, "mechanism description (YAML)")->required();
+  app.add_option("-o,--output", out_dir, "folder for <name>.hpp and <name>.cpp");
+  app.add_flag("--check", check, "write nothing; exit 1 when the files in the folder are stale");
+  app.add_option("--templates", template_dir, "folder of the Mustache templates");
+  app.add_flag("--stats", stats, "print operation counts and times to stderr");
+  CLI11_PARSE(app, argc, argv);
+
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  try {
+    const mechgen::Description d = mechgen::load_description(description_path);
+    const auto t1 = clock::now();
+    const mechgen::MechanismModel model = mechgen::derive_mechanism(d);
+    const auto t2 = clock::now();
+    mechgen::EmitOptions options{template_dir,
+                                 std::filesystem::path(description_path).filename().string()};
+    const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options);
+    const auto t3 = clock::now();
+    const std::vector<mechgen::OutputFile> files = {
+        {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
+        {(std::filesystem::path(out_dir) / k.source_name).string(), k.source}};
+    if (stats) {
+      auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+      std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << ms(t1, t2)
+                << " ms, cse+emit " << ms(t2, t3) << " ms\n";
+      for (const auto& f : k.stats) std::cerr << "  " << f.name << ": " << f.counts.text() << "\n";
+    }
+    if (check) {
+      const auto stale = mechgen::stale_files(files);
+      for (const auto& path : stale) std::cerr << path << ": stale (regenerate with mechgen)\n";
+      return stale.empty() ? 0 : 1;
+    }
+    mechgen::write_files(files);
+  } catch (const mechgen::DescriptionError& e) {
+    std::cerr << e.formatted() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << description_path << ":1:1: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

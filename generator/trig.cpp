@@ -1,0 +1,168 @@
+#include "trig.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace mechgen {
+
+using GiNaC::ex;
+using GiNaC::ex_to;
+using GiNaC::exmap;
+using GiNaC::is_a;
+using GiNaC::numeric;
+using GiNaC::symbol;
+
+namespace {
+
+using Combination = std::vector<int>;  // integer coefficient per angle
+
+// arg = sum_i k_i angle_i with integer k_i, and nothing else?
+std::optional<Combination> decompose(const ex& arg, const std::vector<symbol>& angles) {
+  Combination k(angles.size(), 0);
+  ex rest = arg.expand();
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    if (!rest.is_polynomial(angles[i]) || rest.degree(angles[i]) > 1) return std::nullopt;
+    const ex coefficient = rest.coeff(angles[i], 1);
+    if (!is_a<numeric>(coefficient) || !ex_to<numeric>(coefficient).is_integer()) return std::nullopt;
+    k[i] = ex_to<numeric>(coefficient).to_int();
+    rest = (rest - coefficient * angles[i]).expand();
+  }
+  if (!rest.is_zero()) return std::nullopt;
+  return k;
+}
+
+ex combination_value(const Combination& k, const std::vector<symbol>& angles) {
+  ex e = 0;
+  for (std::size_t i = 0; i < k.size(); ++i) e += k[i] * angles[i];
+  return e;
+}
+
+int weight(const Combination& k) {
+  int w = 0;
+  for (int x : k) w += std::abs(x);
+  return w;
+}
+
+void collect_trig(const ex& e, std::set<ex, GiNaC::ex_is_less>& args) {
+  if (is_a<GiNaC::function>(e)) {
+    const std::string name = ex_to<GiNaC::function>(e).get_name();
+    if (name == "sin" || name == "cos") args.insert(e.op(0));
+  }
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_trig(e.op(i), args);
+}
+
+}  // namespace
+
+TrigBasis make_trig_basis(const std::vector<symbol>& angles) {
+  TrigBasis b;
+  b.angles = angles;
+  for (const symbol& a : angles) {
+    b.s.emplace_back("s_" + a.get_name());
+    b.c.emplace_back("c_" + a.get_name());
+  }
+  return b;
+}
+
+ex trig_reduce(const ex& e, const TrigBasis& basis) {
+  // sin/cos of integer combinations -> polynomials in s_i, c_i, by the angle-sum identities.
+  std::set<ex, GiNaC::ex_is_less> args;
+  collect_trig(e, args);
+  exmap to_basis;
+  for (const ex& arg : args) {
+    auto k = decompose(arg, basis.angles);
+    if (!k) continue;
+    ex s = 0, c = 1;  // sin and cos of the partial sum
+    for (std::size_t i = 0; i < k->size(); ++i) {
+      const int n = (*k)[i];
+      for (int j = 0; j < std::abs(n); ++j) {
+        const ex si = n > 0 ? ex(basis.s[i]) : -basis.s[i];
+        const ex ci = basis.c[i];
+        const ex s_new = s * ci + c * si;
+        c = (c * ci - s * si).expand();
+        s = s_new.expand();
+      }
+    }
+    to_basis[GiNaC::sin(arg)] = s;
+    to_basis[GiNaC::cos(arg)] = c;
+  }
+  ex r = GiNaC::normal(e.subs(to_basis, GiNaC::subs_options::no_pattern));
+  ex num = GiNaC::numer(r).expand(), den = GiNaC::denom(r);
+  exmap square;
+  for (std::size_t i = 0; i < basis.angles.size(); ++i)
+    square[GiNaC::pow(basis.s[i], 2)] = 1 - GiNaC::pow(basis.c[i], 2);
+  for (int pass = 0; pass < 64; ++pass) {
+    const ex reduced = num.subs(square, GiNaC::subs_options::algebraic).expand();
+    if (reduced.is_equal(num)) break;
+    num = reduced;
+  }
+  return num / den;
+}
+
+namespace {
+std::size_t tree_size(const ex& e) {
+  std::size_t n = 1;
+  for (std::size_t i = 0; i < e.nops(); ++i) n += tree_size(e.op(i));
+  return n;
+}
+}  // namespace
+
+ex fold_squares(const ex& e) {
+  const GiNaC::wildcard x(0);
+  const ex folded =
+      e.subs(GiNaC::pow(GiNaC::sin(x), 2) == 1 - GiNaC::pow(GiNaC::cos(x), 2), GiNaC::subs_options::algebraic)
+          .expand();
+  return tree_size(folded) < tree_size(e) ? folded : e;
+}
+
+bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {
+  if (e.is_zero()) return true;
+  const TrigBasis basis = make_trig_basis(angles);
+  return GiNaC::numer(trig_reduce(e, basis)).expand().is_zero();
+}
+
+std::vector<ex> share_angle_sums(const std::vector<ex>& exprs, const std::vector<symbol>& angles) {
+  std::set<ex, GiNaC::ex_is_less> args;
+  for (const ex& e : exprs) collect_trig(e, args);
+
+  // Angles to emit: integer combinations, processed by weight, then lexicographically (a
+  // deterministic order that does not depend on GiNaC's).
+  std::vector<Combination> wanted;
+  for (const ex& arg : args) {
+    auto k = decompose(arg, angles);
+    if (k && weight(*k) > 0) wanted.push_back(*k);
+  }
+  std::sort(wanted.begin(), wanted.end(), [](const Combination& a, const Combination& b) {
+    return weight(a) != weight(b) ? weight(a) < weight(b) : a < b;
+  });
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+
+  // sin and cos of every available angle, as emitted expressions.
+  std::map<Combination, std::pair<ex, ex>> available;
+  exmap rewrite;
+  for (const Combination& k : wanted) {
+    const ex angle = combination_value(k, angles);
+    std::pair<ex, ex> sc{GiNaC::sin(angle), GiNaC::cos(angle)};
+    if (weight(k) > 1) {
+      for (const auto& [a, sc_a] : available) {
+        Combination rest(k.size());
+        for (std::size_t i = 0; i < k.size(); ++i) rest[i] = k[i] - a[i];
+        auto it = available.find(rest);
+        if (it == available.end()) continue;
+        const auto& [sa, ca] = sc_a;
+        const auto& [sb, cb] = it->second;
+        sc = {sa * cb + ca * sb, ca * cb - sa * sb};
+        break;
+      }
+    }
+    available[k] = sc;
+    rewrite[GiNaC::sin(angle)] = sc.first;
+    rewrite[GiNaC::cos(angle)] = sc.second;
+  }
+  std::vector<ex> out;
+  for (const ex& e : exprs) out.push_back(e.subs(rewrite, GiNaC::subs_options::no_pattern));
+  return out;
+}
+
+}  // namespace mechgen

@@ -1,0 +1,41 @@
+// trig.hpp — trigonometric identities the generator relies on.
+//
+// * For exact checks and balancing (METHOD.md §7): expand sines and cosines of sums of
+//   coordinates into those of single coordinates, name them s_i, c_i, and reduce modulo
+//   s_i^2 + c_i^2 = 1. The remaining monomials are linearly independent functions, so an
+//   expression is identically zero iff its reduced form is.
+// * For emission: sin and cos of a sum of coordinates are rewritten through the angle-sum
+//   identities when the sines and cosines of the parts are computed anyway (a trig call costs
+//   ~20 ns; the identity two multiplications and an addition).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <vector>
+
+namespace mechgen {
+
+struct TrigBasis {
+  std::vector<GiNaC::symbol> angles;  // the coordinates
+  std::vector<GiNaC::symbol> s, c;    // sin and cos of each, as symbols
+};
+
+TrigBasis make_trig_basis(const std::vector<GiNaC::symbol>& angles);
+
+// Polynomial in s_i, c_i (rational in everything else), reduced so that no s_i has a power
+// above 1. Terms that are not sin/cos of integer combinations of the angles are left alone.
+GiNaC::ex trig_reduce(const GiNaC::ex& e, const TrigBasis& basis);
+
+// True when e vanishes identically (as a function of the angles and every other symbol).
+bool is_identically_zero(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& angles);
+
+// Replaces sin(x)^2 by 1 - cos(x)^2 and expands, when that makes the expression smaller
+// (M# of a serial arm: l1^2 (c2^2 + s2^2) becomes l1^2).
+GiNaC::ex fold_squares(const GiNaC::ex& e);
+
+// Rewrites sin/cos of integer combinations of the angles through the angle-sum identities
+// where the parts are available (see above). The same rewrite is applied to every expression.
+std::vector<GiNaC::ex> share_angle_sums(const std::vector<GiNaC::ex>& exprs,
+                                        const std::vector<GiNaC::symbol>& angles);
+
+}  // namespace mechgen

@@ -1,0 +1,32 @@
+# The runtime: links the generated kernels (target mechgen_models) for dynamics, and mechsim.
+# Needs from the including project: mechgen_models, Eigen3::Eigen, CLI11::CLI11,
+# nlohmann_json::nlohmann_json, and ${MECHGEN_WARNINGS}.
+#
+# Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder) so
+# that they can never collide with a generated "<mechanism>.hpp".
+get_filename_component(MECHGEN_RUNTIME_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
+
+file(GLOB MECHGEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM MECHGEN_RUNTIME_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp)
+
+add_library(mechgen_runtime STATIC ${MECHGEN_RUNTIME_SOURCES})
+target_include_directories(mechgen_runtime PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
+target_link_libraries(mechgen_runtime PUBLIC Eigen3::Eigen mechgen_models)
+target_compile_features(mechgen_runtime PUBLIC cxx_std_20)
+target_compile_options(mechgen_runtime PRIVATE ${MECHGEN_WARNINGS})
+
+# The same library with Eigen's allocation guard armed, for the tests that prove the hot paths
+# never allocate: EIGEN_RUNTIME_NO_MALLOC makes Eigen check every heap allocation, but the check
+# is an eigen_assert, which NDEBUG (Release) compiles out, hence -UNDEBUG. Both are PUBLIC: every
+# translation unit that shares Eigen's inline functions must see the same definitions. Built only
+# when a test links it.
+add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
+target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
+target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models)
+target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)
+target_compile_definitions(mechgen_runtime_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG PRIVATE ${MECHGEN_WARNINGS})
+
+add_executable(mechsim mechsim.cpp)
+target_link_libraries(mechsim PRIVATE mechgen_runtime CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(mechsim PRIVATE ${MECHGEN_WARNINGS})

@@ -1,0 +1,304 @@
+// mechsim — the built-in mechanisms from the command line (DESIGN.md §6).
+//
+//   mechsim list                     one mechanism name per line
+//   mechsim info NAME                JSON: names of coordinates, independent coordinates,
+//                                    actuators; parameters with their defaults
+//   mechsim eval NAME --q K=V,...    JSON: the reduced model M#, v#, g# at (q, q'), and
+//        [--param K=V,...] [--qd K=V,...] [--qdd K=V,... | --tau K=V,...]
+//                                    inverse dynamics (tau) or forward dynamics (qdd)
+//
+// JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
+// one-line reason ("mechsim: error: ...").
+#include "runtime/dynamics.hpp"
+#include "runtime/registry.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace {
+
+using mechgen::runtime::Model;
+using Json = nlohmann::ordered_json;  // keys in the order written: names stay in model order
+
+// Bad input: reported on one line, exit 1.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string join(std::span<const std::string_view> names) {
+  std::string out;
+  for (std::string_view n : names) {
+    if (!out.empty()) out += ", ";
+    out += n;
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t");
+  return s.substr(first, last - first + 1);
+}
+
+struct Assignment {
+  std::string name;
+  double value;
+};
+
+double parse_value(std::string_view text, std::string_view name, std::string_view option) {
+  std::string_view digits = text;
+  if (digits.size() > 1 && digits.front() == '+') digits.remove_prefix(1);  // from_chars rejects '+'
+  double value = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+  const std::string where = "'" + std::string(name) + "' in " + std::string(option);
+  if (error == std::errc::result_out_of_range)
+    throw InputError("value '" + std::string(text) + "' of " + where + " is out of range");
+  if (error != std::errc() || end != digits.data() + digits.size())
+    throw InputError("value '" + std::string(text) + "' of " + where + " is not a number");
+  if (!std::isfinite(value))
+    throw InputError("value '" + std::string(text) + "' of " + where + " is not finite");
+  return value;
+}
+
+// "K=V,K=V" (the option may be repeated) -> assignments; rejects malformed entries and duplicates.
+std::vector<Assignment> parse_assignments(const std::vector<std::string>& args,
+                                          std::string_view option) {
+  std::vector<Assignment> result;
+  for (const std::string& arg : args) {
+    std::string_view rest = arg;
+    while (true) {
+      const auto comma = rest.find(',');
+      const std::string_view entry = trim(rest.substr(0, comma));
+      if (entry.empty())
+        throw InputError("empty entry in " + std::string(option) + " '" + arg + "'");
+      const auto equals = entry.find('=');
+      if (equals == std::string_view::npos)
+        throw InputError("expected NAME=VALUE in " + std::string(option) + ", got '" +
+                         std::string(entry) + "'");
+      const std::string_view name = trim(entry.substr(0, equals));
+      const std::string_view value = trim(entry.substr(equals + 1));
+      if (name.empty())
+        throw InputError("missing name in " + std::string(option) + " entry '" +
+                         std::string(entry) + "'");
+      if (value.empty())
+        throw InputError("missing value for '" + std::string(name) + "' in " + std::string(option));
+      for (const Assignment& a : result)
+        if (a.name == name)
+          throw InputError("duplicate '" + std::string(name) + "' in " + std::string(option));
+      result.push_back({std::string(name), parse_value(value, name, option)});
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+  }
+  return result;
+}
+
+// What an option's names refer to, for lookups and messages.
+struct NameSet {
+  std::span<const std::string_view> names;
+  const char* singular;  // "unknown <singular> 'x'"
+  const char* plural;    // "(<plural>: a, b)"
+};
+
+int index_by_name(const NameSet& set, std::string_view name, std::string_view option) {
+  const int i = mechgen::runtime::index_of(set.names, name);
+  if (i < 0)
+    throw InputError("unknown " + std::string(set.singular) + " '" + std::string(name) + "' in " +
+                     std::string(option) + " (" + set.plural + ": " + join(set.names) + ")");
+  return i;
+}
+
+// Values by position in `set.names`; entries not given keep `fallback`.
+Eigen::VectorXd values_by_name(const std::vector<Assignment>& assignments, const NameSet& set,
+                               std::string_view option, double fallback) {
+  Eigen::VectorXd values =
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(set.names.size()), fallback);
+  for (const Assignment& a : assignments) values(index_by_name(set, a.name, option)) = a.value;
+  return values;
+}
+
+std::vector<std::string_view> independent_names(const Model& model) {
+  std::vector<std::string_view> names;
+  for (int i : model.independent_indices()) names.push_back(model.coordinate_names()[i]);
+  return names;
+}
+
+Json names_json(std::span<const std::string_view> names) {
+  Json out = Json::array();
+  for (std::string_view n : names) out.push_back(std::string(n));
+  return out;
+}
+
+Json named_values_json(std::span<const std::string_view> names, const Eigen::VectorXd& values) {
+  Json out = Json::object();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out[std::string(names[i])] = values(static_cast<Eigen::Index>(i));
+  return out;
+}
+
+Json vector_json(const Eigen::VectorXd& v) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v(i));
+  return out;
+}
+
+Json matrix_json(const mechgen::runtime::RowMatrix& m) {
+  Json out = Json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    Json row = Json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::unique_ptr<Model> find_model(const std::string& name) {
+  auto model = mechgen::runtime::make_model(name);
+  if (!model)
+    throw InputError("unknown mechanism '" + name + "' (mechanisms: " +
+                     join(mechgen::runtime::model_names()) + ")");
+  return model;
+}
+
+Json parameters_json(const Model& model, bool defaults) {
+  Json out = Json::object();
+  for (int i = 0; i < model.n_parameters(); ++i)
+    out[std::string(model.parameter_names()[i])] =
+        defaults ? model.default_parameter(i) : model.parameter(i);
+  return out;
+}
+
+// The keys info and eval share: which mechanism, and the names of its vectors' entries.
+Json names_of(const Model& model) {
+  Json out;
+  out["mechanism"] = std::string(model.name());
+  out["coordinates"] = names_json(model.coordinate_names());
+  out["independent"] = names_json(independent_names(model));
+  out["actuators"] = names_json(model.actuator_names());
+  return out;
+}
+
+Json info(const Model& model) {
+  Json out = names_of(model);
+  out["parameters"] = parameters_json(model, /*defaults=*/true);
+  return out;
+}
+
+struct EvalOptions {
+  std::string mechanism;
+  std::vector<std::string> param, q, qd, qdd, tau;
+};
+
+Json eval(const EvalOptions& opt) {
+  if (!opt.qdd.empty() && !opt.tau.empty())
+    throw InputError("--qdd (inverse dynamics) and --tau (forward dynamics) cannot be combined");
+  auto model = find_model(opt.mechanism);
+
+  const NameSet parameters{model->parameter_names(), "parameter", "parameters"};
+  for (const Assignment& a : parse_assignments(opt.param, "--param"))
+    model->set_parameter(index_by_name(parameters, a.name, "--param"), a.value);
+
+  const NameSet coordinates{model->coordinate_names(), "coordinate", "coordinates"};
+  const std::vector<Assignment> q_given = parse_assignments(opt.q, "--q");
+  const Eigen::VectorXd q = values_by_name(q_given, coordinates, "--q", 0.0);
+  // Every coordinate is required: there is no assembly (position solve) for closed chains yet.
+  for (std::string_view name : coordinates.names)
+    if (std::none_of(q_given.begin(), q_given.end(), [&](const Assignment& a) { return a.name == name; }))
+      throw InputError("missing coordinate '" + std::string(name) +
+                       "' in --q (every coordinate must be given: " + join(coordinates.names) + ")");
+  const Eigen::VectorXd qd = values_by_name(parse_assignments(opt.qd, "--qd"), coordinates, "--qd", 0.0);
+
+  mechgen::runtime::Workspace ws(*model);
+  model->reduced_model(q.data(), qd.data(), ws.Mr.data(), ws.vr.data(), ws.gr.data());
+
+  Json out = names_of(*model);
+  out["params"] = parameters_json(*model, /*defaults=*/false);
+  out["q"] = named_values_json(model->coordinate_names(), q);
+  out["qd"] = named_values_json(model->coordinate_names(), qd);
+  out["M"] = matrix_json(ws.Mr);
+  out["v"] = vector_json(ws.vr);
+  out["g"] = vector_json(ws.gr);
+
+  if (!opt.qdd.empty()) {
+    const std::vector<std::string_view> independent = independent_names(*model);
+    const Eigen::VectorXd qdd = values_by_name(parse_assignments(opt.qdd, "--qdd"),
+                                               {independent, "independent coordinate", "independent"},
+                                               "--qdd", 0.0);
+    Eigen::VectorXd u(model->n_actuators());
+    if (!mechgen::runtime::inverse_dynamics(*model, ws, q, qd, qdd, u))
+      throw InputError("the actuation matrix Q is singular at this q: no unique tau");
+    out["tau"] = named_values_json(model->actuator_names(), u);
+  }
+  if (!opt.tau.empty()) {
+    const Eigen::VectorXd u = values_by_name(parse_assignments(opt.tau, "--tau"),
+                                             {model->actuator_names(), "actuator", "actuators"},
+                                             "--tau", 0.0);
+    Eigen::VectorXd qdd(model->n_coordinates());
+    if (!mechgen::runtime::forward_dynamics(*model, ws, q, qd, u, qdd))
+      throw InputError("the reduced mass matrix M# is not positive definite at this q");
+    out["qdd"] = named_values_json(model->coordinate_names(), qdd);
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mechsim: evaluate the built-in mechanism models (generated kernels)"};
+  app.require_subcommand(1);
+
+  auto* list_cmd = app.add_subcommand("list", "Print the built-in mechanisms, one per line");
+
+  std::string info_name;
+  auto* info_cmd = app.add_subcommand("info", "Names and default parameters of a mechanism (JSON)");
+  info_cmd->add_option("NAME", info_name, "Mechanism name (see `mechsim list`)")->required();
+
+  EvalOptions eval_opt;
+  auto* eval_cmd = app.add_subcommand(
+      "eval", "Reduced model M#, v#, g# at a state, with inverse (--qdd) or forward (--tau) dynamics (JSON)");
+  eval_cmd->add_option("NAME", eval_opt.mechanism, "Mechanism name (see `mechsim list`)")->required();
+  const auto assignments = [&](const char* flag, std::vector<std::string>& target, const char* help) {
+    return eval_cmd->add_option(flag, target, help)->type_name("K=V[,K=V...]")->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  };
+  assignments("--param", eval_opt.param, "Parameter values (others keep their defaults)");
+  assignments("--q", eval_opt.q, "Coordinates (every one)")->required();
+  assignments("--qd", eval_opt.qd, "Coordinate rates (missing ones are 0)");
+  assignments("--qdd", eval_opt.qdd,
+              "Accelerations of the independent coordinates (missing ones are 0): prints tau");
+  assignments("--tau", eval_opt.tau, "Actuator efforts (missing ones are 0): prints qdd");
+
+  try {
+    app.parse(argc, argv);
+    if (*list_cmd) {
+      for (std::string_view name : mechgen::runtime::model_names()) std::cout << name << '\n';
+    } else if (*info_cmd) {
+      std::cout << info(*find_model(info_name)).dump(2) << '\n';
+    } else if (*eval_cmd) {
+      std::cout << eval(eval_opt).dump(2) << '\n';
+    }
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "mechsim: error: " << e.what() << '\n';
+    return 1;
+  } catch (const InputError& e) {
+    std::cerr << "mechsim: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

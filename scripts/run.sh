@@ -1,0 +1,10 @@
+#!/usr/bin/env bash
+# The main job: set up, build (which generates the seed's mechanisms), and print the
+# evaluated rr model at a sample state.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/bootstrap.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)"
+./build/runtime/mechsim list
+./build/runtime/mechsim eval rr --q th1=0.3,th2=-0.7 --qd th1=1,th2=-0.5 --qdd th1=2,th2=1

@@ -1,0 +1,55 @@
+# Test suites. Each test executable is one file named by what it proves.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ---- runtime tests -----------------------------------------------------------------------
+
+# The seed's numeric cases, invariants, and the hot paths under Eigen's allocation guard: linked
+# against the checked twin of the runtime (EIGEN_RUNTIME_NO_MALLOC armed, see runtime/).
+add_executable(runtime_dynamics_test runtime_dynamics_test.cpp)
+target_link_libraries(runtime_dynamics_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(runtime_dynamics_test PRIVATE
+                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(runtime_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(runtime_dynamics_test)
+
+# MuJoCo as an independent engine. Its Debian CMake config is broken (it lists a missing
+# libqhull_r include folder): find the header and the library directly.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+add_executable(mujoco_rr_test mujoco_rr_test.cpp)
+target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_rr_test PRIVATE mechgen_runtime ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_compile_options(mujoco_rr_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(mujoco_rr_test)
+
+# mechsim as users call it: the built binary, its stdout, stderr and exit code.
+add_executable(mechsim_cli_test mechsim_cli_test.cpp)
+target_link_libraries(mechsim_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(mechsim_cli_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
+target_compile_options(mechsim_cli_test PRIVATE ${MECHGEN_WARNINGS})
+add_dependencies(mechsim_cli_test mechsim)
+gtest_discover_tests(mechsim_cli_test)
+
+# ---- generator tests (filled by the lead) ------------------------------------------------
+
+
+# The seed's equations, exactly, from the generator's derivation.
+add_executable(exam_seed_rr exam_seed_rr.cpp)
+target_link_libraries(exam_seed_rr PRIVATE mechgen_core GTest::gtest_main)
+target_compile_definitions(exam_seed_rr PRIVATE MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_options(exam_seed_rr PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(exam_seed_rr)
+
+# Every committed kernel equals a fresh generation (generated/ is never stale), and two
+# generations in separate processes are byte-identical.
+foreach(name IN LISTS MECHGEN_MECHANISMS)
+  add_test(NAME generated_is_fresh.${name}
+           COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml -o ${CMAKE_SOURCE_DIR}/generated --check)
+  add_test(NAME generation_is_deterministic.${name}
+           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen>
+                   -DDESCRIPTION=${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
+endforeach()

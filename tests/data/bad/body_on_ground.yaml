@@ -1,0 +1,12 @@
+# expect: 12:22: error: body 'link1' is on 'ground', which never moves; attach it to a frame of subsystem 'arm'
+mechanism: rr
+parameters: {l1: 0.25, lg1: 0.1, m1: 1.0, Jz1: 0.006, g: 9.81}
+gravity: [0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2]
+    frames:
+      B1: {parent: ground, angle: th1}
+      B2: {parent: B1, angle: th2, origin: [l1, 0]}
+    bodies:
+      link1: {frame: ground, mass: m1, inertia: Jz1}

@@ -1,0 +1,11 @@
+# expect: 9:7: error: 'ground' is reserved: it is the fixed frame every chain starts from
+mechanism: rr
+parameters: {l1: 0.25, lg1: 0.1, m1: 1.0, Jz1: 0.006, g: 9.81}
+gravity: [0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2]
+    frames:
+      ground: {parent: ground, angle: th1}
+    bodies:
+      link1: {frame: B1, mass: m1, com: [lg1, 0], inertia: Jz1}

@@ -1,0 +1,7 @@
+# expect: 4:7: error: the default of parameter 'l1' is not a real number
+mechanism: rr
+parameters:
+  l1: sqrt(-1)
+subsystems:
+  arm:
+    coordinates: [th1]

@@ -1,0 +1,386 @@
+// load_description_test.cpp — the description loader and the expression parser: a good
+// description read into the data model, and the bad-description catalogue of tests/data/bad/
+// (each file states its expected error on its first line: `# expect: LINE:COL: error: ...`).
+#include "expression_parser.hpp"
+#include "load_description.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mechgen {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The seed's two-link arm, frames written child-first, plus a point mass and a prismatic frame.
+const char* const kRr = R"(mechanism: rr
+summary: Two-link planar arm
+parameters:
+  l1: 0.25
+  l2: 0.2
+  lg1: 0.10
+  lg2: 0.12
+  m1: 1.0
+  m2: 0.8
+  Jz1: 0.006
+  Jz2: 0.005
+  M1: 0.5
+  L1: 0.3
+  g: 9.81
+  phi0: pi/2
+gravity: [0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2, s]
+    speeds: {w1: th1', w2: th1' + th2', v: s'}
+    frames:
+      B2: {parent: B1, angle: th2, origin: [l1, 0]}
+      S:  {parent: B2, offset: s, direction: [1, 1]}
+      B1: {parent: ground, angle: th1, origin: [0, 0]}
+    bodies:
+      link1: {frame: B1, mass: m1, com: [lg1, 0], inertia: Jz1}
+      link2: {frame: B2, mass: m2, inertia: Jz2}
+    masses:
+      M1: {frame: B1, mass: M1, at: [L1, 0]}
+    points:
+      tip: {frame: B2, at: [l2, 0]}
+actuators: {tau1: th1, tau2: th2}
+)";
+
+// Writes `text` to a fresh file in the temporary folder and returns its path.
+std::string write_temp(const std::string& name, const std::string& text) {
+  fs::path dir = fs::temp_directory_path() / "mechgen_load_description_test";
+  fs::create_directories(dir);
+  fs::path path = dir / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+const Frame& frame(const Subsystem& s, const std::string& name) {
+  auto it = std::find_if(s.frames.begin(), s.frames.end(),
+                         [&](const Frame& f) { return f.name == name; });
+  EXPECT_NE(it, s.frames.end()) << name;
+  return *it;
+}
+
+std::size_t frame_index(const Subsystem& s, const std::string& name) {
+  return static_cast<std::size_t>(&frame(s, name) - s.frames.data());
+}
+
+bool same(const GiNaC::ex& a, const GiNaC::ex& b) { return (a - b).expand().normal().is_zero(); }
+
+// ---- the good case -----------------------------------------------------------------------
+
+class GoodDescription : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { d_ = new Description(load_description(write_temp("rr.yaml", kRr))); }
+  static void TearDownTestSuite() { delete d_; }
+  static const Description& d() { return *d_; }
+  static GiNaC::ex sym(const std::string& name) { return d_->symbols.at(name); }
+
+ private:
+  static Description* d_;
+};
+Description* GoodDescription::d_ = nullptr;
+
+TEST_F(GoodDescription, TopLevel) {
+  EXPECT_EQ(d().name, "rr");
+  EXPECT_EQ(d().summary, "Two-link planar arm");
+  EXPECT_TRUE(d().planar);
+  ASSERT_EQ(d().parameters.size(), 12u);
+  EXPECT_EQ(d().parameters[0].name, "l1");
+  EXPECT_EQ(d().parameters[0].mark.line, 4);
+  EXPECT_EQ(d().parameters[0].mark.column, 3);
+  ASSERT_EQ(d().subsystems.size(), 1u);
+  ASSERT_EQ(d().actuators.size(), 2u);
+  EXPECT_EQ(d().actuators[1].name, "tau2");
+  EXPECT_EQ(d().actuators[1].coordinate, "th2");
+  EXPECT_EQ(d().independent, (std::vector<std::string>{"th1", "th2", "s"}));
+}
+
+TEST_F(GoodDescription, DecimalsAreExactFractions) {
+  const GiNaC::numeric& l1 = d().parameters[0].default_value;
+  EXPECT_TRUE(l1.is_rational());
+  EXPECT_EQ(l1, GiNaC::numeric(1, 4));
+  EXPECT_EQ(d().parameters[10].default_value, GiNaC::numeric(981, 100));  // g
+  // A default that is not rational is evaluated.
+  EXPECT_NEAR(d().parameters[11].default_value.to_double(), 1.5707963267948966, 1e-15);
+}
+
+TEST_F(GoodDescription, SymbolTable) {
+  EXPECT_TRUE(sym("pi").is_equal(GiNaC::Pi));
+  for (const char* name : {"l1", "g", "th1", "th2", "s"}) EXPECT_TRUE(d().symbols.count(name)) << name;
+  const Coordinate& th1 = d().subsystems[0].coordinates[0];
+  EXPECT_EQ(th1.symbol.get_name(), "th1");
+  EXPECT_EQ(th1.rate.get_name(), "th1'");
+  EXPECT_EQ(th1.acceleration.get_name(), "th1''");
+  EXPECT_FALSE(th1.symbol.is_equal(th1.rate));
+  EXPECT_FALSE(th1.rate.is_equal(th1.acceleration));
+  EXPECT_TRUE(sym("th1").is_equal(th1.symbol));
+  EXPECT_TRUE(sym("l1").is_equal(d().parameters[0].symbol));
+}
+
+TEST_F(GoodDescription, Gravity) {
+  EXPECT_TRUE(d().gravity.x.value.is_zero());
+  EXPECT_TRUE(same(d().gravity.y.value, -sym("g")));
+  EXPECT_TRUE(d().gravity.z.value.is_zero());
+  EXPECT_EQ(d().gravity.y.mark.line, 16);
+  EXPECT_EQ(d().gravity.y.mark.column, 14);
+}
+
+TEST_F(GoodDescription, SpeedsAreLinearInTheRates) {
+  const Subsystem& arm = d().subsystems[0];
+  ASSERT_EQ(arm.speeds.size(), 3u);
+  EXPECT_EQ(arm.speeds[1].name, "w2");
+  const auto& c = arm.coordinates;
+  EXPECT_TRUE(same(arm.speeds[1].definition.value, c[0].rate + c[1].rate));
+  for (const Speed& sp : arm.speeds)
+    for (const Coordinate& a : c)
+      for (const Coordinate& b : c) {
+        EXPECT_TRUE(sp.definition.value.diff(a.rate).diff(b.rate).is_zero());
+      }
+}
+
+TEST_F(GoodDescription, FramesParentsFirstEvenWhenWrittenChildFirst) {
+  const Subsystem& arm = d().subsystems[0];
+  ASSERT_EQ(arm.frames.size(), 3u);
+  EXPECT_LT(frame_index(arm, "B1"), frame_index(arm, "B2"));
+  EXPECT_LT(frame_index(arm, "B2"), frame_index(arm, "S"));
+  for (std::size_t i = 0; i < arm.frames.size(); ++i) {
+    if (arm.frames[i].parent != "ground") {
+      EXPECT_LT(frame_index(arm, arm.frames[i].parent), i);
+    }
+  }
+}
+
+TEST_F(GoodDescription, FrameFields) {
+  const Subsystem& arm = d().subsystems[0];
+  const Frame& b2 = frame(arm, "B2");
+  EXPECT_EQ(b2.parent, "B1");
+  ASSERT_TRUE(b2.angle);
+  EXPECT_TRUE(b2.angle->value.is_equal(sym("th2")));
+  EXPECT_TRUE(b2.origin.x.value.is_equal(sym("l1")));
+  EXPECT_TRUE(b2.origin.z.value.is_zero());
+  EXPECT_FALSE(b2.offset);
+  // Defaults: rotation about z, direction x.
+  EXPECT_TRUE(b2.axis.x.value.is_zero() && b2.axis.y.value.is_zero() && b2.axis.z.value == 1);
+  EXPECT_TRUE(b2.direction.x.value == 1 && b2.direction.y.value.is_zero());
+  // A prismatic frame: its numeric direction is normalised exactly.
+  const Frame& s = frame(arm, "S");
+  EXPECT_FALSE(s.angle);
+  ASSERT_TRUE(s.offset);
+  EXPECT_TRUE(s.offset->value.is_equal(sym("s")));
+  EXPECT_TRUE(same(s.direction.x.value, GiNaC::sqrt(GiNaC::ex(2)) / 2));
+  EXPECT_TRUE(same(s.direction.y.value, GiNaC::sqrt(GiNaC::ex(2)) / 2));
+}
+
+TEST_F(GoodDescription, BodiesMassesPoints) {
+  const Subsystem& arm = d().subsystems[0];
+  ASSERT_EQ(arm.bodies.size(), 2u);
+  const RigidBody& link1 = arm.bodies[0];
+  EXPECT_EQ(link1.frame, "B1");
+  EXPECT_TRUE(link1.mass.value.is_equal(sym("m1")));
+  EXPECT_TRUE(link1.com.x.value.is_equal(sym("lg1")));
+  EXPECT_TRUE(link1.inertia.value.is_equal(sym("Jz1")));
+  EXPECT_EQ(link1.mark.line, 26);
+  EXPECT_EQ(link1.mark.column, 7);
+  EXPECT_EQ(link1.com.x.mark.column, 42);
+  const RigidBody& link2 = arm.bodies[1];  // com defaults to the frame's origin
+  EXPECT_TRUE(link2.com.x.value.is_zero() && link2.com.y.value.is_zero());
+  ASSERT_EQ(arm.masses.size(), 1u);
+  EXPECT_EQ(arm.masses[0].name, "M1");
+  EXPECT_TRUE(arm.masses[0].mass.value.is_equal(sym("M1")));
+  EXPECT_TRUE(arm.masses[0].at.x.value.is_equal(sym("L1")));
+  ASSERT_EQ(arm.points.size(), 1u);
+  EXPECT_EQ(arm.points[0].frame, "B2");
+  EXPECT_TRUE(arm.points[0].at.x.value.is_equal(sym("l2")));
+}
+
+TEST(LoadDescription, ReadsTheSameFromMemory) {
+  Description d = parse_description(kRr, "memory.yaml");
+  EXPECT_EQ(d.file, "memory.yaml");
+  EXPECT_EQ(d.subsystems[0].bodies[0].mark.file, "memory.yaml");
+}
+
+TEST(LoadDescription, FileThatCannotBeOpened) {
+  const std::string path = "/nonexistent/folder/rr.yaml";
+  try {
+    load_description(path);
+    FAIL() << "no error";
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(e.formatted(), path + ":1:1: error: cannot open the file: No such file or directory");
+  }
+}
+
+// Columns inside a scalar are exact only when it is written verbatim; a folded or block
+// scalar's errors point at the scalar itself.
+TEST(LoadDescription, ErrorsInFoldedScalarsPointAtTheScalar) {
+  const std::string text =
+      "mechanism: m\nsubsystems:\n  a:\n    coordinates: [q]\n    frames:\n"
+      "      F:\n        parent: ground\n        angle: |\n          q + bad\n";
+  try {
+    parse_description(text, "f.yaml");
+    FAIL() << "no error";
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(e.formatted(), "f.yaml:8:16: error: unknown symbol 'bad' in expression");
+  }
+}
+
+// ---- the expression parser ----------------------------------------------------------------
+
+class Expressions : public ::testing::Test {
+ protected:
+  Expressions() {
+    d.parameters.push_back({"a", a, 0, {}});
+    d.parameters.push_back({"b", b, 0, {}});
+    d.parameters.push_back({"c", c, 0, {}});
+    Subsystem s;
+    s.name = "arm";
+    s.coordinates.push_back({"q", q, qd, GiNaC::symbol("q''"), {}});
+    d.subsystems.push_back(s);
+    d.symbols = {{"a", a}, {"b", b}, {"c", c}, {"q", q}, {"q'", qd}, {"pi", GiNaC::Pi}};
+  }
+  GiNaC::ex parse(const std::string& text, Allowed allowed = Allowed::rates) const {
+    return ExpressionParser(d).parse(text, Mark{"x.yaml", 3, 10}, allowed);
+  }
+  std::string error(const std::string& text, Allowed allowed = Allowed::rates) const {
+    try {
+      parse(text, allowed);
+    } catch (const DescriptionError& e) {
+      return e.formatted();
+    }
+    return "no error";
+  }
+  GiNaC::symbol a{"a"}, b{"b"}, c{"c"}, q{"q"}, qd{"q'"};
+  Description d;
+};
+
+TEST_F(Expressions, PrecedenceAndAssociativity) {
+  EXPECT_TRUE(same(parse("a-b+c"), a - b + c));
+  EXPECT_TRUE(same(parse("a-b-c"), a - b - c));
+  EXPECT_TRUE(same(parse("a/b/c"), a / b / c));
+  EXPECT_TRUE(same(parse("a/b*c"), a / b * c));
+  EXPECT_TRUE(same(parse("2*a^2/b"), 2 * pow(a, 2) / b));
+  EXPECT_TRUE(same(parse("-a^2 + b"), -pow(a, 2) + b));
+  EXPECT_TRUE(same(parse("-a*b + c"), -a * b + c));
+  EXPECT_TRUE(same(parse("(a+b)*c"), (a + b) * c));
+  EXPECT_TRUE(same(parse("a^(b^c)"), pow(a, pow(b, c))));
+  EXPECT_TRUE(same(parse("a*(-b) + c"), -a * b + c));
+  EXPECT_TRUE(same(parse("sin(-q) + cos(q)^2"), GiNaC::sin(-q) + pow(GiNaC::cos(q), 2)));
+  EXPECT_TRUE(same(parse("atan2(a, b) - sqrt(c)"), GiNaC::atan2(a, b) - GiNaC::sqrt(c)));
+}
+
+TEST_F(Expressions, NumbersAreExact) {
+  EXPECT_TRUE(parse("0.25").is_equal(GiNaC::numeric(1, 4)));
+  EXPECT_TRUE(parse("2.5E+2").is_equal(GiNaC::numeric(250)));
+  EXPECT_TRUE(parse("1e-3").is_equal(GiNaC::numeric(1, 1000)));
+  EXPECT_TRUE(parse(".5").is_equal(GiNaC::numeric(1, 2)));
+  EXPECT_TRUE(parse("-0.7").is_equal(GiNaC::numeric(-7, 10)));
+  EXPECT_TRUE(parse("007").is_equal(GiNaC::numeric(7)));
+  EXPECT_TRUE(parse("2^0.5").is_equal(GiNaC::sqrt(GiNaC::ex(2))));
+  EXPECT_TRUE(parse("pi/2").is_equal(GiNaC::Pi / 2));
+}
+
+TEST_F(Expressions, RatesAndNames) {
+  EXPECT_TRUE(parse("q' + a*q").is_equal(qd + a * q));
+  EXPECT_TRUE(parse("q'*q'").is_equal(pow(qd, 2)));
+}
+
+TEST_F(Expressions, ErrorsPointAtTheToken) {
+  EXPECT_EQ(error("a + lg3"), "x.yaml:3:14: error: unknown symbol 'lg3' in expression");
+  EXPECT_EQ(error("sin()"), "x.yaml:3:10: error: function 'sin' needs 1 argument, got none");
+  EXPECT_EQ(error("a + (b"), "x.yaml:3:14: error: unclosed '('");
+  EXPECT_EQ(error("a)"), "x.yaml:3:11: error: unmatched ')'");
+  EXPECT_EQ(error(""), "x.yaml:3:10: error: empty expression");
+  EXPECT_EQ(error("a +"), "x.yaml:3:12: error: expression ends after '+'");
+  EXPECT_EQ(error("1..2"), "x.yaml:3:12: error: expected an operator (such as '*') before '.2'");
+  EXPECT_EQ(error("Pi"), "x.yaml:3:10: error: unknown symbol 'Pi' in expression");
+  EXPECT_EQ(error("a(b)"), "x.yaml:3:10: error: 'a' is not a function");
+  EXPECT_EQ(error("cos"), "x.yaml:3:10: error: function 'cos' needs an argument list, as in cos(x)");
+  EXPECT_EQ(error("a, b"), "x.yaml:3:11: error: ',' outside a function's argument list");
+  EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of range");
+  EXPECT_EQ(error("a é"), "x.yaml:3:12: error: unexpected character 'é' in expression");
+}
+
+TEST_F(Expressions, EvaluationErrorsPointAtTheExpression) {
+  EXPECT_EQ(error("a + 1/0"), "x.yaml:3:10: error: expression cannot be evaluated: division by zero");
+  EXPECT_EQ(error("0^0"), "x.yaml:3:10: error: expression cannot be evaluated: pow(0,0) is undefined");
+  EXPECT_EQ(error("log(0)"), "x.yaml:3:10: error: expression cannot be evaluated: log(0)");
+  EXPECT_EQ(error("tan(pi/2)"), "x.yaml:3:10: error: expression cannot be evaluated: simple pole");
+}
+
+TEST_F(Expressions, AllowedLevels) {
+  EXPECT_EQ(error("a", Allowed::constants),
+            "x.yaml:3:10: error: expression must not depend on parameter 'a'");
+  EXPECT_EQ(error("2*q", Allowed::parameters),
+            "x.yaml:3:12: error: expression must not depend on coordinate 'q'");
+  EXPECT_EQ(error("q'", Allowed::coordinates),
+            "x.yaml:3:10: error: expression must not depend on the rate q' (rates are allowed "
+            "only in speeds)");
+  EXPECT_EQ(error("a'"), "x.yaml:3:10: error: 'a' is a parameter and has no rate; only coordinates do");
+  EXPECT_NO_THROW(parse("sqrt(2)*pi", Allowed::constants));
+  EXPECT_NO_THROW(parse("a*q", Allowed::coordinates));
+}
+
+TEST_F(Expressions, ScopeRestrictsCoordinates) {
+  Subsystem other;
+  other.name = "other";
+  ExpressionParser scoped(d, other);
+  try {
+    scoped.parse("q", Mark{"x.yaml", 1, 1}, Allowed::coordinates, "the angle of frame 'F'");
+    FAIL() << "no error";
+  } catch (const DescriptionError& e) {
+    EXPECT_STREQ(e.what(),
+                 "coordinate 'q' belongs to subsystem 'arm'; the angle of frame 'F' may only use "
+                 "coordinates of subsystem 'other'");
+  }
+}
+
+// ---- the bad-description catalogue --------------------------------------------------------
+
+std::vector<std::string> bad_files() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(fs::path(MECHGEN_TEST_DATA_DIR) / "bad"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// "# expect: LINE:COL: error: message" on the first line.
+std::string expected_error(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string first;
+  std::getline(in, first);
+  const std::string prefix = "# expect: ";
+  if (first.rfind(prefix, 0) != 0) return "(no '# expect:' line in " + path + ")";
+  return path + ":" + first.substr(prefix.size());
+}
+
+class BadDescription : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BadDescription, FailsWithTheExpectedError) {
+  const std::string& path = GetParam();
+  try {
+    load_description(path);
+    FAIL() << path << " loaded without an error";
+  } catch (const DescriptionError& e) {
+    EXPECT_EQ(e.formatted(), expected_error(path));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, BadDescription, ::testing::ValuesIn(bad_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = fs::path(info.param).stem().string();
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+TEST(BadDescriptionCatalogue, HasAtLeastTwentyFiles) { EXPECT_GE(bad_files().size(), 20u); }
+
+}  // namespace
+}  // namespace mechgen

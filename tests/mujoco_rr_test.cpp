@@ -1,0 +1,168 @@
+// mujoco_rr_test — the rr kernels against MuJoCo, an independent engine (DESIGN.md §8.2):
+// MuJoCo's joint-space mass matrix (mj_fullM), bias forces (qfrc_bias = v# + g#) and forward
+// accelerations (qacc under qfrc_applied) against ours, at several states, 1e-10 relative.
+//
+// The MJCF arm is built from the rr model's own parameter values, so the two always describe the
+// same arm: hinges about z at the base and at l1 along link 1, each link's CoM at lg along its x
+// axis, gravity -g along y, no contacts, damping or armature.
+#include "runtime/dynamics.hpp"
+#include "runtime/registry.hpp"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+using mechgen::runtime::Model;
+using mechgen::runtime::RowMatrix;
+using Eigen::VectorXd;
+
+double parameter(const Model& model, std::string_view name) {
+  const int i = mechgen::runtime::index_of(model.parameter_names(), name);
+  if (i < 0) throw std::runtime_error("rr has no parameter " + std::string(name));
+  return model.parameter(i);
+}
+
+// Each link's inertia is diaginertia = (Ixx, Iyy, Izz) in its body frame, x along the link and z
+// the hinge axis: Izz = Jz exactly. With every hinge about z, each body's angular velocity is
+// w z, along a principal axis, so its rotational energy is Izz w^2 / 2 and its gyroscopic torque
+// w x (I w) = w^2 z x (Izz z) = 0: Ixx and Iyy never enter M, the bias forces or the
+// accelerations. They only have to be valid for MuJoCo (positive, triangle inequality
+// Ixx + Iyy >= Izz): Ixx = 1e-6 (a slender link), Iyy = Jz.
+std::string rr_mjcf(const Model& rr) {
+  std::ostringstream xml;
+  xml.precision(17);
+  const auto link = [&](const char* joint, double lg, double m, double Jz) {
+    xml << "<joint name=\"" << joint << "\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" "
+        << "armature=\"0\"/>\n"
+        << "<inertial pos=\"" << lg << " 0 0\" mass=\"" << m << "\" diaginertia=\"1e-6 " << Jz << " "
+        << Jz << "\"/>\n";
+  };
+  xml << "<mujoco model=\"rr\">\n"
+      << "<compiler angle=\"radian\"/>\n"
+      << "<option gravity=\"0 " << -parameter(rr, "g") << " 0\">\n"
+      << "<flag contact=\"disable\"/>\n"
+      << "</option>\n"
+      << "<worldbody>\n"
+      << "<body name=\"link1\" pos=\"0 0 0\">\n";
+  link("th1", parameter(rr, "lg1"), parameter(rr, "m1"), parameter(rr, "Jz1"));
+  xml << "<body name=\"link2\" pos=\"" << parameter(rr, "l1") << " 0 0\">\n";
+  link("th2", parameter(rr, "lg2"), parameter(rr, "m2"), parameter(rr, "Jz2"));
+  xml << "</body>\n</body>\n</worldbody>\n</mujoco>\n";
+  return xml.str();
+}
+
+// MuJoCo model and data for an MJCF text (mj_loadXML reads files only: through a temp file).
+class MujocoArm {
+ public:
+  explicit MujocoArm(const std::string& mjcf) {
+    char path[] = "/tmp/mechgen_rr_XXXXXX.xml";
+    const int fd = mkstemps(path, 4);
+    if (fd < 0) throw std::runtime_error("cannot create a temporary MJCF file");
+    close(fd);
+    std::ofstream(path) << mjcf;
+    std::array<char, 1000> error{};
+    model_ = mj_loadXML(path, nullptr, error.data(), static_cast<int>(error.size()));
+    std::remove(path);
+    if (!model_) throw std::runtime_error("MuJoCo rejected the MJCF: " + std::string(error.data()));
+    data_ = mj_makeData(model_);
+  }
+  ~MujocoArm() {
+    mj_deleteData(data_);
+    mj_deleteModel(model_);
+  }
+  MujocoArm(const MujocoArm&) = delete;
+  MujocoArm& operator=(const MujocoArm&) = delete;
+
+  int nv() const { return model_->nv; }
+
+  struct Result {
+    RowMatrix M;
+    VectorXd bias, qacc;
+  };
+
+  Result evaluate(const VectorXd& q, const VectorXd& qd, const VectorXd& tau) {
+    for (int i = 0; i < nv(); ++i) {
+      data_->qpos[i] = q(i);
+      data_->qvel[i] = qd(i);
+      data_->qfrc_applied[i] = tau(i);
+    }
+    mj_forward(model_, data_);
+    Result r{RowMatrix(nv(), nv()), VectorXd(nv()), VectorXd(nv())};
+    mj_fullM(model_, r.M.data(), data_->qM);  // dense, row-major
+    for (int i = 0; i < nv(); ++i) {
+      r.bias(i) = data_->qfrc_bias[i];
+      r.qacc(i) = data_->qacc[i];
+    }
+    return r;
+  }
+
+ private:
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+};
+
+// |actual - expected| <= rel * max|expected|, entry by entry.
+void expect_close(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected, double rel,
+                  const std::string& what) {
+  ASSERT_EQ(actual.rows(), expected.rows()) << what;
+  ASSERT_EQ(actual.cols(), expected.cols()) << what;
+  const double tol = rel * expected.cwiseAbs().maxCoeff();
+  EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tol)
+      << what << "\n  ours\n" << actual << "\n  MuJoCo\n" << expected;
+}
+
+TEST(MujocoRR, LoadsTheArmWeDescribe) {
+  auto rr = mechgen::runtime::make_model("rr");
+  MujocoArm arm(rr_mjcf(*rr));
+  EXPECT_EQ(arm.nv(), rr->n_coordinates());
+}
+
+TEST(MujocoRR, MassMatrixBiasAndAccelerationsAgree) {
+  auto rr = mechgen::runtime::make_model("rr");
+  ASSERT_EQ(rr->n_coordinates(), 2);
+  ASSERT_EQ(rr->n_independent(), 2);  // serial: q# = q, so MuJoCo's joint space is ours
+  MujocoArm arm(rr_mjcf(*rr));
+  mechgen::runtime::Workspace ws(*rr);
+
+  // The CASES.md postures, a stretched and a folded arm, and random states.
+  std::vector<std::array<double, 6>> states{
+      {0.3, -0.7, 1.2, -0.5, 0.4, 2.0},  {1.1, 0.9, -2.0, 3.0, -1.5, 0.25},
+      {-0.6, 2.4, 0.75, 1.8, 3.0, -2.2}, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+      {0.2, M_PI, -1.0, 2.0, 0.5, -0.5}};
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-4, 4), torque(-3, 3);
+  for (int i = 0; i < 5; ++i)
+    states.push_back({angle(rng), angle(rng), rate(rng), rate(rng), torque(rng), torque(rng)});
+
+  RowMatrix Mr(2, 2);
+  VectorXd vr(2), gr(2), qdd(2);
+  for (const auto& s : states) {
+    const VectorXd q = (VectorXd(2) << s[0], s[1]).finished();
+    const VectorXd qd = (VectorXd(2) << s[2], s[3]).finished();
+    const VectorXd tau = (VectorXd(2) << s[4], s[5]).finished();
+    std::ostringstream label;
+    label << "q = " << q.transpose() << ", qd = " << qd.transpose() << ", tau = " << tau.transpose();
+
+    const auto mujoco = arm.evaluate(q, qd, tau);
+    rr->reduced_model(q.data(), qd.data(), Mr.data(), vr.data(), gr.data());
+    ASSERT_TRUE(mechgen::runtime::forward_dynamics(*rr, ws, q, qd, tau, qdd));
+
+    expect_close(Mr, mujoco.M, 1e-10, "M# vs mj_fullM at " + label.str());
+    expect_close(vr + gr, mujoco.bias, 1e-10, "v# + g# vs qfrc_bias at " + label.str());
+    expect_close(qdd, mujoco.qacc, 1e-10, "forward_dynamics vs qacc at " + label.str());
+  }
+}
+
+}  // namespace
