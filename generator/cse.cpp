@@ -40,7 +40,7 @@ std::string literal(double v) {
 const std::map<std::string, std::string>& c_functions() {
   static const std::map<std::string, std::string> f{
       {"tan", "std::tan"},   {"asin", "std::asin"}, {"acos", "std::acos"}, {"atan", "std::atan"},
-      {"atan2", "std::atan2"}, {"exp", "std::exp"}, {"log", "std::log"},   {"abs", "std::fabs"},
+      {"atan2", "std::atan2"}, {"exp", "std::exp"}, {"sinh", "std::sinh"}, {"cosh", "std::cosh"}, {"tanh", "std::tanh"}, {"log", "std::log"},   {"abs", "std::fabs"},
       {"sqrt", "std::sqrt"}, {"pow", "std::pow"}};
   return f;
 }

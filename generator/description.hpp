@@ -110,6 +110,13 @@ struct Actuator {
   Mark mark;
 };
 
+// "Point a of one subsystem coincides with point b of another" (two equations in the plane).
+// Points are named "subsystem.point".
+struct Coupling {
+  std::string point_a, point_b;
+  Mark mark;
+};
+
 struct Description {
   std::string file;
   std::string name;     // C identifier; the kernels' namespace
@@ -120,6 +127,8 @@ struct Description {
   std::vector<Subsystem> subsystems;
   std::vector<Actuator> actuators;
   std::vector<std::string> independent;  // coordinate names; default: all
+  std::vector<Coupling> couplings;
+  std::vector<Expr> constraints;         // free-form phi_j(q) = 0
   Mark mark;
 
   // The one symbol table of this description (parameters, coordinates, rates).

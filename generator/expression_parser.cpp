@@ -1,9 +1,10 @@
 // expression_parser.cpp — pre-lexer + GiNaC's strict parser.
 //
 // The pre-lexer checks the whole grammar itself, so GiNaC only ever sees well-formed text in
-// which every operand is a hidden identifier (mg_0, mg_1, ...) bound in a private table to a
-// symbol or an exact number. GiNaC's own lexer therefore never reads a user's name (it would
-// treat `Pi` or `I` as literals) nor a number (it reads 0.25 as a float).
+// which every operand is a hidden identifier (mg_0, mg_1, ...) bound in a private table. GiNaC's
+// own lexer therefore never reads a user's name (it would treat `Pi` or `I` as literals) nor a
+// number (it reads 0.25 as a float). Numbers are bound to placeholder symbols and put back
+// afterwards, power by power, so that 10^(10^9) is refused rather than computed exactly.
 #include "expression_parser.hpp"
 
 #include <cctype>
@@ -18,17 +19,19 @@ namespace {
 struct Token {
   enum Kind { number, name, op, open, close, comma, end };
   Kind kind;
-  std::string text;   // for names: without the primes
-  std::size_t offset; // byte offset in the expression text
-  int primes = 0;     // th1' -> 1, th1'' -> 2
+  std::string text;    // for names: without the primes
+  std::size_t offset;  // byte offset in the expression text
+  int primes = 0;      // th1' -> 1, th1'' -> 2
 };
 
 std::string describe(const Token& t) {
   switch (t.kind) {
-    case Token::end: return "the end of the expression";
+    case Token::end:
+      return "the end of the expression";
     case Token::name:  // a rate is shown bare: th1' rather than 'th1''
       return t.primes ? t.text + std::string(t.primes, '\'') : "'" + t.text + "'";
-    default: return "'" + t.text + "'";
+    default:
+      return "'" + t.text + "'";
   }
 }
 
@@ -81,48 +84,8 @@ std::optional<GiNaC::numeric> exact_decimal(const std::string& text) {
   return GiNaC::numeric(digits.c_str()) * GiNaC::numeric(10).power(exponent);
 }
 
-}  // namespace
-
-const std::map<std::string, int>& ExpressionParser::functions() {
-  // The subset of GiNaC's functions that the emitted C++ (<cmath>) can evaluate.
-  static const std::map<std::string, int> table = {
-      {"sin", 1},  {"cos", 1},  {"tan", 1},  {"asin", 1}, {"acos", 1},
-      {"atan", 1}, {"atan2", 2}, {"sinh", 1}, {"cosh", 1}, {"tanh", 1},
-      {"sqrt", 1}, {"exp", 1},  {"log", 1},
-  };
-  return table;
-}
-
-ExpressionParser::ExpressionParser(const Description& d) {
-  std::map<std::string, const Coordinate*> coordinates;
-  std::map<std::string, std::string> owner;
-  for (const auto& s : d.subsystems)
-    for (const auto& c : s.coordinates) {
-      coordinates[c.name] = &c;
-      owner[c.name] = s.name;
-    }
-  for (const auto& [name, value] : d.symbols) {
-    if (name == "pi" || name.find('\'') != std::string::npos) continue;
-    auto c = coordinates.find(name);
-    if (c == coordinates.end()) {
-      names_[name] = Name{Kind::parameter, value, GiNaC::ex(), ""};
-      continue;
-    }
-    auto rate = d.symbols.find(name + "'");
-    names_[name] = Name{Kind::coordinate, value,
-                        rate != d.symbols.end() ? rate->second : GiNaC::ex(c->second->rate),
-                        owner[name]};
-  }
-}
-
-ExpressionParser::ExpressionParser(const Description& d, const Subsystem& scope)
-    : ExpressionParser(d) {
-  scope_ = scope.name;
-}
-
-GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Allowed allowed,
-                                  const std::string& what) const {
-  // ---- lexing ------------------------------------------------------------------------------
+// Splits the text into tokens, ending with an `end` token.
+std::vector<Token> lex(const std::string& text, const Mark& start) {
   std::vector<Token> tokens;
   for (std::size_t i = 0; i < text.size();) {
     char c = text[i];
@@ -166,11 +129,91 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     }
   }
   tokens.push_back({Token::end, "", text.size()});
+  return tokens;
+}
+
+// Powers beyond these are refused: no mechanism needs them, and exact arithmetic on them can
+// exhaust memory (10^(10^9) has a billion digits).
+constexpr int kMaxExponent = 1024;
+constexpr long kMaxPowerBits = 1000000;  // size of an exact rational power's result
+struct PowerTooLarge {};
+
+bool too_large(const GiNaC::ex& base, const GiNaC::ex& exponent) {
+  if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return false;
+  GiNaC::numeric x = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
+  if (x > kMaxExponent) return true;
+  if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::ex_to<GiNaC::numeric>(base).is_rational())
+    return false;
+  const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
+  long bits = b.numer().int_length() + b.denom().int_length();
+  return x * bits > kMaxPowerBits;
+}
+
+// Replaces the placeholders by their numbers bottom-up, checking each power's exponent first.
+struct PutNumbersBack : GiNaC::map_function {
+  explicit PutNumbersBack(const GiNaC::exmap& n) : numbers(n) {}
+  GiNaC::ex operator()(const GiNaC::ex& e) override {
+    if (GiNaC::is_a<GiNaC::symbol>(e)) {
+      auto it = numbers.find(e);
+      return it == numbers.end() ? e : it->second;
+    }
+    if (GiNaC::is_a<GiNaC::power>(e)) {
+      GiNaC::ex base = (*this)(e.op(0)), exponent = (*this)(e.op(1));
+      if (too_large(base, exponent)) throw PowerTooLarge{};
+      return GiNaC::pow(base, exponent);
+    }
+    return e.map(*this);
+  }
+  const GiNaC::exmap& numbers;
+};
+
+}  // namespace
+
+const std::map<std::string, int>& ExpressionParser::functions() {
+  // The subset of GiNaC's functions that the emitted C++ (<cmath>) can evaluate.
+  static const std::map<std::string, int> table = {
+      {"sin", 1},  {"cos", 1},  {"tan", 1},  {"asin", 1}, {"acos", 1}, {"atan", 1}, {"atan2", 2},
+      {"sinh", 1}, {"cosh", 1}, {"tanh", 1}, {"sqrt", 1}, {"exp", 1},  {"log", 1},
+  };
+  return table;
+}
+
+ExpressionParser::ExpressionParser(const Description& d) {
+  std::map<std::string, const Coordinate*> coordinates;
+  std::map<std::string, std::string> owner;
+  for (const auto& s : d.subsystems)
+    for (const auto& c : s.coordinates) {
+      coordinates[c.name] = &c;
+      owner[c.name] = s.name;
+    }
+  for (const auto& [name, value] : d.symbols) {
+    if (name == "pi" || name.find('\'') != std::string::npos) continue;
+    auto c = coordinates.find(name);
+    if (c == coordinates.end()) {
+      names_[name] = Name{Kind::parameter, value, GiNaC::ex(), ""};
+      continue;
+    }
+    auto rate = d.symbols.find(name + "'");
+    names_[name] =
+        Name{Kind::coordinate, value,
+             rate != d.symbols.end() ? rate->second : GiNaC::ex(c->second->rate), owner[name]};
+  }
+}
+
+ExpressionParser::ExpressionParser(const Description& d, const Subsystem& scope)
+    : ExpressionParser(d) {
+  scope_ = scope.name;
+}
+
+GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Allowed allowed,
+                                  const std::string& what) const {
+  const std::vector<Token> tokens = lex(text, start);
 
   // ---- grammar check and translation -------------------------------------------------------
   // Output: the same expression over hidden identifiers, bound in `table`.
   std::string out;
   GiNaC::symtab table;
+  GiNaC::exmap numbers;                          // placeholder symbol -> exact number
   std::map<std::string, std::string> hidden_of;  // user name (with primes) -> hidden identifier
   auto bind = [&](const GiNaC::ex& value) {
     std::string id = "mg_" + std::to_string(table.size());
@@ -185,22 +228,25 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     const Name& n = it->second;
     if (n.kind == Kind::parameter) {
       if (t.primes > 0)
-        fail(start, t.offset, "'" + t.text + "' is a parameter and has no rate; only coordinates do");
+        fail(start, t.offset,
+             "'" + t.text + "' is a parameter and has no rate; only coordinates do");
       if (allowed < Allowed::parameters)
         fail(start, t.offset, what + " must not depend on parameter '" + t.text + "'");
       return n.symbol;
     }
     if (t.primes > 1)
-      fail(start, t.offset, "accelerations such as " + describe(t) + " are not allowed in expressions");
+      fail(start, t.offset,
+           "accelerations such as " + describe(t) + " are not allowed in expressions");
     if (t.primes == 1 && allowed < Allowed::rates)
-      fail(start, t.offset, what + " must not depend on the rate " + describe(t) +
-                         " (rates are allowed only in speeds)");
+      fail(start, t.offset,
+           what + " must not depend on the rate " + describe(t) +
+               " (rates are allowed only in speeds)");
     if (allowed < Allowed::coordinates)
       fail(start, t.offset, what + " must not depend on coordinate '" + t.text + "'");
     if (scope_ && n.subsystem != *scope_)
-      fail(start, t.offset, "coordinate '" + t.text + "' belongs to subsystem '" + n.subsystem +
-                         "'; " + what + " may only use coordinates of subsystem '" + *scope_ +
-                         "'");
+      fail(start, t.offset,
+           "coordinate '" + t.text + "' belongs to subsystem '" + n.subsystem + "'; " + what +
+               " may only use coordinates of subsystem '" + *scope_ + "'");
     return t.primes == 1 ? n.rate : n.symbol;
   };
 
@@ -219,14 +265,16 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     const Token& t = tokens[k];
     Group& group = groups.back();
-    bool after_open = previous == nullptr || previous->kind == Token::open ||
-                      previous->kind == Token::comma;
+    bool after_open =
+        previous == nullptr || previous->kind == Token::open || previous->kind == Token::comma;
     if (want_operand) {
       switch (t.kind) {
         case Token::number: {
           auto value = exact_decimal(t.text);
           if (!value) fail(start, t.offset, "number '" + t.text + "' is out of range");
-          out += bind(*value);
+          GiNaC::symbol placeholder;
+          numbers[placeholder] = *value;
+          out += bind(placeholder);
           want_operand = false;
           break;
         }
@@ -246,8 +294,8 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
             continue;
           }
           if (f != known_functions.end())
-            fail(start, t.offset, "function '" + t.text + "' needs an argument list, as in " + t.text +
-                               "(x)");
+            fail(start, t.offset,
+                 "function '" + t.text + "' needs an argument list, as in " + t.text + "(x)");
           auto key = t.text + std::string(t.primes, '\'');
           auto h = hidden_of.find(key);
           out += h != hidden_of.end() ? h->second : (hidden_of[key] = bind(resolve(t)));
@@ -263,8 +311,9 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
             // GiNaC lets a sign after an operator swallow the rest of the expression
             // (2*-a+b would be 2*(b-a)), so signs are only accepted where that is harmless.
             if (!after_open)
-              fail(start, t.offset, "a sign cannot follow an operator: put the signed term in "
-                             "parentheses, as in x*(-y)");
+              fail(start, t.offset,
+                   "a sign cannot follow an operator: put the signed term in "
+                   "parentheses, as in x*(-y)");
             out += t.text;
             break;
           }
@@ -278,9 +327,9 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
           if (previous && previous->kind == Token::open) {
             if (group.function) {
               int n = known_functions.at(group.function->text);
-              fail(start, group.function->offset, "function '" + group.function->text + "' needs " +
-                                               std::to_string(n) + " argument" +
-                                               (n == 1 ? "" : "s") + ", got none");
+              fail(start, group.function->offset,
+                   "function '" + group.function->text + "' needs " + std::to_string(n) +
+                       " argument" + (n == 1 ? "" : "s") + ", got none");
             }
             fail(start, t.offset, "empty parentheses");
           }
@@ -340,8 +389,8 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   }
 
   // ---- GiNaC -------------------------------------------------------------------------------
-  // The text is well formed, so what GiNaC can still throw is an evaluation error (1/0, 0^0,
-  // log(0), tan(pi/2)); its messages read "power::eval(): division by zero".
+  // The text is well formed, so what can still be thrown is an evaluation error (1/0, 0^0,
+  // log(0), tan(pi/2)) once the numbers are back; messages read "power::eval(): division by zero".
   auto first_line = [](const char* s) {
     std::string m(s);
     m = m.substr(0, m.find('\n'));
@@ -350,7 +399,10 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   };
   try {
     GiNaC::parser reader(table, true);
-    return reader(out);
+    PutNumbersBack put_back(numbers);
+    return put_back(reader(out));
+  } catch (const PowerTooLarge&) {
+    fail(start, 0, "expression has a power too large to compute exactly");
   } catch (const std::domain_error& e) {  // includes GiNaC::pole_error
     fail(start, 0, "expression cannot be evaluated: " + first_line(e.what()));
   } catch (const std::exception& e) {  // parse_error, invalid_argument, CLN's exceptions
@@ -358,7 +410,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   } catch (...) {
     fail(start, 0, "invalid expression");
   }
-  return {};  // not reached: fail(start, ) throws
+  return {};  // not reached: fail() throws
 }
 
 }  // namespace mechgen

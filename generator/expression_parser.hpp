@@ -6,14 +6,14 @@
 // symbolic checks downstream are exact.
 #pragma once
 
-#include "description.hpp"
-#include "diagnostic.hpp"
-
 #include <ginac/ginac.h>
 
 #include <map>
 #include <optional>
 #include <string>
+
+#include "description.hpp"
+#include "diagnostic.hpp"
 
 namespace mechgen {
 

@@ -5,8 +5,6 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
-#include "expression_parser.hpp"
-
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -15,8 +13,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+
+#include "expression_parser.hpp"
 
 namespace mechgen {
 
@@ -44,9 +46,9 @@ void check_text(const std::string& file, const std::string& text) {
     auto c = static_cast<unsigned char>(text[i]);
     if (c < 0x80) {
       if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
-        throw DescriptionError(position_in(file, text, i),
-                               "file contains the control character " + hex_byte(c) +
-                                   "; is it a binary file?");
+        throw DescriptionError(
+            position_in(file, text, i),
+            "file contains the control character " + hex_byte(c) + "; is it a binary file?");
       ++i;
       continue;
     }
@@ -72,23 +74,43 @@ void check_text(const std::string& file, const std::string& text) {
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(),
-                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
 }
 
 bool is_cpp_keyword(const std::string& s) {
-  static const std::set<std::string> keywords = {
-      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
-      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
-      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
-      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
-      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
-      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
-      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  static const std::set<std::string> keywords = {"alignas",       "alignof",     "and",
+                                                 "and_eq",        "asm",         "auto",
+                                                 "bitand",        "bitor",       "bool",
+                                                 "break",         "case",        "catch",
+                                                 "char",          "char8_t",     "char16_t",
+                                                 "char32_t",      "class",       "compl",
+                                                 "concept",       "const",       "consteval",
+                                                 "constexpr",     "constinit",   "const_cast",
+                                                 "continue",      "co_await",    "co_return",
+                                                 "co_yield",      "decltype",    "default",
+                                                 "delete",        "do",          "double",
+                                                 "dynamic_cast",  "else",        "enum",
+                                                 "explicit",      "export",      "extern",
+                                                 "false",         "float",       "for",
+                                                 "friend",        "goto",        "if",
+                                                 "inline",        "int",         "long",
+                                                 "mutable",       "namespace",   "new",
+                                                 "noexcept",      "not",         "not_eq",
+                                                 "nullptr",       "operator",    "or",
+                                                 "or_eq",         "private",     "protected",
+                                                 "public",        "register",    "reinterpret_cast",
+                                                 "requires",      "return",      "short",
+                                                 "signed",        "sizeof",      "static",
+                                                 "static_assert", "static_cast", "struct",
+                                                 "switch",        "template",    "this",
+                                                 "thread_local",  "throw",       "true",
+                                                 "try",           "typedef",     "typeid",
+                                                 "typename",      "union",       "unsigned",
+                                                 "using",         "virtual",     "void",
+                                                 "volatile",      "wchar_t",     "while",
+                                                 "xor",           "xor_eq"};
   return keywords.count(s) != 0;
 }
 
@@ -111,10 +133,14 @@ std::string at(const Mark& m) { return std::to_string(m.line) + ":" + std::to_st
 
 std::string kind_of(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a map";
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Scalar: return "a scalar";
-    default: return "nothing";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Scalar:
+      return "a scalar";
+    default:
+      return "nothing";
   }
 }
 
@@ -125,8 +151,32 @@ bool is_constant(const GiNaC::ex& e) {
   return true;
 }
 
+// The value of a constant expression when it is a finite real number. Evaluated bottom-up with
+// every step bounded: CLN silently returns nonsense for, e.g., exp(exp(1000)).
+std::optional<GiNaC::numeric> finite_value(const GiNaC::ex& e) {
+  struct Bounded : GiNaC::map_function {
+    GiNaC::ex operator()(const GiNaC::ex& x) override {
+      GiNaC::ex v = x.map(*this).evalf();
+      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > 1e300)
+        throw std::overflow_error("too large");
+      return v;
+    }
+  };
+  try {
+    Bounded bounded;
+    GiNaC::ex v = bounded(e);
+    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
+      return std::nullopt;
+    return GiNaC::ex_to<GiNaC::numeric>(v);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 Expr zero(const Mark& m) { return {0, m}; }
-Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) { return {std::move(x), std::move(y), std::move(z), m}; }
+Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
+  return {std::move(x), std::move(y), std::move(z), m};
+}
 
 // ---- reading -------------------------------------------------------------------------------
 
@@ -145,7 +195,8 @@ struct Declared {
 
 class Reader {
  public:
-  Reader(std::string file, std::string source) : file_(std::move(file)), source_(std::move(source)) {}
+  Reader(std::string file, std::string source)
+      : file_(std::move(file)), source_(std::move(source)) {}
 
   Description read(const YAML::Node& root);
 
@@ -165,9 +216,11 @@ class Reader {
     std::vector<Entry> entries_;
   };
 
+  // A node's place; `fallback` (the key's) for an empty value, which yaml-cpp marks at the
+  // next token.
   Mark mark(const YAML::Node& n, const Mark& fallback) const {
     auto m = n.Mark();
-    if (m.line < 0) return fallback;
+    if (m.line < 0 || n.IsNull()) return fallback;
     return {file_, m.line + 1, m.column + 1};
   }
   [[noreturn]] void fail(const Mark& m, const std::string& message) const {
@@ -179,13 +232,13 @@ class Reader {
   std::string scalar(const YAML::Node& n, const Mark& where, const std::string& what);
   void check_name(const std::string& name, const Mark& m, const std::string& kind);
   void declare_symbol(const std::string& name, const Mark& m, const std::string& kind);
-  Expr expression(const YAML::Node& n, const Mark& where, const std::string& what,
-                  Allowed allowed, const ExpressionParser& parser);
+  Expr expression(const YAML::Node& n, const Mark& where, const std::string& what, Allowed allowed,
+                  const ExpressionParser& parser);
   Vec3 vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
               const ExpressionParser& parser);
   void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
 
-  void read_parameter_default(const Entry& e, Parameter& p);
+  void read_parameter_default(const Entry& e, Parameter& p, const ExpressionParser& parser);
   void read_coordinates(const Fields& f, Subsystem& s);
   void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser);
   void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
@@ -196,8 +249,8 @@ class Reader {
   std::string file_;
   std::string source_;
   Description d_;
-  std::map<std::string, Declared> symbols_;       // parameters, coordinates, speeds: one namespace
-  std::map<std::string, std::string> owner_of_;   // coordinate -> subsystem
+  std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
+  std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem
 };
 
 Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
@@ -234,10 +287,12 @@ std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
   if (!map.IsMap()) fail(mark(map, where), what + " must be a map, got " + kind_of(map));
   for (auto it = map.begin(); it != map.end(); ++it) {
     Mark m = mark(it->first, where);
-    if (!it->first.IsScalar()) fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
+    if (!it->first.IsScalar())
+      fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
     std::string key = it->first.Scalar();
     for (const auto& e : entries)
-      if (e.key == key) fail(m, "duplicate " + item + " '" + key + "' (first at " + at(e.mark) + ")");
+      if (e.key == key)
+        fail(m, "duplicate " + item + " '" + key + "' (first at " + at(e.mark) + ")");
     entries.push_back({key, m, it->second});
   }
   return entries;
@@ -313,11 +368,9 @@ Vec3 Reader::vector(const Entry* e, const Mark& where, const std::string& what, 
 // A mass or an inertia that is a plain number must be positive.
 void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
   if (!is_constant(e.value)) return;
-  GiNaC::ex v = e.value.evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    fail(e.mark, what + " must be a real number, got '" + n.Scalar() + "'");
-  if (GiNaC::ex_to<GiNaC::numeric>(v) <= 0)
-    fail(e.mark, what + " must be positive, got '" + n.Scalar() + "'");
+  auto v = finite_value(e.value);
+  if (!v) fail(e.mark, what + " must be a finite real number, got '" + n.Scalar() + "'");
+  if (*v <= 0) fail(e.mark, what + " must be positive, got '" + n.Scalar() + "'");
 }
 
 // ---- the description -----------------------------------------------------------------------
@@ -326,10 +379,10 @@ Description Reader::read(const YAML::Node& root) {
   Mark top{file_, 1, 1};
   d_.file = file_;
   d_.mark = top;
-  Fields f(*this, root, top, "the description",
-           {"mechanism", "summary", "parameters", "gravity", "subsystems", "actuators",
-            "independent"},
-           {"mechanism", "subsystems"});
+  Fields f(
+      *this, root, top, "the description",
+      {"mechanism", "summary", "parameters", "gravity", "subsystems", "actuators", "independent"},
+      {"mechanism", "subsystems"});
 
   const Entry& mechanism = f.get("mechanism");
   d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
@@ -348,27 +401,29 @@ Description Reader::read(const YAML::Node& root) {
   }
 
   const Entry& subsystems = f.get("subsystems");
-  auto subsystem_entries = map_entries(subsystems.value, subsystems.mark, "subsystems", "subsystem");
-  if (subsystem_entries.empty()) fail(subsystems.mark, "subsystems must list at least one subsystem");
+  auto subsystem_entries =
+      map_entries(subsystems.value, subsystems.mark, "subsystems", "subsystem");
+  if (subsystem_entries.empty())
+    fail(subsystems.mark, "subsystems must list at least one subsystem");
   std::vector<Fields> subsystem_fields;
   for (const auto& e : subsystem_entries) {
     check_name(e.key, e.mark, "subsystem");
     Subsystem s;
     s.name = e.key;
     s.mark = e.mark;
-    subsystem_fields.emplace_back(*this, e.value, e.mark, "subsystem '" + e.key + "'",
-                                  std::vector<std::string>{"coordinates", "speeds", "frames",
-                                                           "bodies", "masses", "points"},
-                                  std::vector<std::string>{"coordinates"});
+    subsystem_fields.emplace_back(
+        *this, e.value, e.mark, "subsystem '" + e.key + "'",
+        std::vector<std::string>{"coordinates", "speeds", "frames", "bodies", "masses", "points"},
+        std::vector<std::string>{"coordinates"});
     read_coordinates(subsystem_fields.back(), s);
     d_.subsystems.push_back(std::move(s));
   }
 
   // Pass 2: the values.
-  for (std::size_t i = 0; i < parameters.size(); ++i)
-    read_parameter_default(parameters[i], d_.parameters[i]);
-
   ExpressionParser everywhere(d_);
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    read_parameter_default(parameters[i], d_.parameters[i], everywhere);
+
   if (const Entry* e = f.find("gravity"))
     d_.gravity = vector(e, e->mark, "gravity", Allowed::parameters, everywhere);
   else
@@ -392,19 +447,15 @@ Description Reader::read(const YAML::Node& root) {
   return std::move(d_);
 }
 
-void Reader::read_parameter_default(const Entry& e, Parameter& p) {
+void Reader::read_parameter_default(const Entry& e, Parameter& p, const ExpressionParser& parser) {
   std::string what = "the default of parameter '" + p.name + "'";
-  Expr value = expression(e.value, e.mark, what, Allowed::constants, ExpressionParser(d_));
+  Expr value = expression(e.value, e.mark, what, Allowed::constants, parser);
+  auto v = finite_value(value.value);
+  if (!v) fail(value.mark, what + " is not a finite real number");
   // Rational values stay exact; others (pi/2, sqrt(2)) are evaluated.
-  if (GiNaC::is_a<GiNaC::numeric>(value.value) &&
-      GiNaC::ex_to<GiNaC::numeric>(value.value).is_rational()) {
-    p.default_value = GiNaC::ex_to<GiNaC::numeric>(value.value);
-    return;
-  }
-  GiNaC::ex v = value.value.evalf();
-  if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-    fail(value.mark, what + " is not a real number");
-  p.default_value = GiNaC::ex_to<GiNaC::numeric>(v);
+  bool rational = GiNaC::is_a<GiNaC::numeric>(value.value) &&
+                  GiNaC::ex_to<GiNaC::numeric>(value.value).is_rational();
+  p.default_value = rational ? GiNaC::ex_to<GiNaC::numeric>(value.value) : *v;
 }
 
 void Reader::read_coordinates(const Fields& f, Subsystem& s) {
@@ -413,12 +464,14 @@ void Reader::read_coordinates(const Fields& f, Subsystem& s) {
   std::string owner = "the coordinates of subsystem '" + s.name + "'";
   if (!list.IsNull() && !list.IsSequence())
     fail(mark(list, e.mark), owner + " must be a sequence [q1, q2, ...], got " + kind_of(list));
-  if (list.IsNull() || list.size() == 0) fail(e.mark, "subsystem '" + s.name + "' has no coordinates");
+  if (list.IsNull() || list.size() == 0)
+    fail(e.mark, "subsystem '" + s.name + "' has no coordinates");
   for (const auto& item : list) {
     Mark m = mark(item, e.mark);
     std::string name = scalar(item, m, "a coordinate");
     declare_symbol(name, m, "coordinate");
-    Coordinate c{name, GiNaC::symbol(name), GiNaC::symbol(name + "'"), GiNaC::symbol(name + "''"), m};
+    Coordinate c{name, GiNaC::symbol(name), GiNaC::symbol(name + "'"), GiNaC::symbol(name + "''"),
+                 m};
     d_.symbols[name] = c.symbol;
     d_.symbols[name + "'"] = c.rate;
     owner_of_[name] = s.name;
@@ -448,8 +501,8 @@ void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& 
       for (const auto& a : s.coordinates)
         for (const auto& b : s.coordinates)
           if (!def.value.diff(a.rate).diff(b.rate).normal().is_zero())
-            fail(def.mark, what + " must be linear in the rates, but " + a.name +
-                               "' appears nonlinearly");
+            fail(def.mark,
+                 what + " must be linear in the rates, but " + a.name + "' appears nonlinearly");
       if (!def.value.subs(no_rates).normal().is_zero())
         fail(def.mark, what + " has a term without a rate; a speed combines rates, as in " +
                            s.coordinates[0].name + "' + ...");
@@ -488,27 +541,32 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
     const Entry& parent = k.get("parent");
     fr.parent = scalar(parent.value, parent.mark, "the parent of " + owner);
     parent_marks.push_back(mark(parent.value, parent.mark));
-    fr.origin = vector(k.find("origin"), entry.mark, "the origin of " + owner,
-                       Allowed::coordinates, parser);
+    fr.origin = vector(k.find("origin"), entry.mark, "the origin of " + owner, Allowed::coordinates,
+                       parser);
     if (const Entry* a = k.find("angle"))
-      fr.angle = expression(a->value, a->mark, "the angle of " + owner, Allowed::coordinates, parser);
+      fr.angle =
+          expression(a->value, a->mark, "the angle of " + owner, Allowed::coordinates, parser);
     if (const Entry* o = k.find("offset"))
-      fr.offset = expression(o->value, o->mark, "the offset of " + owner, Allowed::coordinates, parser);
+      fr.offset =
+          expression(o->value, o->mark, "the offset of " + owner, Allowed::coordinates, parser);
     fr.axis = vec(zero(entry.mark), zero(entry.mark), {1, entry.mark}, entry.mark);
     const Entry* dir = k.find("direction");
     if (dir && !fr.offset)
-      fail(dir->mark, owner + " has a direction but no offset (direction is the axis of a "
-                              "prismatic joint)");
+      fail(dir->mark, owner +
+                          " has a direction but no offset (direction is the axis of a "
+                          "prismatic joint)");
     if (dir) {
-      fr.direction = vector(dir, entry.mark, "the direction of " + owner, Allowed::parameters, parser);
+      fr.direction =
+          vector(dir, entry.mark, "the direction of " + owner, Allowed::parameters, parser);
       // A numeric direction is normalised; a symbolic one must already be a unit vector.
       GiNaC::ex n2 = (fr.direction.x.value * fr.direction.x.value +
-                      fr.direction.y.value * fr.direction.y.value).expand();
+                      fr.direction.y.value * fr.direction.y.value)
+                         .expand();
       if (is_constant(n2)) {
-        GiNaC::ex v = n2.evalf();
-        if (!GiNaC::is_a<GiNaC::numeric>(v) || GiNaC::ex_to<GiNaC::numeric>(v) <= 0)
+        auto v = finite_value(n2);
+        if (!v || *v <= 0)
           fail(fr.direction.mark, "the direction of " + owner + " must be a nonzero real vector");
-        if (!(n2 - 1).is_zero() && abs(GiNaC::ex_to<GiNaC::numeric>(v) - 1) > 1e-14) {
+        if (!(n2 - 1).is_zero() && abs(*v - 1) > 1e-14) {
           fr.direction.x.value = fr.direction.x.value / sqrt(n2);
           fr.direction.y.value = fr.direction.y.value / sqrt(n2);
         }
@@ -535,8 +593,8 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
       j = index[frames[j].parent];
       path += " -> " + frames[j].name;
       if (j == i)
-        fail(parent_marks[i], "frames form a cycle: " + path +
-                                  " (every chain of parents must end at 'ground')");
+        fail(parent_marks[i],
+             "frames form a cycle: " + path + " (every chain of parents must end at 'ground')");
     }
   }
   // Parents before children; otherwise in the order written.
@@ -557,8 +615,8 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
     check_name(e.key, e.mark, kind);
     auto [it, inserted] = names.emplace(e.key, Declared{kind, e.mark});
     if (!inserted)
-      fail(e.mark, kind + " '" + e.key + "' has the same name as the " + it->second.kind +
-                       " at " + at(it->second.mark));
+      fail(e.mark, kind + " '" + e.key + "' has the same name as the " + it->second.kind + " at " +
+                       at(it->second.mark));
   };
   auto frame_of = [&](const Fields& k, const std::string& owner, bool ground_ok) {
     const Entry& e = k.get("frame");
@@ -587,9 +645,11 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
       b.mark = entry.mark;
       b.frame = frame_of(k, owner, false);
       const Entry& mass = k.get("mass");
-      b.mass = expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
+      b.mass =
+          expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
       check_positive(b.mass, mass.value, "the mass of " + owner);
-      b.com = vector(k.find("com"), entry.mark, "the com of " + owner, Allowed::coordinates, parser);
+      b.com =
+          vector(k.find("com"), entry.mark, "the com of " + owner, Allowed::coordinates, parser);
       const Entry& inertia = k.get("inertia");
       b.inertia = expression(inertia.value, inertia.mark, "the inertia of " + owner,
                              Allowed::parameters, parser);
@@ -607,9 +667,11 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
       pm.mark = entry.mark;
       pm.frame = frame_of(k, owner, false);
       const Entry& mass = k.get("mass");
-      pm.mass = expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
+      pm.mass =
+          expression(mass.value, mass.mark, "the mass of " + owner, Allowed::parameters, parser);
       check_positive(pm.mass, mass.value, "the mass of " + owner);
-      pm.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates, parser);
+      pm.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates,
+                     parser);
       s.masses.push_back(std::move(pm));
     }
 
@@ -622,7 +684,8 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
       p.name = entry.key;
       p.mark = entry.mark;
       p.frame = frame_of(k, owner, true);
-      p.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates, parser);
+      p.at = vector(k.find("at"), entry.mark, "the position of " + owner, Allowed::coordinates,
+                    parser);
       s.points.push_back(std::move(p));
     }
 }
@@ -650,7 +713,8 @@ void Reader::read_independent(const Entry& e) {
   const YAML::Node& list = e.value;
   if (!list.IsNull() && !list.IsSequence())
     fail(mark(list, e.mark), "independent must be a sequence of coordinates, got " + kind_of(list));
-  if (list.IsNull() || list.size() == 0) fail(e.mark, "independent must list at least one coordinate");
+  if (list.IsNull() || list.size() == 0)
+    fail(e.mark, "independent must list at least one coordinate");
   std::map<std::string, Mark> seen;
   for (const auto& item : list) {
     Mark m = mark(item, e.mark);
@@ -694,9 +758,9 @@ Description parse_description(const std::string& text, const std::string& file) 
     throw DescriptionError({file, 1, 1}, "file is empty: expected a mechanism description");
   if (documents.size() > 1) {
     auto m = documents[1].Mark();
-    throw DescriptionError(m.line >= 0 ? Mark{file, m.line + 1, m.column + 1} : Mark{file, 1, 1},
-                           "file holds " + std::to_string(documents.size()) +
-                               " YAML documents; a description is one");
+    throw DescriptionError(
+        m.line >= 0 ? Mark{file, m.line + 1, m.column + 1} : Mark{file, 1, 1},
+        "file holds " + std::to_string(documents.size()) + " YAML documents; a description is one");
   }
   try {
     return Reader(file, source).read(documents[0]);
@@ -710,7 +774,9 @@ Description load_description(const std::string& path) {
   if (std::filesystem::is_directory(path, ec))
     throw DescriptionError({path, 1, 1}, "cannot read the file: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw DescriptionError({path, 1, 1}, std::string("cannot open the file: ") + std::strerror(errno));
+  if (!in)
+    throw DescriptionError({path, 1, 1},
+                           std::string("cannot open the file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw DescriptionError({path, 1, 1}, "cannot read the file");

@@ -2,10 +2,10 @@
 // docs/description-format.md). Every problem is a DescriptionError at the offending YAML.
 #pragma once
 
+#include <string>
+
 #include "description.hpp"
 #include "diagnostic.hpp"
-
-#include <string>
 
 namespace mechgen {
 

@@ -2,6 +2,7 @@
 
 #include "diagnostic.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace mechgen {
@@ -36,14 +37,32 @@ MechanismModel derive_mechanism(const Description& d) {
     offset += n;
   }
 
-  // Independent coordinates. Without couplings every coordinate is independent.
+  // Independent coordinates. Without constraints every coordinate is independent.
   if (d.independent.empty()) {
     for (unsigned i = 0; i < nq; ++i) m.independent.push_back(static_cast<int>(i));
   } else {
     for (const std::string& name : d.independent) m.independent.push_back(index.at(name));
   }
   const unsigned ni = static_cast<unsigned>(m.independent.size());
-  const unsigned nc = 0;  // couplings come with closed chains
+
+  // Constraints phi(q) = 0 (METHOD.md §6.3): each coupling equates two points, then the
+  // free-form expressions. A = dphi/dq, b = A' q'.
+  std::map<std::string, matrix> point_position;
+  for (std::size_t si = 0; si < d.subsystems.size(); ++si)
+    for (std::size_t pi = 0; pi < d.subsystems[si].points.size(); ++pi)
+      point_position[d.subsystems[si].name + "." + d.subsystems[si].points[pi].name] =
+          m.subsystems[si].points[pi];
+  std::vector<ex> phi;
+  for (const Coupling& c : d.couplings) {
+    for (const std::string* name : {&c.point_a, &c.point_b})
+      if (!point_position.count(*name))
+        throw DescriptionError(c.mark, "coupling names unknown point '" + *name + "'");
+    const matrix& ra = point_position.at(c.point_a);
+    const matrix& rb = point_position.at(c.point_b);
+    for (unsigned k = 0; k < m.dimensions; ++k) phi.push_back(ra(k, 0) - rb(k, 0));
+  }
+  for (const Expr& e : d.constraints) phi.push_back(e.value);
+  const unsigned nc = static_cast<unsigned>(phi.size());
   if (ni + nc != nq) {
     throw DescriptionError(d.mark, "the independent coordinates (" + std::to_string(ni) +
                                        ") and constraints (" + std::to_string(nc) +
@@ -53,9 +72,45 @@ MechanismModel derive_mechanism(const Description& d) {
   m.phi = matrix(nc, 1);
   m.A = matrix(nc, nq);
   m.b = matrix(nc, 1);
+  for (unsigned i = 0; i < nc; ++i) {
+    m.phi(i, 0) = phi[i];
+    ex A_qd = 0;
+    for (unsigned k = 0; k < nq; ++k) {
+      m.A(i, k) = phi[i].diff(m.coordinates[k]->symbol);
+      A_qd += m.A(i, k) * m.coordinates[k]->rate;
+    }
+    ex b = 0;
+    for (unsigned k = 0; k < nq; ++k) b += A_qd.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
+    m.b(i, 0) = b.expand();
+  }
+
+  // C = [I; -A°^-1 A#] and D = [0; -A°^-1 b] (rows in coordinate order), from the dependent
+  // block A° of A. Symbolic: the inverse of A° is a rational expression (for the five-bar, the
+  // inverse leg Jacobians of METHOD.md §8).
+  std::vector<int> dependent;
+  for (unsigned k = 0; k < nq; ++k)
+    if (std::find(m.independent.begin(), m.independent.end(), static_cast<int>(k)) == m.independent.end())
+      dependent.push_back(static_cast<int>(k));
   m.C = matrix(nq, ni);
-  for (unsigned j = 0; j < ni; ++j) m.C(m.independent[j], j) = 1;
   m.D = matrix(nq, 1);
+  for (unsigned j = 0; j < ni; ++j) m.C(m.independent[j], j) = 1;
+  if (nc > 0) {
+    matrix A_dep(nc, nc), A_ind(nc, ni);
+    for (unsigned i = 0; i < nc; ++i) {
+      for (unsigned j = 0; j < nc; ++j) A_dep(i, j) = m.A(i, dependent[j]);
+      for (unsigned j = 0; j < ni; ++j) A_ind(i, j) = m.A(i, m.independent[j]);
+    }
+    if (GiNaC::normal(A_dep.determinant()).is_zero())
+      throw DescriptionError(d.mark, "the constraints do not determine the dependent coordinates "
+                                     "from the independent ones (their Jacobian is singular)");
+    const matrix A_dep_inv = A_dep.inverse();
+    const matrix C_dep = A_dep_inv.mul(A_ind).mul_scalar(-1);
+    const matrix D_dep = A_dep_inv.mul(m.b).mul_scalar(-1);
+    for (unsigned i = 0; i < nc; ++i) {
+      for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = GiNaC::normal(C_dep(i, j));
+      m.D(dependent[i], 0) = GiNaC::normal(D_dep(i, 0));
+    }
+  }
 
   // Actuation: E selects the coordinate each actuator drives; Q = C^T E.
   matrix E(nq, static_cast<unsigned>(d.actuators.size()));

@@ -53,3 +53,11 @@ foreach(name IN LISTS MECHGEN_MECHANISMS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 endforeach()
+
+# Descriptions: the good case, the expression parser, and the catalogue of bad files (each
+# with its expected first error line in its first line).
+add_executable(load_description_test load_description_test.cpp)
+target_link_libraries(load_description_test PRIVATE mechgen_core GTest::gtest_main)
+target_compile_definitions(load_description_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(load_description_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(load_description_test)

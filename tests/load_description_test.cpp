@@ -1,15 +1,18 @@
 // load_description_test.cpp — the description loader and the expression parser: a good
 // description read into the data model, and the bad-description catalogue of tests/data/bad/
 // (each file states its expected error on its first line: `# expect: LINE:COL: error: ...`).
-#include "expression_parser.hpp"
 #include "load_description.hpp"
 
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "expression_parser.hpp"
 
 namespace mechgen {
 namespace {
@@ -53,7 +56,9 @@ actuators: {tau1: th1, tau2: th2}
 
 // Writes `text` to a fresh file in the temporary folder and returns its path.
 std::string write_temp(const std::string& name, const std::string& text) {
-  fs::path dir = fs::temp_directory_path() / "mechgen_load_description_test";
+  // One folder per process: ctest runs the tests of this file in parallel processes.
+  fs::path dir = fs::temp_directory_path() /
+                 ("mechgen_load_description_test." + std::to_string(::getpid()));
   fs::create_directories(dir);
   fs::path path = dir / name;
   std::ofstream(path, std::ios::binary) << text;
@@ -77,7 +82,9 @@ bool same(const GiNaC::ex& a, const GiNaC::ex& b) { return (a - b).expand().norm
 
 class GoodDescription : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { d_ = new Description(load_description(write_temp("rr.yaml", kRr))); }
+  static void SetUpTestSuite() {
+    d_ = new Description(load_description(write_temp("rr.yaml", kRr)));
+  }
   static void TearDownTestSuite() { delete d_; }
   static const Description& d() { return *d_; }
   static GiNaC::ex sym(const std::string& name) { return d_->symbols.at(name); }
@@ -113,7 +120,8 @@ TEST_F(GoodDescription, DecimalsAreExactFractions) {
 
 TEST_F(GoodDescription, SymbolTable) {
   EXPECT_TRUE(sym("pi").is_equal(GiNaC::Pi));
-  for (const char* name : {"l1", "g", "th1", "th2", "s"}) EXPECT_TRUE(d().symbols.count(name)) << name;
+  for (const char* name : {"l1", "g", "th1", "th2", "s"})
+    EXPECT_TRUE(d().symbols.count(name)) << name;
   const Coordinate& th1 = d().subsystems[0].coordinates[0];
   EXPECT_EQ(th1.symbol.get_name(), "th1");
   EXPECT_EQ(th1.rate.get_name(), "th1'");
@@ -300,15 +308,18 @@ TEST_F(Expressions, ErrorsPointAtTheToken) {
   EXPECT_EQ(error("1..2"), "x.yaml:3:12: error: expected an operator (such as '*') before '.2'");
   EXPECT_EQ(error("Pi"), "x.yaml:3:10: error: unknown symbol 'Pi' in expression");
   EXPECT_EQ(error("a(b)"), "x.yaml:3:10: error: 'a' is not a function");
-  EXPECT_EQ(error("cos"), "x.yaml:3:10: error: function 'cos' needs an argument list, as in cos(x)");
+  EXPECT_EQ(error("cos"),
+            "x.yaml:3:10: error: function 'cos' needs an argument list, as in cos(x)");
   EXPECT_EQ(error("a, b"), "x.yaml:3:11: error: ',' outside a function's argument list");
   EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of range");
   EXPECT_EQ(error("a é"), "x.yaml:3:12: error: unexpected character 'é' in expression");
 }
 
 TEST_F(Expressions, EvaluationErrorsPointAtTheExpression) {
-  EXPECT_EQ(error("a + 1/0"), "x.yaml:3:10: error: expression cannot be evaluated: division by zero");
-  EXPECT_EQ(error("0^0"), "x.yaml:3:10: error: expression cannot be evaluated: pow(0,0) is undefined");
+  EXPECT_EQ(error("a + 1/0"),
+            "x.yaml:3:10: error: expression cannot be evaluated: division by zero");
+  EXPECT_EQ(error("0^0"),
+            "x.yaml:3:10: error: expression cannot be evaluated: pow(0,0) is undefined");
   EXPECT_EQ(error("log(0)"), "x.yaml:3:10: error: expression cannot be evaluated: log(0)");
   EXPECT_EQ(error("tan(pi/2)"), "x.yaml:3:10: error: expression cannot be evaluated: simple pole");
 }
@@ -321,7 +332,8 @@ TEST_F(Expressions, AllowedLevels) {
   EXPECT_EQ(error("q'", Allowed::coordinates),
             "x.yaml:3:10: error: expression must not depend on the rate q' (rates are allowed "
             "only in speeds)");
-  EXPECT_EQ(error("a'"), "x.yaml:3:10: error: 'a' is a parameter and has no rate; only coordinates do");
+  EXPECT_EQ(error("a'"),
+            "x.yaml:3:10: error: 'a' is a parameter and has no rate; only coordinates do");
   EXPECT_NO_THROW(parse("sqrt(2)*pi", Allowed::constants));
   EXPECT_NO_THROW(parse("a*q", Allowed::coordinates));
 }
