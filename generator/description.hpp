@@ -129,6 +129,9 @@ struct Description {
   std::vector<std::string> independent;  // coordinate names; default: all
   std::vector<Coupling> couplings;
   std::vector<Expr> constraints;         // free-form phi_j(q) = 0
+  // Assembly guess for closed chains: coordinate -> number (exact when rational, else
+  // evaluated), with the parameters at their defaults. Coordinates not listed have no guess.
+  std::map<std::string, Expr> assembly;
   Mark mark;
 
   // The one symbol table of this description (parameters, coordinates, rates).

@@ -178,6 +178,67 @@ Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
   return {std::move(x), std::move(y), std::move(z), m};
 }
 
+// ---- one YAML file ---------------------------------------------------------------------------
+
+// The one YAML document of a file (a description or a part), checked as text first. `source`
+// receives the text yaml-cpp read (without a byte order mark), for column checks.
+YAML::Node load_yaml(const std::string& text, const std::string& file, std::string& source,
+                     const std::string& expected, const std::string& one) {
+  check_text(file, text);
+  // A UTF-8 byte order mark: yaml-cpp skips it without counting it in its marks' positions.
+  source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(source);
+  } catch (const YAML::Exception& e) {
+    Mark m{file, 1, 1};
+    if (e.mark.line >= 0) m = {file, e.mark.line + 1, e.mark.column + 1};
+    // yaml-cpp reports a tab in indentation as some later structural error; name the tab.
+    std::size_t line_start = 0;
+    for (int line = 1; line <= m.line && line_start < source.size(); ++line) {
+      auto indent_end = source.find_first_not_of(" \t", line_start);
+      auto tab = source.find('\t', line_start);
+      if (tab != std::string::npos && tab < indent_end)
+        throw DescriptionError({file, line, static_cast<int>(tab - line_start) + 1},
+                               "invalid YAML: tabs cannot indent; use spaces");
+      auto newline = source.find('\n', line_start);
+      if (newline == std::string::npos) break;
+      line_start = newline + 1;
+    }
+    throw DescriptionError(m, "invalid YAML: " + e.msg);
+  }
+  if (documents.empty() || documents[0].IsNull())
+    throw DescriptionError({file, 1, 1}, "file is empty: expected " + expected);
+  if (documents.size() > 1) {
+    auto m = documents[1].Mark();
+    throw DescriptionError(
+        m.line >= 0 ? Mark{file, m.line + 1, m.column + 1} : Mark{file, 1, 1},
+        "file holds " + std::to_string(documents.size()) + " YAML documents; " + one + " is one");
+  }
+  return documents[0];
+}
+
+// The whole text of a file; null when it cannot be opened or read.
+std::optional<std::string> read_file(const std::string& path, std::string& why) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    why = "it is a directory";
+    return std::nullopt;
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = std::strerror(errno);
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) {
+    why = "read error";
+    return std::nullopt;
+  }
+  return text.str();
+}
+
 // ---- reading -------------------------------------------------------------------------------
 
 // One key: value pair of a YAML map.
@@ -238,19 +299,71 @@ class Reader {
               const ExpressionParser& parser);
   void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
 
+  // A subsystem body defined once under parts: (inline or in its own file).
+  struct Part {
+    std::string name;
+    Mark mark;
+    std::string file;    // the file the body is written in
+    std::string source;  // that file's text
+    std::optional<Fields> fields;
+    std::vector<std::pair<std::string, Mark>> coordinates;  // the part's own names
+  };
+  // Where a subsystem's content comes from: its own keys, or an instance of a part.
+  struct Source {
+    std::optional<Fields> fields;  // the subsystem's keys (an instance's keys for an instance)
+    const Part* part = nullptr;
+    std::vector<std::string> part_coordinates;  // instance: the part's name of each coordinate
+  };
+  // Reads nodes of another file (a part's): marks and columns refer to it while alive.
+  class InFile {
+   public:
+    InFile(Reader& r, const std::string& file, const std::string& source)
+        : r_(r), file_(std::move(r.file_)), source_(std::move(r.source_)) {
+      r.file_ = file;
+      r.source_ = source;
+    }
+    ~InFile() {
+      r_.file_ = std::move(file_);
+      r_.source_ = std::move(source_);
+    }
+    InFile(const InFile&) = delete;
+    InFile& operator=(const InFile&) = delete;
+
+   private:
+    Reader& r_;
+    std::string file_, source_;
+  };
+
+  // A mark as "LINE:COL", or "FILE:LINE:COL" in another file (relative to the current one's).
+  std::string where(const Mark& m) const {
+    if (m.file == file_) return at(m);
+    auto relative = std::filesystem::path(m.file).lexically_relative(
+        std::filesystem::path(file_).parent_path());
+    return (relative.empty() ? m.file : relative.string()) + ":" + at(m);
+  }
+  void add_coordinate(const std::string& name, const Mark& m, Subsystem& s);
+  void read_parts(const Entry& e);
   void read_parameter_default(const Entry& e, Parameter& p, const ExpressionParser& parser);
   void read_coordinates(const Fields& f, Subsystem& s);
-  void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  void read_instance_coordinates(const Entry& e, Source& src, Subsystem& s);
+  void read_instance(Source& src, Subsystem& s, const ExpressionParser& everywhere,
+                     const ExpressionParser& own);
+  void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser,
+                   const std::string& prefix = "");
   void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
   void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);
   void read_actuators(const Entry& e);
   void read_independent(const Entry& e);
+  void read_couplings(const Entry& e);
+  void read_constraints(const Entry& e, const ExpressionParser& parser);
+  void read_assembly(const Entry& e, const ExpressionParser& parser);
 
   std::string file_;
   std::string source_;
   Description d_;
   std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
   std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem
+  std::vector<Part> parts_;  // stable: reserved before filling (Sources point into it)
 };
 
 Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
@@ -322,10 +435,10 @@ void Reader::declare_symbol(const std::string& name, const Mark& m, const std::s
     fail(m, "'" + name + "' is reserved in expressions and cannot name a " + kind);
   auto [it, inserted] = symbols_.emplace(name, Declared{kind, m});
   if (!inserted && it->second.kind == kind)
-    fail(m, "duplicate " + kind + " '" + name + "' (first at " + at(it->second.mark) + ")");
+    fail(m, "duplicate " + kind + " '" + name + "' (first at " + where(it->second.mark) + ")");
   if (!inserted)
     fail(m, kind + " '" + name + "' has the same name as the " + it->second.kind + " at " +
-                at(it->second.mark));
+                where(it->second.mark));
 }
 
 Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::string& what,
@@ -379,10 +492,10 @@ Description Reader::read(const YAML::Node& root) {
   Mark top{file_, 1, 1};
   d_.file = file_;
   d_.mark = top;
-  Fields f(
-      *this, root, top, "the description",
-      {"mechanism", "summary", "parameters", "gravity", "subsystems", "actuators", "independent"},
-      {"mechanism", "subsystems"});
+  Fields f(*this, root, top, "the description",
+           {"mechanism", "summary", "parameters", "gravity", "parts", "subsystems", "actuators",
+            "independent", "couplings", "constraints", "assembly"},
+           {"mechanism", "subsystems"});
 
   const Entry& mechanism = f.get("mechanism");
   d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
@@ -400,22 +513,37 @@ Description Reader::read(const YAML::Node& root) {
     d_.symbols[p.key] = d_.parameters.back().symbol;
   }
 
+  if (const Entry* e = f.find("parts")) read_parts(*e);
+
   const Entry& subsystems = f.get("subsystems");
   auto subsystem_entries =
       map_entries(subsystems.value, subsystems.mark, "subsystems", "subsystem");
   if (subsystem_entries.empty())
     fail(subsystems.mark, "subsystems must list at least one subsystem");
-  std::vector<Fields> subsystem_fields;
-  for (const auto& e : subsystem_entries) {
+  std::vector<Source> sources(subsystem_entries.size());
+  for (std::size_t i = 0; i < subsystem_entries.size(); ++i) {
+    const Entry& e = subsystem_entries[i];
     check_name(e.key, e.mark, "subsystem");
     Subsystem s;
     s.name = e.key;
     s.mark = e.mark;
-    subsystem_fields.emplace_back(
-        *this, e.value, e.mark, "subsystem '" + e.key + "'",
-        std::vector<std::string>{"coordinates", "speeds", "frames", "bodies", "masses", "points"},
-        std::vector<std::string>{"coordinates"});
-    read_coordinates(subsystem_fields.back(), s);
+    std::string owner = "subsystem '" + e.key + "'";
+    // An instance of a part has the key `part`; its other keys rename and place the part.
+    bool instance = e.value.IsMap() && e.value["part"];
+    if (instance) {
+      sources[i].fields.emplace(
+          *this, e.value, e.mark, owner,
+          std::vector<std::string>{"part", "coordinates", "parameters", "base", "points"},
+          std::vector<std::string>{"part"});
+      read_instance_coordinates(e, sources[i], s);
+    } else {
+      sources[i].fields.emplace(
+          *this, e.value, e.mark, owner,
+          std::vector<std::string>{"coordinates", "speeds", "frames", "bodies", "masses",
+                                   "points"},
+          std::vector<std::string>{"coordinates"});
+      read_coordinates(*sources[i].fields, s);
+    }
     d_.subsystems.push_back(std::move(s));
   }
 
@@ -432,9 +560,13 @@ Description Reader::read(const YAML::Node& root) {
   for (std::size_t i = 0; i < d_.subsystems.size(); ++i) {
     Subsystem& s = d_.subsystems[i];
     ExpressionParser parser(d_, s);
-    read_speeds(subsystem_fields[i], s, parser);
-    read_frames(subsystem_fields[i], s, parser);
-    read_elements(subsystem_fields[i], s, parser);
+    if (sources[i].part) {
+      read_instance(sources[i], s, everywhere, parser);
+      continue;
+    }
+    read_speeds(*sources[i].fields, s, parser);
+    read_frames(*sources[i].fields, s, parser);
+    read_elements(*sources[i].fields, s, parser);
   }
 
   if (const Entry* e = f.find("actuators")) read_actuators(*e);
@@ -444,6 +576,9 @@ Description Reader::read(const YAML::Node& root) {
     for (const auto& s : d_.subsystems)
       for (const auto& c : s.coordinates) d_.independent.push_back(c.name);
   }
+  if (const Entry* e = f.find("couplings")) read_couplings(*e);
+  if (const Entry* e = f.find("constraints")) read_constraints(*e, everywhere);
+  if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
   return std::move(d_);
 }
 
@@ -468,19 +603,23 @@ void Reader::read_coordinates(const Fields& f, Subsystem& s) {
     fail(e.mark, "subsystem '" + s.name + "' has no coordinates");
   for (const auto& item : list) {
     Mark m = mark(item, e.mark);
-    std::string name = scalar(item, m, "a coordinate");
-    declare_symbol(name, m, "coordinate");
-    Coordinate c{name, GiNaC::symbol(name), GiNaC::symbol(name + "'"), GiNaC::symbol(name + "''"),
-                 m};
-    d_.symbols[name] = c.symbol;
-    d_.symbols[name + "'"] = c.rate;
-    owner_of_[name] = s.name;
-    s.coordinates.push_back(std::move(c));
+    add_coordinate(scalar(item, m, "a coordinate"), m, s);
   }
 }
 
+void Reader::add_coordinate(const std::string& name, const Mark& m, Subsystem& s) {
+  declare_symbol(name, m, "coordinate");
+  Coordinate c{name, GiNaC::symbol(name), GiNaC::symbol(name + "'"), GiNaC::symbol(name + "''"),
+               m};
+  d_.symbols[name] = c.symbol;
+  d_.symbols[name + "'"] = c.rate;
+  owner_of_[name] = s.name;
+  s.coordinates.push_back(std::move(c));
+}
+
 // Quasi-velocities: one per coordinate, linear and homogeneous in the rates, independent.
-void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser) {
+void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser,
+                         const std::string& prefix) {
   const Entry* e = f.find("speeds");
   if (!e) return;
   std::string owner = "subsystem '" + s.name + "'";
@@ -494,8 +633,9 @@ void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& 
   GiNaC::exmap no_rates;
   for (const auto& c : s.coordinates) no_rates[c.rate] = 0;
   for (std::size_t i = 0; i < entries.size(); ++i) {
-    declare_symbol(entries[i].key, entries[i].mark, "speed");
-    std::string what = "speed '" + entries[i].key + "'";
+    const std::string name = prefix + entries[i].key;
+    declare_symbol(name, entries[i].mark, "speed");
+    std::string what = "speed '" + name + "'";
     Expr def = expression(entries[i].value, entries[i].mark, what, Allowed::rates, parser);
     try {
       for (const auto& a : s.coordinates)
@@ -513,7 +653,7 @@ void Reader::read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& 
     } catch (const std::exception& x) {
       fail(def.mark, what + " cannot be checked: " + x.what());
     }
-    s.speeds.push_back({entries[i].key, def});
+    s.speeds.push_back({name, def});
   }
   if (jacobian.determinant().normal().is_zero())
     fail(e->mark, "the speeds of " + owner +
@@ -610,13 +750,16 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
 
 // Bodies, point masses and named points: one namespace per subsystem.
 void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser) {
-  std::map<std::string, Declared> names;
+  std::map<std::string, Declared> names;  // with the ones already read (an instance's part's)
+  for (const auto& b : s.bodies) names.emplace(b.name, Declared{"body", b.mark});
+  for (const auto& m : s.masses) names.emplace(m.name, Declared{"point mass", m.mark});
+  for (const auto& p : s.points) names.emplace(p.name, Declared{"point", p.mark});
   auto declare = [&](const Entry& e, const std::string& kind) {
     check_name(e.key, e.mark, kind);
     auto [it, inserted] = names.emplace(e.key, Declared{kind, e.mark});
     if (!inserted)
       fail(e.mark, kind + " '" + e.key + "' has the same name as the " + it->second.kind + " at " +
-                       at(it->second.mark));
+                       where(it->second.mark));
   };
   auto frame_of = [&](const Fields& k, const std::string& owner, bool ground_ok) {
     const Entry& e = k.get("frame");
@@ -728,42 +871,287 @@ void Reader::read_independent(const Entry& e) {
   }
 }
 
+// ---- parts and instances ----------------------------------------------------------------
+
+std::string names_list(const std::vector<std::string>& names) {
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
+// parts: name -> {include: FILE} or an inline subsystem body. Only the keys and the
+// coordinates are read here; the expressions are read for each instance, in its symbols.
+void Reader::read_parts(const Entry& e) {
+  auto entries = map_entries(e.value, e.mark, "parts", "part");
+  parts_.reserve(entries.size());
+  const std::vector<std::string> body_keys = {"coordinates", "speeds", "frames",
+                                              "bodies",      "masses", "points"};
+  for (const auto& entry : entries) {
+    check_name(entry.key, entry.mark, "part");
+    std::string owner = "part '" + entry.key + "'";
+    Part part;
+    part.name = entry.key;
+    part.mark = entry.mark;
+    part.file = file_;
+    part.source = source_;
+    YAML::Node body = entry.value;
+    Mark body_mark = entry.mark;
+    if (body.IsMap() && body["include"]) {
+      Fields k(*this, body, entry.mark, owner + " (a part given by include: has no other key)",
+               {"include"}, {"include"});
+      const Entry& inc = k.get("include");
+      std::string name = scalar(inc.value, inc.mark, "the include of " + owner);
+      Mark m = mark(inc.value, inc.mark);
+      if (name.empty()) fail(m, "the include of " + owner + " is empty");
+      std::filesystem::path path = std::filesystem::path(name);
+      if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
+      std::string why;
+      auto text = read_file(path.string(), why);
+      if (!text) fail(m, "cannot open include '" + name + "': " + why);
+      part.file = path.string();
+      body = load_yaml(*text, part.file, part.source, "a part (one subsystem body)", "a part file");
+      body_mark = {part.file, 1, 1};
+    }
+    InFile in(*this, part.file, part.source);
+    if (body.IsMap())
+      for (const char* nested : {"include", "parts"})
+        if (body[nested])
+          for (auto it = body.begin(); it != body.end(); ++it)
+            if (it->first.IsScalar() && it->first.Scalar() == nested)
+              fail(mark(it->first, body_mark),
+                   "a part is one subsystem body and cannot include other parts ('" +
+                       std::string(nested) + "' in " + owner + ")");
+    part.fields.emplace(*this, body, body_mark, owner, body_keys,
+                        std::vector<std::string>{"coordinates"});
+    // The part's coordinates, named as its expressions use them.
+    const Entry& c = part.fields->get("coordinates");
+    if (!c.value.IsNull() && !c.value.IsSequence())
+      fail(mark(c.value, c.mark), "the coordinates of " + owner +
+                                      " must be a sequence [q1, q2, ...], got " + kind_of(c.value));
+    if (c.value.IsNull() || c.value.size() == 0) fail(c.mark, owner + " has no coordinates");
+    for (const auto& item : c.value) {
+      Mark m = mark(item, c.mark);
+      std::string name = scalar(item, m, "a coordinate");
+      check_name(name, m, "coordinate");
+      for (const auto& [other, first] : part.coordinates)
+        if (other == name)
+          fail(m, "duplicate coordinate '" + name + "' in " + owner + " (first at " + at(first) +
+                      ")");
+      part.coordinates.emplace_back(name, m);
+    }
+    parts_.push_back(std::move(part));
+  }
+}
+
+// Pass 1 of an instance: its part and the names of its coordinates.
+void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s) {
+  const Fields& f = *src.fields;
+  const Entry& pe = f.get("part");
+  std::string name = scalar(pe.value, pe.mark, "the part of subsystem '" + s.name + "'");
+  auto part = std::find_if(parts_.begin(), parts_.end(),
+                           [&](const Part& p) { return p.name == name; });
+  if (part == parts_.end()) {
+    std::vector<std::string> known;
+    for (const auto& p : parts_) known.push_back(p.name);
+    fail(mark(pe.value, pe.mark),
+         "unknown part '" + name + "'" +
+             (known.empty() ? " (the description has no parts:)" : " (parts: " + names_list(known) + ")"));
+  }
+  src.part = &*part;
+  std::vector<std::string> part_names;
+  for (const auto& c : part->coordinates) part_names.push_back(c.first);
+
+  std::map<std::string, std::pair<std::string, Mark>> renamed;
+  if (const Entry* c = f.find("coordinates"))
+    for (const auto& r : map_entries(c->value, c->mark, "the coordinates of subsystem '" + s.name +
+                                                            "' (part coordinate: new name)",
+                                     "coordinate")) {
+      if (std::find(part_names.begin(), part_names.end(), r.key) == part_names.end())
+        fail(r.mark, "part '" + part->name + "' has no coordinate '" + r.key + "' (coordinates of " +
+                         part->name + ": " + names_list(part_names) + ")");
+      std::string to = scalar(r.value, r.mark, "the new name of coordinate '" + r.key + "'");
+      renamed[r.key] = {to, mark(r.value, r.mark)};
+    }
+  for (const auto& pc : part_names) {
+    auto it = renamed.find(pc);
+    if (it != renamed.end()) {
+      add_coordinate(it->second.first, it->second.second, s);
+    } else {
+      auto clash = symbols_.find(pc);
+      if (clash != symbols_.end())
+        fail(e.mark, "coordinate '" + pc + "' of part '" + part->name + "' keeps its name in subsystem '" +
+                         s.name + "', but '" + pc + "' is already the " + clash->second.kind + " at " +
+                         where(clash->second.mark) + "; rename it under coordinates:");
+      add_coordinate(pc, e.mark, s);
+    }
+    src.part_coordinates.push_back(pc);
+  }
+}
+
+// Pass 2 of an instance: the part's body in the instance's symbols, then its placement and its
+// own points.
+void Reader::read_instance(Source& src, Subsystem& s, const ExpressionParser& everywhere,
+                           const ExpressionParser& own) {
+  const Fields& f = *src.fields;
+  const Part& part = *src.part;
+  const std::string owner = "subsystem '" + s.name + "'";
+
+  // The part's names: its coordinates are the instance's; its other symbols are the
+  // mechanism's parameters of the same name unless parameters: maps them.
+  Description symbols;
+  symbols.symbols["pi"] = GiNaC::Pi;
+  for (const auto& p : d_.parameters) symbols.symbols[p.name] = p.symbol;
+  if (const Entry* pe = f.find("parameters"))
+    for (const auto& m : map_entries(pe->value, pe->mark, "the parameters of " + owner,
+                                     "part parameter")) {
+      check_name(m.key, m.mark, "parameter");
+      if (std::find(src.part_coordinates.begin(), src.part_coordinates.end(), m.key) !=
+          src.part_coordinates.end())
+        fail(m.mark, "'" + m.key + "' is a coordinate of part '" + part.name +
+                         "', not a parameter; rename coordinates under coordinates:");
+      symbols.symbols[m.key] = expression(m.value, m.mark,
+                                          "the value of part parameter '" + m.key + "' in " + owner,
+                                          Allowed::parameters, everywhere)
+                                   .value;
+    }
+  Subsystem scope;
+  scope.name = s.name;
+  for (std::size_t i = 0; i < s.coordinates.size(); ++i) {
+    Coordinate c = s.coordinates[i];
+    c.name = src.part_coordinates[i];
+    symbols.symbols[c.name] = c.symbol;
+    symbols.symbols[c.name + "'"] = c.rate;
+    scope.coordinates.push_back(std::move(c));
+  }
+  symbols.subsystems.push_back(std::move(scope));
+  ExpressionParser parser(symbols, symbols.subsystems[0]);
+  {
+    InFile in(*this, part.file, part.source);
+    // Speeds share the mechanism-wide namespace: an instance's are prefixed with its name.
+    read_speeds(*part.fields, s, parser, s.name + "_");
+    read_frames(*part.fields, s, parser);
+    read_elements(*part.fields, s, parser);
+  }
+
+  // base: a fixed frame in the mechanism's ground that replaces the part's ground.
+  if (const Entry* b = f.find("base")) {
+    std::string what = "the base of " + owner;
+    Fields k(*this, b->value, b->mark, what, {"origin", "angle"}, {});
+    for (const Frame& fr : s.frames)
+      if (fr.name == "base")
+        fail(fr.mark, "frame 'base' of part '" + part.name + "' clashes with the base frame of " +
+                          owner + " (placed by base:); rename the frame");
+    Frame base;
+    base.name = "base";
+    base.parent = "ground";
+    base.mark = b->mark;
+    base.origin = vector(k.find("origin"), b->mark, "the origin of " + what, Allowed::parameters,
+                         everywhere);
+    if (const Entry* a = k.find("angle"))
+      base.angle = expression(a->value, a->mark, "the angle of " + what, Allowed::parameters,
+                              everywhere);
+    base.axis = vec(zero(b->mark), zero(b->mark), {1, b->mark}, b->mark);
+    base.direction = vec({1, b->mark}, zero(b->mark), zero(b->mark), b->mark);
+    for (Frame& fr : s.frames)
+      if (fr.parent == "ground") fr.parent = "base";
+    for (Point& p : s.points)
+      if (p.frame == "ground") p.frame = "base";
+    s.frames.insert(s.frames.begin(), std::move(base));
+  }
+
+  // points: extra points of this instance, on the part's frames (or base, or ground).
+  if (f.find("points")) read_elements(f, s, own);
+}
+
+// ---- closed chains ------------------------------------------------------------------------
+
+void Reader::read_couplings(const Entry& e) {
+  const YAML::Node& list = e.value;
+  if (list.IsNull()) return;
+  if (!list.IsSequence())
+    fail(mark(list, e.mark),
+         "couplings must be a sequence of point pairs [a.P, b.Q], got " + kind_of(list));
+  for (const auto& item : list) {
+    Mark m = mark(item, e.mark);
+    if (!item.IsSequence() || item.size() != 2)
+      fail(m, "a coupling must be a pair of points [subsystem.point, subsystem.point], got " +
+                  (item.IsSequence() ? std::to_string(item.size()) + " items" : kind_of(item)));
+    std::string names[2];
+    for (std::size_t k = 0; k < 2; ++k) {
+      Mark nm = mark(item[k], m);
+      names[k] = scalar(item[k], nm, "a coupled point");
+      auto dot = names[k].find('.');
+      if (dot == std::string::npos)
+        fail(nm, "coupling names point '" + names[k] +
+                     "' without its subsystem; write subsystem.point, as in leg1.tip");
+      std::string sub = names[k].substr(0, dot), point = names[k].substr(dot + 1);
+      auto s = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
+                            [&](const Subsystem& x) { return x.name == sub; });
+      if (s == d_.subsystems.end()) {
+        std::vector<std::string> known;
+        for (const auto& x : d_.subsystems) known.push_back(x.name);
+        fail(nm, "coupling names unknown subsystem '" + sub + "' (subsystems: " +
+                     names_list(known) + ")");
+      }
+      std::vector<std::string> points;
+      for (const auto& p : s->points) points.push_back(p.name);
+      if (std::find(points.begin(), points.end(), point) == points.end())
+        fail(nm, "coupling names unknown point '" + names[k] + "' (" +
+                     (points.empty() ? "subsystem " + sub + " has no points"
+                                     : "points of " + sub + ": " + names_list(points)) +
+                     ")");
+    }
+    if (names[0] == names[1]) fail(m, "coupling joins point '" + names[0] + "' to itself");
+    d_.couplings.push_back({names[0], names[1], m});
+  }
+}
+
+void Reader::read_constraints(const Entry& e, const ExpressionParser& parser) {
+  const YAML::Node& list = e.value;
+  if (list.IsNull()) return;
+  if (!list.IsSequence())
+    fail(mark(list, e.mark),
+         "constraints must be a sequence of expressions (each = 0), got " + kind_of(list));
+  for (const auto& item : list) {
+    Mark m = mark(item, e.mark);
+    Expr c = expression(item, m, "a constraint", Allowed::coordinates, parser);
+    bool has_coordinate = false;
+    for (auto it = c.value.preorder_begin(); it != c.value.preorder_end(); ++it)
+      if (GiNaC::is_a<GiNaC::symbol>(*it) &&
+          owner_of_.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
+        has_coordinate = true;
+    if (!has_coordinate)
+      fail(c.mark, "constraint '" + item.Scalar() +
+                       "' does not depend on any coordinate (a constraint is phi(q) = 0)");
+    d_.constraints.push_back(std::move(c));
+  }
+}
+
+void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
+  GiNaC::exmap defaults;
+  for (const auto& p : d_.parameters) defaults[p.symbol] = p.default_value;
+  for (const auto& entry : map_entries(e.value, e.mark, "assembly", "assembly guess")) {
+    if (!owner_of_.count(entry.key))
+      fail(entry.mark, "unknown coordinate '" + entry.key + "' in assembly");
+    std::string what = "the assembly guess of '" + entry.key + "'";
+    Expr guess = expression(entry.value, entry.mark, what, Allowed::parameters, parser);
+    GiNaC::ex value = guess.value.subs(defaults);
+    auto v = finite_value(value);
+    if (!v) fail(guess.mark, what + " is not a finite real number");
+    bool rational = GiNaC::is_a<GiNaC::numeric>(value) &&
+                    GiNaC::ex_to<GiNaC::numeric>(value).is_rational();
+    guess.value = rational ? value : GiNaC::ex(*v);
+    d_.assembly[entry.key] = std::move(guess);
+  }
+}
+
 }  // namespace
 
 Description parse_description(const std::string& text, const std::string& file) {
-  check_text(file, text);
-  // A UTF-8 byte order mark: yaml-cpp skips it without counting it in its marks' positions.
-  std::string source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
-  std::vector<YAML::Node> documents;
+  std::string source;
+  YAML::Node root = load_yaml(text, file, source, "a mechanism description", "a description");
   try {
-    documents = YAML::LoadAll(source);
-  } catch (const YAML::Exception& e) {
-    Mark m{file, 1, 1};
-    if (e.mark.line >= 0) m = {file, e.mark.line + 1, e.mark.column + 1};
-    // yaml-cpp reports a tab in indentation as some later structural error; name the tab.
-    std::size_t line_start = 0;
-    for (int line = 1; line <= m.line && line_start < source.size(); ++line) {
-      auto indent_end = source.find_first_not_of(" \t", line_start);
-      auto tab = source.find('\t', line_start);
-      if (tab != std::string::npos && tab < indent_end)
-        throw DescriptionError({file, line, static_cast<int>(tab - line_start) + 1},
-                               "invalid YAML: tabs cannot indent; use spaces");
-      auto newline = source.find('\n', line_start);
-      if (newline == std::string::npos) break;
-      line_start = newline + 1;
-    }
-    throw DescriptionError(m, "invalid YAML: " + e.msg);
-  }
-  if (documents.empty() || documents[0].IsNull())
-    throw DescriptionError({file, 1, 1}, "file is empty: expected a mechanism description");
-  if (documents.size() > 1) {
-    auto m = documents[1].Mark();
-    throw DescriptionError(
-        m.line >= 0 ? Mark{file, m.line + 1, m.column + 1} : Mark{file, 1, 1},
-        "file holds " + std::to_string(documents.size()) + " YAML documents; a description is one");
-  }
-  try {
-    return Reader(file, source).read(documents[0]);
+    return Reader(file, source).read(root);
   } catch (const YAML::Exception& e) {  // not expected: the reader only inspects nodes
     throw DescriptionError({file, e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
   }

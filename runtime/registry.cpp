@@ -1,7 +1,9 @@
 #include "runtime/registry.hpp"
 
+#include "five_bar.hpp"
 #include "point_mass.hpp"
 #include "rr.hpp"
+#include "rr_masses.hpp"
 
 #include <algorithm>
 
@@ -22,8 +24,10 @@ Entry entry() {
 // One line per mechanism in generated/.
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all{
+      entry<five_bar::Kernels>(),
       entry<point_mass::Kernels>(),
       entry<rr::Kernels>(),
+      entry<rr_masses::Kernels>(),
   };
   return all;
 }

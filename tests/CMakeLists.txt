@@ -35,12 +35,19 @@ gtest_discover_tests(mechsim_cli_test)
 # ---- generator tests (filled by the lead) ------------------------------------------------
 
 
+# Generator tests link the GiNaC program's library and read the project's descriptions.
+function(mechgen_generator_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE mechgen_core GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_compile_options(${name} PRIVATE ${MECHGEN_WARNINGS})
+  gtest_discover_tests(${name})
+endfunction()
+
 # The seed's equations, exactly, from the generator's derivation.
-add_executable(exam_seed_rr exam_seed_rr.cpp)
-target_link_libraries(exam_seed_rr PRIVATE mechgen_core GTest::gtest_main)
-target_compile_definitions(exam_seed_rr PRIVATE MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_compile_options(exam_seed_rr PRIVATE ${MECHGEN_WARNINGS})
-gtest_discover_tests(exam_seed_rr)
+mechgen_generator_test(exam_seed_rr)
+mechgen_generator_test(exam_seed_rr_masses)
 
 # Every committed kernel equals a fresh generation (generated/ is never stale), and two
 # generations in separate processes are byte-identical.
@@ -56,8 +63,4 @@ endforeach()
 
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
 # with its expected first error line in its first line).
-add_executable(load_description_test load_description_test.cpp)
-target_link_libraries(load_description_test PRIVATE mechgen_core GTest::gtest_main)
-target_compile_definitions(load_description_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_compile_options(load_description_test PRIVATE ${MECHGEN_WARNINGS})
-gtest_discover_tests(load_description_test)
+mechgen_generator_test(load_description_test)

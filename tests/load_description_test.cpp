@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "expression_parser.hpp"
 
@@ -238,6 +239,194 @@ TEST(LoadDescription, ErrorsInFoldedScalarsPointAtTheScalar) {
   }
 }
 
+// ---- closed chains, parts and instances ---------------------------------------------------
+
+// Two instances of an included arm part placed at two bases, an inline part, couplings, a
+// free-form constraint and an assembly guess.
+class FiveBarLike : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    d_ = new Description(
+        load_description((fs::path(MECHGEN_TEST_DATA_DIR) / "five_bar_like.yaml").string()));
+  }
+  static void TearDownTestSuite() { delete d_; }
+  static const Description& d() { return *d_; }
+  static GiNaC::ex sym(const std::string& name) { return d_->symbols.at(name); }
+  static const Subsystem& sub(const std::string& name) {
+    for (const Subsystem& s : d_->subsystems)
+      if (s.name == name) return s;
+    throw std::runtime_error("no subsystem " + name);
+  }
+  static const Point& point(const Subsystem& s, const std::string& name) {
+    for (const Point& p : s.points)
+      if (p.name == name) return p;
+    throw std::runtime_error("no point " + name);
+  }
+
+ private:
+  static Description* d_;
+};
+Description* FiveBarLike::d_ = nullptr;
+
+std::vector<std::string> names_of(const Subsystem& s) {
+  std::vector<std::string> names;
+  for (const Coordinate& c : s.coordinates) names.push_back(c.name);
+  return names;
+}
+
+TEST_F(FiveBarLike, InstancesAreOrdinarySubsystemsWithRenamedCoordinates) {
+  ASSERT_EQ(d().subsystems.size(), 4u);
+  EXPECT_EQ(d().subsystems[1].name, "leg1");
+  EXPECT_EQ(names_of(sub("leg1")), (std::vector<std::string>{"th11", "th12"}));
+  // Renames may be written in any order: the part's order is kept.
+  EXPECT_EQ(names_of(sub("leg2")), (std::vector<std::string>{"th21", "th22"}));
+  EXPECT_EQ(names_of(sub("rail")), (std::vector<std::string>{"s"}));  // not renamed
+  const Coordinate& th11 = sub("leg1").coordinates[0];
+  EXPECT_EQ(th11.symbol.get_name(), "th11");
+  EXPECT_EQ(th11.rate.get_name(), "th11'");
+  EXPECT_TRUE(sym("th11").is_equal(th11.symbol));
+  EXPECT_TRUE(sym("th11'").is_equal(th11.rate));
+  EXPECT_FALSE(d().symbols.count("th1"));  // the part's own names are not the mechanism's
+  // Coordinates are marked where the instance names them (the main file).
+  EXPECT_EQ(th11.mark.file, d().file);
+  EXPECT_EQ(th11.mark.line, 31);
+  EXPECT_EQ(sub("rail").coordinates[0].mark.line, 41);  // kept name: the instance's key
+}
+
+TEST_F(FiveBarLike, PartExpressionsUseTheInstanceSymbols) {
+  const Subsystem& leg1 = sub("leg1");
+  const Frame& b1 = frame(leg1, "B1");
+  ASSERT_TRUE(b1.angle);
+  EXPECT_TRUE(b1.angle->value.is_equal(sym("th11")));
+  const Frame& b2 = frame(leg1, "B2");
+  EXPECT_TRUE(b2.angle->value.is_equal(sym("th12")));
+  EXPECT_TRUE(b2.origin.x.value.is_equal(sym("l1")));  // unmapped: the mechanism's l1
+  // Marks of the part's expressions point into the part's file.
+  const fs::path part = fs::path(MECHGEN_TEST_DATA_DIR) / "parts/arm.yaml";
+  EXPECT_EQ(b2.angle->mark.file, part.string());
+  EXPECT_EQ(b2.angle->mark.line, 5);
+  EXPECT_EQ(b2.angle->mark.column, 27);
+  ASSERT_EQ(leg1.bodies.size(), 2u);
+  EXPECT_TRUE(leg1.bodies[1].mass.value.is_equal(sym("m_leg")));  // parameters: {m2: m_leg}
+  EXPECT_TRUE(leg1.bodies[0].mass.value.is_equal(sym("m1")));
+  const Subsystem& leg2 = sub("leg2");
+  EXPECT_TRUE(same(leg2.bodies[1].mass.value, 2 * sym("m_leg")));
+  EXPECT_TRUE(same(frame(leg2, "B2").origin.x.value, sym("l1") + GiNaC::numeric(1, 100)));
+  EXPECT_TRUE(frame(leg2, "B1").angle->value.is_equal(sym("th21")));
+  // The inline part's free symbol w, mapped to an expression.
+  EXPECT_TRUE(same(point(sub("rail"), "end").at.x.value, 2 * sym("d")));
+  EXPECT_TRUE(frame(sub("rail"), "S").offset->value.is_equal(sym("s")));
+}
+
+TEST_F(FiveBarLike, SpeedsArePrefixedWithTheInstance) {
+  const Subsystem& leg2 = sub("leg2");
+  ASSERT_EQ(leg2.speeds.size(), 2u);
+  EXPECT_EQ(leg2.speeds[0].name, "leg2_w1");
+  EXPECT_EQ(leg2.speeds[1].name, "leg2_w2");
+  EXPECT_TRUE(same(leg2.speeds[1].definition.value, sym("th21'") + sym("th22'")));
+  EXPECT_EQ(sub("leg1").speeds[0].name, "leg1_w1");
+  EXPECT_TRUE(sub("rail").speeds.empty());
+}
+
+TEST_F(FiveBarLike, BaseFramePlacesThePartsGround) {
+  const Subsystem& leg1 = sub("leg1");
+  ASSERT_EQ(leg1.frames.size(), 3u);
+  const Frame& base = leg1.frames[0];  // first: the parents-first order holds
+  EXPECT_EQ(base.name, "base");
+  EXPECT_EQ(base.parent, "ground");
+  EXPECT_TRUE(same(base.origin.x.value, -sym("d") / 2));
+  EXPECT_TRUE(base.origin.y.value.is_zero());
+  EXPECT_FALSE(base.angle);
+  EXPECT_FALSE(base.offset);
+  EXPECT_EQ(frame(leg1, "B1").parent, "base");
+  EXPECT_EQ(frame(leg1, "B2").parent, "B1");
+  EXPECT_EQ(point(leg1, "pivot").frame, "base");  // the part's ground is the base
+  const Frame& base2 = sub("leg2").frames[0];
+  ASSERT_TRUE(base2.angle);
+  EXPECT_TRUE(base2.angle->value.is_equal(GiNaC::Pi / 6));
+  EXPECT_TRUE(same(base2.origin.x.value, sym("d") / 2));
+  // Without base: the part's frames hang from the mechanism's ground.
+  EXPECT_EQ(frame(sub("rail"), "S").parent, "ground");
+}
+
+TEST_F(FiveBarLike, InstancePointsAreAdded) {
+  const Subsystem& leg2 = sub("leg2");
+  ASSERT_EQ(leg2.points.size(), 3u);
+  const Point& mid = point(leg2, "mid");
+  EXPECT_EQ(mid.frame, "B1");
+  EXPECT_TRUE(same(mid.at.x.value, sym("l1") / 2));  // the mechanism's l1, not the mapped one
+  EXPECT_EQ(mid.mark.file, d().file);
+}
+
+TEST_F(FiveBarLike, CouplingsConstraintsIndependentAssembly) {
+  ASSERT_EQ(d().couplings.size(), 2u);
+  EXPECT_EQ(d().couplings[0].point_a, "leg1.tip");
+  EXPECT_EQ(d().couplings[0].point_b, "effector.P");
+  EXPECT_EQ(d().couplings[1].point_a, "leg2.tip");
+  EXPECT_EQ(d().couplings[1].mark.line, 46);
+  EXPECT_EQ(d().couplings[1].mark.column, 5);
+  ASSERT_EQ(d().constraints.size(), 1u);
+  EXPECT_TRUE(same(d().constraints[0].value, sym("s") - sym("x")));
+  EXPECT_EQ(d().independent, (std::vector<std::string>{"x", "y"}));
+  ASSERT_EQ(d().assembly.size(), 6u);
+  EXPECT_TRUE(d().assembly.at("x").value.is_zero());
+  EXPECT_TRUE(d().assembly.at("y").value.is_equal(GiNaC::numeric(3, 10)));  // exact
+  EXPECT_TRUE(d().assembly.at("th11").value.is_equal(GiNaC::numeric(2135, 1000)));
+  // Parameters take their defaults: -d*8.86 = -1.772, exactly.
+  EXPECT_TRUE(d().assembly.at("th12").value.is_equal(GiNaC::numeric(-1772, 1000)));
+  // Not rational: evaluated.
+  const GiNaC::ex& th21 = d().assembly.at("th21").value;
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::numeric>(th21));
+  EXPECT_NEAR(GiNaC::ex_to<GiNaC::numeric>(th21).to_double(), 1.0471975511965976, 1e-15);
+  EXPECT_EQ(d().assembly.at("y").mark.line, 52);
+}
+
+// Every mechanism of the project loads (the lead generates kernels from them).
+TEST(Mechanisms, EveryDescriptionLoads) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(MECHGEN_SOURCE_DIR) / "mechanisms"))
+    if (e.path().extension() == ".yaml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 4u);
+  for (const auto& path : files) {
+    try {
+      Description d = load_description(path.string());
+      EXPECT_EQ(d.name, path.stem().string());
+    } catch (const DescriptionError& e) {
+      ADD_FAILURE() << e.formatted();
+    }
+  }
+}
+
+TEST(Mechanisms, FiveBar) {
+  Description d =
+      load_description((fs::path(MECHGEN_SOURCE_DIR) / "mechanisms/five_bar.yaml").string());
+  ASSERT_EQ(d.subsystems.size(), 3u);
+  EXPECT_EQ(names_of(d.subsystems[1]), (std::vector<std::string>{"th11", "th12"}));
+  EXPECT_EQ(names_of(d.subsystems[2]), (std::vector<std::string>{"th21", "th22"}));
+  EXPECT_EQ(d.subsystems[1].frames[0].name, "base");
+  EXPECT_TRUE(d.subsystems[1].speeds.empty());
+  EXPECT_EQ(d.couplings.size(), 2u);
+  EXPECT_EQ(d.independent, (std::vector<std::string>{"x", "y"}));
+  EXPECT_EQ(d.assembly.size(), 6u);
+  ASSERT_EQ(d.actuators.size(), 2u);
+  EXPECT_EQ(d.actuators[1].coordinate, "th21");
+}
+
+TEST(Mechanisms, RrMasses) {
+  Description d =
+      load_description((fs::path(MECHGEN_SOURCE_DIR) / "mechanisms/rr_masses.yaml").string());
+  ASSERT_EQ(d.subsystems.size(), 3u);
+  const Subsystem& arm = d.subsystems[0];
+  EXPECT_EQ(names_of(arm), (std::vector<std::string>{"th1", "th2"}));
+  ASSERT_EQ(arm.points.size(), 3u);  // tip from the part, P1 and P2 from the instance
+  EXPECT_EQ(arm.points[1].name, "P1");
+  EXPECT_EQ(arm.points[1].frame, "B1");
+  EXPECT_TRUE(arm.points[2].at.x.value.is_equal(d.symbols.at("L2")));
+  EXPECT_EQ(d.couplings[1].point_a, "arm.P2");
+  EXPECT_EQ(d.couplings[1].point_b, "cm2.at");
+}
+
 // ---- the expression parser ----------------------------------------------------------------
 
 class Expressions : public ::testing::Test {
@@ -369,7 +558,12 @@ std::string expected_error(const std::string& path) {
   std::getline(in, first);
   const std::string prefix = "# expect: ";
   if (first.rfind(prefix, 0) != 0) return "(no '# expect:' line in " + path + ")";
-  return path + ":" + first.substr(prefix.size());
+  std::string expected = first.substr(prefix.size());
+  // An error in an included file names it relative to the bad file's folder:
+  // `# expect: parts/x.yaml:3:5: error: ...`.
+  if (!expected.empty() && !std::isdigit(static_cast<unsigned char>(expected[0])))
+    return (fs::path(path).parent_path() / expected).string();
+  return path + ":" + expected;
 }
 
 class BadDescription : public ::testing::TestWithParam<std::string> {};

@@ -61,7 +61,7 @@ void expect_rejected(const std::vector<std::string>& args, const std::string& re
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
   const RunResult r = mechsim({"list"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "point_mass\nrr\n");
+  EXPECT_EQ(r.out, "five_bar\npoint_mass\nrr\nrr_masses\n");
   EXPECT_EQ(r.err, "");
 }
 
@@ -133,7 +133,7 @@ TEST(MechsimCli, BadInputExitsOneWithOneLine) {
   };
   expect_rejected({}, "subcommand");
   expect_rejected({"info"}, "NAME");
-  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: point_mass, rr)");
+  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: five_bar, point_mass, rr, rr_masses)");
   expect_rejected({"eval", "nope", "--q", "x=1"}, "unknown mechanism 'nope'");
   expect_rejected({"eval", "rr"}, "--q");
   expect_rejected({"eval", "rr", "--q", "th1=0.3,th3=1"},
