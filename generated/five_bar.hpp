@@ -32,20 +32,25 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 2, 4 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1", "l2", "lg1", "lg2", "m1", "m2", "Jz1", "Jz2", "mP", "d", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "P", "leg1.tip", "leg2.tip" };
+// What each row of phi, A and b says, for messages.
+inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "leg1.tip = effector.P (x)", "leg1.tip = effector.P (y)", "leg2.tip = effector.P (x)", "leg2.tip = effector.P (y)" };
+// The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
+// starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
+inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.3, 2.135, -1.772, 1.006, 1.772 };
 
 // Parameters, SI units, with the description's defaults.
 struct Params {
   double l1 = 0.25;
   double l2 = 0.25;
-  double lg1 = 0.10000000000000001;
+  double lg1 = 0.1;
   double lg2 = 0.12;
   double m1 = 1.0;
-  double m2 = 0.80000000000000004;
-  double Jz1 = 0.0060000000000000001;
-  double Jz2 = 0.0050000000000000001;
+  double m2 = 0.8;
+  double Jz1 = 0.006;
+  double Jz2 = 0.005;
   double mP = 0.0;
-  double d = 0.20000000000000001;
-  double g = 9.8100000000000005;
+  double d = 0.2;
+  double g = 9.81;
 };
 
 // Parameter by index in parameter_names (not for hot paths).
@@ -100,6 +105,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = five_bar::actuator_coordinates;
   static constexpr const auto& parameter_names = five_bar::parameter_names;
   static constexpr const auto& point_names = five_bar::point_names;
+  static constexpr const auto& assembly_guess = five_bar::assembly_guess;
+  static constexpr const auto& constraint_names = five_bar::constraint_names;
   static double get_parameter(const Params& P, int index) noexcept { return five_bar::get_parameter(P, index); }
   static void set_parameter(Params& P, int index, double value) noexcept { five_bar::set_parameter(P, index, value); }
   static void mass_matrix(const Params& P, const double* q, double* M) noexcept { five_bar::mass_matrix(P, q, M); }

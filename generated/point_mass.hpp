@@ -32,11 +32,16 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "fx",
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 0, 1 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "m", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{  };
+// What each row of phi, A and b says, for messages.
+inline constexpr std::array<std::string_view, n_constraints> constraint_names{  };
+// The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
+// starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
+inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0 };
 
 // Parameters, SI units, with the description's defaults.
 struct Params {
   double m = 1.0;
-  double g = 9.8100000000000005;
+  double g = 9.81;
 };
 
 // Parameter by index in parameter_names (not for hot paths).
@@ -91,6 +96,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = point_mass::actuator_coordinates;
   static constexpr const auto& parameter_names = point_mass::parameter_names;
   static constexpr const auto& point_names = point_mass::point_names;
+  static constexpr const auto& assembly_guess = point_mass::assembly_guess;
+  static constexpr const auto& constraint_names = point_mass::constraint_names;
   static double get_parameter(const Params& P, int index) noexcept { return point_mass::get_parameter(P, index); }
   static void set_parameter(Params& P, int index, double value) noexcept { point_mass::set_parameter(P, index, value); }
   static void mass_matrix(const Params& P, const double* q, double* M) noexcept { point_mass::mass_matrix(P, q, M); }

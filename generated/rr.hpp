@@ -32,18 +32,23 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 0, 1 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1", "l2", "lg1", "lg2", "m1", "m2", "Jz1", "Jz2", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "tip" };
+// What each row of phi, A and b says, for messages.
+inline constexpr std::array<std::string_view, n_constraints> constraint_names{  };
+// The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
+// starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
+inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0 };
 
 // Parameters, SI units, with the description's defaults.
 struct Params {
   double l1 = 0.25;
   double l2 = 0.25;
-  double lg1 = 0.10000000000000001;
+  double lg1 = 0.1;
   double lg2 = 0.12;
   double m1 = 1.0;
-  double m2 = 0.80000000000000004;
-  double Jz1 = 0.0060000000000000001;
-  double Jz2 = 0.0050000000000000001;
-  double g = 9.8100000000000005;
+  double m2 = 0.8;
+  double Jz1 = 0.006;
+  double Jz2 = 0.005;
+  double g = 9.81;
 };
 
 // Parameter by index in parameter_names (not for hot paths).
@@ -98,6 +103,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = rr::actuator_coordinates;
   static constexpr const auto& parameter_names = rr::parameter_names;
   static constexpr const auto& point_names = rr::point_names;
+  static constexpr const auto& assembly_guess = rr::assembly_guess;
+  static constexpr const auto& constraint_names = rr::constraint_names;
   static double get_parameter(const Params& P, int index) noexcept { return rr::get_parameter(P, index); }
   static void set_parameter(Params& P, int index, double value) noexcept { rr::set_parameter(P, index, value); }
   static void mass_matrix(const Params& P, const double* q, double* M) noexcept { rr::mass_matrix(P, q, M); }

@@ -25,8 +25,9 @@ std::uint64_t fnv(std::uint64_t h, std::uint64_t v) {
   return h;
 }
 
-// Shortest round-trip text of a double, always with a decimal point or exponent.
-std::string literal(double v) {
+}  // namespace
+
+std::string c_literal(double v) {
   char buf[40];
   for (int precision = 15; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
@@ -36,6 +37,10 @@ std::string literal(double v) {
   if (s.find_first_of(".en") == std::string::npos) s += ".0";
   return s;
 }
+
+namespace {
+
+std::string literal(double v) { return c_literal(v); }
 
 const std::map<std::string, std::string>& c_functions() {
   static const std::map<std::string, std::string> f{

@@ -16,6 +16,9 @@
 
 namespace mechgen {
 
+// Shortest text of a double that reads back to the same double, with a '.' or an exponent.
+std::string c_literal(double v);
+
 enum class Op { number, leaf, add, mul, pow, sin, cos, call };
 
 struct Node {

@@ -53,15 +53,6 @@ std::string int_list(const std::vector<int>& v) {
   return s;
 }
 
-std::string default_literal(const GiNaC::numeric& v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v.to_double();
-  std::string t = s.str();
-  if (t.find_first_of(".en") == std::string::npos) t += ".0";
-  return t;
-}
-
 }  // namespace
 
 EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options) {
@@ -141,12 +132,20 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options)
     data p;
     p.set("index", std::to_string(i));
     p.set("field", d.parameters[i].name);
-    p.set("value", default_literal(d.parameters[i].default_value));
+    p.set("value", c_literal(d.parameters[i].default_value.to_double()));
     params << p;
   }
   ctx.set("parameter_names", quoted_list(names));
   ctx.set("parameters", params);
   ctx.set("point_names", quoted_list(m.point_names));
+  ctx.set("constraint_names", quoted_list(m.constraint_names));
+  std::string guess;
+  for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+    auto it = d.assembly.find(m.coordinates[i]->name);
+    const double value = it == d.assembly.end() ? 0.0 : GiNaC::ex_to<GiNaC::numeric>(it->second.value.evalf()).to_double();
+    guess += (i ? ", " : "") + c_literal(value);
+  }
+  ctx.set("assembly_guess", guess);
 
   data functions{data::type::list};
   for (const KernelSpec& s : specs) {

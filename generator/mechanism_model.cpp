@@ -59,9 +59,16 @@ MechanismModel derive_mechanism(const Description& d) {
         throw DescriptionError(c.mark, "coupling names unknown point '" + *name + "'");
     const matrix& ra = point_position.at(c.point_a);
     const matrix& rb = point_position.at(c.point_b);
-    for (unsigned k = 0; k < m.dimensions; ++k) phi.push_back(ra(k, 0) - rb(k, 0));
+    for (unsigned k = 0; k < m.dimensions; ++k) {
+      phi.push_back(ra(k, 0) - rb(k, 0));
+      m.constraint_names.push_back(c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")");
+    }
   }
-  for (const Expr& e : d.constraints) phi.push_back(e.value);
+  for (std::size_t k = 0; k < d.constraints.size(); ++k) {
+    phi.push_back(d.constraints[k].value);
+    m.constraint_names.push_back("constraint " + std::to_string(k + 1) + " (line " +
+                                 std::to_string(d.constraints[k].mark.line) + ")");
+  }
   const unsigned nc = static_cast<unsigned>(phi.size());
   if (ni + nc != nq) {
     throw DescriptionError(d.mark, "the independent coordinates (" + std::to_string(ni) +

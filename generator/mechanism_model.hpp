@@ -21,6 +21,7 @@ struct MechanismModel {
   std::vector<int> independent;                // indices into q of q#
   std::vector<int> actuator_coordinate;        // index into q per actuator
   std::vector<std::string> point_names;        // "tip", or "leg1.tip" when subsystems share names
+  std::vector<std::string> constraint_names;   // "leg1.tip = effector.P (x)", "constraint 1 (line 30)"
 
   // M q'' + v + g = E u;  phi = 0, A q'' + b = 0;  q' = C q#', q'' = C q#'' + D
   GiNaC::matrix M, v, g;

@@ -35,6 +35,9 @@ class Model {
   std::span<const int> actuator_coordinates() const noexcept { return actuator_coordinates_; }
   std::span<const std::string_view> parameter_names() const noexcept { return parameter_names_; }
   std::span<const std::string_view> point_names() const noexcept { return point_names_; }
+  // The description's assembly guess, one value per coordinate (closed chains start Newton here).
+  std::span<const double> assembly_guess() const noexcept { return assembly_guess_; }
+  std::span<const std::string_view> constraint_names() const noexcept { return constraint_names_; }
 
   // Parameters by index in parameter_names(); std::out_of_range on a bad index.
   virtual double parameter(int index) const = 0;
@@ -70,13 +73,16 @@ class Model {
     std::span<const int> actuator_coordinates;
     std::span<const std::string_view> parameter_names;
     std::span<const std::string_view> point_names;
+    std::span<const double> assembly_guess;
+    std::span<const std::string_view> constraint_names;
   };
 
   explicit Model(const Description& d)
       : name_(d.name), n_constraints_(d.n_constraints), n_dimensions_(d.n_dimensions),
         coordinate_names_(d.coordinate_names), independent_indices_(d.independent_indices),
         actuator_names_(d.actuator_names), actuator_coordinates_(d.actuator_coordinates),
-        parameter_names_(d.parameter_names), point_names_(d.point_names) {}
+        parameter_names_(d.parameter_names), point_names_(d.point_names),
+        assembly_guess_(d.assembly_guess), constraint_names_(d.constraint_names) {}
 
   void check_parameter_index(int index) const {
     if (index < 0 || index >= n_parameters())
@@ -94,6 +100,8 @@ class Model {
   std::span<const int> actuator_coordinates_;
   std::span<const std::string_view> parameter_names_;
   std::span<const std::string_view> point_names_;
+  std::span<const double> assembly_guess_;
+  std::span<const std::string_view> constraint_names_;
 };
 
 // Position of `name` in `names`, or -1: how the CLI and tests address coordinates, actuators and
@@ -113,7 +121,8 @@ class GeneratedModel final : public Model {
   explicit GeneratedModel(const Params& params = Params{})
       : Model(Description{K::mechanism_name, K::n_constraints, K::n_dimensions, K::coordinate_names,
                           K::independent_indices, K::actuator_names, K::actuator_coordinates,
-                          K::parameter_names, K::point_names}),
+                          K::parameter_names, K::point_names, K::assembly_guess,
+                          K::constraint_names}),
         params_(params) {}
 
   // Typed access, for code that knows which mechanism it holds.

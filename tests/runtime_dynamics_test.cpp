@@ -133,6 +133,8 @@ struct CircleKernels {
   static constexpr std::array<int, 1> actuator_coordinates{0};
   static constexpr std::array<std::string_view, 3> parameter_names{"m", "g", "R"};
   static constexpr std::array<std::string_view, 0> point_names{};
+  static constexpr std::array<double, 2> assembly_guess{1.0, 0.0};
+  static constexpr std::array<std::string_view, 1> constraint_names{"on the circle"};
   static double get_parameter(const Params& P, int i) noexcept { return i == 0 ? P.m : i == 1 ? P.g : P.R; }
   static void set_parameter(Params& P, int i, double value) noexcept {
     (i == 0 ? P.m : i == 1 ? P.g : P.R) = value;
