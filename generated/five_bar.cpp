@@ -200,38 +200,38 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   const double t2 = std::sin(q[3]);
   const double t3 = std::cos(q[3]);
   const double t4 = std::cos(q[2]);
-  phi[0] = -(t0 + q[0] + (t1*t2 - t3*t4)*P.l2 - P.l1*t4);
-  phi[1] = -(q[1] - P.l2*(t3*t1 + t4*t2) - P.l1*t1);
+  phi[0] = t0 + q[0] + (t1*t2 - t3*t4)*P.l2 - P.l1*t4;
+  phi[1] = q[1] - P.l2*(t3*t1 + t4*t2) - P.l1*t1;
   const double t5 = std::sin(q[4]);
   const double t6 = std::sin(q[5]);
   const double t7 = std::cos(q[4]);
   const double t8 = std::cos(q[5]);
-  phi[2] = t0 - q[0] + P.l2*(-t5*t6 + t7*t8) + P.l1*t7;
-  phi[3] = -(-P.l2*(t5*t8 + t7*t6) + q[1] - P.l1*t5);
+  phi[2] = -(t0 - q[0] + P.l2*(-t5*t6 + t7*t8) + P.l1*t7);
+  phi[3] = -P.l2*(t5*t8 + t7*t6) + q[1] - P.l1*t5;
 }
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
 void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
-  A[0] = -1.0;
+  A[0] = 1.0;
   A[1] = 0.0;
   const double t0 = std::cos(q[3]);
   const double t1 = std::sin(q[2]);
   const double t2 = std::cos(q[2]);
   const double t3 = std::sin(q[3]);
-  const double t4 = t0*t1 + t2*t3;
-  A[2] = -(P.l2*t4 + P.l1*t1);
-  A[3] = -P.l2*t4;
+  const double t4 = P.l2*(t0*t1 + t2*t3);
+  A[2] = t4 + P.l1*t1;
+  A[3] = t4;
   A[4] = 0.0;
   A[5] = 0.0;
   A[6] = 0.0;
-  A[7] = -1.0;
-  const double t5 = -(t1*t3 - t0*t2)*P.l2;
-  A[8] = P.l1*t2 + t5;
-  A[9] = t5;
+  A[7] = 1.0;
+  const double t5 = t1*t3 - t0*t2;
+  A[8] = -(P.l1*t2 - t5*P.l2);
+  A[9] = t5*P.l2;
   A[10] = 0.0;
   A[11] = 0.0;
-  A[12] = -1.0;
+  A[12] = 1.0;
   A[13] = 0.0;
   A[14] = 0.0;
   A[15] = 0.0;
@@ -239,16 +239,16 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t7 = std::cos(q[5]);
   const double t8 = std::cos(q[4]);
   const double t9 = std::sin(q[5]);
-  const double t10 = t6*t7 + t8*t9;
-  A[16] = -(P.l1*t6 + P.l2*t10);
-  A[17] = -P.l2*t10;
+  const double t10 = P.l2*(t6*t7 + t8*t9);
+  A[16] = P.l1*t6 + t10;
+  A[17] = t10;
   A[18] = 0.0;
-  A[19] = -1.0;
+  A[19] = 1.0;
   A[20] = 0.0;
   A[21] = 0.0;
-  const double t11 = P.l2*(-t6*t9 + t8*t7);
-  A[22] = t11 + P.l1*t8;
-  A[23] = t11;
+  const double t11 = -t6*t9 + t8*t7;
+  A[22] = -(P.l2*t11 + P.l1*t8);
+  A[23] = -P.l2*t11;
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
@@ -261,9 +261,9 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t4 = t0*t1 - t2*t3;
   const double t5 = qd[3]*qd[3];
   const double t6 = qd[2]*qd[2];
-  b[0] = t4*P.l2*t5 + 2.0*t4*P.l2*qd[2]*qd[3] + t4*P.l2*t6 - P.l1*t3*t6;
+  b[0] = -(t4*P.l2*t5 + 2.0*t4*P.l2*qd[2]*qd[3] + t4*P.l2*t6 - P.l1*t3*t6);
   const double t7 = t2*t0 + t3*t1;
-  b[1] = -(P.l2*t7*t6 + P.l1*t0*t6 + P.l2*t7*t5 + 2.0*P.l2*qd[2]*t7*qd[3]);
+  b[1] = P.l2*t7*t6 + P.l1*t0*t6 + P.l2*t7*t5 + 2.0*P.l2*qd[2]*t7*qd[3];
   const double t8 = qd[4]*qd[4];
   const double t9 = std::sin(q[4]);
   const double t10 = std::sin(q[5]);
@@ -271,9 +271,9 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t12 = std::cos(q[5]);
   const double t13 = -t9*t10 + t11*t12;
   const double t14 = qd[5]*qd[5];
-  b[2] = -(P.l2*t8*t13 + P.l1*t11*t8 + P.l2*t14*t13 + 2.0*P.l2*qd[5]*t13*qd[4]);
+  b[2] = P.l2*t8*t13 + P.l1*t11*t8 + P.l2*t14*t13 + 2.0*P.l2*qd[5]*t13*qd[4];
   const double t15 = t9*t12 + t11*t10;
-  b[3] = -(2.0*P.l2*t15*qd[5]*qd[4] + P.l1*t9*t8 + P.l2*t15*t8 + P.l2*t15*t14);
+  b[3] = 2.0*P.l2*t15*qd[5]*qd[4] + P.l1*t9*t8 + P.l2*t15*t8 + P.l2*t15*t14;
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent

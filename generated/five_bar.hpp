@@ -33,7 +33,7 @@ inline constexpr std::array<int, n_actuators> actuator_coordinates{ 2, 4 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1", "l2", "lg1", "lg2", "m1", "m2", "Jz1", "Jz2", "mP", "d", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "P", "leg1.tip", "leg2.tip" };
 // What each row of phi, A and b says, for messages.
-inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "leg1.tip = effector.P (x)", "leg1.tip = effector.P (y)", "leg2.tip = effector.P (x)", "leg2.tip = effector.P (y)" };
+inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "effector.P = leg1.tip (x)", "effector.P = leg1.tip (y)", "effector.P = leg2.tip (x)", "effector.P = leg2.tip (y)" };
 // The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
 // starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
 inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.3, 2.135, -1.772, 1.006, 1.772 };

@@ -32,9 +32,9 @@ subsystems:
     part: rr_arm
     coordinates: {th1: th21, th2: th22}
     base: {origin: [d/2, 0]}
-couplings:
-  - [leg1.tip, effector.P]
-  - [leg2.tip, effector.P]
+couplings:            # phi = P - tip: the seed's row signs, A = [[I, -J1, 0], [I, 0, -J2]]
+  - [effector.P, leg1.tip]
+  - [effector.P, leg2.tip]
 actuators: {tau1: th11, tau2: th21}
 independent: [x, y]
 assembly:            # elbows out, effector above the base line

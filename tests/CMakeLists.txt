@@ -48,6 +48,7 @@ endfunction()
 # The seed's equations, exactly, from the generator's derivation.
 mechgen_generator_test(exam_seed_rr)
 mechgen_generator_test(exam_seed_rr_masses)
+mechgen_generator_test(exam_seed_five_bar)
 
 # Every committed kernel equals a fresh generation (generated/ is never stale), and two
 # generations in separate processes are byte-identical.

@@ -1,0 +1,115 @@
+// exam_seed_five_bar — the five-bar's constraint matrices (the seed's 5R section as corrected
+// in ERRATA.md; METHOD.md §8) from the generator's coupling of two rr-arm instances and an
+// effector point, exactly.
+#include "load_description.hpp"
+#include "mechanism_model.hpp"
+#include "trig.hpp"
+
+#include <gtest/gtest.h>
+
+using GiNaC::ex;
+using GiNaC::lst;
+using GiNaC::matrix;
+using GiNaC::symbol;
+
+namespace {
+
+struct FiveBar {
+  mechgen::Description d = mechgen::load_description(MECHGEN_SOURCE_DIR "/mechanisms/five_bar.yaml");
+  mechgen::MechanismModel model = mechgen::derive_mechanism(d);
+  ex sym(const std::string& name) const { return d.symbols.at(name); }
+  std::vector<symbol> angles() const {
+    std::vector<symbol> a;
+    for (const auto* c : model.coordinates) a.push_back(c->symbol);
+    return a;
+  }
+  ex rate(const std::string& name) const {
+    for (const auto* c : model.coordinates)
+      if (c->name == name) return c->rate;
+    throw std::runtime_error("no coordinate " + name);
+  }
+  // Leg i's Jacobian J_i = d(tip)/d(q_i1, q_i2) (METHOD.md §8).
+  matrix J(int i) const {
+    const ex l1 = sym("l1"), l2 = sym("l2");
+    const ex a = sym("th" + std::to_string(i) + "1"), b = sym("th" + std::to_string(i) + "2");
+    return matrix(2, 2, lst{-(l1 * sin(a) + l2 * sin(a + b)), -l2 * sin(a + b),
+                            l1 * cos(a) + l2 * cos(a + b), l2 * cos(a + b)});
+  }
+  matrix J_inverse(int i) const {
+    const ex l1 = sym("l1"), l2 = sym("l2");
+    const ex a = sym("th" + std::to_string(i) + "1"), b = sym("th" + std::to_string(i) + "2");
+    const ex det = l1 * l2 * sin(b);
+    return matrix(2, 2, lst{l2 * cos(a + b) / det, l2 * sin(a + b) / det,
+                            -(l1 * cos(a) + l2 * cos(a + b)) / det, -(l1 * sin(a) + l2 * sin(a + b)) / det});
+  }
+};
+
+::testing::AssertionResult same(const matrix& actual, const matrix& expected, const std::vector<symbol>& angles) {
+  if (actual.rows() != expected.rows() || actual.cols() != expected.cols())
+    return ::testing::AssertionFailure() << "shape " << actual.rows() << "x" << actual.cols();
+  for (unsigned i = 0; i < actual.rows(); ++i)
+    for (unsigned j = 0; j < actual.cols(); ++j)
+      if (!mechgen::is_identically_zero(actual(i, j) - expected(i, j), angles))
+        return ::testing::AssertionFailure() << "entry (" << i << "," << j << "): " << actual(i, j)
+                                             << " != " << expected(i, j);
+  return ::testing::AssertionSuccess();
+}
+
+TEST(ExamSeedFiveBar, CoordinatesInTheSeedsOrder) {
+  FiveBar f;
+  std::vector<std::string> names;
+  for (const auto* c : f.model.coordinates) names.push_back(c->name);
+  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "th11", "th12", "th21", "th22"}));
+  EXPECT_EQ(f.model.independent, (std::vector<int>{0, 1}));
+}
+
+TEST(ExamSeedFiveBar, ConstraintJacobianAsCorrected) {
+  // ERRATA A, "5R, constraint Jacobian": A = [[I, -J1, 0], [I, 0, -J2]] (leg-2 rows as corrected).
+  FiveBar f;
+  const matrix J1 = f.J(1), J2 = f.J(2);
+  const matrix A(4, 6, lst{1, 0, -J1(0, 0), -J1(0, 1), 0, 0,
+                           0, 1, -J1(1, 0), -J1(1, 1), 0, 0,
+                           1, 0, 0, 0, -J2(0, 0), -J2(0, 1),
+                           0, 1, 0, 0, -J2(1, 0), -J2(1, 1)});
+  EXPECT_TRUE(same(f.model.A, A, f.angles()));
+}
+
+TEST(ExamSeedFiveBar, ConstraintBiasHasTheCorrectedSign) {
+  // ERRATA A, "5R, constraint right-hand side": A q'' = -b with b = A' q' (the seed prints +b).
+  FiveBar f;
+  const ex l1 = f.sym("l1"), l2 = f.sym("l2");
+  matrix b(4, 1);
+  for (int i = 1; i <= 2; ++i) {
+    const ex a = f.sym("th" + std::to_string(i) + "1"), c = f.sym("th" + std::to_string(i) + "2");
+    const ex da = f.rate("th" + std::to_string(i) + "1"), dc = f.rate("th" + std::to_string(i) + "2");
+    b(2 * (i - 1), 0) = l1 * cos(a) * da * da + l2 * cos(a + c) * (da + dc) * (da + dc);
+    b(2 * (i - 1) + 1, 0) = l1 * sin(a) * da * da + l2 * sin(a + c) * (da + dc) * (da + dc);
+  }
+  EXPECT_TRUE(same(f.model.b, b, f.angles()));
+  matrix printed(4, 1);  // the seed's sign: A q'' = +b
+  for (unsigned i = 0; i < 4; ++i) printed(i, 0) = -b(i, 0);
+  EXPECT_FALSE(same(f.model.b, printed, f.angles()));
+}
+
+TEST(ExamSeedFiveBar, ComplementHasTheInverseJacobianStructure) {
+  // METHOD.md §8: C = [I; J1^-1; J2^-1], with the first row of J1^-1 as corrected in ERRATA.
+  FiveBar f;
+  const matrix J1i = f.J_inverse(1), J2i = f.J_inverse(2);
+  const matrix C(6, 2, lst{1, 0, 0, 1, J1i(0, 0), J1i(0, 1), J1i(1, 0), J1i(1, 1),
+                           J2i(0, 0), J2i(0, 1), J2i(1, 0), J2i(1, 1)});
+  EXPECT_TRUE(same(f.model.C, C, f.angles()));
+  EXPECT_TRUE(same(f.model.A.mul(f.model.C), matrix(4, 2), f.angles()));
+  // D = [0; J1^-1 b1; J2^-1 b2] (q'' = C q#'' + D).
+  const matrix b1(2, 1, lst{f.model.b(0, 0), f.model.b(1, 0)}), b2(2, 1, lst{f.model.b(2, 0), f.model.b(3, 0)});
+  const matrix D1 = J1i.mul(b1), D2 = J2i.mul(b2);
+  EXPECT_TRUE(same(f.model.D, matrix(6, 1, lst{0, 0, D1(0, 0), D1(1, 0), D2(0, 0), D2(1, 0)}), f.angles()));
+}
+
+TEST(ExamSeedFiveBar, ActuationIsTheActuatedRowsOfC) {
+  // Q = C^T E with E picking th11 and th21: Q = [[C31, C51], [C32, C52]] (METHOD.md §8).
+  FiveBar f;
+  const matrix& C = f.model.C;
+  EXPECT_TRUE(same(f.model.Q, matrix(2, 2, lst{C(2, 0), C(4, 0), C(2, 1), C(4, 1)}), f.angles()));
+}
+
+}  // namespace
