@@ -1,11 +1,23 @@
-// assembly.hpp — closing the loops: positions and rates that satisfy the constraints.
+// assembly.hpp — closing the loops: positions, rates and accelerations that satisfy the
+// constraints phi(q) = 0, A q' = 0, A q'' + b = 0 (METHOD.md §6.3; position level not in the seed).
 //
-// Position (METHOD.md §6.3, not in the seed): Newton's method on phi(q) = 0 over the free
-// coordinates, the caller's fixed ones held:
-//   A_free(q) dq_free = -phi(q),   q_free += dq_free,   until max |phi| <= tolerance.
-// Rates: A q' = 0 solved for the free rates, A_free q'_free = -A_fixed q'_fixed.
-// A fixed set determines the posture when it leaves exactly n_constraints free coordinates and
-// A_free is nonsingular there; anything else is reported, never guessed.
+// The caller holds some coordinates ("fixed"); the others ("free") are solved for.
+//   * exactly n_constraints free: the square case.
+//       positions:      Newton's method, A_free(q) dq_free = -phi(q), q_free += dq_free, from the
+//                       q given (the model's assembly_guess with the fixed values put in);
+//       rates:          A_free q'_free = -A_fixed q'_fixed;
+//       accelerations:  A_free q''_free = -(b + A_fixed q''_fixed).
+//     Converged when max |phi| <= tolerance and the next Newton step is negligible; a root where
+//     Newton only converges linearly (the step stays large) is a singular posture.
+//   * more than n_constraints free: the fixed set does not determine them — reported.
+//   * fewer free (over-determined): some fixed coordinates are released until the square case is
+//     nonsingular, it is solved, the fixed values are put back and the constraints are checked
+//     against `consistency` (positions: absolute; rates, accelerations: relative to the largest
+//     entry). All fixed (none free) is the plain check.
+// A singular A_free (relative LU pivot below 1e-12) is reported, never guessed around.
+//
+// Every function here is allocation-free on its success path (the workspace holds every buffer);
+// only the failure reasons build strings.
 #pragma once
 
 #include "runtime/dynamics.hpp"
@@ -16,34 +28,58 @@
 
 #include <span>
 #include <string>
+#include <vector>
 
 namespace mechgen::runtime {
 
 struct AssemblyWorkspace {
   explicit AssemblyWorkspace(const Model& model);
   RowMatrix A;             // n_constraints x n_coordinates
-  Eigen::VectorXd phi;     // n_constraints
+  Eigen::VectorXd phi;     // n_constraints: phi, or the rate / acceleration residual
+  Eigen::VectorXd bias;    // n_constraints: b(q, q')
   Eigen::MatrixXd A_free;  // n_constraints x n_constraints
-  Eigen::VectorXd step;
+  Eigen::VectorXd rhs;     // n_constraints
+  Eigen::VectorXd step;    // n_constraints
+  Eigen::VectorXd start;   // n_coordinates: the caller's values, kept while trying
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  std::vector<int> free;   // indices of the free coordinates (capacity n_coordinates)
+  std::vector<int> free;      // indices of the free coordinates (capacity n_coordinates)
+  std::vector<int> held;      // indices of the fixed ones (capacity n_coordinates)
+  std::vector<int> released;  // positions in `held` released in the over-determined case
+};
+
+enum class AssemblyStatus {
+  ok,
+  underdetermined,  // more free coordinates than constraints
+  inconsistent,     // over-determined and the fixed values violate a constraint
+  singular,         // A_free singular at the solution (or at every start tried)
+  not_converged,    // Newton's method did not converge
+  not_finite,       // the constraints are not finite
 };
 
 struct AssemblyResult {
   bool ok = false;
-  int iterations = 0;
-  double residual = 0;     // max |phi| at the returned q
-  int worst_constraint = -1;
+  AssemblyStatus status = AssemblyStatus::not_converged;
+  int iterations = 0;      // Newton iterations (positions only)
+  double residual = 0;     // max |phi| (or |A q' |, |A q'' + b|) at the returned values
+  int worst_constraint = -1;  // the row of that maximum (-1 without constraints)
   std::string reason;      // why not ok (empty when ok)
 };
 
 // Solves phi(q) = 0 for the coordinates whose `fixed` entry is false, starting from q.
 AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
-                        std::span<const bool> fixed, double tolerance = 1e-13, int max_iterations = 50);
+                        std::span<const bool> fixed, double tolerance = 1e-13, int max_iterations = 50,
+                        double consistency = 1e-9);
 
 // Completes q' at a consistent q: the free rates from the fixed ones (A q' = 0).
 AssemblyResult complete_rates(const Model& model, AssemblyWorkspace& ws,
                               const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::VectorXd> qd,
-                              std::span<const bool> fixed);
+                              std::span<const bool> fixed, double consistency = 1e-9);
+
+// Completes q'' at a consistent (q, q'): the free accelerations from the fixed ones (A q'' + b = 0).
+AssemblyResult complete_accelerations(const Model& model, AssemblyWorkspace& ws,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q,
+                                      const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                      Eigen::Ref<Eigen::VectorXd> qdd, std::span<const bool> fixed,
+                                      double consistency = 1e-9);
 
 }  // namespace mechgen::runtime

@@ -156,3 +156,61 @@ bool inverse_dynamics(const Model& model, Workspace& ws, const Eigen::Ref<const 
 }
 
 }  // namespace mechgen::runtime
+
+namespace mechgen::runtime {
+
+StackedWorkspace::StackedWorkspace(const Model& model)
+    : M(model.n_coordinates(), model.n_coordinates()),
+      v(model.n_coordinates()),
+      g(model.n_coordinates()),
+      A(model.n_constraints(), model.n_coordinates()),
+      b(model.n_constraints()),
+      C(model.n_coordinates(), model.n_independent()),
+      Q(model.n_independent(), model.n_actuators()),
+      K(model.n_coordinates(), model.n_coordinates()),
+      rhs(model.n_coordinates()),
+      K_lu(model.n_coordinates()) {
+  if (model.n_independent() + model.n_constraints() != model.n_coordinates())
+    throw std::invalid_argument("StackedWorkspace: " + std::string(model.name()) + " has " +
+                                std::to_string(model.n_independent()) + " independent coordinates and " +
+                                std::to_string(model.n_constraints()) + " constraints for " +
+                                std::to_string(model.n_coordinates()) +
+                                " coordinates: [C^T M; A] is not square");
+}
+
+bool forward_dynamics_stacked(const Model& model, StackedWorkspace& ws,
+                              const Eigen::Ref<const Eigen::VectorXd>& q,
+                              const Eigen::Ref<const Eigen::VectorXd>& qd,
+                              const Eigen::Ref<const Eigen::VectorXd>& u, Eigen::Ref<Eigen::VectorXd> qdd) {
+  constexpr const char* function = "forward_dynamics_stacked";
+  if (ws.M.rows() != model.n_coordinates() || ws.A.rows() != model.n_constraints() ||
+      ws.Q.cols() != model.n_actuators())
+    throw std::invalid_argument(std::string(function) + ": workspace was built for another model");
+  check_size(function, "q", q.size(), model.n_coordinates());
+  check_size(function, "qd", qd.size(), model.n_coordinates());
+  check_size(function, "u", u.size(), model.n_actuators());
+  check_size(function, "qdd", qdd.size(), model.n_coordinates());
+
+  const Eigen::Index ni = model.n_independent();
+  const Eigen::Index nc = model.n_constraints();
+  model.model(q.data(), qd.data(), ws.M.data(), ws.v.data(), ws.g.data());
+  model.complement(q.data(), ws.C.data());
+  model.actuation(q.data(), ws.Q.data());
+  model.constraint_jacobian(q.data(), ws.A.data());
+  model.constraint_bias(q.data(), qd.data(), ws.b.data());
+
+  // lazyProduct: coefficient-wise, never a GEMM with heap-allocated blocking.
+  ws.K.topRows(ni) = ws.C.transpose().lazyProduct(ws.M);
+  ws.K.bottomRows(nc) = ws.A;
+  ws.rhs.head(ni).noalias() = ws.Q * u;
+  ws.rhs.head(ni).noalias() -= ws.C.transpose() * ws.v;
+  ws.rhs.head(ni).noalias() -= ws.C.transpose() * ws.g;
+  ws.rhs.tail(nc) = -ws.b;
+
+  ws.K_lu.compute(ws.K);
+  if (!lu_is_invertible(ws.K_lu)) return false;
+  qdd = ws.K_lu.solve(ws.rhs);
+  return true;
+}
+
+}  // namespace mechgen::runtime

@@ -12,6 +12,12 @@
 //                                        otherwise in the least-squares sense, minimum-norm when
 //                                        actuation is redundant (complete orthogonal decomposition).
 //
+// forward_dynamics_stacked: the same q'' from the joint-space stacked system (METHOD.md §4, §6.3)
+//                                        [C^T M; A] q'' = [Q u - C^T (v + g); -b],  Q = C^T E,
+//                                        one n_coordinates-square LU solve (needs
+//                                        n_independent + n_constraints = n_coordinates). The
+//                                        seed's form; equal to the reduced one on the motion.
+//
 // For a serial mechanism C = I, D = 0 and Q = I; nothing here assumes it. q and q' always hold
 // every coordinate (for closed chains they must satisfy the constraints: see assembly).
 //
@@ -60,6 +66,33 @@ struct Workspace {
                                     const Eigen::Ref<const Eigen::VectorXd>& qd,
                                     const Eigen::Ref<const Eigen::VectorXd>& u,
                                     Eigen::Ref<Eigen::VectorXd> qdd);
+
+// Buffers of forward_dynamics_stacked, sized once for a model. Throws std::invalid_argument when
+// the model's stacked matrix cannot be square (n_independent + n_constraints != n_coordinates).
+struct StackedWorkspace {
+  explicit StackedWorkspace(const Model& model);
+
+  // Filled by forward_dynamics_stacked: the joint-space model at the last state it saw.
+  RowMatrix M;                    // M  (n_coordinates x n_coordinates)
+  Eigen::VectorXd v;              // v  (n_coordinates)
+  Eigen::VectorXd g;              // g  (n_coordinates)
+  RowMatrix A;                    // A  (n_constraints x n_coordinates)
+  Eigen::VectorXd b;              // b  (n_constraints)
+  RowMatrix C;                    // C  (n_coordinates x n_independent)
+  RowMatrix Q;                    // Q = C^T E (n_independent x n_actuators)
+  Eigen::MatrixXd K;              // [C^T M; A]  (n_coordinates x n_coordinates)
+  Eigen::VectorXd rhs;            // [Q u - C^T (v + g); -b]  (n_coordinates)
+  Eigen::PartialPivLU<Eigen::MatrixXd> K_lu;
+};
+
+// q'' (every coordinate) from (q, q', u) through the stacked system. Returns false, leaving qdd
+// unspecified, when [C^T M; A] is singular at q (M# not invertible, or A rank-deficient).
+// Throws std::invalid_argument when a size does not match the model.
+[[nodiscard]] bool forward_dynamics_stacked(const Model& model, StackedWorkspace& ws,
+                                            const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                            const Eigen::Ref<const Eigen::VectorXd>& u,
+                                            Eigen::Ref<Eigen::VectorXd> qdd);
 
 // u (actuator efforts) from (q, q', q#''). Returns false, leaving u unspecified, when Q is square
 // and singular at q (an actuation singularity). Throws std::invalid_argument on a size mismatch.

@@ -3,8 +3,12 @@
 //   * check: M# symmetric positive definite at random states; forward then inverse dynamics
 //     gives back the efforts, also for non-square actuation and a constrained model (C, D not
 //     trivial);
-//   * the hot paths (forward_dynamics, inverse_dynamics) never touch the heap, under Eigen's
+//   * exam: the RR-with-counter-masses cases RRM-1..3 through the rr_masses kernels;
+//   * check: the stacked system [C^T M; A] q'' = [Q u - C^T (v + g); -b] gives the reduced
+//     form's q'' (five_bar, rr_masses, rr, circle) at random consistent states, 1e-12;
+//   * the hot paths (forward_dynamics, forward_dynamics_stacked, inverse_dynamics) never touch the heap, under Eigen's
 //     allocation guard (this file links mechgen_runtime_checked, where the guard is armed).
+#include "runtime/assembly.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
@@ -135,6 +139,9 @@ struct CircleKernels {
   static constexpr std::array<std::string_view, 0> point_names{};
   static constexpr std::array<double, 2> assembly_guess{1.0, 0.0};
   static constexpr std::array<std::string_view, 1> constraint_names{"on the circle"};
+  static constexpr std::array<std::string_view, 0> balance_unknowns{}, balance_closed_forms{}, balance_fixed_by{};
+  static constexpr int mass_matrix_constant = -1, velocity_terms_vanish = -1;
+  static void balance(Params&) noexcept {}
   static double get_parameter(const Params& P, int i) noexcept { return i == 0 ? P.m : i == 1 ? P.g : P.R; }
   static void set_parameter(Params& P, int i, double value) noexcept {
     (i == 0 ? P.m : i == 1 ? P.g : P.R) = value;
@@ -430,6 +437,174 @@ TEST(NoMalloc, ForwardAndInverseDynamicsDoNotAllocate) {
     Eigen::internal::set_is_malloc_allowed(true);
     EXPECT_TRUE(forward_ok) << model->name();
     EXPECT_TRUE(inverse_ok) << model->name();
+  }
+}
+
+// ---- exam: CASES.md RRM-1..3 (rr_masses, counter-masses at L1 = -0.15, L2 = -0.05) -----------
+
+// A consistent posture from the independent coordinates: the dependent ones by assembly (Newton
+// from `guess`), the rates through C (q' = C q#').
+struct ConsistentState {
+  VectorXd q, qd;
+};
+
+ConsistentState consistent_state(const Model& model, VectorXd guess, const VectorXd& q_independent,
+                                 const VectorXd& qd_independent) {
+  const auto n = static_cast<std::size_t>(model.n_coordinates());
+  const auto fixed = std::make_unique<bool[]>(n);  // all false
+  for (int k = 0; k < model.n_independent(); ++k) {
+    guess(model.independent_indices()[k]) = q_independent(k);
+    fixed[static_cast<std::size_t>(model.independent_indices()[k])] = true;
+  }
+  mechgen::runtime::AssemblyWorkspace aws(model);
+  const auto r = mechgen::runtime::assemble(model, aws, guess, std::span<const bool>(fixed.get(), n));
+  if (!r.ok) throw std::runtime_error("assembly failed: " + r.reason);
+  RowMatrix C(model.n_coordinates(), model.n_independent());
+  model.complement(guess.data(), C.data());
+  return {guess, C * qd_independent};
+}
+
+TEST(ExamSeedRRMasses, ReducedModelAndTorquesMatchCases) {
+  auto model = mechgen::runtime::make_model("rr_masses");
+  for (const auto& [name, value] : cases()["parameters"].items()) {
+    const int i = mechgen::runtime::index_of(model->parameter_names(), name);
+    if (i >= 0) model->set_parameter(i, std::stod(value.get<std::string>()));
+  }
+  const auto& rrm = cases()["cases"]["RR_masses_unbalanced"];
+  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "L1"), rrm["L1"].get<double>());
+  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "L2"), rrm["L2"].get<double>());
+  ASSERT_EQ(model->n_independent(), 2);
+  ASSERT_EQ(model->independent_indices()[0], 0);  // q# = [th1, th2]
+  ASSERT_EQ(model->independent_indices()[1], 1);
+  Workspace ws(*model);
+  ASSERT_EQ(rrm["states"].size(), 3u);
+  for (std::size_t k = 0; k < rrm["states"].size(); ++k) {
+    const auto& c = rrm["states"][k];
+    const std::string name = "RRM-" + std::to_string(k + 1) + " ";
+    const VectorXd theta = to_vector(c["theta"]), dtheta = to_vector(c["dtheta"]), ddtheta = to_vector(c["ddtheta"]);
+    // Counter-mass positions by assembly from th1, th2 (the constraints are linear in them).
+    const ConsistentState s = consistent_state(*model, VectorXd::Zero(6), theta, dtheta);
+
+    RowMatrix Mr(2, 2);
+    VectorXd vr(2), gr(2);
+    model->reduced_model(s.q.data(), s.qd.data(), Mr.data(), vr.data(), gr.data());
+    expect_matches_case(Eigen::Map<const VectorXd>(Mr.data(), 4), to_vector(c["Mh"]), name + "M#");
+    expect_matches_case(vr, to_vector(c["vh"]), name + "v#");
+    expect_matches_case(gr, to_vector(c["gh"]), name + "g#");
+
+    VectorXd tau(2);
+    ASSERT_TRUE(mechgen::runtime::inverse_dynamics(*model, ws, s.q, s.qd, ddtheta, tau)) << name;
+    expect_matches_case(tau, to_vector(c["tau"]), name + "tau");
+
+    // The counter-mass velocities are the seed's p9 entries 6..9 (xdot_M1, ydot_M1, xdot_M2, ydot_M2).
+    expect_matches_case(s.qd.tail(4), to_vector(c["p9"]).tail(4), name + "counter-mass rates");
+  }
+}
+
+// ---- check: the stacked system agrees with the reduced form ---------------------------------
+
+// Five-bar posture by inverse kinematics (METHOD.md §8, leg 1 elbow out to the left, q12 < 0;
+// leg 2 to the right, q22 > 0): the assembly guess, which assembly then polishes.
+VectorXd five_bar_guess(const Model& model, double x, double y) {
+  const auto p = [&](std::string_view n) { return model.parameter(mechgen::runtime::index_of(model.parameter_names(), n)); };
+  const double l1 = p("l1"), l2 = p("l2"), d = p("d");
+  VectorXd q(6);
+  q << x, y, 0, 0, 0, 0;
+  const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
+  for (int i = 0; i < 2; ++i) {
+    const double dx = x - base_x[i], dy = y;
+    const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
+    q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
+    q(3 + 2 * i) = q2;
+  }
+  return q;
+}
+
+// A random consistent state of a model with its coordinates' named structure.
+ConsistentState random_consistent_state(const Model& model, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3, 3);
+  const int ni = model.n_independent();
+  VectorXd qi(ni), qdi(ni);
+  if (model.name() == "five_bar") {
+    qi << std::uniform_real_distribution<double>(-0.08, 0.08)(rng), std::uniform_real_distribution<double>(0.22, 0.38)(rng);
+    qdi << std::uniform_real_distribution<double>(-0.5, 0.5)(rng), std::uniform_real_distribution<double>(-0.5, 0.5)(rng);
+    return consistent_state(model, five_bar_guess(model, qi(0), qi(1)), qi, qdi);
+  }
+  if (model.name() == "circle") {
+    const double R = model.parameter(2);
+    const double theta = std::uniform_real_distribution<double>(-M_PI + 0.3, -0.3)(rng);
+    qi << R * std::cos(theta);
+    qdi << rate(rng);
+    return consistent_state(model, (VectorXd(2) << R * std::cos(theta), R * std::sin(theta)).finished(), qi, qdi);
+  }
+  for (int k = 0; k < ni; ++k) qi(k) = angle(rng), qdi(k) = rate(rng);
+  return consistent_state(model, VectorXd::Zero(model.n_coordinates()), qi, qdi);
+}
+
+TEST(CheckRandomPostures, StackedSystemAgreesWithReducedForm) {
+  std::vector<std::unique_ptr<Model>> models;
+  for (std::string_view name : {"five_bar", "rr_masses", "rr"}) models.push_back(mechgen::runtime::make_model(name));
+  models.push_back(mechgen::runtime::make_model("five_bar"));  // with an effector mass
+  models.back()->set_parameter(mechgen::runtime::index_of(models.back()->parameter_names(), "mP"), 0.3);
+  models.push_back(std::make_unique<GeneratedModel<CircleKernels>>());
+  std::mt19937 rng(2024);
+  std::uniform_real_distribution<double> effort(-5, 5);
+  for (const auto& model : models) {
+    Workspace ws(*model);
+    mechgen::runtime::StackedWorkspace sws(*model);
+    VectorXd qdd(model->n_coordinates()), qdd_stacked(model->n_coordinates()), u(model->n_actuators()), phi;
+    RowMatrix A(model->n_constraints(), model->n_coordinates());
+    VectorXd b(model->n_constraints());
+    for (int trial = 0; trial < 50; ++trial) {
+      const ConsistentState s = random_consistent_state(*model, rng);
+      for (int k = 0; k < model->n_actuators(); ++k) u(k) = effort(rng);
+      ASSERT_TRUE(mechgen::runtime::forward_dynamics(*model, ws, s.q, s.qd, u, qdd)) << model->name();
+      ASSERT_TRUE(mechgen::runtime::forward_dynamics_stacked(*model, sws, s.q, s.qd, u, qdd_stacked)) << model->name();
+      expect_close(qdd_stacked, qdd, 1e-12, std::string(model->name()) + " stacked vs reduced q''");
+      // Both satisfy the acceleration constraint.
+      model->constraint_jacobian(s.q.data(), A.data());
+      model->constraint_bias(s.q.data(), s.qd.data(), b.data());
+      if (model->n_constraints() > 0) {
+        const double scale = (A.cwiseAbs() * qdd.cwiseAbs() + b.cwiseAbs()).maxCoeff();
+        EXPECT_LE((A * qdd + b).cwiseAbs().maxCoeff(), 1e-12 * scale) << model->name();
+        EXPECT_LE((A * qdd_stacked + b).cwiseAbs().maxCoeff(), 1e-12 * scale) << model->name();
+      }
+    }
+  }
+}
+
+// The circle with its constraint counted twice: 1 independent + 2 constraints for 2 coordinates.
+struct OverConstrainedCircleKernels : CircleKernels {
+  static constexpr int n_constraints = 2;
+  static constexpr std::array<std::string_view, 2> constraint_names{"on the circle", "again"};
+};
+
+TEST(Dynamics, StackedWorkspaceNeedsASquareSystem) {
+  // The acrobot keeps rr's shape (2 coordinates, 2 independent, no constraints): square.
+  EXPECT_NO_THROW(mechgen::runtime::StackedWorkspace(GeneratedModel<AcrobotKernels>()));
+  EXPECT_THROW(mechgen::runtime::StackedWorkspace(GeneratedModel<OverConstrainedCircleKernels>()), std::invalid_argument);
+  auto rr = mechgen::runtime::make_model("rr");
+  auto five_bar = mechgen::runtime::make_model("five_bar");
+  mechgen::runtime::StackedWorkspace sws(*rr);
+  VectorXd qdd(6);
+  EXPECT_THROW((void)mechgen::runtime::forward_dynamics_stacked(*five_bar, sws, VectorXd::Zero(6), VectorXd::Zero(6),
+                                                                VectorXd::Zero(2), qdd),
+               std::invalid_argument);
+}
+
+TEST(NoMalloc, StackedForwardDynamicsDoesNotAllocate) {
+  std::mt19937 rng(17);
+  for (std::string_view name : {"five_bar", "rr_masses", "rr"}) {
+    auto model = mechgen::runtime::make_model(name);
+    mechgen::runtime::StackedWorkspace sws(*model);
+    const ConsistentState s = random_consistent_state(*model, rng);
+    const VectorXd u = VectorXd::Ones(model->n_actuators());
+    VectorXd qdd(model->n_coordinates());
+    Eigen::internal::set_is_malloc_allowed(false);
+    bool ok = true;
+    for (int i = 0; i < 10; ++i) ok = ok && mechgen::runtime::forward_dynamics_stacked(*model, sws, s.q, s.qd, u, qdd);
+    Eigen::internal::set_is_malloc_allowed(true);
+    EXPECT_TRUE(ok) << name;
   }
 }
 
