@@ -30,7 +30,7 @@ add_subdirectory(generator)
 # them afresh into the build folder (again whenever the description, a template or the
 # generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
 # copy differs, and `cmake --build build --target regenerate` refreshes it.
-set(MECHGEN_MECHANISMS five_bar point_mass rr rr_masses)
+set(MECHGEN_MECHANISMS five_bar five_bar_balanced point_mass rr rr_balanced rr_masses)
 file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
 set(MECHGEN_BUILD_GENERATED ${CMAKE_BINARY_DIR}/generated)
 set(MECHGEN_GENERATED_SOURCES)
@@ -60,6 +60,7 @@ endforeach()
 add_dependencies(regenerate mechgen)
 
 add_subdirectory(runtime)
+add_subdirectory(bench)
 
 if(MECHGEN_BUILD_TESTS)
   enable_testing()

@@ -40,6 +40,12 @@ void set_parameter([[maybe_unused]] Params& P, int index, [[maybe_unused]] doubl
   }
 }
 
+// The balancing unknowns from the other parameters.
+// operations: none
+void balance([[maybe_unused]] Params& P) noexcept {
+
+}
+
 // M(q), n_coordinates x n_coordinates
 // operations: 15 add, 20 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {

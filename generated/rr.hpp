@@ -51,6 +51,19 @@ struct Params {
   double g = 9.81;
 };
 
+// Static balancing (METHOD.md §7). For a description with a balance: section the kernels are the
+// balanced model: the unknowns are functions of the other parameters, put in symbolically, and
+// balance() writes their values into Params (for display and for other models' use).
+inline constexpr int n_balance_unknowns = 0;
+inline constexpr std::array<std::string_view, n_balance_unknowns> balance_unknowns{  };
+inline constexpr std::array<std::string_view, n_balance_unknowns> balance_closed_forms{  };
+// How the free parameters of a family of balancing solutions were fixed.
+inline constexpr std::array<std::string_view, 0> balance_fixed_by{  };
+// After balancing: 1 yes, 0 no, -1 not decided symbolically (or not balanced).
+inline constexpr int mass_matrix_constant = -1;
+inline constexpr int velocity_terms_vanish = -1;
+void balance(Params& P) noexcept;
+
 // Parameter by index in parameter_names (not for hot paths).
 double get_parameter(const Params& P, int index) noexcept;
 void set_parameter(Params& P, int index, double value) noexcept;
@@ -105,6 +118,13 @@ struct Kernels {
   static constexpr const auto& point_names = rr::point_names;
   static constexpr const auto& assembly_guess = rr::assembly_guess;
   static constexpr const auto& constraint_names = rr::constraint_names;
+  static constexpr int n_balance_unknowns = rr::n_balance_unknowns;
+  static constexpr const auto& balance_unknowns = rr::balance_unknowns;
+  static constexpr const auto& balance_closed_forms = rr::balance_closed_forms;
+  static constexpr const auto& balance_fixed_by = rr::balance_fixed_by;
+  static constexpr int mass_matrix_constant = rr::mass_matrix_constant;
+  static constexpr int velocity_terms_vanish = rr::velocity_terms_vanish;
+  static void balance(Params& P) noexcept { rr::balance(P); }
   static double get_parameter(const Params& P, int index) noexcept { return rr::get_parameter(P, index); }
   static void set_parameter(Params& P, int index, double value) noexcept { rr::set_parameter(P, index, value); }
   static void mass_matrix(const Params& P, const double* q, double* M) noexcept { rr::mass_matrix(P, q, M); }

@@ -5,6 +5,7 @@ add_library(mechgen_core STATIC
   kinematics.cpp
   gibbs_appell.cpp
   mechanism_model.cpp
+  balancing.cpp
   trig.cpp
   cse.cpp
   emit.cpp

@@ -277,6 +277,16 @@ int ExpressionGraph::convert(const ex& e) {
 
 std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
     const std::vector<std::pair<std::string, int>>& outputs, OperationCounts& counts) const {
+  return emit(outputs, counts, true);
+}
+
+std::string ExpressionGraph::inline_text(int id) const {
+  OperationCounts ignored;
+  return emit({{"", id}}, ignored, false).back().rhs;
+}
+
+std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
+    const std::vector<std::pair<std::string, int>>& outputs, OperationCounts& counts, bool share) const {
   // Uses of each node within this function's code.
   std::map<int, int> uses;
   std::set<int> forced;  // always a temporary: calls (sin and cos of one angle pair up) and pow bases
@@ -294,7 +304,7 @@ std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
   std::map<int, std::string> temporary;
   auto is_temporary = [&](int id) {
     const Op op = node(id).op;
-    if (op == Op::number || op == Op::leaf) return false;
+    if (op == Op::number || op == Op::leaf || !share) return false;
     return uses[id] > 1 || forced.count(id) > 0;
   };
 

@@ -55,8 +55,12 @@ class ExpressionGraph {
   // in a deterministic order. Counts the operations of the code it returns.
   std::vector<Statement> emit(const std::vector<std::pair<std::string, int>>& outputs,
                               OperationCounts& counts) const;
+  // One expression as a single line of text, nothing shared (for messages and closed forms).
+  std::string inline_text(int id) const;
 
  private:
+  std::vector<Statement> emit(const std::vector<std::pair<std::string, int>>& outputs,
+                              OperationCounts& counts, bool share) const;
   int intern(Node n);
   int convert(const GiNaC::ex& e);
   int number(const GiNaC::numeric& v);

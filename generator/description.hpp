@@ -117,6 +117,15 @@ struct Coupling {
   Mark mark;
 };
 
+// Static balancing (METHOD.md §7): parameters to solve for so that gravity does no work in any
+// posture, and optional extra equations fixing the free parameters of a family of solutions.
+struct Balance {
+  std::vector<std::string> unknowns;  // parameter names, in the order given
+  std::vector<Mark> unknown_marks;
+  std::vector<Expr> fix;              // each expression = 0, in parameters
+  Mark mark;
+};
+
 struct Description {
   std::string file;
   std::string name;     // C identifier; the kernels' namespace
@@ -129,6 +138,7 @@ struct Description {
   std::vector<std::string> independent;  // coordinate names; default: all
   std::vector<Coupling> couplings;
   std::vector<Expr> constraints;         // free-form phi_j(q) = 0
+  std::optional<Balance> balance;
   // Assembly guess for closed chains: coordinate -> number (exact when rational, else
   // evaluated), with the parameters at their defaults. Coordinates not listed have no guess.
   std::map<std::string, Expr> assembly;

@@ -55,7 +55,7 @@ std::string int_list(const std::vector<int>& v) {
 
 }  // namespace
 
-EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options) {
+EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options, const BalanceSolution* balance) {
   const Description& d = *m.description;
 
   const std::vector<KernelSpec> specs = {
@@ -186,6 +186,40 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options)
     out.stats.push_back({s.name, counts});
   }
   ctx.set("functions", functions);
+
+  // Static balancing: the unknowns' closed forms, as text and as the body of balance(Params&).
+  std::vector<std::string> unknown_names, closed_forms, fixed_by;
+  data balance_body{data::type::list};
+  std::string balance_operations = "none";
+  auto tristate = [](const std::optional<bool>& b) { return std::string(!b ? "-1" : *b ? "1" : "0"); };
+  ctx.set("mass_matrix_constant", balance ? tristate(balance->mass_matrix_constant) : "-1");
+  ctx.set("velocity_terms_vanish", balance ? tristate(balance->velocity_terms_vanish) : "-1");
+  if (balance) {
+    ExpressionGraph plain;
+    for (const Parameter& p : d.parameters) plain.bind(p.symbol, p.name);
+    std::vector<std::pair<std::string, int>> targets;
+    for (std::size_t i = 0; i < balance->unknowns.size(); ++i) {
+      const std::string& name = balance->unknowns[i]->name;
+      unknown_names.push_back(name);
+      closed_forms.push_back(name + " = " + plain.inline_text(plain.add(balance->closed_forms[i])));
+      targets.emplace_back("P." + name, graph.add(balance->closed_forms[i]));
+    }
+    fixed_by = balance->fixed_by;
+    OperationCounts counts;
+    for (const auto& st : graph.emit(targets, counts)) {
+      data line;
+      line.set("line", st.lhs + " = " + st.rhs + ";");
+      balance_body << line;
+    }
+    balance_operations = counts.text();
+  }
+  ctx.set("n_balance_unknowns", std::to_string(unknown_names.size()));
+  ctx.set("balance_unknowns", quoted_list(unknown_names));
+  ctx.set("balance_closed_forms", quoted_list(closed_forms));
+  ctx.set("n_balance_fixed_by", std::to_string(fixed_by.size()));
+  ctx.set("balance_fixed_by", quoted_list(fixed_by));
+  ctx.set("balance_body", balance_body);
+  ctx.set("balance_operations", balance_operations);
 
   out.header = render(read_template(options.template_dir, "kernel.hpp.mustache"), ctx);
   out.source = render(read_template(options.template_dir, "kernel.cpp.mustache"), ctx);

@@ -2,6 +2,7 @@
 // templates in templates/. Deterministic: the same model gives the same bytes.
 #pragma once
 
+#include "balancing.hpp"
 #include "cse.hpp"
 #include "mechanism_model.hpp"
 
@@ -26,6 +27,9 @@ struct EmittedKernels {
   std::vector<FunctionStats> stats;
 };
 
-EmittedKernels emit_kernels(const MechanismModel& model, const EmitOptions& options);
+// `balance`: the solved balancing of a mechanism with a balance: section (model is then the
+// balanced model), or nullptr.
+EmittedKernels emit_kernels(const MechanismModel& model, const EmitOptions& options,
+                            const BalanceSolution* balance = nullptr);
 
 }  // namespace mechgen

@@ -357,6 +357,7 @@ class Reader {
   void read_couplings(const Entry& e);
   void read_constraints(const Entry& e, const ExpressionParser& parser);
   void read_assembly(const Entry& e, const ExpressionParser& parser);
+  void read_balance(const Entry& e, const ExpressionParser& parser);
 
   std::string file_;
   std::string source_;
@@ -494,7 +495,7 @@ Description Reader::read(const YAML::Node& root) {
   d_.mark = top;
   Fields f(*this, root, top, "the description",
            {"mechanism", "summary", "parameters", "gravity", "parts", "subsystems", "actuators",
-            "independent", "couplings", "constraints", "assembly"},
+            "independent", "couplings", "constraints", "assembly", "balance"},
            {"mechanism", "subsystems"});
 
   const Entry& mechanism = f.get("mechanism");
@@ -533,7 +534,8 @@ Description Reader::read(const YAML::Node& root) {
     if (instance) {
       sources[i].fields.emplace(
           *this, e.value, e.mark, owner,
-          std::vector<std::string>{"part", "coordinates", "parameters", "base", "points"},
+          std::vector<std::string>{"part", "coordinates", "parameters", "base", "points",
+                                   "masses"},
           std::vector<std::string>{"part"});
       read_instance_coordinates(e, sources[i], s);
     } else {
@@ -579,6 +581,7 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("couplings")) read_couplings(*e);
   if (const Entry* e = f.find("constraints")) read_constraints(*e, everywhere);
   if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
+  if (const Entry* e = f.find("balance")) read_balance(*e, everywhere);
   return std::move(d_);
 }
 
@@ -1059,8 +1062,9 @@ void Reader::read_instance(Source& src, Subsystem& s, const ExpressionParser& ev
     s.frames.insert(s.frames.begin(), std::move(base));
   }
 
-  // points: extra points of this instance, on the part's frames (or base, or ground).
-  if (f.find("points")) read_elements(f, s, own);
+  // points: and masses: extra points and point masses of this instance, on the part's frames
+  // (points also on base or ground).
+  if (f.find("points") || f.find("masses")) read_elements(f, s, own);
 }
 
 // ---- closed chains ------------------------------------------------------------------------
@@ -1143,6 +1147,79 @@ void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
     guess.value = rational ? value : GiNaC::ex(*v);
     d_.assembly[entry.key] = std::move(guess);
   }
+}
+
+// balance: [P, ...] or {unknowns: [P, ...], fix: [expr, ...]}.
+void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
+  const std::string shape =
+      "a list of parameters [L1, L2] or a map {unknowns: [L1, L2], fix: [...]}";
+  const YAML::Node& value = e.value;
+  if (!value.IsNull() && !value.IsSequence() && !value.IsMap())
+    fail(mark(value, e.mark), "balance must be " + shape + ", got " + kind_of(value));
+  Balance b;
+  b.mark = e.mark;
+  const Entry* unknowns = &e;
+  std::optional<Fields> k;
+  if (value.IsMap()) {
+    k.emplace(*this, value, e.mark, "balance", std::vector<std::string>{"unknowns", "fix"},
+              std::vector<std::string>{"unknowns"});
+    unknowns = &k->get("unknowns");
+  }
+  const YAML::Node& list = unknowns->value;
+  const std::string what = unknowns == &e ? "balance" : "the unknowns of balance";
+  if (!list.IsNull() && !list.IsSequence())
+    fail(mark(list, unknowns->mark), what + " must be a list of parameters, got " + kind_of(list));
+  if (list.IsNull() || list.size() == 0)
+    fail(unknowns->mark, what + " must list at least one parameter to solve for");
+  std::set<std::string> unknown_names;
+  for (const auto& item : list) {
+    Mark m = mark(item, unknowns->mark);
+    std::string name = scalar(item, m, "a balance unknown");
+    auto p = std::find_if(d_.parameters.begin(), d_.parameters.end(),
+                          [&](const Parameter& x) { return x.name == name; });
+    if (p == d_.parameters.end()) {
+      auto declared = symbols_.find(name);
+      if (declared != symbols_.end())
+        fail(m, "balance unknown '" + name + "' is a " + declared->second.kind +
+                    ", not a parameter; balance solves for parameters");
+      std::string best;
+      std::size_t best_distance = 3;
+      for (const auto& x : d_.parameters) {
+        auto dist = edit_distance(name, x.name);
+        if (dist < best_distance && dist < x.name.size()) best = x.name, best_distance = dist;
+      }
+      fail(m, "balance unknown '" + name + "' is not a parameter" +
+                  (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+    }
+    for (std::size_t i = 0; i < b.unknowns.size(); ++i)
+      if (b.unknowns[i] == name)
+        fail(m, "parameter '" + name + "' is listed twice in balance (first at " +
+                    at(b.unknown_marks[i]) + ")");
+    b.unknowns.push_back(name);
+    b.unknown_marks.push_back(m);
+    unknown_names.insert(name);
+  }
+  if (const Entry* fix = k ? k->find("fix") : nullptr) {
+    const YAML::Node& fixes = fix->value;
+    if (!fixes.IsNull() && !fixes.IsSequence())
+      fail(mark(fixes, fix->mark),
+           "the fix of balance must be a list of expressions (each = 0), got " + kind_of(fixes));
+    for (const auto& item : fixes) {
+      Mark m = mark(item, fix->mark);
+      Expr x = expression(item, m, "a balance fix", Allowed::parameters, parser);
+      bool has_unknown = false;
+      for (auto it = x.value.preorder_begin(); it != x.value.preorder_end(); ++it)
+        if (GiNaC::is_a<GiNaC::symbol>(*it) &&
+            unknown_names.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
+          has_unknown = true;
+      if (!has_unknown)
+        fail(x.mark, "balance fix '" + item.Scalar() +
+                         "' does not depend on any balance unknown (" + names_list(b.unknowns) +
+                         ")");
+      b.fix.push_back(std::move(x));
+    }
+  }
+  d_.balance = std::move(b);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
 //   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats]
 #include "diagnostic.hpp"
+#include "balancing.hpp"
 #include "emit.hpp"
 #include "load_description.hpp"
 #include "mechanism_model.hpp"
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
@@ -28,11 +30,16 @@ int main(int argc, char** argv) {
   try {
     const mechgen::Description d = mechgen::load_description(description_path);
     const auto t1 = clock::now();
-    const mechgen::MechanismModel model = mechgen::derive_mechanism(d);
+    mechgen::MechanismModel model = mechgen::derive_mechanism(d);
+    std::optional<mechgen::BalanceSolution> balance;
+    if (d.balance) {
+      balance = mechgen::solve_balance(d, model);
+      model = mechgen::balanced_model(model, *balance);
+    }
     const auto t2 = clock::now();
     mechgen::EmitOptions options{template_dir,
                                  std::filesystem::path(description_path).filename().string()};
-    const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options);
+    const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options, balance ? &*balance : nullptr);
     const auto t3 = clock::now();
     const std::vector<mechgen::OutputFile> files = {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},

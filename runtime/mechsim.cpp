@@ -7,8 +7,14 @@
 //        [--param K=V,...] [--qd K=V,...] [--qdd K=V,... | --tau K=V,...]
 //                                    inverse dynamics (tau) or forward dynamics (qdd)
 //
+// Closed chains (n_constraints > 0): --q, --qd and --qdd may give any set of entries that fixes
+// the rest through phi(q) = 0, A q' = 0, A q'' + b = 0 (runtime/assembly: Newton from the
+// model's assembly guess for positions); over-determined sets are checked for consistency
+// (1e-9), and q, qd (and qdd) are printed for every coordinate, with constraint_residual.
+//
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
 // one-line reason ("mechsim: error: ...").
+#include "runtime/assembly.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
@@ -18,8 +24,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -190,9 +198,29 @@ Json names_of(const Model& model) {
   return out;
 }
 
+// 1 / 0 / -1 (not decided symbolically) as true / false / null.
+Json tristate(int v) { return v < 0 ? Json(nullptr) : Json(v == 1); }
+
 Json info(const Model& model) {
   Json out = names_of(model);
   out["parameters"] = parameters_json(model, /*defaults=*/true);
+  if (!model.balance_unknowns().empty()) {
+    Json b;
+    b["unknowns"] = names_json(model.balance_unknowns());
+    b["closed_forms"] = names_json(model.balance_closed_forms());
+    b["fixed_by"] = names_json(model.balance_fixed_by());
+    b["mass_matrix_constant"] = tristate(model.mass_matrix_constant());
+    b["velocity_terms_vanish"] = tristate(model.velocity_terms_vanish());
+    out["balance"] = b;
+  }
+  return out;
+}
+
+// The balancing unknowns and their values (after re-balancing for the current parameters).
+Json balance_json(const Model& model) {
+  Json out = Json::object();
+  for (std::string_view name : model.balance_unknowns())
+    out[std::string(name)] = model.parameter(mechgen::runtime::index_of(model.parameter_names(), name));
   return out;
 }
 
@@ -201,55 +229,134 @@ struct EvalOptions {
   std::vector<std::string> param, q, qd, qdd, tau;
 };
 
+// Which entries of a vector over the coordinates an option gave.
+class GivenMask {
+ public:
+  GivenMask(const std::vector<Assignment>& assignments, const NameSet& set, std::string_view option)
+      : size_(set.names.size()), given_(std::make_unique<bool[]>(size_)) {
+    for (const Assignment& a : assignments) given_[static_cast<std::size_t>(index_by_name(set, a.name, option))] = true;
+  }
+  bool operator[](std::size_t k) const { return given_[k]; }
+  std::span<const bool> span() const { return {given_.get(), size_}; }
+
+ private:
+  std::size_t size_;
+  std::unique_ptr<bool[]> given_;
+};
+
+// A closed-chain solve that failed, as one line: the option, and why.
+// The option is named unless the reason names the constraint (the values are the option's).
+[[noreturn]] void assembly_failed(const Model& model, const mechgen::runtime::AssemblyResult& r,
+                                  std::string_view option, const char* what) {
+  if (r.status == mechgen::runtime::AssemblyStatus::inconsistent && r.worst_constraint >= 0) {
+    char residual[32];
+    std::snprintf(residual, sizeof residual, "%.3g", r.residual);
+    throw InputError("inconsistent " + std::string(what) + ": constraint '" +
+                     std::string(model.constraint_names()[static_cast<std::size_t>(r.worst_constraint)]) +
+                     "' violated by " + residual);
+  }
+  throw InputError(std::string(option) + ": " + r.reason);
+}
+
 Json eval(const EvalOptions& opt) {
   if (!opt.qdd.empty() && !opt.tau.empty())
     throw InputError("--qdd (inverse dynamics) and --tau (forward dynamics) cannot be combined");
   auto model = find_model(opt.mechanism);
+  const bool closed = model->n_constraints() > 0;
 
   const NameSet parameters{model->parameter_names(), "parameter", "parameters"};
-  for (const Assignment& a : parse_assignments(opt.param, "--param"))
+  for (const Assignment& a : parse_assignments(opt.param, "--param")) {
+    if (mechgen::runtime::index_of(model->balance_unknowns(), a.name) >= 0)
+      throw InputError("--param: '" + a.name + "' is solved by balancing " + std::string(model->name()) +
+                       " and cannot be set (set the other parameters; it follows them)");
     model->set_parameter(index_by_name(parameters, a.name, "--param"), a.value);
+  }
+  model->balance();  // adaptive re-balancing: the unknowns follow the parameters just set
 
   const NameSet coordinates{model->coordinate_names(), "coordinate", "coordinates"};
+  mechgen::runtime::AssemblyWorkspace aws(*model);
+
+  // Positions: a serial mechanism needs every coordinate; a closed chain any set that fixes the
+  // posture, the rest solved by Newton from the assembly guess.
   const std::vector<Assignment> q_given = parse_assignments(opt.q, "--q");
-  const Eigen::VectorXd q = values_by_name(q_given, coordinates, "--q", 0.0);
-  // Every coordinate is required: there is no assembly (position solve) for closed chains yet.
-  for (std::string_view name : coordinates.names)
-    if (std::none_of(q_given.begin(), q_given.end(), [&](const Assignment& a) { return a.name == name; }))
-      throw InputError("missing coordinate '" + std::string(name) +
-                       "' in --q (every coordinate must be given: " + join(coordinates.names) + ")");
-  const Eigen::VectorXd qd = values_by_name(parse_assignments(opt.qd, "--qd"), coordinates, "--qd", 0.0);
+  const GivenMask q_mask(q_given, coordinates, "--q");
+  Eigen::VectorXd q(model->n_coordinates());
+  for (int k = 0; k < model->n_coordinates(); ++k)
+    q(k) = model->assembly_guess()[static_cast<std::size_t>(k)];
+  for (const Assignment& a : q_given) q(index_by_name(coordinates, a.name, "--q")) = a.value;
+  if (!closed) {
+    for (std::size_t k = 0; k < coordinates.names.size(); ++k)
+      if (!q_mask[k])
+        throw InputError("missing coordinate '" + std::string(coordinates.names[k]) +
+                         "' in --q (every coordinate must be given: " + join(coordinates.names) + ")");
+  }
+  double constraint_residual = 0;
+  if (closed) {
+    const auto r = mechgen::runtime::assemble(*model, aws, q, q_mask.span());
+    if (!r.ok) assembly_failed(*model, r, "--q", "coordinates");
+    constraint_residual = r.residual;
+  }
+
+  // Rates: missing ones are 0 on a serial mechanism (and on a closed chain given none);
+  // otherwise A q' = 0 gives the rest.
+  const std::vector<Assignment> qd_given = parse_assignments(opt.qd, "--qd");
+  const GivenMask qd_mask(qd_given, coordinates, "--qd");
+  Eigen::VectorXd qd = values_by_name(qd_given, coordinates, "--qd", 0.0);
+  if (closed && !qd_given.empty()) {
+    const auto r = mechgen::runtime::complete_rates(*model, aws, q, qd, qd_mask.span());
+    if (!r.ok) assembly_failed(*model, r, "--qd", "rates");
+  }
 
   mechgen::runtime::Workspace ws(*model);
   model->reduced_model(q.data(), qd.data(), ws.Mr.data(), ws.vr.data(), ws.gr.data());
 
-  Json out = names_of(*model);
-  out["params"] = parameters_json(*model, /*defaults=*/false);
-  out["q"] = named_values_json(model->coordinate_names(), q);
-  out["qd"] = named_values_json(model->coordinate_names(), qd);
-  out["M"] = matrix_json(ws.Mr);
-  out["v"] = vector_json(ws.vr);
-  out["g"] = vector_json(ws.gr);
-
+  std::optional<Eigen::VectorXd> qdd, tau;
   if (!opt.qdd.empty()) {
+    // Accelerations: on a serial mechanism of the independent coordinates (missing ones 0); on a
+    // closed chain of any set that fixes them, A q'' + b = 0 giving the rest.
     const std::vector<std::string_view> independent = independent_names(*model);
-    const Eigen::VectorXd qdd = values_by_name(parse_assignments(opt.qdd, "--qdd"),
-                                               {independent, "independent coordinate", "independent"},
-                                               "--qdd", 0.0);
+    const std::vector<Assignment> qdd_given = parse_assignments(opt.qdd, "--qdd");
+    Eigen::VectorXd all(model->n_coordinates());
+    if (!closed) {
+      const Eigen::VectorXd part = values_by_name(
+          qdd_given, {independent, "independent coordinate", "independent"}, "--qdd", 0.0);
+      all.setZero();
+      for (int k = 0; k < model->n_independent(); ++k) all(model->independent_indices()[k]) = part(k);
+    } else {
+      all = values_by_name(qdd_given, coordinates, "--qdd", 0.0);
+      const auto r = mechgen::runtime::complete_accelerations(
+          *model, aws, q, qd, all, GivenMask(qdd_given, coordinates, "--qdd").span());
+      if (!r.ok) assembly_failed(*model, r, "--qdd", "accelerations");
+    }
+    Eigen::VectorXd qdd_independent(model->n_independent());
+    for (int k = 0; k < model->n_independent(); ++k) qdd_independent(k) = all(model->independent_indices()[k]);
     Eigen::VectorXd u(model->n_actuators());
-    if (!mechgen::runtime::inverse_dynamics(*model, ws, q, qd, qdd, u))
+    if (!mechgen::runtime::inverse_dynamics(*model, ws, q, qd, qdd_independent, u))
       throw InputError("the actuation matrix Q is singular at this q: no unique tau");
-    out["tau"] = named_values_json(model->actuator_names(), u);
+    if (closed) qdd = all;  // serial: the input, as given (the existing contract)
+    tau = u;
   }
   if (!opt.tau.empty()) {
     const Eigen::VectorXd u = values_by_name(parse_assignments(opt.tau, "--tau"),
                                              {model->actuator_names(), "actuator", "actuators"},
                                              "--tau", 0.0);
-    Eigen::VectorXd qdd(model->n_coordinates());
-    if (!mechgen::runtime::forward_dynamics(*model, ws, q, qd, u, qdd))
+    Eigen::VectorXd all(model->n_coordinates());
+    if (!mechgen::runtime::forward_dynamics(*model, ws, q, qd, u, all))
       throw InputError("the reduced mass matrix M# is not positive definite at this q");
-    out["qdd"] = named_values_json(model->coordinate_names(), qdd);
+    qdd = all;
   }
+
+  Json out = names_of(*model);
+  out["params"] = parameters_json(*model, /*defaults=*/false);
+  if (!model->balance_unknowns().empty()) out["balance"] = balance_json(*model);
+  out["constraint_residual"] = constraint_residual;
+  out["q"] = named_values_json(model->coordinate_names(), q);
+  out["qd"] = named_values_json(model->coordinate_names(), qd);
+  if (qdd) out["qdd"] = named_values_json(model->coordinate_names(), *qdd);
+  out["M"] = matrix_json(ws.Mr);
+  out["v"] = vector_json(ws.vr);
+  out["g"] = vector_json(ws.gr);
+  if (tau) out["tau"] = named_values_json(model->actuator_names(), *tau);
   return out;
 }
 
@@ -274,10 +381,15 @@ int main(int argc, char** argv) {
         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   };
   assignments("--param", eval_opt.param, "Parameter values (others keep their defaults)");
-  assignments("--q", eval_opt.q, "Coordinates (every one)")->required();
-  assignments("--qd", eval_opt.qd, "Coordinate rates (missing ones are 0)");
+  assignments("--q", eval_opt.q,
+              "Coordinates: every one (serial), or any set fixing the posture (closed chains; the rest "
+              "solved from the assembly guess)")->required();
+  assignments("--qd", eval_opt.qd,
+              "Coordinate rates: missing ones are 0 (serial, or none given), else any set fixing the "
+              "motion (closed chains)");
   assignments("--qdd", eval_opt.qdd,
-              "Accelerations of the independent coordinates (missing ones are 0): prints tau");
+              "Accelerations: of the independent coordinates, missing ones 0 (serial); of any set "
+              "fixing them (closed chains): prints qdd and tau");
   assignments("--tau", eval_opt.tau, "Actuator efforts (missing ones are 0): prints qdd");
 
   try {

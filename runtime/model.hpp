@@ -39,6 +39,17 @@ class Model {
   std::span<const double> assembly_guess() const noexcept { return assembly_guess_; }
   std::span<const std::string_view> constraint_names() const noexcept { return constraint_names_; }
 
+  // Static balancing (empty for a mechanism without a balance: section): the unknown
+  // parameters, their closed forms as text, how a family was fixed, and what balancing did to
+  // the model (1 yes, 0 no, -1 not decided symbolically).
+  std::span<const std::string_view> balance_unknowns() const noexcept { return balance_.unknowns; }
+  std::span<const std::string_view> balance_closed_forms() const noexcept { return balance_.closed_forms; }
+  std::span<const std::string_view> balance_fixed_by() const noexcept { return balance_.fixed_by; }
+  int mass_matrix_constant() const noexcept { return balance_.mass_matrix_constant; }
+  int velocity_terms_vanish() const noexcept { return balance_.velocity_terms_vanish; }
+  // Sets the unknowns from the other parameters (after those changed: adaptive re-balancing).
+  virtual void balance() noexcept = 0;
+
   // Parameters by index in parameter_names(); std::out_of_range on a bad index.
   virtual double parameter(int index) const = 0;
   virtual double default_parameter(int index) const = 0;
@@ -76,6 +87,11 @@ class Model {
     std::span<const double> assembly_guess;
     std::span<const std::string_view> constraint_names;
   };
+  struct BalanceInfo {
+    std::span<const std::string_view> unknowns, closed_forms, fixed_by;
+    int mass_matrix_constant = -1, velocity_terms_vanish = -1;
+  };
+  void set_balance_info(const BalanceInfo& b) { balance_ = b; }
 
   explicit Model(const Description& d)
       : name_(d.name), n_constraints_(d.n_constraints), n_dimensions_(d.n_dimensions),
@@ -102,6 +118,7 @@ class Model {
   std::span<const std::string_view> point_names_;
   std::span<const double> assembly_guess_;
   std::span<const std::string_view> constraint_names_;
+  BalanceInfo balance_;
 };
 
 // Position of `name` in `names`, or -1: how the CLI and tests address coordinates, actuators and
@@ -123,7 +140,13 @@ class GeneratedModel final : public Model {
                           K::independent_indices, K::actuator_names, K::actuator_coordinates,
                           K::parameter_names, K::point_names, K::assembly_guess,
                           K::constraint_names}),
-        params_(params) {}
+        params_(params) {
+    set_balance_info({K::balance_unknowns, K::balance_closed_forms, K::balance_fixed_by,
+                      K::mass_matrix_constant, K::velocity_terms_vanish});
+    K::balance(params_);  // a balanced mechanism's unknowns follow its other parameters
+  }
+
+  void balance() noexcept override { K::balance(params_); }
 
   // Typed access, for code that knows which mechanism it holds.
   const Params& params() const noexcept { return params_; }

@@ -1,8 +1,10 @@
 #include "runtime/registry.hpp"
 
 #include "five_bar.hpp"
+#include "five_bar_balanced.hpp"
 #include "point_mass.hpp"
 #include "rr.hpp"
+#include "rr_balanced.hpp"
 #include "rr_masses.hpp"
 
 #include <algorithm>
@@ -25,8 +27,10 @@ Entry entry() {
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all{
       entry<five_bar::Kernels>(),
+      entry<five_bar_balanced::Kernels>(),
       entry<point_mass::Kernels>(),
       entry<rr::Kernels>(),
+      entry<rr_balanced::Kernels>(),
       entry<rr_masses::Kernels>(),
   };
   return all;

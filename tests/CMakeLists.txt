@@ -49,6 +49,7 @@ endfunction()
 mechgen_generator_test(exam_seed_rr)
 mechgen_generator_test(exam_seed_rr_masses)
 mechgen_generator_test(exam_seed_five_bar)
+mechgen_generator_test(exam_seed_balancing)
 
 # Every committed kernel equals a fresh generation (generated/ is never stale), and two
 # generations in separate processes are byte-identical.
@@ -65,3 +66,44 @@ endforeach()
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
+
+# ---- assembly (runtime/assembly) ----------------------------------------------------------
+
+# Closing five_bar's loops: CASES 5R positions, rates, accelerations; errors; no allocation
+# (linked against the checked runtime, like runtime_dynamics_test).
+add_executable(assembly_test assembly_test.cpp)
+target_link_libraries(assembly_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(assembly_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(assembly_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(assembly_test)
+
+# ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
+
+# The five_bar's kernels against CASES §4 kinematics and its inverse dynamics against the open
+# tree with Lagrange multipliers (hand-written rr leg terms), with and without an effector mass.
+add_executable(five_bar_dynamics_test five_bar_dynamics_test.cpp)
+target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_runtime nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
+target_compile_definitions(five_bar_dynamics_test PRIVATE
+                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_options(five_bar_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(five_bar_dynamics_test)
+
+# The five_bar released under gravity, ours against MuJoCo (a connect equality closes its loop).
+add_executable(mujoco_five_bar_test mujoco_five_bar_test.cpp)
+target_include_directories(mujoco_five_bar_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_five_bar_test PRIVATE mechgen_runtime ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_compile_options(mujoco_five_bar_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(mujoco_five_bar_test)
+
+# ---- mechsim on closed chains -------------------------------------------------------------
+
+# The closed-chain CLI tests check mechsim's answers against the kernels (A q'' + b = 0).
+target_link_libraries(mechsim_cli_test PRIVATE mechgen_runtime)
+
+# ---- balancing at run time ---------------------------------------------------------------
+add_executable(balancing_test balancing_test.cpp)
+target_link_libraries(balancing_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(balancing_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(balancing_test)

@@ -427,6 +427,123 @@ TEST(Mechanisms, RrMasses) {
   EXPECT_EQ(d.couplings[1].point_b, "cm2.at");
 }
 
+TEST(Mechanisms, RrBalanced) {
+  Description d =
+      load_description((fs::path(MECHGEN_SOURCE_DIR) / "mechanisms/rr_balanced.yaml").string());
+  EXPECT_EQ(d.summary, "rr arm with counter-masses placed by static balancing (seed eqs. 57-64)");
+  ASSERT_TRUE(d.balance);
+  EXPECT_EQ(d.balance->unknowns, (std::vector<std::string>{"L1", "L2"}));
+  EXPECT_TRUE(d.balance->fix.empty());
+  EXPECT_EQ(d.balance->mark.line, 47);
+  ASSERT_EQ(d.balance->unknown_marks.size(), 2u);
+  EXPECT_EQ(d.balance->unknown_marks[1].line, 47);
+  EXPECT_EQ(d.balance->unknown_marks[1].column, 15);
+  // The defaults of the unknowns are kept (the starting point; rr_masses' values).
+  auto l1 = std::find_if(d.parameters.begin(), d.parameters.end(),
+                         [](const Parameter& p) { return p.name == "L1"; });
+  ASSERT_NE(l1, d.parameters.end());
+  EXPECT_EQ(l1->default_value, GiNaC::numeric(-15, 100));
+}
+
+TEST(Mechanisms, FiveBarBalanced) {
+  Description d = load_description(
+      (fs::path(MECHGEN_SOURCE_DIR) / "mechanisms/five_bar_balanced.yaml").string());
+  ASSERT_EQ(d.subsystems.size(), 3u);
+  std::map<std::string, GiNaC::numeric> defaults;
+  for (const auto& p : d.parameters) defaults[p.name] = p.default_value;
+  EXPECT_EQ(defaults.at("mP"), GiNaC::numeric(1, 2));
+  EXPECT_EQ(defaults.at("L11"), GiNaC::numeric(-24, 100));
+  EXPECT_EQ(defaults.at("L22"), GiNaC::numeric(-8, 100));
+  EXPECT_EQ(defaults.at("M21"), GiNaC::numeric(5, 2));
+  for (std::size_t leg = 1; leg <= 2; ++leg) {
+    const Subsystem& s = d.subsystems[leg];
+    std::string n = std::to_string(leg);
+    EXPECT_EQ(s.bodies.size(), 2u);  // the part's links are kept
+    ASSERT_EQ(s.masses.size(), 2u);
+    EXPECT_EQ(s.masses[0].name, "M" + n + "1");
+    EXPECT_EQ(s.masses[0].frame, "B1");
+    EXPECT_TRUE(s.masses[0].mass.value.is_equal(d.symbols.at("M" + n + "1")));
+    EXPECT_TRUE(s.masses[0].at.x.value.is_equal(d.symbols.at("L" + n + "1")));
+    EXPECT_TRUE(s.masses[0].at.y.value.is_zero());
+    EXPECT_EQ(s.masses[1].name, "M" + n + "2");
+    EXPECT_EQ(s.masses[1].frame, "B2");
+    EXPECT_TRUE(s.masses[1].at.x.value.is_equal(d.symbols.at("L" + n + "2")));
+    EXPECT_EQ(s.masses[1].mark.file, d.file);
+  }
+  ASSERT_TRUE(d.balance);
+  EXPECT_EQ(d.balance->unknowns, (std::vector<std::string>{"L11", "L12", "L21", "L22"}));
+  EXPECT_TRUE(d.balance->fix.empty());
+}
+
+// balance: as a map with fix:, and point masses added to an instance (next to its points, on
+// the part's frames and on base).
+const char* const kBalancedArm = R"(mechanism: balanced_arm
+parameters: {l1: 0.25, m1: 1.0, Jz1: 0.006, M1: 2.5, L1: -0.15, M0: 3, L12: 0.1, L22: 0.2, g: 9.81}
+gravity: [0, -g]
+parts:
+  link:
+    coordinates: [th]
+    frames:
+      B: {parent: ground, angle: th}
+    bodies:
+      body: {frame: B, mass: m1, inertia: Jz1}
+    masses:
+      own: {frame: B, mass: m1, at: [l1, 0]}
+subsystems:
+  arm:
+    part: link
+    base: {origin: [0, 1]}
+    masses:
+      C1: {frame: B, mass: 2*M1, at: [L1, L1*th]}
+      C0: {frame: base, mass: M0}
+    points:
+      P: {frame: B, at: [l1, 0]}
+balance:
+  unknowns: [L1, L12]
+  fix: ["L12 - L22", L1 + 2*L12]
+)";
+
+TEST(LoadDescription, BalanceMapWithFix) {
+  Description d = parse_description(kBalancedArm, "balanced_arm.yaml");
+  ASSERT_TRUE(d.balance);
+  const Balance& b = *d.balance;
+  EXPECT_EQ(b.unknowns, (std::vector<std::string>{"L1", "L12"}));
+  ASSERT_EQ(b.unknown_marks.size(), 2u);
+  EXPECT_EQ(b.unknown_marks[0].line, 23);
+  EXPECT_EQ(b.unknown_marks[0].column, 14);
+  EXPECT_EQ(b.mark.line, 22);
+  EXPECT_EQ(b.mark.column, 1);
+  ASSERT_EQ(b.fix.size(), 2u);
+  EXPECT_TRUE(same(b.fix[0].value, d.symbols.at("L12") - d.symbols.at("L22")));
+  EXPECT_EQ(b.fix[0].mark.line, 24);
+  EXPECT_EQ(b.fix[0].mark.column, 10);  // inside the quotes
+  EXPECT_TRUE(same(b.fix[1].value, d.symbols.at("L1") + 2 * d.symbols.at("L12")));
+  EXPECT_EQ(b.fix[1].mark.column, 22);
+}
+
+TEST(LoadDescription, InstanceMassesAreAppended) {
+  Description d = parse_description(kBalancedArm, "balanced_arm.yaml");
+  const Subsystem& arm = d.subsystems[0];
+  ASSERT_EQ(arm.masses.size(), 3u);
+  EXPECT_EQ(arm.masses[0].name, "own");  // the part's first
+  EXPECT_EQ(arm.masses[1].name, "C1");
+  EXPECT_EQ(arm.masses[1].frame, "B");
+  EXPECT_TRUE(same(arm.masses[1].mass.value, 2 * d.symbols.at("M1")));
+  EXPECT_TRUE(arm.masses[1].at.x.value.is_equal(d.symbols.at("L1")));
+  EXPECT_TRUE(same(arm.masses[1].at.y.value, d.symbols.at("L1") * d.symbols.at("th")));
+  EXPECT_EQ(arm.masses[1].mark.line, 18);
+  EXPECT_EQ(arm.masses[2].frame, "base");
+  EXPECT_TRUE(arm.masses[2].at.x.value.is_zero());
+  ASSERT_EQ(arm.points.size(), 1u);
+  EXPECT_EQ(arm.points[0].name, "P");
+  EXPECT_EQ(arm.bodies.size(), 1u);
+}
+
+TEST(LoadDescription, BalanceIsOptional) {
+  Description d = parse_description(kRr, "rr.yaml");
+  EXPECT_FALSE(d.balance);
+}
+
 // ---- the expression parser ----------------------------------------------------------------
 
 class Expressions : public ::testing::Test {

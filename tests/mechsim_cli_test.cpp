@@ -1,8 +1,13 @@
 // mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
+#include "runtime/model.hpp"
+#include "runtime/registry.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -61,7 +66,7 @@ void expect_rejected(const std::vector<std::string>& args, const std::string& re
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
   const RunResult r = mechsim({"list"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "five_bar\npoint_mass\nrr\nrr_masses\n");
+  EXPECT_EQ(r.out, "five_bar\nfive_bar_balanced\npoint_mass\nrr\nrr_balanced\nrr_masses\n");
   EXPECT_EQ(r.err, "");
 }
 
@@ -133,7 +138,7 @@ TEST(MechsimCli, BadInputExitsOneWithOneLine) {
   };
   expect_rejected({}, "subcommand");
   expect_rejected({"info"}, "NAME");
-  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: five_bar, point_mass, rr, rr_masses)");
+  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: five_bar, five_bar_balanced, point_mass, rr, rr_balanced, rr_masses)");
   expect_rejected({"eval", "nope", "--q", "x=1"}, "unknown mechanism 'nope'");
   expect_rejected({"eval", "rr"}, "--q");
   expect_rejected({"eval", "rr", "--q", "th1=0.3,th3=1"},
@@ -155,6 +160,209 @@ TEST(MechsimCli, BadInputExitsOneWithOneLine) {
   expect_rejected(with({"--tau", "tau3=1"}), "unknown actuator 'tau3' in --tau (actuators: tau1, tau2)");
   expect_rejected(with({"--tau", "tau1=1", "--qdd", "th1=1"}), "cannot be combined");
   expect_rejected(with({"--bogus"}), "--bogus");
+}
+
+TEST(MechsimCli, SerialHasNoConstraintResidual) {
+  const RunResult r = mechsim({"eval", "rr", "--q", "th1=0.3,th2=-0.7"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["constraint_residual"], 0.0);
+}
+
+// ---- closed chains: five_bar ------------------------------------------------------------------
+
+const std::vector<std::string> five_bar_coordinates = {"x", "y", "th11", "th12", "th21", "th22"};
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// "x=..,y=.." from a JSON object of named values (full precision).
+std::string assignments(const nlohmann::json& values, const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ",") + n + "=" + number(values.at(n).get<double>());
+  return out;
+}
+
+std::vector<double> ordered(const nlohmann::json& values) {
+  std::vector<double> v;
+  for (const auto& n : five_bar_coordinates) v.push_back(values.at(n).get<double>());
+  return v;
+}
+
+nlohmann::json eval_ok(const std::vector<std::string>& args) {
+  const RunResult r = mechsim(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+// The kernels' view of a state, through the runtime's registry.
+struct FiveBarKernels {
+  std::unique_ptr<mechgen::runtime::Model> model = mechgen::runtime::make_model("five_bar");
+  std::vector<double> phi(const std::vector<double>& q) const {
+    std::vector<double> out(4);
+    model->constraints(q.data(), out.data());
+    return out;
+  }
+  // A x + b (b = 0 for rates).
+  std::vector<double> level(const std::vector<double>& q, const std::vector<double>& qd,
+                            const std::vector<double>& x, bool with_bias) const {
+    std::vector<double> A(24), b(4, 0.0), out(4);
+    model->constraint_jacobian(q.data(), A.data());
+    if (with_bias) model->constraint_bias(q.data(), qd.data(), b.data());
+    for (int i = 0; i < 4; ++i) {
+      out[i] = b[i];
+      for (int j = 0; j < 6; ++j) out[i] += A[i * 6 + j] * x[j];
+    }
+    return out;
+  }
+};
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+const std::vector<std::string> done_when = {"eval", "five_bar", "--q", "th11=2.1,th21=1.0", "--qd",
+                                            "th11=1,th21=-0.5", "--qdd", "th11=3,th21=2"};
+
+TEST(MechsimCliClosedChain, ActuatedAnglesGiveAConsistentState) {
+  const auto j = eval_ok(done_when);
+  ASSERT_FALSE(j.empty());
+  for (const char* key : {"constraint_residual", "q", "qd", "qdd", "M", "v", "g", "tau"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_LE(j["constraint_residual"].get<double>(), 1e-12);
+  for (const char* key : {"q", "qd", "qdd"}) EXPECT_EQ(j[key].size(), 6u) << key;
+  EXPECT_EQ(j["q"]["th11"], 2.1);  // given values are kept exactly
+  EXPECT_EQ(j["q"]["th21"], 1.0);
+  EXPECT_EQ(j["qd"]["th11"], 1.0);
+  EXPECT_EQ(j["qdd"]["th21"], 2.0);
+  EXPECT_EQ(j["M"].size(), 2u);
+  EXPECT_EQ(j["tau"].size(), 2u);
+
+  // The loop closes: both leg tips, from the returned angles alone (METHOD.md §8), are at (x, y).
+  const double l1 = j["params"]["l1"], l2 = j["params"]["l2"], d = j["params"]["d"];
+  const auto& q = j["q"];
+  const double x = q["x"], y = q["y"], t11 = q["th11"], t12 = q["th12"], t21 = q["th21"], t22 = q["th22"];
+  EXPECT_NEAR(-d / 2 + l1 * std::cos(t11) + l2 * std::cos(t11 + t12), x, 1e-12);
+  EXPECT_NEAR(l1 * std::sin(t11) + l2 * std::sin(t11 + t12), y, 1e-12);
+  EXPECT_NEAR(d / 2 + l1 * std::cos(t21) + l2 * std::cos(t21 + t22), x, 1e-12);
+  EXPECT_NEAR(l1 * std::sin(t21) + l2 * std::sin(t21 + t22), y, 1e-12);
+  EXPECT_LT(t12, 0);  // the guess's assembly mode: elbows out
+  EXPECT_GT(t22, 0);
+
+  // The rates and accelerations satisfy A q' = 0 and A q'' + b = 0.
+  const FiveBarKernels k;
+  EXPECT_LE(max_abs(k.level(ordered(q), {}, ordered(j["qd"]), false)), 1e-12);
+  EXPECT_LE(max_abs(k.level(ordered(q), ordered(j["qd"]), ordered(j["qdd"]), true)), 1e-11);
+
+  // x, y back as --q (and x', y', x'', y'') give the same state and the same torques.
+  const auto back = eval_ok({"eval", "five_bar", "--q", assignments(q, {"x", "y"}), "--qd",
+                             assignments(j["qd"], {"x", "y"}), "--qdd", assignments(j["qdd"], {"x", "y"})});
+  ASSERT_FALSE(back.empty());
+  for (const auto& n : five_bar_coordinates) {
+    EXPECT_NEAR(back["q"][n].get<double>(), q[n].get<double>(), 1e-12) << n;
+    EXPECT_NEAR(back["qd"][n].get<double>(), j["qd"][n].get<double>(), 1e-11) << n;
+    EXPECT_NEAR(back["qdd"][n].get<double>(), j["qdd"][n].get<double>(), 1e-10) << n;
+  }
+  for (const char* a : {"tau1", "tau2"})
+    EXPECT_NEAR(back["tau"][a].get<double>(), j["tau"][a].get<double>(), 1e-10) << a;
+}
+
+TEST(MechsimCliClosedChain, NoRatesGivenMeansAtRest) {
+  const auto j = eval_ok({"eval", "five_bar", "--q", "x=0,y=0.3"});
+  ASSERT_FALSE(j.empty());
+  for (const auto& n : five_bar_coordinates) EXPECT_EQ(j["qd"][n], 0.0) << n;
+  EXPECT_FALSE(j.contains("qdd"));
+  EXPECT_FALSE(j.contains("tau"));
+  // CASES.md 5R-1: the posture of (0, 0.3) in this assembly mode.
+  EXPECT_NEAR(j["q"]["th11"].get<double>(), 2.1351228961908681, 1e-12);
+  EXPECT_NEAR(j["q"]["th22"].get<double>(), 1.7721542475852274, 1e-12);
+}
+
+TEST(MechsimCliClosedChain, ConsistentOverDeterminedInputIsAccepted) {
+  const auto j = eval_ok(done_when);
+  ASSERT_FALSE(j.empty());
+  const std::string all_q = assignments(j["q"], five_bar_coordinates);
+  const auto all = eval_ok({"eval", "five_bar", "--q", all_q, "--qd", assignments(j["qd"], five_bar_coordinates)});
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all["q"], j["q"]);  // every value given: kept as given
+  EXPECT_EQ(all["qd"], j["qd"]);
+  EXPECT_LE(all["constraint_residual"].get<double>(), 1e-12);
+  // Partly over-determined: x, y and th11.
+  const auto part = eval_ok({"eval", "five_bar", "--q", assignments(j["q"], {"x", "y", "th11"})});
+  ASSERT_FALSE(part.empty());
+  for (const auto& n : five_bar_coordinates)
+    EXPECT_NEAR(part["q"][n].get<double>(), j["q"][n].get<double>(), 1e-12) << n;
+}
+
+TEST(MechsimCliClosedChain, InconsistentInputIsRejectedNamingTheConstraint) {
+  const auto j = eval_ok(done_when);
+  ASSERT_FALSE(j.empty());
+  nlohmann::json q = j["q"];
+  q["th22"] = q["th22"].get<double>() + 0.01;
+  // The constraint the kernels find most violated, and by how much.
+  const FiveBarKernels k;
+  const std::vector<double> phi = k.phi(ordered(q));
+  const auto worst = static_cast<std::size_t>(
+      std::max_element(phi.begin(), phi.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }) -
+      phi.begin());
+  ASSERT_GE(worst, 2u);  // a row of leg 2
+  char violated[32];
+  std::snprintf(violated, sizeof violated, "%.3g", std::abs(phi[worst]));
+  expect_rejected({"eval", "five_bar", "--q", assignments(q, five_bar_coordinates)},
+                  "inconsistent coordinates: constraint '" + std::string(k.model->constraint_names()[worst]) +
+                      "' violated by " + violated);
+
+  nlohmann::json qd = j["qd"];
+  qd["x"] = qd["x"].get<double>() + 0.1;
+  expect_rejected({"eval", "five_bar", "--q", assignments(j["q"], {"th11", "th21"}), "--qd",
+                   assignments(qd, five_bar_coordinates)},
+                  "inconsistent rates: constraint '");
+}
+
+TEST(MechsimCliClosedChain, ForwardDynamicsSatisfiesTheConstraintsAndRoundTrips) {
+  const std::vector<std::string> state = {"eval", "five_bar", "--q", "th11=2.1,th21=1.0", "--qd", "th11=1,th21=-0.5"};
+  std::vector<std::string> forward = state;
+  forward.insert(forward.end(), {"--tau", "tau1=0.7,tau2=-0.4"});
+  const auto j = eval_ok(forward);
+  ASSERT_FALSE(j.empty());
+  ASSERT_EQ(j["qdd"].size(), 6u);
+  EXPECT_FALSE(j.contains("tau"));
+  const FiveBarKernels k;
+  const std::vector<double> residual = k.level(ordered(j["q"]), ordered(j["qd"]), ordered(j["qdd"]), true);
+  EXPECT_LE(max_abs(residual), 1e-12 * (1 + max_abs(ordered(j["qdd"]))));
+
+  // Those accelerations, given by the actuated angles or by x, y, give back the torques.
+  for (const std::vector<std::string>& names : {std::vector<std::string>{"th11", "th21"},
+                                               std::vector<std::string>{"x", "y"}}) {
+    std::vector<std::string> inverse = state;
+    inverse.insert(inverse.end(), {"--qdd", assignments(j["qdd"], names)});
+    const auto back = eval_ok(inverse);
+    ASSERT_FALSE(back.empty());
+    EXPECT_NEAR(back["tau"]["tau1"].get<double>(), 0.7, 1e-10) << names[0];
+    EXPECT_NEAR(back["tau"]["tau2"].get<double>(), -0.4, 1e-10) << names[0];
+    for (const auto& n : five_bar_coordinates)
+      EXPECT_NEAR(back["qdd"][n].get<double>(), j["qdd"][n].get<double>(), 1e-10) << n;
+  }
+}
+
+TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
+  expect_rejected({"eval", "five_bar", "--q", "th11=2.1"}, "--q: the given coordinates do not determine the posture");
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.6"}, "--q: Newton's method did not converge");
+  // (x, y) at l1 + l2 from leg 1's base: the leg is stretched.
+  expect_rejected({"eval", "five_bar", "--q", "x=" + number(-0.1 + 0.5 * std::cos(M_PI / 3)) + ",y=" +
+                                                    number(0.5 * std::sin(M_PI / 3))},
+                  "--q: singular posture");
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "x=1"},
+                  "--qd: the given rates do not determine the motion");
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qdd", "th12=1"},
+                  "--qdd: the given accelerations do not determine");
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qdd", "th9=1"},
+                  "unknown coordinate 'th9' in --qdd (coordinates: x, y, th11, th12, th21, th22)");
 }
 
 TEST(MechsimCli, HelpExitsZero) {

@@ -1,0 +1,43 @@
+// balancing.hpp — static balancing solved symbolically (METHOD.md §7).
+//
+// A mechanism is balanced when its potential energy Ep is constant on the constraint manifold.
+// With the loop-closure equations phi(q) = 0 (none for a serial chain), that is asked as
+//   Ep(q) - sum_j lambda_j phi_j(q) = constant   for every q,
+// with constant multipliers lambda_j. Ep and phi are linear combinations of sines and cosines of
+// integer combinations of the coordinates (and of the coordinates themselves), so after
+// reduction modulo sin^2 + cos^2 = 1 every monomial's coefficient must vanish. With the masses
+// given, the coefficients are linear in the unknown positions and in the lambda_j: solved exactly.
+// A one-parameter family left by a closed chain (how a payload is shared between the legs that
+// carry it) is fixed by the description's `fix` equations, else by sharing equally.
+#pragma once
+
+#include "description.hpp"
+#include "mechanism_model.hpp"
+
+#include <ginac/ginac.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mechgen {
+
+struct BalanceSolution {
+  std::vector<const Parameter*> unknowns;
+  std::vector<GiNaC::ex> closed_forms;   // unknown_i = closed_forms[i], in the other parameters
+  std::vector<std::string> fixed_by;     // how the free parameters of a family were fixed
+  // Consequences, after putting the solution in (nullopt: not decided symbolically, as for a
+  // closed chain whose reduced model depends on its dependent coordinates).
+  std::optional<bool> mass_matrix_constant;
+  std::optional<bool> velocity_terms_vanish;
+  std::optional<bool> gravity_vanishes;
+};
+
+// Throws DescriptionError (at the balance section) when the unknowns cannot balance the
+// mechanism, naming the condition that cannot be met, or when a family stays free.
+BalanceSolution solve_balance(const Description& d, const MechanismModel& m);
+
+// The model with the solution put in (what the kernels of a balanced mechanism compute).
+MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s);
+
+}  // namespace mechgen
