@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cstdio>
 #include <exception>
+#include <stdexcept>
 #include <vector>
 
 namespace mechgen {
@@ -160,7 +161,24 @@ struct PutNumbersBack : GiNaC::map_function {
     if (GiNaC::is_a<GiNaC::power>(e)) {
       GiNaC::ex base = (*this)(e.op(0)), exponent = (*this)(e.op(1));
       if (too_large(base, exponent)) throw PowerTooLarge{};
+      // GiNaC's power::eval throws on 0^x with Re(x) <= 0 after the power was allocated, and
+      // that power is never freed (found by fuzz_expression: `1/0` leaked 72 bytes). Refuse it
+      // before GiNaC sees it, with GiNaC's words.
+      if (base.is_zero() && GiNaC::is_a<GiNaC::numeric>(exponent)) {
+        const GiNaC::numeric& x = GiNaC::ex_to<GiNaC::numeric>(exponent);
+        if (x.is_zero()) throw std::domain_error("power::eval(): pow(0,0) is undefined");
+        if (x.real().is_negative()) throw std::domain_error("power::eval(): division by zero");
+        if (x.real().is_zero()) throw std::domain_error("power::eval(): pow(0,I) is undefined");
+      }
       return GiNaC::pow(base, exponent);
+    }
+    if (GiNaC::is_a<GiNaC::function>(e)) {
+      // Not e.map(): that evaluates a heap copy, which GiNaC leaks when the evaluation throws
+      // (log(0), tan(pi/2); found by scripts/test_sanitized.sh). A function built here on the
+      // stack is evaluated on its way into an ex and unwinds cleanly.
+      GiNaC::exvector arguments;
+      for (std::size_t i = 0; i < e.nops(); ++i) arguments.push_back((*this)(e.op(i)));
+      return GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), arguments);
     }
     return e.map(*this);
   }

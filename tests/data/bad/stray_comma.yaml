@@ -1,0 +1,2 @@
+# expect: 2:1: error: invalid YAML: ',' outside a flow collection ([...] or {...})
+,
