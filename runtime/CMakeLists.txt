@@ -7,7 +7,8 @@
 get_filename_component(MECHGEN_RUNTIME_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 
 file(GLOB MECHGEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM MECHGEN_RUNTIME_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp)
+list(REMOVE_ITEM MECHGEN_RUNTIME_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/balancing_study.cpp)
 
 add_library(mechgen_runtime STATIC ${MECHGEN_RUNTIME_SOURCES})
 target_include_directories(mechgen_runtime PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
@@ -30,3 +31,8 @@ target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG PRIVATE ${MECHGEN
 add_executable(mechsim mechsim.cpp)
 target_link_libraries(mechsim PRIVATE mechgen_runtime CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mechsim PRIVATE ${MECHGEN_WARNINGS})
+
+# The adaptive-balancing study (runtime/study): a table on stdout, CSV and SVG plots in out/.
+add_executable(mechgen_study balancing_study.cpp)
+target_link_libraries(mechgen_study PRIVATE mechgen_runtime)
+target_compile_options(mechgen_study PRIVATE ${MECHGEN_WARNINGS})
