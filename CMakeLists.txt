@@ -31,17 +31,30 @@ add_subdirectory(generator)
 # generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
 # copy differs, and `cmake --build build --target regenerate` refreshes it.
 set(MECHGEN_MECHANISMS five_bar five_bar_balanced point_mass rr rr_balanced rr_masses)
+# Kernel sets: every mechanism, plus variants of a description generated with other options.
+# five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free
+# parameters (--no-balance), a plant whose counter-masses stay put when its payload changes.
+set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses)
+foreach(name IN LISTS MECHGEN_MECHANISMS)
+  set(MECHGEN_KERNEL_${name}_DESCRIPTION ${name})
+  set(MECHGEN_KERNEL_${name}_OPTIONS "")
+endforeach()
+set(MECHGEN_KERNEL_five_bar_counter_masses_DESCRIPTION five_bar_balanced)
+set(MECHGEN_KERNEL_five_bar_counter_masses_OPTIONS --no-balance --name five_bar_counter_masses)
+
 file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
+file(GLOB_RECURSE MECHGEN_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mechanisms/parts/*.yaml)
 set(MECHGEN_BUILD_GENERATED ${CMAKE_BINARY_DIR}/generated)
 set(MECHGEN_GENERATED_SOURCES)
-foreach(name IN LISTS MECHGEN_MECHANISMS)
-  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml)
+foreach(name IN LISTS MECHGEN_KERNELS)
+  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml)
   add_custom_command(
     OUTPUT ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
     COMMAND mechgen ${desc} -o ${MECHGEN_BUILD_GENERATED} --templates ${CMAKE_SOURCE_DIR}/templates
+            ${MECHGEN_KERNEL_${name}_OPTIONS}
     COMMAND ${CMAKE_COMMAND} -E touch ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
-    DEPENDS mechgen ${desc} ${MECHGEN_TEMPLATES}
-    COMMENT "mechgen ${name}.yaml"
+    DEPENDS mechgen ${desc} ${MECHGEN_PARTS} ${MECHGEN_TEMPLATES}
+    COMMENT "mechgen ${name}"
     VERBATIM)
   list(APPEND MECHGEN_GENERATED_SOURCES ${MECHGEN_BUILD_GENERATED}/${name}.cpp)
 endforeach()
@@ -51,10 +64,11 @@ target_compile_options(mechgen_models PRIVATE ${MECHGEN_WARNINGS})
 
 add_custom_target(regenerate
   COMMENT "refresh the committed kernels in generated/")
-foreach(name IN LISTS MECHGEN_MECHANISMS)
+foreach(name IN LISTS MECHGEN_KERNELS)
   add_custom_command(TARGET regenerate POST_BUILD
-    COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml -o ${CMAKE_SOURCE_DIR}/generated
-            --templates ${CMAKE_SOURCE_DIR}/templates
+    COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml
+            -o ${CMAKE_SOURCE_DIR}/generated --templates ${CMAKE_SOURCE_DIR}/templates
+            ${MECHGEN_KERNEL_${name}_OPTIONS}
     VERBATIM)
 endforeach()
 add_dependencies(regenerate mechgen)

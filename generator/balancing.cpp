@@ -164,6 +164,16 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
     multipliers.emplace_back("lambda" + std::to_string(j + 1));
     F -= multipliers.back() * m.phi(j, 0);
   }
+  // An unknown that neither the potential energy, the constraints nor balance.fix mention cannot
+  // be solved for: say so at its name rather than as a condition it "does not involve".
+  for (std::size_t i = 0; i < unknowns.size(); ++i) {
+    bool in_fix = false;
+    for (const Expr& f : balance.fix) in_fix = in_fix || f.value.has(unknowns[i]);
+    if (!F.has(unknowns[i]) && !in_fix)
+      throw DescriptionError(i < balance.unknown_marks.size() ? balance.unknown_marks[i] : balance.mark,
+                             "cannot balance for '" + balance.unknowns[i] +
+                                 "': neither the potential energy nor the constraints depend on it");
+  }
   const TrigBasis basis = make_trig_basis(coordinates);
   const ex reduced = trig_reduce(F, basis);
   std::vector<symbol> functions = coordinates;

@@ -136,6 +136,7 @@ struct Description {
   std::vector<Subsystem> subsystems;
   std::vector<Actuator> actuators;
   std::vector<std::string> independent;  // coordinate names; default: all
+  Mark independent_mark;                 // the `independent` key; line 0 when not written
   std::vector<Coupling> couplings;
   std::vector<Expr> constraints;         // free-form phi_j(q) = 0
   std::optional<Balance> balance;

@@ -5,6 +5,7 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -180,6 +181,51 @@ Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
 
 // ---- one YAML file ---------------------------------------------------------------------------
 
+// yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
+// level of a document (",", "[a],", "\"x\","): the token is never consumed and LoadAll collects
+// empty documents until memory runs out (found by fuzz_description). This pass reads the
+// documents as events first and stops where a document starts where the one before started.
+class StuckDocumentFinder : public YAML::EventHandler {
+ public:
+  // The position of the document that does not advance, if any.
+  static std::optional<YAML::Mark> find(const std::string& source) {
+    std::istringstream in(source);
+    YAML::Parser parser(in);
+    StuckDocumentFinder finder;
+    std::optional<YAML::Mark> previous;
+    while (true) {
+      finder.start_.reset();
+      if (!parser.HandleNextDocument(finder)) return std::nullopt;
+      if (!finder.start_) continue;
+      if (previous && previous->pos == finder.start_->pos) return finder.start_;
+      previous = finder.start_;
+    }
+  }
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
+    first(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    first(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    first(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void first(const YAML::Mark& m) {
+    if (!start_) start_ = m;
+  }
+  std::optional<YAML::Mark> start_;
+};
+
 // The one YAML document of a file (a description or a part), checked as text first. `source`
 // receives the text yaml-cpp read (without a byte order mark), for column checks.
 YAML::Node load_yaml(const std::string& text, const std::string& file, std::string& source,
@@ -189,6 +235,13 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   std::vector<YAML::Node> documents;
   try {
+    if (const std::optional<YAML::Mark> stuck = StuckDocumentFinder::find(source)) {
+      const bool comma = stuck->pos >= 0 && static_cast<std::size_t>(stuck->pos) < source.size() &&
+                         source[static_cast<std::size_t>(stuck->pos)] == ',';
+      throw DescriptionError({file, stuck->line + 1, stuck->column + 1},
+                             comma ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
+                                   : "invalid YAML: the parser cannot go on from here");
+    }
     documents = YAML::LoadAll(source);
   } catch (const YAML::Exception& e) {
     Mark m{file, 1, 1};
@@ -857,6 +910,7 @@ void Reader::read_actuators(const Entry& e) {
 
 void Reader::read_independent(const Entry& e) {
   const YAML::Node& list = e.value;
+  d_.independent_mark = e.mark;
   if (!list.IsNull() && !list.IsSequence())
     fail(mark(list, e.mark), "independent must be a sequence of coordinates, got " + kind_of(list));
   if (list.IsNull() || list.size() == 0)
@@ -1247,5 +1301,7 @@ Description load_description(const std::string& path) {
   if (in.bad()) throw DescriptionError({path, 1, 1}, "cannot read the file");
   return parse_description(text.str(), path);
 }
+
+bool is_valid_mechanism_name(const std::string& name) { return is_identifier(name) && !is_cpp_keyword(name); }
 
 }  // namespace mechgen

@@ -1,5 +1,5 @@
 // mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
-//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats]
+//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats] [--no-balance] [--name NAME]
 #include "diagnostic.hpp"
 #include "balancing.hpp"
 #include "emit.hpp"
@@ -17,18 +17,29 @@
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
   std::string description_path, out_dir = ".", template_dir = MECHGEN_TEMPLATE_DIR;
-  bool check = false, stats = false;
+  bool check = false, stats = false, no_balance = false;
+  std::string name_override;
   app.add_option("description", description_path, "mechanism description (YAML)")->required();
   app.add_option("-o,--output", out_dir, "folder for <name>.hpp and <name>.cpp");
   app.add_flag("--check", check, "write nothing; exit 1 when the files in the folder are stale");
   app.add_option("--templates", template_dir, "folder of the Mustache templates");
   app.add_flag("--stats", stats, "print operation counts and times to stderr");
+  app.add_flag("--no-balance", no_balance,
+               "ignore the balance: section: the unknowns stay free parameters (a plant whose "
+               "counter-masses do not follow it)");
+  app.add_option("--name", name_override, "mechanism name (namespace and file names) instead of the description's");
   CLI11_PARSE(app, argc, argv);
 
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   try {
-    const mechgen::Description d = mechgen::load_description(description_path);
+    mechgen::Description d = mechgen::load_description(description_path);
+    if (no_balance) d.balance.reset();
+    if (!name_override.empty()) {
+      if (!mechgen::is_valid_mechanism_name(name_override))
+        throw std::runtime_error("--name '" + name_override + "' is not a C++ identifier");
+      d.name = name_override;
+    }
     const auto t1 = clock::now();
     mechgen::MechanismModel model = mechgen::derive_mechanism(d);
     std::optional<mechgen::BalanceSolution> balance;

@@ -70,11 +70,31 @@ MechanismModel derive_mechanism(const Description& d) {
                                  std::to_string(d.constraints[k].mark.line) + ")");
   }
   const unsigned nc = static_cast<unsigned>(phi.size());
+  // Where each constraint equation was written (a coupling gives one per dimension).
+  std::vector<Mark> phi_mark;
+  for (const Coupling& c : d.couplings)
+    for (unsigned k = 0; k < m.dimensions; ++k) phi_mark.push_back(c.mark);
+  for (const Expr& c : d.constraints) phi_mark.push_back(c.mark);
+  auto count = [](unsigned n, const std::string& what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  const bool independent_written = d.independent_mark.line > 0;
+  if (nc >= nq) {
+    // Point at the first equation too many (or, with as many equations as coordinates, the last).
+    throw DescriptionError(phi_mark[std::min(nc - 1, nq)],
+                           count(nc, "constraint equation") + " for " + count(nq, "coordinate") +
+                               ": the constraints leave no coordinate independent");
+  }
   if (ni + nc != nq) {
-    throw DescriptionError(d.mark, "the independent coordinates (" + std::to_string(ni) +
-                                       ") and constraints (" + std::to_string(nc) +
-                                       ") do not determine the posture of " + std::to_string(nq) +
-                                       " coordinates");
+    const std::string need = "the " + count(nc, "constraint equation") + (nc == 1 ? " leaves " : " leave ") +
+                             std::to_string(nq - nc) + " of the " + count(nq, "coordinate") + " free";
+    if (independent_written)
+      throw DescriptionError(d.independent_mark,
+                             "independent lists " + count(ni, "coordinate") + ", but " + need +
+                                 ": list " + std::to_string(nq - nc) + " independent coordinate" +
+                                 (nq - nc == 1 ? "" : "s"));
+    throw DescriptionError(phi_mark.front(), need + ": list " + std::to_string(nq - nc) +
+                                                 " of them in independent");
   }
   m.phi = matrix(nc, 1);
   m.A = matrix(nc, nq);
@@ -107,9 +127,18 @@ MechanismModel derive_mechanism(const Description& d) {
       for (unsigned j = 0; j < nc; ++j) A_dep(i, j) = m.A(i, dependent[j]);
       for (unsigned j = 0; j < ni; ++j) A_ind(i, j) = m.A(i, m.independent[j]);
     }
-    if (GiNaC::normal(A_dep.determinant()).is_zero())
-      throw DescriptionError(d.mark, "the constraints do not determine the dependent coordinates "
-                                     "from the independent ones (their Jacobian is singular)");
+    if (GiNaC::normal(A_dep.determinant()).is_zero()) {
+      auto list = [&](const std::vector<int>& indices) {
+        std::string text;
+        for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[k]->name;
+        return "[" + text + "]";
+      };
+      throw DescriptionError(independent_written ? d.independent_mark : phi_mark.front(),
+                             "the constraints do not determine the dependent coordinates " +
+                                 list(dependent) + " from the independent ones " +
+                                 list(m.independent) + ": their Jacobian with respect to " +
+                                 list(dependent) + " is singular; choose other independent coordinates");
+    }
     const matrix A_dep_inv = A_dep.inverse();
     const matrix C_dep = A_dep_inv.mul(A_ind).mul_scalar(-1);
     const matrix D_dep = A_dep_inv.mul(m.b).mul_scalar(-1);

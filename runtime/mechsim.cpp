@@ -6,6 +6,13 @@
 //   mechsim eval NAME --q K=V,...    JSON: the reduced model M#, v#, g# at (q, q'), and
 //        [--param K=V,...] [--qd K=V,...] [--qdd K=V,... | --tau K=V,...]
 //                                    inverse dynamics (tau) or forward dynamics (qdd)
+//   mechsim simulate NAME            JSON summary of a closed-loop (or free) simulation
+//        [--param K=V,...] [--plant-param K=V,...] [--controller smc|smc-seed|ctc|none]
+//        [--trajectory SPEC] [--duration T] [--dt H] [--control-rate HZ] [--csv FILE]
+//        [--integrator rk4|dp5] [--tol TOL] [--lambda L] [--k K] [--phi PHI] [--kp KP] [--kd KD]
+//        [--torque-limit U] [--plot FILE.svg]
+//                                    runtime/simulation, runtime/control, runtime/trajectory;
+//                                    see simulate() below for the defaults and the keys
 //
 // Closed chains (n_constraints > 0): --q, --qd and --qdd may give any set of entries that fixes
 // the rest through phi(q) = 0, A q' = 0, A q'' + b = 0 (runtime/assembly: Newton from the
@@ -15,16 +22,23 @@
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
 // one-line reason ("mechsim: error: ...").
 #include "runtime/assembly.hpp"
+#include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
+#include "runtime/simulation.hpp"
+#include "runtime/tracking.hpp"
+#include "runtime/trajectory.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -360,6 +374,234 @@ Json eval(const EvalOptions& opt) {
   return out;
 }
 
+
+// ---- simulate --------------------------------------------------------------------------------
+
+struct SimulateOptions {
+  std::string mechanism;
+  std::vector<std::string> param, plant_param;
+  std::string controller = "smc";
+  std::string trajectory;  // empty: the mechanism's default
+  double duration = 2.0, dt = 1e-3, control_rate = 1000.0;
+  std::string csv;
+  std::string plot;  // SVG through gnuplot: tracking error and torques over time
+  std::string integrator = "rk4";
+  double tol = 1e-10;
+  double lambda = 10.0, k = 2.0, phi = 0.0, kp = 100.0, kd = 20.0;
+  double torque_limit = 0.0;  // 0: none
+};
+
+void set_parameters(Model& model, const std::vector<Assignment>& assignments, const char* option) {
+  const NameSet parameters{model.parameter_names(), "parameter", "parameters"};
+  for (const Assignment& a : assignments) {
+    if (mechgen::runtime::index_of(model.balance_unknowns(), a.name) >= 0)
+      throw InputError(std::string(option) + ": '" + a.name + "' is solved by balancing " +
+                       std::string(model.name()) + " and cannot be set (set the other parameters; it follows them)");
+    model.set_parameter(index_by_name(parameters, a.name, option), a.value);
+  }
+}
+
+// SPEC = KIND[:K=V,...]; KIND circle (cx, cy, r, f; the first two independent coordinates),
+// sine (amp, f, bias: every independent coordinate), quintic (delta, T: from the assembly guess).
+// offset: added to the first independent coordinate at t = 0 (the initial error).
+struct TrajectoryChoice {
+  std::unique_ptr<mechgen::runtime::Trajectory> trajectory;
+  double offset;
+  std::string spec;  // as used, for the summary
+};
+
+TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in) {
+  const bool five_bar = model.name().starts_with("five_bar");
+  const std::string spec = !spec_in.empty() ? spec_in : five_bar ? "circle" : "sine";
+  const auto colon = spec.find(':');
+  const std::string kind(trim(std::string_view(spec).substr(0, colon)));
+  std::vector<Assignment> keys;
+  if (colon != std::string::npos) keys = parse_assignments({spec.substr(colon + 1)}, "--trajectory");
+  auto take = [&](const char* name, double fallback) {
+    for (auto it = keys.begin(); it != keys.end(); ++it)
+      if (it->name == name) {
+        const double v = it->value;
+        keys.erase(it);
+        return v;
+      }
+    return fallback;
+  };
+  const int n = model.n_independent();
+  Eigen::VectorXd rest(n);
+  for (int i = 0; i < n; ++i)
+    rest(i) = model.assembly_guess()[static_cast<std::size_t>(model.independent_indices()[static_cast<std::size_t>(i)])];
+  TrajectoryChoice out;
+  if (kind == "circle") {
+    if (n < 2) throw InputError("--trajectory circle needs two independent coordinates");
+    const double cx = take("cx", five_bar ? 0.0 : rest(0)), cy = take("cy", five_bar ? 0.3 : rest(1));
+    const double r = take("r", five_bar ? 0.05 : 0.5), f = take("f", 1.0);
+    out.offset = take("offset", five_bar ? 0.01 : 0.05);
+    out.trajectory = std::make_unique<mechgen::runtime::Circle>(rest, 0, 1, cx, cy, r, f);
+  } else if (kind == "sine") {
+    const double amp = take("amp", five_bar ? 0.05 : 0.5), f = take("f", 0.5);
+    const double bias = take("bias", std::nan(""));
+    out.offset = take("offset", five_bar ? 0.01 : 0.05);
+    Eigen::VectorXd b = std::isnan(bias) ? rest : Eigen::VectorXd::Constant(n, bias);
+    out.trajectory = std::make_unique<mechgen::runtime::JointSine>(
+        b, Eigen::VectorXd::Constant(n, amp), Eigen::VectorXd::Constant(n, f), Eigen::VectorXd::Zero(n));
+  } else if (kind == "quintic") {
+    const double delta = take("delta", five_bar ? 0.05 : 0.5), T = take("T", 1.0);
+    out.offset = take("offset", 0.0);
+    if (!(T > 0)) throw InputError("--trajectory quintic: T must be positive");
+    out.trajectory = std::make_unique<mechgen::runtime::Quintic>(rest, rest.array() + delta, 0.0, T);
+  } else {
+    throw InputError("unknown trajectory '" + kind + "' in --trajectory (trajectories: circle, sine, quintic)");
+  }
+  if (!keys.empty())
+    throw InputError("unknown key '" + keys.front().name + "' for --trajectory " + kind);
+  out.spec = spec;
+  return out;
+}
+
+std::unique_ptr<mechgen::runtime::Controller> make_controller(const SimulateOptions& opt, const Model& model) {
+  mechgen::runtime::ControlGains gains;
+  gains.lambda = opt.lambda;
+  gains.k = opt.k;
+  gains.boundary_layer = opt.phi;
+  gains.kp = opt.kp;
+  gains.kd = opt.kd;
+  if (opt.torque_limit > 0) gains.torque_limit = Eigen::VectorXd::Constant(model.n_actuators(), opt.torque_limit);
+  if (opt.controller == "smc") return std::make_unique<mechgen::runtime::ModelSlidingMode>(model, gains);
+  if (opt.controller == "smc-seed") {
+    if (model.n_actuators() != model.n_independent())
+      throw InputError("--controller smc-seed needs as many actuators as independent coordinates");
+    return std::make_unique<mechgen::runtime::SeedSlidingMode>(model, gains);
+  }
+  if (opt.controller == "ctc") return std::make_unique<mechgen::runtime::ComputedTorque>(model, gains);
+  return nullptr;  // none
+}
+
+// Summary keys: rms_error, max_error, final_error (the norm of e# = q#_d - q#: metres when q# is
+// the effector point x, y, else radians; error_unit says which), peak_torque and rms_torque (per
+// actuator), max_constraint_residual (max |phi| over every evaluation), energy_drift (only with
+// --controller none: max |T + W - T(0)| / max T, W the work of gravity), steps, wall_time_s and
+// realtime_factor (duration / wall time of the integration), cpu_time_s (its processor time: what
+// a loaded machine does not inflate). The initial state is the reference
+// at t = 0 with `offset` added to the first independent coordinate, and the reference's rates.
+Json simulate(const SimulateOptions& opt) {
+  auto plant = find_model(opt.mechanism);
+  auto controller_model = find_model(opt.mechanism);
+  if (!(opt.duration > 0) || !std::isfinite(opt.duration))
+    throw InputError("--duration must be positive and finite");
+  if (!(opt.dt > 0) || !std::isfinite(opt.dt)) throw InputError("--dt must be positive and finite");
+  if (!(opt.control_rate > 0) || !std::isfinite(opt.control_rate))
+    throw InputError("--control-rate must be positive and finite");
+  if (!(opt.tol > 0) || !std::isfinite(opt.tol)) throw InputError("--tol must be positive and finite");
+  for (double g : {opt.lambda, opt.k, opt.phi, opt.kp, opt.kd, opt.torque_limit})
+    if (!std::isfinite(g) || g < 0) throw InputError("gains and limits must be finite and non-negative");
+  if (!opt.plot.empty() && !mechgen::runtime::gnuplot_available())
+    throw InputError("--plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+
+  const auto shared = parse_assignments(opt.param, "--param");
+  set_parameters(*plant, shared, "--param");
+  set_parameters(*controller_model, shared, "--param");
+  set_parameters(*plant, parse_assignments(opt.plant_param, "--plant-param"), "--plant-param");
+  plant->balance();  // balanced mechanisms: the unknowns follow the parameters just set
+  controller_model->balance();
+
+  TrajectoryChoice ref = make_trajectory(*plant, opt.trajectory);
+  auto controller = make_controller(opt, *controller_model);
+
+  mechgen::runtime::SimulationOptions sopt;
+  sopt.integrator = opt.integrator == "dp5" ? mechgen::runtime::Integrator::dopri5 : mechgen::runtime::Integrator::rk4;
+  sopt.duration = opt.duration;
+  sopt.dt = opt.dt;
+  sopt.control_period = 1.0 / opt.control_rate;
+  sopt.abs_tol = sopt.rel_tol = opt.tol;
+
+  const int ni = plant->n_independent();
+  Eigen::VectorXd q0(ni), qd0(ni), qdd0(ni);
+  ref.trajectory->evaluate(0.0, q0, qd0, qdd0);
+  q0(0) += ref.offset;
+
+  std::ofstream csv;
+  if (!opt.csv.empty()) {
+    csv.open(opt.csv);
+    if (!csv) throw InputError("--csv: cannot write '" + opt.csv + "'");
+    csv << "t";
+    for (std::string_view c : plant->coordinate_names()) csv << ',' << c;
+    for (std::string_view c : plant->coordinate_names()) csv << ",d_" << c;
+    for (std::string_view a : plant->actuator_names()) csv << ',' << a;
+    for (std::string_view c : independent_names(*plant)) csv << ",ref_" << c;
+    csv << ",error\n";
+    csv.precision(17);
+  }
+
+  double max_kinetic = 0, max_energy_gap = 0, kinetic0 = 0;
+  mechgen::runtime::TrackingSeries series(std::string(plant->name()) + " (" + opt.controller + ")", *plant);
+  auto observer = [&](const mechgen::runtime::Sample& s) {
+    if (series.t.empty()) kinetic0 = s.kinetic_energy;
+    series.add(s);
+    const double e = series.error.back();
+    max_kinetic = std::max(max_kinetic, s.kinetic_energy);
+    max_energy_gap = std::max(max_energy_gap, std::abs(s.kinetic_energy + s.gravity_work - kinetic0));
+    if (csv.is_open()) {
+      csv << s.t;
+      for (Eigen::Index k = 0; k < s.q.size(); ++k) csv << ',' << s.q(k);
+      for (Eigen::Index k = 0; k < s.qd.size(); ++k) csv << ',' << s.qd(k);
+      for (Eigen::Index a = 0; a < s.u.size(); ++a) csv << ',' << s.u(a);
+      for (Eigen::Index i = 0; i < s.q_ref.size(); ++i) csv << ',' << s.q_ref(i);
+      csv << ',' << e << '\n';
+    }
+  };
+
+  mechgen::runtime::SimulationStats stats;
+  double wall = 0, cpu = 0;
+  try {
+    mechgen::runtime::Simulator sim(*plant, sopt);
+    sim.set_initial_state(q0, qd0);
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    stats = sim.run(controller.get(), ref.trajectory.get(), observer);
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  } catch (const std::exception& e) {
+    throw InputError(std::string("simulation failed: ") + e.what());
+  }
+  const mechgen::runtime::TrackingStats summary = series.stats();
+  if (!std::isfinite(summary.rms_error) || !summary.rms_effort.allFinite())
+    throw InputError("simulation failed: the result is not finite");
+
+  const bool metres = ni >= 2 && independent_names(*plant)[0] == "x" && independent_names(*plant)[1] == "y";
+  Json out;
+  out["mechanism"] = std::string(plant->name());
+  out["controller"] = opt.controller;
+  out["trajectory"] = ref.spec;
+  out["integrator"] = opt.integrator;
+  out["duration"] = opt.duration;
+  out["dt"] = opt.dt;
+  out["control_rate"] = controller ? Json(opt.control_rate) : Json(nullptr);
+  out["error_unit"] = metres ? "m" : "rad";
+  out["rms_error"] = summary.rms_error;
+  out["max_error"] = summary.max_error;
+  out["final_error"] = summary.final_error;
+  out["peak_torque"] = named_values_json(plant->actuator_names(), summary.peak_effort);
+  out["rms_torque"] = named_values_json(plant->actuator_names(), summary.rms_effort);
+  out["max_constraint_residual"] = stats.max_constraint_residual;
+  if (!controller) out["energy_drift"] = max_kinetic > 0 ? max_energy_gap / max_kinetic : max_energy_gap;
+  out["steps"] = stats.steps;
+  out["control_updates"] = stats.control_updates;
+  out["wall_time_s"] = wall;
+  out["cpu_time_s"] = cpu;
+  out["realtime_factor"] = wall > 0 ? Json(opt.duration / wall) : Json(nullptr);
+  if (!opt.plot.empty()) {
+    mechgen::runtime::PlotOptions po;
+    po.title = std::string(plant->name()) + ", " + opt.controller + ", " + ref.spec;
+    po.error_scale = metres ? 1000.0 : 1.0;
+    po.error_label = metres ? "tracking error |e#| (mm)" : "tracking error |e#| (rad)";
+    const mechgen::runtime::TrackingSeries* one[] = {&series};
+    std::string reason;
+    if (!mechgen::runtime::plot_tracking_svg(opt.plot, one, po, reason)) throw InputError("--plot: " + reason);
+    out["plot"] = opt.plot;
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -392,6 +634,43 @@ int main(int argc, char** argv) {
               "fixing them (closed chains): prints qdd and tau");
   assignments("--tau", eval_opt.tau, "Actuator efforts (missing ones are 0): prints qdd");
 
+  SimulateOptions sim_opt;
+  auto* sim_cmd = app.add_subcommand(
+      "simulate", "Simulate a mechanism under a controller tracking a trajectory (JSON summary)");
+  sim_cmd->add_option("NAME", sim_opt.mechanism, "Mechanism name (see `mechsim list`)")->required();
+  const auto sim_assignments = [&](const char* flag, std::vector<std::string>& target, const char* help) {
+    return sim_cmd->add_option(flag, target, help)->type_name("K=V[,K=V...]")->expected(1)
+        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  };
+  sim_assignments("--param", sim_opt.param, "Parameters of the plant and of the controller's model");
+  sim_assignments("--plant-param", sim_opt.plant_param,
+                  "Parameters of the plant only, after --param (model errors of the controller)");
+  sim_cmd->add_option("--controller", sim_opt.controller,
+                      "smc (model-based sliding mode on q#), smc-seed (the seed's law over all "
+                      "coordinates), ctc (computed torque), none (free motion, u = 0)")
+      ->check(CLI::IsMember({"smc", "smc-seed", "ctc", "none"}))->capture_default_str();
+  sim_cmd->add_option("--trajectory", sim_opt.trajectory,
+                      "KIND[:K=V,...]: circle (cx, cy, r, f; default for the five-bar family: r 0.05 "
+                      "m, f 1 Hz about (0, 0.3)), sine (amp, f, bias; default for serial arms), "
+                      "quintic (delta, T); offset: the initial error of the first coordinate");
+  sim_cmd->add_option("--duration", sim_opt.duration, "Simulated time (s)")->capture_default_str();
+  sim_cmd->add_option("--dt", sim_opt.dt, "RK4 step and sample interval (s)")->capture_default_str();
+  sim_cmd->add_option("--control-rate", sim_opt.control_rate, "Controller rate (Hz), zero-order hold")
+      ->capture_default_str();
+  sim_cmd->add_option("--csv", sim_opt.csv, "Write every sample (t, q, q', u, q#_d, error) to FILE");
+  sim_cmd->add_option("--integrator", sim_opt.integrator, "rk4 (fixed step dt) or dp5 (Dormand-Prince 5(4))")
+      ->check(CLI::IsMember({"rk4", "dp5"}))->capture_default_str();
+  sim_cmd->add_option("--tol", sim_opt.tol, "dp5 absolute and relative tolerance")->capture_default_str();
+  sim_cmd->add_option("--lambda", sim_opt.lambda, "Sliding surface slope (1/s)")->capture_default_str();
+  sim_cmd->add_option("--k", sim_opt.k, "Switching gain")->capture_default_str();
+  sim_cmd->add_option("--phi", sim_opt.phi, "Boundary layer (0: sign)")->capture_default_str();
+  sim_cmd->add_option("--kp", sim_opt.kp, "Computed torque: position gain (1/s^2)")->capture_default_str();
+  sim_cmd->add_option("--kd", sim_opt.kd, "Computed torque: rate gain (1/s)")->capture_default_str();
+  sim_cmd->add_option("--torque-limit", sim_opt.torque_limit, "Clamp |u| per actuator (0: none)")
+      ->capture_default_str();
+  sim_cmd->add_option("--plot", sim_opt.plot,
+                      "Draw the tracking error and the efforts over time to FILE.svg (needs gnuplot)");
+
   try {
     app.parse(argc, argv);
     if (*list_cmd) {
@@ -400,6 +679,8 @@ int main(int argc, char** argv) {
       std::cout << info(*find_model(info_name)).dump(2) << '\n';
     } else if (*eval_cmd) {
       std::cout << eval(eval_opt).dump(2) << '\n';
+    } else if (*sim_cmd) {
+      std::cout << simulate(sim_opt).dump(2) << '\n';
     }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

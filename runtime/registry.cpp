@@ -2,6 +2,7 @@
 
 #include "five_bar.hpp"
 #include "five_bar_balanced.hpp"
+#include "five_bar_counter_masses.hpp"
 #include "point_mass.hpp"
 #include "rr.hpp"
 #include "rr_balanced.hpp"
@@ -28,6 +29,7 @@ const std::vector<Entry>& entries() {
   static const std::vector<Entry> all{
       entry<five_bar::Kernels>(),
       entry<five_bar_balanced::Kernels>(),
+      entry<five_bar_counter_masses::Kernels>(),
       entry<point_mass::Kernels>(),
       entry<rr::Kernels>(),
       entry<rr_balanced::Kernels>(),

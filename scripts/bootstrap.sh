@@ -15,6 +15,8 @@ packages=(
   libgtest-dev libgmock-dev        # tests
   libbenchmark-dev                 # benchmarks
   libmujoco-dev                    # independent engine, tests only
+  gnuplot-nox                      # plots of mechsim simulate --plot and the study
+  clang-14 libclang-rt-14-dev      # libFuzzer harnesses (scripts/fuzz.sh)
 )
 
 missing=()

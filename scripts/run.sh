@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The main job: set up, build (which generates the seed's mechanisms), and print the
-# evaluated rr model at a sample state.
+# The main job: set up, build (which generates the seed's mechanisms), print the evaluated rr
+# model at a sample state, and run the adaptive-balancing study (table on stdout; CSV and SVG
+# plots in out/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/bootstrap.sh
@@ -8,3 +9,4 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
 ./build/runtime/mechsim list
 ./build/runtime/mechsim eval rr --q th1=0.3,th2=-0.7 --qd th1=1,th2=-0.5 --qdd th1=2,th2=1
+./build/runtime/mechgen_study

@@ -53,12 +53,13 @@ mechgen_generator_test(exam_seed_balancing)
 
 # Every committed kernel equals a fresh generation (generated/ is never stale), and two
 # generations in separate processes are byte-identical.
-foreach(name IN LISTS MECHGEN_MECHANISMS)
+foreach(name IN LISTS MECHGEN_KERNELS)
+  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml)
   add_test(NAME generated_is_fresh.${name}
-           COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml -o ${CMAKE_SOURCE_DIR}/generated --check)
+           COMMAND mechgen ${desc} -o ${CMAKE_SOURCE_DIR}/generated --check ${MECHGEN_KERNEL_${name}_OPTIONS})
   add_test(NAME generation_is_deterministic.${name}
-           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen>
-                   -DDESCRIPTION=${CMAKE_SOURCE_DIR}/mechanisms/${name}.yaml
+           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DDESCRIPTION=${desc}
+                   "-DOPTIONS=${MECHGEN_KERNEL_${name}_OPTIONS}"
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 endforeach()
@@ -107,3 +108,66 @@ add_executable(balancing_test balancing_test.cpp)
 target_link_libraries(balancing_test PRIVATE mechgen_runtime GTest::gtest_main)
 target_compile_options(balancing_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(balancing_test)
+
+# ---- reliability: bad descriptions through the whole pipeline ------------------------------
+# `mechgen FILE -o DIR` on every file of the catalogue (tests/data/bad/: found by the loader;
+# tests/data/bad_model/: found only by the derivation and the balancing), on a file of zero bytes
+# and on a missing file: exit 1, the expected first line on stderr (FILE as passed), and DIR
+# untouched (see check_bad_description.cmake).
+file(GLOB MECHGEN_BAD_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/*.yaml ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_model/*.yaml)
+foreach(rel IN LISTS MECHGEN_BAD_FILES)
+  get_filename_component(folder ${rel} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  get_filename_component(stem ${rel} NAME_WE)
+  add_test(NAME pipeline_${folder}.${stem}
+           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=${rel}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/${folder}/${stem}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pipeline/zero_bytes.yaml "")
+add_test(NAME pipeline_special.zero_bytes
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=zero_bytes.yaml
+                 "-DEXPECT=1:1: error: file is empty: expected a mechanism description"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/zero_bytes
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+add_test(NAME pipeline_special.missing_file
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=no_such_description.yaml
+                 "-DEXPECT=1:1: error: cannot open the file: No such file or directory"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/missing_file
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+add_test(NAME pipeline_special.directory
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=.
+                 "-DEXPECT=1:1: error: cannot read the file: it is a directory"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/directory
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+
+# ---- simulation and control (runtime/simulation, runtime/control, runtime/trajectory) -----
+
+# The controllers at one state: the seed's law against CASES §5, the model-based laws' identities;
+# linked against the checked runtime (no allocation in compute()).
+add_executable(control_test control_test.cpp)
+target_link_libraries(control_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
+target_compile_options(control_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(control_test)
+
+# Free motion conserves energy, loops stay closed, and the controllers track (closed loop); the
+# checked runtime, so that a closed-loop run is shown not to allocate.
+add_executable(simulation_test simulation_test.cpp)
+target_link_libraries(simulation_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
+target_compile_options(simulation_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(simulation_test)
+
+# ---- the adaptive-balancing study (runtime/study, runtime/tracking) -------------------------
+
+# g# = 0 for the re-balanced five-bar at rest, the sliding condition outside the boundary layer
+# with +-20 % mass errors, and the study's three cases (shortened) with the payload step.
+add_executable(study_test study_test.cpp)
+target_link_libraries(study_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(study_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(study_test)

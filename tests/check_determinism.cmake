@@ -1,8 +1,8 @@
 # Two generations of one description in separate processes give byte-identical files.
-# cmake -DMECHGEN=... -DDESCRIPTION=... -DWORK=... -P check_determinism.cmake
+# cmake -DMECHGEN=... -DDESCRIPTION=... [-DOPTIONS=...] -DWORK=... -P check_determinism.cmake
 foreach(run a b)
   file(REMOVE_RECURSE ${WORK}/${run})
-  execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK}/${run} RESULT_VARIABLE rc)
+  execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK}/${run} ${OPTIONS} RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "mechgen failed on ${DESCRIPTION}")
   endif()

@@ -1,33 +1,18 @@
 // exam_seed_five_bar — the five-bar's constraint matrices (the seed's 5R section as corrected
 // in ERRATA.md; METHOD.md §8) from the generator's coupling of two rr-arm instances and an
 // effector point, exactly.
-#include "load_description.hpp"
-#include "mechanism_model.hpp"
-#include "trig.hpp"
-
-#include <gtest/gtest.h>
+#include "exam_support.hpp"
 
 using GiNaC::ex;
 using GiNaC::lst;
 using GiNaC::matrix;
 using GiNaC::symbol;
+using mechgen::exam::same;
 
 namespace {
 
-struct FiveBar {
-  mechgen::Description d = mechgen::load_description(MECHGEN_SOURCE_DIR "/mechanisms/five_bar.yaml");
-  mechgen::MechanismModel model = mechgen::derive_mechanism(d);
-  ex sym(const std::string& name) const { return d.symbols.at(name); }
-  std::vector<symbol> angles() const {
-    std::vector<symbol> a;
-    for (const auto* c : model.coordinates) a.push_back(c->symbol);
-    return a;
-  }
-  ex rate(const std::string& name) const {
-    for (const auto* c : model.coordinates)
-      if (c->name == name) return c->rate;
-    throw std::runtime_error("no coordinate " + name);
-  }
+struct FiveBar : mechgen::exam::Derived {
+  FiveBar() : Derived(MECHGEN_SOURCE_DIR "/mechanisms/five_bar.yaml") {}
   // Leg i's Jacobian J_i = d(tip)/d(q_i1, q_i2) (METHOD.md §8).
   matrix J(int i) const {
     const ex l1 = sym("l1"), l2 = sym("l2");
@@ -43,17 +28,6 @@ struct FiveBar {
                             -(l1 * cos(a) + l2 * cos(a + b)) / det, -(l1 * sin(a) + l2 * sin(a + b)) / det});
   }
 };
-
-::testing::AssertionResult same(const matrix& actual, const matrix& expected, const std::vector<symbol>& angles) {
-  if (actual.rows() != expected.rows() || actual.cols() != expected.cols())
-    return ::testing::AssertionFailure() << "shape " << actual.rows() << "x" << actual.cols();
-  for (unsigned i = 0; i < actual.rows(); ++i)
-    for (unsigned j = 0; j < actual.cols(); ++j)
-      if (!mechgen::is_identically_zero(actual(i, j) - expected(i, j), angles))
-        return ::testing::AssertionFailure() << "entry (" << i << "," << j << "): " << actual(i, j)
-                                             << " != " << expected(i, j);
-  return ::testing::AssertionSuccess();
-}
 
 TEST(ExamSeedFiveBar, CoordinatesInTheSeedsOrder) {
   FiveBar f;

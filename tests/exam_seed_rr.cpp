@@ -1,51 +1,29 @@
 // exam_seed_rr — the generator's derivation of the seed's RR arm and point mass against the
 // seed's equations as corrected in ERRATA.md, exactly (differences reduce to zero modulo
 // sin^2 + cos^2 = 1). Numbers in the test names are the seed's equation numbers.
-#include "load_description.hpp"
-#include "mechanism_model.hpp"
-#include "trig.hpp"
-
-#include <gtest/gtest.h>
+#include "exam_support.hpp"
 
 using GiNaC::ex;
 using GiNaC::lst;
 using GiNaC::matrix;
 using GiNaC::symbol;
+using mechgen::exam::same;
 
 namespace {
 
-struct RR {
-  mechgen::Description d = mechgen::load_description(MECHGEN_SOURCE_DIR "/mechanisms/rr.yaml");
-  mechgen::MechanismModel model = mechgen::derive_mechanism(d);
+struct RR : mechgen::exam::Derived {
+  RR() : Derived(MECHGEN_SOURCE_DIR "/mechanisms/rr.yaml") {}
   const mechgen::SubsystemModel& arm = model.subsystems.at(0);
-  ex sym(const std::string& name) const { return d.symbols.at(name); }
   ex p(const std::string& name) const {
     for (const auto& qv : arm.p)
       if (qv.name == name) return qv.p;
     throw std::runtime_error("no quasi-velocity " + name);
-  }
-  std::vector<symbol> angles() const {
-    return {GiNaC::ex_to<symbol>(sym("th1")), GiNaC::ex_to<symbol>(sym("th2"))};
   }
   ex rate(int i) const { return d.subsystems[0].coordinates[static_cast<std::size_t>(i)].rate; }
   ex acceleration(int i) const {
     return d.subsystems[0].coordinates[static_cast<std::size_t>(i)].acceleration;
   }
 };
-
-// Every entry of actual - expected vanishes identically.
-::testing::AssertionResult same(const matrix& actual, const matrix& expected,
-                                const std::vector<symbol>& angles) {
-  if (actual.rows() != expected.rows() || actual.cols() != expected.cols())
-    return ::testing::AssertionFailure() << "shape " << actual.rows() << "x" << actual.cols()
-                                         << ", expected " << expected.rows() << "x" << expected.cols();
-  for (unsigned i = 0; i < actual.rows(); ++i)
-    for (unsigned j = 0; j < actual.cols(); ++j)
-      if (!mechgen::is_identically_zero(actual(i, j) - expected(i, j), angles))
-        return ::testing::AssertionFailure() << "entry (" << i << "," << j << "): " << actual(i, j)
-                                             << " != " << expected(i, j);
-  return ::testing::AssertionSuccess();
-}
 
 TEST(ExamSeedRR, QuasiVelocitiesAreTheSeeds21to22) {
   RR rr;

@@ -1,10 +1,6 @@
 // exam_seed_rr_masses — the rr arm coupled to two counter-masses (seed eqs. 48-56, METHOD.md
 // §6.2): the reduced model of the coupled mechanism equals the seed's (49)-(56) exactly.
-#include "load_description.hpp"
-#include "mechanism_model.hpp"
-#include "trig.hpp"
-
-#include <gtest/gtest.h>
+#include "exam_support.hpp"
 
 using GiNaC::ex;
 using GiNaC::lst;
@@ -13,20 +9,8 @@ using GiNaC::symbol;
 
 namespace {
 
-struct RRMasses {
-  mechgen::Description d = mechgen::load_description(MECHGEN_SOURCE_DIR "/mechanisms/rr_masses.yaml");
-  mechgen::MechanismModel model = mechgen::derive_mechanism(d);
-  ex sym(const std::string& name) const { return d.symbols.at(name); }
-  std::vector<symbol> angles() const {
-    std::vector<symbol> a;
-    for (const auto* c : model.coordinates) a.push_back(c->symbol);
-    return a;
-  }
-  ex rate(const std::string& name) const {
-    for (const auto* c : model.coordinates)
-      if (c->name == name) return c->rate;
-    throw std::runtime_error("no coordinate " + name);
-  }
+struct RRMasses : mechgen::exam::Derived {
+  RRMasses() : Derived(MECHGEN_SOURCE_DIR "/mechanisms/rr_masses.yaml") {}
 };
 
 bool zero(const ex& e, const std::vector<symbol>& angles) { return mechgen::is_identically_zero(e, angles); }

@@ -66,7 +66,7 @@ void expect_rejected(const std::vector<std::string>& args, const std::string& re
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
   const RunResult r = mechsim({"list"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "five_bar\nfive_bar_balanced\npoint_mass\nrr\nrr_balanced\nrr_masses\n");
+  EXPECT_EQ(r.out, "five_bar\nfive_bar_balanced\nfive_bar_counter_masses\npoint_mass\nrr\nrr_balanced\nrr_masses\n");
   EXPECT_EQ(r.err, "");
 }
 
@@ -138,7 +138,7 @@ TEST(MechsimCli, BadInputExitsOneWithOneLine) {
   };
   expect_rejected({}, "subcommand");
   expect_rejected({"info"}, "NAME");
-  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: five_bar, five_bar_balanced, point_mass, rr, rr_balanced, rr_masses)");
+  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: five_bar, five_bar_balanced, five_bar_counter_masses, point_mass, rr, rr_balanced, rr_masses)");
   expect_rejected({"eval", "nope", "--q", "x=1"}, "unknown mechanism 'nope'");
   expect_rejected({"eval", "rr"}, "--q");
   expect_rejected({"eval", "rr", "--q", "th1=0.3,th3=1"},
@@ -363,6 +363,104 @@ TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
                   "--qdd: the given accelerations do not determine");
   expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qdd", "th9=1"},
                   "unknown coordinate 'th9' in --qdd (coordinates: x, y, th11, th12, th21, th22)");
+}
+
+// ---- simulate ------------------------------------------------------------------------------
+
+nlohmann::json simulate(const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"simulate"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  const RunResult r = mechsim(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+}
+
+// The acceptance run: the balanced five-bar on its default circle (5 cm, 1 Hz about (0, 0.3),
+// starting 1 cm off it), model-based sliding mode at 1 kHz, RK4 at 1 ms.
+TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleFasterThanRealTime) {
+  const auto j = simulate({"five_bar_balanced", "--controller", "smc", "--duration", "2"});
+  for (const char* key : {"rms_error", "max_error", "final_error", "peak_torque", "rms_torque",
+                          "max_constraint_residual", "steps", "wall_time_s", "realtime_factor", "cpu_time_s"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_FALSE(j.contains("energy_drift"));  // only in free motion
+  EXPECT_EQ(j["error_unit"], "m");
+  EXPECT_NEAR(j["max_error"].get<double>(), 0.01, 1e-12);  // the initial offset
+  EXPECT_LE(j["final_error"].get<double>(), 1e-3);
+  EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-10);
+  // Speed: asserted on processor time, which other processes on a shared machine do not inflate
+  // (wall time there measures the scheduler: realtime_factor fell to 47 with two sanitizer runs
+  // on the two cores, against 120-180 otherwise); the wall-clock factor is printed.
+  const double realtime = j["realtime_factor"].get<double>();
+  EXPECT_GE(2.0 / j["cpu_time_s"].get<double>(), 100.0);
+  EXPECT_EQ(j["steps"], 2000);
+  EXPECT_EQ(j["peak_torque"].size(), 2u);
+  EXPECT_GT(j["rms_torque"]["tau1"].get<double>(), 0.0);
+  std::printf("five_bar_balanced smc 2 s: final_error %.3g m, residual %.3g, realtime factor %.0f "
+              "(wall), %.0f (cpu)\n", j["final_error"].get<double>(), j["max_constraint_residual"].get<double>(),
+              realtime, 2.0 / j["cpu_time_s"].get<double>());
+}
+
+TEST(MechsimCliSimulate, EveryControllerOnEveryDefaultTask) {
+  for (const char* c : {"smc", "smc-seed", "ctc"}) {
+    const auto fb = simulate({"five_bar_balanced", "--controller", c});
+    EXPECT_LE(fb["final_error"].get<double>(), 1e-3) << c;
+    const auto rr = simulate({"rr", "--controller", c});  // joint-space sine
+    EXPECT_EQ(rr["error_unit"], "rad");
+    EXPECT_LE(rr["final_error"].get<double>(), 1e-3) << c;
+  }
+  // The seed's law and the model-based one on the unbalanced five-bar (v#, g# != 0), and DP5.
+  const auto seed = simulate({"five_bar", "--controller", "smc-seed", "--param", "mP=0.2"});
+  EXPECT_LE(seed["final_error"].get<double>(), 1e-3);
+  const auto dp5 = simulate({"five_bar", "--controller", "ctc", "--integrator", "dp5", "--tol", "1e-10"});
+  EXPECT_LE(dp5["final_error"].get<double>(), 1e-3);
+}
+
+TEST(MechsimCliSimulate, FreeMotionReportsEnergyDrift) {
+  const auto j = simulate({"rr", "--controller", "none", "--duration", "1", "--integrator", "dp5",
+                           "--tol", "1e-12", "--dt", "0.01"});
+  ASSERT_TRUE(j.contains("energy_drift"));
+  EXPECT_LE(j["energy_drift"].get<double>(), 1e-9);
+  EXPECT_EQ(j["peak_torque"]["tau1"], 0.0);
+}
+
+// --param sets both models, --plant-param only the plant: a 20 % heavier plant changes the result,
+// and the same value through --param (an exact model again) restores the exact tracking.
+TEST(MechsimCliSimulate, PlantParametersMakeModelErrors) {
+  const auto exact = simulate({"five_bar", "--controller", "ctc", "--duration", "1"});
+  const auto wrong = simulate({"five_bar", "--controller", "ctc", "--duration", "1", "--plant-param", "m1=1.2"});
+  const auto both = simulate({"five_bar", "--controller", "ctc", "--duration", "1", "--param", "m1=1.2"});
+  EXPECT_GT(wrong["final_error"].get<double>(), 2 * exact["final_error"].get<double>());
+  EXPECT_LT(both["final_error"].get<double>(), wrong["final_error"].get<double>());
+}
+
+TEST(MechsimCliSimulate, WritesCsv) {
+  const std::string path = "/tmp/mechsim_cli_test_" + std::to_string(getpid()) + ".csv";
+  (void)simulate({"five_bar", "--duration", "0.1", "--csv", path});
+  std::istringstream lines(slurp(path));
+  std::remove(path.c_str());
+  std::string header, line;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("t,x,y,th11", 0), 0u) << header;
+  int rows = 0;
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, 101);  // t = 0, 0.001, ..., 0.1
+}
+
+TEST(MechsimCliSimulate, BadInputExitsOneWithOneLine) {
+  expect_rejected({"simulate", "nope"}, "unknown mechanism 'nope'");
+  expect_rejected({"simulate", "rr", "--controller", "pid"}, "--controller");
+  expect_rejected({"simulate", "rr", "--duration", "0"}, "--duration must be positive");
+  expect_rejected({"simulate", "rr", "--duration", "nan"}, "--duration");
+  expect_rejected({"simulate", "rr", "--dt", "-1e-3"}, "--dt must be positive");
+  expect_rejected({"simulate", "rr", "--control-rate", "0"}, "--control-rate must be positive");
+  expect_rejected({"simulate", "rr", "--param", "m9=1"}, "unknown parameter 'm9' in --param");
+  expect_rejected({"simulate", "rr", "--plant-param", "g=nan"}, "is not finite");
+  expect_rejected({"simulate", "rr", "--trajectory", "spiral"}, "unknown trajectory 'spiral'");
+  expect_rejected({"simulate", "rr", "--trajectory", "sine:amp=0.1,w=2"}, "unknown key 'w'");
+  expect_rejected({"simulate", "five_bar_balanced", "--param", "L11=1"}, "solved by balancing");
+  // Out of reach: a circle the five-bar cannot follow ends in one line, not a crash.
+  expect_rejected({"simulate", "five_bar", "--trajectory", "circle:cy=0.6"}, "simulation failed");
 }
 
 TEST(MechsimCli, HelpExitsZero) {

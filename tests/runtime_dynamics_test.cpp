@@ -192,6 +192,22 @@ State random_state(const Model& model, std::mt19937& rng) {
     const double omega = rate(rng);
     s.q << R * std::cos(theta), R * std::sin(theta);
     s.qd << -R * std::sin(theta) * omega, R * std::cos(theta) * omega;
+  } else if (model.n_constraints() > 0) {
+    // A closed chain: a consistent state near the assembly guess (independent coordinates
+    // moved by up to 0.05, the rest assembled; rates through A q' = 0).
+    std::uniform_real_distribution<double> nudge(-0.05, 0.05);
+    mechgen::runtime::AssemblyWorkspace aws(model);
+    const auto n = static_cast<std::size_t>(model.n_coordinates());
+    std::unique_ptr<bool[]> fixed(new bool[n]());  // std::vector<bool> has no span
+    for (int i : model.independent_indices()) fixed[static_cast<std::size_t>(i)] = true;
+    const std::span<const bool> mask(fixed.get(), n);
+    for (int attempt = 0;; ++attempt) {
+      for (int i = 0; i < model.n_coordinates(); ++i) s.q(i) = model.assembly_guess()[static_cast<std::size_t>(i)];
+      for (int i : model.independent_indices()) s.q(i) += nudge(rng), s.qd(i) = rate(rng);
+      if (!mechgen::runtime::assemble(model, aws, s.q, mask).ok) continue;
+      if (mechgen::runtime::complete_rates(model, aws, s.q, s.qd, mask).ok) break;
+      EXPECT_LT(attempt, 100) << model.name() << ": no consistent random state";
+    }
   } else {
     for (int i = 0; i < model.n_coordinates(); ++i) s.q(i) = angle(rng), s.qd(i) = rate(rng);
   }
