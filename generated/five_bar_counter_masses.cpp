@@ -625,4 +625,84 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   r[5] = P.l1*t5 + P.l2*(t5*t8 + t7*t6);
 }
 
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+// operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+  J[0] = 1.0;
+  J[1] = 0.0;
+  J[2] = 0.0;
+  J[3] = 0.0;
+  J[4] = 0.0;
+  J[5] = 0.0;
+  J[6] = 0.0;
+  J[7] = 1.0;
+  J[8] = 0.0;
+  J[9] = 0.0;
+  J[10] = 0.0;
+  J[11] = 0.0;
+  J[12] = 0.0;
+  J[13] = 0.0;
+  const double t0 = std::cos(q[3]);
+  const double t1 = std::sin(q[2]);
+  const double t2 = std::cos(q[2]);
+  const double t3 = std::sin(q[3]);
+  const double t4 = t0*t1 + t2*t3;
+  J[14] = -(P.l2*t4 + P.l1*t1);
+  J[15] = -P.l2*t4;
+  J[16] = 0.0;
+  J[17] = 0.0;
+  J[18] = 0.0;
+  J[19] = 0.0;
+  const double t5 = -(t1*t3 - t0*t2)*P.l2;
+  J[20] = P.l1*t2 + t5;
+  J[21] = t5;
+  J[22] = 0.0;
+  J[23] = 0.0;
+  J[24] = 0.0;
+  J[25] = 0.0;
+  J[26] = 0.0;
+  J[27] = 0.0;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::cos(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = t6*t7 + t8*t9;
+  J[28] = -(P.l1*t6 + P.l2*t10);
+  J[29] = -P.l2*t10;
+  J[30] = 0.0;
+  J[31] = 0.0;
+  J[32] = 0.0;
+  J[33] = 0.0;
+  const double t11 = P.l2*(-t6*t9 + t8*t7);
+  J[34] = t11 + P.l1*t8;
+  J[35] = t11;
+}
+
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+// operations: 20 add, 44 mul, 0 div, 8 trig, 0 other calls
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+  c[0] = 0.0;
+  c[1] = 0.0;
+  const double t0 = std::sin(q[2]);
+  const double t1 = std::sin(q[3]);
+  const double t2 = std::cos(q[3]);
+  const double t3 = std::cos(q[2]);
+  const double t4 = t0*t1 - t2*t3;
+  const double t5 = t4*P.l2*qd[3];
+  c[2] = (t5 - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + (t4*P.l2*qd[2] + t5)*qd[3];
+  const double t6 = t2*t0 + t3*t1;
+  const double t7 = P.l2*t6*qd[3];
+  c[3] = -((t7 + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2] + (t7 + P.l2*qd[2]*t6)*qd[3]);
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  const double t13 = P.l2*qd[5]*t12;
+  c[4] = -((t13 + (P.l2*t12 + P.l1*t10)*qd[4])*qd[4] + qd[5]*(P.l2*t12*qd[4] + t13));
+  const double t14 = t8*t11 + t10*t9;
+  const double t15 = P.l2*t14*qd[5];
+  c[5] = -((t15 + P.l2*t14*qd[4])*qd[5] + qd[4]*(t15 + (P.l1*t8 + P.l2*t14)*qd[4]));
+}
+
 }  // namespace mechgen::five_bar_counter_masses

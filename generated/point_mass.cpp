@@ -149,4 +149,16 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 }
 
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+
+}
+
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+
+}
+
 }  // namespace mechgen::point_mass

@@ -200,4 +200,34 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   r[1] = P.l2*(t0*t3 + t2*t1) + P.l1*t3;
 }
 
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+// operations: 4 add, 10 mul, 0 div, 4 trig, 0 other calls
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::cos(q[0]);
+  const double t4 = t0*t1 + t2*t3;
+  J[0] = -(P.l2*t4 + P.l1*t1);
+  J[1] = -P.l2*t4;
+  const double t5 = -t0*t3 + t2*t1;
+  J[2] = -(t5*P.l2 - P.l1*t3);
+  J[3] = -t5*P.l2;
+}
+
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+// operations: 10 add, 22 mul, 0 div, 4 trig, 0 other calls
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::sin(q[0]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = qd[1]*t4*P.l2;
+  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t6 = t0*t3 + t2*t1;
+  const double t7 = qd[1]*P.l2*t6;
+  c[1] = -(qd[1]*(t7 + qd[0]*P.l2*t6) + qd[0]*(t7 + qd[0]*(P.l2*t6 + P.l1*t3)));
+}
+
 }  // namespace mechgen::rr

@@ -374,4 +374,105 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   r[9] = q[5];
 }
 
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+// operations: 8 add, 21 mul, 4 div, 4 trig, 0 other calls
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::cos(q[0]);
+  const double t4 = t0*t1 + t2*t3;
+  J[0] = -(P.l2*t4 + P.l1*t1);
+  J[1] = -P.l2*t4;
+  J[2] = 0.0;
+  J[3] = 0.0;
+  J[4] = 0.0;
+  J[5] = 0.0;
+  const double t5 = -t0*t3 + t2*t1;
+  J[6] = -(t5*P.l2 - P.l1*t3);
+  J[7] = -t5*P.l2;
+  J[8] = 0.0;
+  J[9] = 0.0;
+  J[10] = 0.0;
+  J[11] = 0.0;
+  const double t6 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  J[12] = t6*t1/P.M1;
+  J[13] = 0.0;
+  J[14] = 0.0;
+  J[15] = 0.0;
+  J[16] = 0.0;
+  J[17] = 0.0;
+  J[18] = -t3*t6/P.M1;
+  J[19] = 0.0;
+  J[20] = 0.0;
+  J[21] = 0.0;
+  J[22] = 0.0;
+  J[23] = 0.0;
+  const double t7 = P.m2*P.lg2*t4/P.M2;
+  J[24] = t7 - P.l1*t1;
+  J[25] = t7;
+  J[26] = 0.0;
+  J[27] = 0.0;
+  J[28] = 0.0;
+  J[29] = 0.0;
+  const double t8 = P.m2*t5*P.lg2/P.M2;
+  J[30] = t8 + P.l1*t3;
+  J[31] = t8;
+  J[32] = 0.0;
+  J[33] = 0.0;
+  J[34] = 0.0;
+  J[35] = 0.0;
+  J[36] = 0.0;
+  J[37] = 0.0;
+  J[38] = 1.0;
+  J[39] = 0.0;
+  J[40] = 0.0;
+  J[41] = 0.0;
+  J[42] = 0.0;
+  J[43] = 0.0;
+  J[44] = 0.0;
+  J[45] = 1.0;
+  J[46] = 0.0;
+  J[47] = 0.0;
+  J[48] = 0.0;
+  J[49] = 0.0;
+  J[50] = 0.0;
+  J[51] = 0.0;
+  J[52] = 1.0;
+  J[53] = 0.0;
+  J[54] = 0.0;
+  J[55] = 0.0;
+  J[56] = 0.0;
+  J[57] = 0.0;
+  J[58] = 0.0;
+  J[59] = 1.0;
+}
+
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+// operations: 20 add, 54 mul, 8 div, 4 trig, 0 other calls
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::sin(q[0]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = qd[1]*t4*P.l2;
+  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t6 = t0*t3 + t2*t1;
+  const double t7 = qd[1]*P.l2*t6;
+  c[1] = -(qd[1]*(t7 + qd[0]*P.l2*t6) + qd[0]*(t7 + qd[0]*(P.l2*t6 + P.l1*t3)));
+  const double t8 = qd[0]*qd[0];
+  const double t9 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  c[2] = t8*t1*t9/P.M1;
+  c[3] = t8*t9*t3/P.M1;
+  const double t10 = qd[1]*P.m2*t4*P.lg2/P.M2;
+  c[4] = -(qd[0]*(qd[0]*(P.m2*t4*P.lg2/P.M2 + P.l1*t1) + t10) + qd[1]*(qd[0]*P.m2*t4*P.lg2/P.M2 + t10));
+  const double t11 = qd[1]*P.m2*P.lg2*t6/P.M2;
+  c[5] = qd[0]*(t11 + qd[0]*(P.m2*P.lg2*t6/P.M2 - P.l1*t3)) + qd[1]*(t11 + qd[0]*P.m2*P.lg2*t6/P.M2);
+  c[6] = 0.0;
+  c[7] = 0.0;
+  c[8] = 0.0;
+  c[9] = 0.0;
+}
+
 }  // namespace mechgen::rr_balanced

@@ -400,4 +400,105 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   r[9] = q[5];
 }
 
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+// operations: 6 add, 16 mul, 0 div, 4 trig, 0 other calls
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::cos(q[0]);
+  const double t4 = t0*t1 + t2*t3;
+  const double t5 = P.l1*t1;
+  J[0] = -(P.l2*t4 + t5);
+  J[1] = -P.l2*t4;
+  J[2] = 0.0;
+  J[3] = 0.0;
+  J[4] = 0.0;
+  J[5] = 0.0;
+  const double t6 = -t0*t3 + t2*t1;
+  const double t7 = -P.l1*t3;
+  J[6] = -(t6*P.l2 + t7);
+  J[7] = -t6*P.l2;
+  J[8] = 0.0;
+  J[9] = 0.0;
+  J[10] = 0.0;
+  J[11] = 0.0;
+  J[12] = -P.L1*t1;
+  J[13] = 0.0;
+  J[14] = 0.0;
+  J[15] = 0.0;
+  J[16] = 0.0;
+  J[17] = 0.0;
+  J[18] = t3*P.L1;
+  J[19] = 0.0;
+  J[20] = 0.0;
+  J[21] = 0.0;
+  J[22] = 0.0;
+  J[23] = 0.0;
+  J[24] = -(P.L2*t4 + t5);
+  J[25] = -P.L2*t4;
+  J[26] = 0.0;
+  J[27] = 0.0;
+  J[28] = 0.0;
+  J[29] = 0.0;
+  J[30] = -(t6*P.L2 + t7);
+  J[31] = -t6*P.L2;
+  J[32] = 0.0;
+  J[33] = 0.0;
+  J[34] = 0.0;
+  J[35] = 0.0;
+  J[36] = 0.0;
+  J[37] = 0.0;
+  J[38] = 1.0;
+  J[39] = 0.0;
+  J[40] = 0.0;
+  J[41] = 0.0;
+  J[42] = 0.0;
+  J[43] = 0.0;
+  J[44] = 0.0;
+  J[45] = 1.0;
+  J[46] = 0.0;
+  J[47] = 0.0;
+  J[48] = 0.0;
+  J[49] = 0.0;
+  J[50] = 0.0;
+  J[51] = 0.0;
+  J[52] = 1.0;
+  J[53] = 0.0;
+  J[54] = 0.0;
+  J[55] = 0.0;
+  J[56] = 0.0;
+  J[57] = 0.0;
+  J[58] = 0.0;
+  J[59] = 1.0;
+}
+
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+// operations: 18 add, 43 mul, 0 div, 4 trig, 0 other calls
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
+  const double t2 = std::sin(q[1]);
+  const double t3 = std::sin(q[0]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = qd[1]*t4*P.l2;
+  const double t6 = -P.l1*t1;
+  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 + t6)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t7 = t0*t3 + t2*t1;
+  const double t8 = qd[1]*P.l2*t7;
+  const double t9 = P.l1*t3;
+  c[1] = -(qd[1]*(t8 + qd[0]*P.l2*t7) + qd[0]*(t8 + qd[0]*(P.l2*t7 + t9)));
+  const double t10 = qd[0]*qd[0];
+  c[2] = -t10*t1*P.L1;
+  c[3] = -t10*P.L1*t3;
+  const double t11 = qd[1]*t4*P.L2;
+  c[4] = qd[1]*(t11 + qd[0]*t4*P.L2) + qd[0]*(t11 + qd[0]*(t4*P.L2 + t6));
+  const double t12 = qd[1]*P.L2*t7;
+  c[5] = -(qd[0]*(t12 + qd[0]*(P.L2*t7 + t9)) + qd[1]*(t12 + qd[0]*P.L2*t7));
+  c[6] = 0.0;
+  c[7] = 0.0;
+  c[8] = 0.0;
+  c[9] = 0.0;
+}
+
 }  // namespace mechgen::rr_masses

@@ -102,6 +102,10 @@ void reduced_gravity(const Params& P, const double* q, double* gr) noexcept;
 void reduced_model(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr) noexcept;
 // named points in ground coordinates, n_points x n_dimensions
 void point_positions(const Params& P, const double* q, double* r) noexcept;
+// J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
+void point_jacobian(const Params& P, const double* q, double* J) noexcept;
+// c = J' q' with r'' = J q'' + c, n_points n_dimensions
+void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -146,6 +150,8 @@ struct Kernels {
   static void reduced_gravity(const Params& P, const double* q, double* gr) noexcept { rr_masses::reduced_gravity(P, q, gr); }
   static void reduced_model(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr) noexcept { rr_masses::reduced_model(P, q, qd, Mr, vr, gr); }
   static void point_positions(const Params& P, const double* q, double* r) noexcept { rr_masses::point_positions(P, q, r); }
+  static void point_jacobian(const Params& P, const double* q, double* J) noexcept { rr_masses::point_jacobian(P, q, J); }
+  static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { rr_masses::point_bias(P, q, qd, c); }
 };
 
 }  // namespace mechgen::rr_masses

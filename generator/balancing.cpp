@@ -363,7 +363,8 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
   MechanismModel b = m;
   for (matrix* x : {&b.M, &b.v, &b.g}) *x = apply(*x, Reduce::always);
   for (matrix* x : {&b.Mr, &b.vr}) *x = apply(*x, Reduce::if_independent);
-  for (matrix* x : {&b.phi, &b.A, &b.b, &b.C, &b.D, &b.Q, &b.points}) *x = apply(*x, Reduce::no);
+  for (matrix* x : {&b.phi, &b.A, &b.b, &b.C, &b.D, &b.Q, &b.points, &b.point_jacobian, &b.point_bias})
+    *x = apply(*x, Reduce::no);
   // Ep - lambda^T phi is constant, so g = dEp/dq = A^T lambda and g# = C^T g = (A C)^T lambda = 0:
   // exactly zero by construction, serial or closed.
   b.gr = matrix(m.gr.rows(), m.gr.cols());

@@ -74,6 +74,8 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
       {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.gr}}},
       {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}}},
       {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
+      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
+      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
   };
 
   // One graph over every distinct output matrix: one common-subexpression pass for all.

@@ -177,6 +177,20 @@ MechanismModel derive_mechanism(const Description& d) {
   m.points = matrix(static_cast<unsigned>(rows.size()), m.dimensions);
   for (unsigned i = 0; i < rows.size(); ++i)
     for (unsigned j = 0; j < m.dimensions; ++j) m.points(i, j) = rows[i](j, 0);
+  const unsigned np = static_cast<unsigned>(rows.size()) * m.dimensions;
+  m.point_jacobian = matrix(np, nq);
+  m.point_bias = matrix(np, 1);
+  for (unsigned r = 0; r < np; ++r) {
+    const ex position = m.points(r / m.dimensions, r % m.dimensions);
+    ex velocity = 0;
+    for (unsigned k = 0; k < nq; ++k) {
+      m.point_jacobian(r, k) = position.diff(m.coordinates[k]->symbol);
+      velocity += m.point_jacobian(r, k) * m.coordinates[k]->rate;
+    }
+    ex bias = 0;
+    for (unsigned k = 0; k < nq; ++k) bias += velocity.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
+    m.point_bias(r, 0) = bias;
+  }
   return m;
 }
 

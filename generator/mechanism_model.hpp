@@ -30,6 +30,9 @@ struct MechanismModel {
   GiNaC::matrix Q;                // C^T E
   GiNaC::matrix Mr, vr, gr;       // reduced model
   GiNaC::matrix points;           // n_points x n_dimensions
+  // Point velocities and accelerations: r' = J q', r'' = J q'' + c (rows: point-major, then x, y).
+  GiNaC::matrix point_jacobian;   // (n_points n_dimensions) x n_coordinates
+  GiNaC::matrix point_bias;       // (n_points n_dimensions) x 1, c = J' q' 
   unsigned dimensions = 2;
 };
 

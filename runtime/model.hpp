@@ -72,6 +72,8 @@ class Model {
   virtual void reduced_model(const double* q, const double* qd, double* Mr, double* vr,
                              double* gr) const noexcept = 0;
   virtual void point_positions(const double* q, double* r) const noexcept = 0;
+  virtual void point_jacobian(const double* q, double* J) const noexcept = 0;
+  virtual void point_bias(const double* q, const double* qd, double* c) const noexcept = 0;
 
  protected:
   struct Description {
@@ -209,6 +211,12 @@ class GeneratedModel final : public Model {
   }
   void point_positions(const double* q, double* r) const noexcept override {
     K::point_positions(params_, q, r);
+  }
+  void point_jacobian(const double* q, double* J) const noexcept override {
+    K::point_jacobian(params_, q, J);
+  }
+  void point_bias(const double* q, const double* qd, double* c) const noexcept override {
+    K::point_bias(params_, q, qd, c);
   }
 
  private:

@@ -176,6 +176,8 @@ struct CircleKernels {
     reduced_mass_matrix(P, q, Mr); reduced_velocity_terms(P, q, qd, vr); reduced_gravity(P, q, gr);
   }
   static void point_positions(const Params&, const double*, double*) noexcept {}
+  static void point_jacobian(const Params&, const double*, double*) noexcept {}
+  static void point_bias(const Params&, const double*, const double*, double*) noexcept {}
 };
 
 // A random admissible state of a model: for the circle, on the lower half circle, moving along it.
