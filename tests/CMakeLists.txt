@@ -171,3 +171,9 @@ add_executable(study_test study_test.cpp)
 target_link_libraries(study_test PRIVATE mechgen_runtime GTest::gtest_main)
 target_compile_options(study_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(study_test)
+
+# ---- long run ----------------------------------------------------------------------------
+add_executable(long_run_test long_run_test.cpp)
+target_link_libraries(long_run_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(long_run_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(long_run_test PROPERTIES TIMEOUT 600)
