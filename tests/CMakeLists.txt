@@ -177,3 +177,9 @@ add_executable(long_run_test long_run_test.cpp)
 target_link_libraries(long_run_test PRIVATE mechgen_runtime GTest::gtest_main)
 target_compile_options(long_run_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(long_run_test PROPERTIES TIMEOUT 600)
+
+# ---- singular postures -------------------------------------------------------------------
+add_executable(singularity_test singularity_test.cpp)
+target_link_libraries(singularity_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(singularity_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(singularity_test)

@@ -1,0 +1,61 @@
+#include "runtime/singularity.hpp"
+
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mechgen::runtime {
+
+namespace {
+
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+double rcond(const Eigen::MatrixXd& m) {
+  if (m.size() == 0) return 1;
+  if (!m.allFinite()) return 0;
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+  return s.maxCoeff() > 0 ? s.minCoeff() / s.maxCoeff() : 0;
+}
+
+Singularity singular(const std::string& what, double r) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2g", r);
+  return {true, what + " (reciprocal condition number " + buf + ")", r};
+}
+
+}  // namespace
+
+Singularity check_posture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, bool need_actuation) {
+  const int nq = model.n_coordinates(), ni = model.n_independent(), nc = model.n_constraints();
+  if (nc > 0) {
+    RowMatrix A(nc, nq);
+    model.constraint_jacobian(q.data(), A.data());
+    Eigen::MatrixXd dependent(nc, nq - ni);
+    int column = 0;
+    for (int k = 0; k < nq; ++k) {
+      const auto& ind = model.independent_indices();
+      if (std::find(ind.begin(), ind.end(), k) != ind.end()) continue;
+      if (column < dependent.cols()) dependent.col(column) = A.col(k);
+      ++column;
+    }
+    const double r = rcond(dependent);
+    if (r < kConstraintRcond)
+      return singular("the constraints do not fix the dependent coordinates here (a leg stretched or folded)", r);
+  }
+  RowMatrix Mr(ni, ni);
+  model.reduced_mass_matrix(q.data(), Mr.data());
+  const double rm = rcond(Mr);
+  if (rm < kMassRcond) return singular("the reduced mass matrix M# is singular", rm);
+  if (need_actuation && model.n_actuators() == ni) {
+    RowMatrix Q(ni, model.n_actuators());
+    model.actuation(q.data(), Q.data());
+    const double rq = rcond(Q);
+    if (rq < kActuationRcond)
+      return singular("the actuators cannot move the mechanism in every direction (Q singular; five-bar: distal links aligned)", rq);
+  }
+  return {};
+}
+
+}  // namespace mechgen::runtime
