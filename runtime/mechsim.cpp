@@ -25,6 +25,7 @@
 #include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
+#include "runtime/singularity.hpp"
 #include "runtime/simulation.hpp"
 #include "runtime/tracking.hpp"
 #include "runtime/trajectory.hpp"
@@ -310,6 +311,9 @@ Json eval(const EvalOptions& opt) {
     if (!r.ok) assembly_failed(*model, r, "--q", "coordinates");
     constraint_residual = r.residual;
   }
+  // Never divide through a singular posture (runtime/singularity.hpp): say so instead.
+  if (const auto s = mechgen::runtime::check_posture(*model, q, !opt.qdd.empty()); s.singular)
+    throw InputError("singular posture: " + s.what);
 
   // Rates: missing ones are 0 on a serial mechanism (and on a closed chain given none);
   // otherwise A q' = 0 gives the rest.
@@ -404,15 +408,85 @@ void set_parameters(Model& model, const std::vector<Assignment>& assignments, co
 // SPEC = KIND[:K=V,...]; KIND circle (cx, cy, r, f; the first two independent coordinates),
 // sine (amp, f, bias: every independent coordinate), quintic (delta, T: from the assembly guess).
 // offset: added to the first independent coordinate at t = 0 (the initial error).
+// point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=..: the
+// named point on a task-space path (runtime/trajectory PointPath, inverse kinematics for q#); the
+// summary's error is then the point's position error (m).
 struct TrajectoryChoice {
   std::unique_ptr<mechgen::runtime::Trajectory> trajectory;
   double offset;
   std::string spec;  // as used, for the summary
+  const mechgen::runtime::PointPath* point = nullptr;  // a point: trajectory, else nullptr
 };
+
+TrajectoryChoice make_point_trajectory(const Model& model, const std::string& spec) {
+  // spec = point:NAME,SHAPE:K=V,...
+  const std::string_view body = std::string_view(spec).substr(std::string_view("point:").size());
+  const auto comma = body.find(',');
+  const std::string name(trim(body.substr(0, comma)));
+  if (name.empty()) throw InputError("--trajectory point: needs a point name (point:NAME,circle:... or point:NAME,line:...)");
+  if (mechgen::runtime::index_of(model.point_names(), name) < 0) {
+    std::string known;
+    for (std::string_view p : model.point_names()) known += (known.empty() ? "" : ", ") + std::string(p);
+    throw InputError("unknown point '" + name + "' in --trajectory for " + std::string(model.name()) +
+                     " (points: " + (known.empty() ? "none" : known) + ")");
+  }
+  if (comma == std::string_view::npos)
+    throw InputError("--trajectory point:" + name + " needs a path: point:" + name + ",circle:... or point:" + name + ",line:...");
+  const std::string_view shape_spec = body.substr(comma + 1);
+  const auto colon = shape_spec.find(':');
+  const std::string shape(trim(shape_spec.substr(0, colon)));
+  std::vector<Assignment> keys;
+  if (colon != std::string_view::npos) keys = parse_assignments({std::string(shape_spec.substr(colon + 1))}, "--trajectory");
+  auto take = [&](const char* key) {
+    for (auto it = keys.begin(); it != keys.end(); ++it)
+      if (it->name == key) {
+        const double v = it->value;
+        keys.erase(it);
+        return v;
+      }
+    throw InputError("--trajectory point:" + name + "," + shape + " needs " + key);
+  };
+  auto take_or = [&](const char* key, double fallback) {
+    for (const Assignment& a : keys)
+      if (a.name == key) return take(key);
+    return fallback;
+  };
+  if (model.n_dimensions() != 2)
+    throw InputError("--trajectory point: paths are planar (x, y); " + std::string(model.name()) + " is spatial");
+  using mechgen::runtime::PointTarget;
+  PointTarget target;
+  try {
+    if (shape == "circle") {
+      const double cx = take("cx"), cy = take("cy"), r = take("r"), f = take_or("f", 1.0);
+      target = PointTarget::circle(Eigen::Vector2d(cx, cy), r, f);
+    } else if (shape == "line") {
+      const double ax = take("ax"), ay = take("ay"), bx = take("bx"), by = take("by"), T = take_or("T", 1.0);
+      target = PointTarget::line(Eigen::Vector2d(ax, ay), Eigen::Vector2d(bx, by), T);
+    } else {
+      throw InputError("unknown point path '" + shape + "' in --trajectory (paths: circle, line)");
+    }
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--trajectory: ") + e.what());
+  }
+  TrajectoryChoice out;
+  out.offset = take_or("offset", 0.0);
+  if (!keys.empty())
+    throw InputError("unknown key '" + keys.front().name + "' for --trajectory point:" + name + "," + shape);
+  try {
+    auto path = std::make_unique<mechgen::runtime::PointPath>(model, name, std::move(target));
+    out.point = path.get();
+    out.trajectory = std::move(path);
+  } catch (const std::exception& e) {
+    throw InputError(std::string("--trajectory ") + spec + ": " + e.what());
+  }
+  out.spec = spec;
+  return out;
+}
 
 TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in) {
   const bool five_bar = model.name().starts_with("five_bar");
   const std::string spec = !spec_in.empty() ? spec_in : five_bar ? "circle" : "sine";
+  if (spec.starts_with("point:")) return make_point_trajectory(model, spec);
   const auto colon = spec.find(':');
   const std::string kind(trim(std::string_view(spec).substr(0, colon)));
   std::vector<Assignment> keys;
@@ -450,7 +524,7 @@ TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in)
     if (!(T > 0)) throw InputError("--trajectory quintic: T must be positive");
     out.trajectory = std::make_unique<mechgen::runtime::Quintic>(rest, rest.array() + delta, 0.0, T);
   } else {
-    throw InputError("unknown trajectory '" + kind + "' in --trajectory (trajectories: circle, sine, quintic)");
+    throw InputError("unknown trajectory '" + kind + "' in --trajectory (trajectories: circle, sine, quintic, point)");
   }
   if (!keys.empty())
     throw InputError("unknown key '" + keys.front().name + "' for --trajectory " + kind);
@@ -534,9 +608,17 @@ Json simulate(const SimulateOptions& opt) {
 
   double max_kinetic = 0, max_energy_gap = 0, kinetic0 = 0;
   mechgen::runtime::TrackingSeries series(std::string(plant->name()) + " (" + opt.controller + ")", *plant);
+  Eigen::VectorXd r_all(plant->n_points() * plant->n_dimensions()), r_d, rd_d, rdd_d;
+  if (ref.point) r_d = rd_d = rdd_d = Eigen::VectorXd(plant->n_dimensions());
   auto observer = [&](const mechgen::runtime::Sample& s) {
     if (series.t.empty()) kinetic0 = s.kinetic_energy;
     series.add(s);
+    if (ref.point) {  // the point's position error |r(q) - r_d(t)| (m) instead of |e#|
+      plant->point_positions(s.q.data(), r_all.data());
+      ref.point->target().evaluate(s.t, r_d, rd_d, rdd_d);
+      const int nd = plant->n_dimensions();
+      series.error.back() = (r_all.segment(ref.point->point_index() * nd, nd) - r_d).norm();
+    }
     const double e = series.error.back();
     max_kinetic = std::max(max_kinetic, s.kinetic_energy);
     max_energy_gap = std::max(max_energy_gap, std::abs(s.kinetic_energy + s.gravity_work - kinetic0));
@@ -561,13 +643,16 @@ Json simulate(const SimulateOptions& opt) {
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   } catch (const std::exception& e) {
+    if (ref.point && !ref.point->failure().empty())
+      throw InputError(std::string("simulation failed: ") + ref.point->failure());
     throw InputError(std::string("simulation failed: ") + e.what());
   }
   const mechgen::runtime::TrackingStats summary = series.stats();
   if (!std::isfinite(summary.rms_error) || !summary.rms_effort.allFinite())
     throw InputError("simulation failed: the result is not finite");
 
-  const bool metres = ni >= 2 && independent_names(*plant)[0] == "x" && independent_names(*plant)[1] == "y";
+  const bool metres = ref.point != nullptr ||
+                      (ni >= 2 && independent_names(*plant)[0] == "x" && independent_names(*plant)[1] == "y");
   Json out;
   out["mechanism"] = std::string(plant->name());
   out["controller"] = opt.controller;
@@ -652,7 +737,9 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--trajectory", sim_opt.trajectory,
                       "KIND[:K=V,...]: circle (cx, cy, r, f; default for the five-bar family: r 0.05 "
                       "m, f 1 Hz about (0, 0.3)), sine (amp, f, bias; default for serial arms), "
-                      "quintic (delta, T); offset: the initial error of the first coordinate");
+                      "quintic (delta, T); offset: the initial error of the first coordinate; "
+                      "point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=.. "
+                      "(a named point on a task-space path, inverse kinematics; error in m)");
   sim_cmd->add_option("--duration", sim_opt.duration, "Simulated time (s)")->capture_default_str();
   sim_cmd->add_option("--dt", sim_opt.dt, "RK4 step and sample interval (s)")->capture_default_str();
   sim_cmd->add_option("--control-rate", sim_opt.control_rate, "Controller rate (Hz), zero-order hold")

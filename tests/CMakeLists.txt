@@ -183,3 +183,13 @@ add_executable(singularity_test singularity_test.cpp)
 target_link_libraries(singularity_test PRIVATE mechgen_runtime GTest::gtest_main)
 target_compile_options(singularity_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(singularity_test)
+
+# ---- task-space trajectories (runtime/trajectory PointPath) --------------------------------
+
+# rr's tip on a circle and a line through inverse kinematics (positions to 1e-12, analytic rates
+# against finite differences), the five-bar's closed chain, computed-torque tracking of the tip
+# circle to 1e-8 m, and the errors (dimension mismatch, unknown point, unreachable circle).
+add_executable(trajectory_test trajectory_test.cpp)
+target_link_libraries(trajectory_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(trajectory_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(trajectory_test)

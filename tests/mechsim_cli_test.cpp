@@ -463,6 +463,28 @@ TEST(MechsimCliSimulate, BadInputExitsOneWithOneLine) {
   expect_rejected({"simulate", "five_bar", "--trajectory", "circle:cy=0.6"}, "simulation failed");
 }
 
+TEST(MechsimCli, SingularPosturesAreNamedNeverPrintedAsNaN) {
+  // Leg 1 stretched (th12 = 0): C and D would divide by l1 l2 sin(th12).
+  expect_rejected({"eval", "five_bar", "--q", "th11=1.2,th12=0"}, "singular posture: the constraints do not fix");
+  // The distal links aligned (effector between the elbows): inverse dynamics cannot solve Q u.
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.2", "--qdd", "x=0,y=0"},
+                  "singular posture: the actuators cannot move the mechanism");
+  // The same posture is fine for forward dynamics, which does not invert Q.
+  const RunResult r = mechsim({"eval", "five_bar", "--q", "x=0,y=0.2", "--tau", "tau1=0,tau2=0"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("NaN"), std::string::npos);
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
+TEST(MechsimCliSimulate, ThePointOfASerialArmFollowsACircleInTaskSpace) {
+  const RunResult r = mechsim({"simulate", "rr", "--controller", "ctc", "--duration", "1", "--trajectory",
+                               "point:tip,circle:cx=0.3,cy=0.1,r=0.05"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("error_unit"), "m");
+  EXPECT_LE(j.at("max_error").get<double>(), 1e-3);  // 1 kHz zero-order hold; measured 1.2e-4
+}
+
 TEST(MechsimCli, HelpExitsZero) {
   const RunResult r = mechsim({"eval", "--help"});
   EXPECT_EQ(r.exit_code, 0);
