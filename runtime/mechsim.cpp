@@ -610,8 +610,10 @@ Json simulate(const SimulateOptions& opt) {
   mechgen::runtime::TrackingSeries series(std::string(plant->name()) + " (" + opt.controller + ")", *plant);
   Eigen::VectorXd r_all(plant->n_points() * plant->n_dimensions()), r_d, rd_d, rdd_d;
   if (ref.point) r_d = rd_d = rdd_d = Eigen::VectorXd(plant->n_dimensions());
+  Eigen::VectorXd last_q(plant->n_coordinates());  // where a failed run last was
   auto observer = [&](const mechgen::runtime::Sample& s) {
     if (series.t.empty()) kinetic0 = s.kinetic_energy;
+    last_q = s.q;
     series.add(s);
     if (ref.point) {  // the point's position error |r(q) - r_d(t)| (m) instead of |e#|
       plant->point_positions(s.q.data(), r_all.data());
@@ -634,6 +636,7 @@ Json simulate(const SimulateOptions& opt) {
 
   mechgen::runtime::SimulationStats stats;
   double wall = 0, cpu = 0;
+  std::string stopped;  // a singular posture ends the run: the summary says where, exit 1
   try {
     mechgen::runtime::Simulator sim(*plant, sopt);
     sim.set_initial_state(q0, qd0);
@@ -643,9 +646,19 @@ Json simulate(const SimulateOptions& opt) {
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   } catch (const std::exception& e) {
-    if (ref.point && !ref.point->failure().empty())
-      throw InputError(std::string("simulation failed: ") + ref.point->failure());
-    throw InputError(std::string("simulation failed: ") + e.what());
+    const std::string why = ref.point && !ref.point->failure().empty() ? ref.point->failure() : e.what();
+    // Singular, or Newton failing as the posture nears one: A° conditioning below 1e-2 at the
+    // last sample (the five-bar's: about |sin th_i2| / 2, a leg within a degree of stretched or
+    // folded; its working postures are above 0.1). Stop with a summary.
+    const double near = series.t.empty() ? 1.0 : mechgen::runtime::constraint_rcond(*plant, last_q);
+    if (series.t.empty() || (why.find("singular") == std::string::npos && near >= 1e-2))
+      throw InputError("simulation failed: " + why);
+    char t[32], r[32];
+    std::snprintf(t, sizeof t, "%.6g", series.t.back());
+    std::snprintf(r, sizeof r, "%.2g", near);
+    stopped = "singular posture at t=";
+    stopped.append(t).append(" (").append(why).append("; constraint Jacobian reciprocal condition number ");
+    stopped.append(r).append(" at the last sample)");
   }
   const mechgen::runtime::TrackingStats summary = series.stats();
   if (!std::isfinite(summary.rms_error) || !summary.rms_effort.allFinite())
@@ -674,6 +687,12 @@ Json simulate(const SimulateOptions& opt) {
   out["wall_time_s"] = wall;
   out["cpu_time_s"] = cpu;
   out["realtime_factor"] = wall > 0 ? Json(opt.duration / wall) : Json(nullptr);
+  if (!stopped.empty()) {
+    out["stopped"] = stopped;  // the tracking statistics above cover the samples before it
+    out["steps"] = static_cast<long>(series.t.size()) - 1;
+    out["max_constraint_residual"] = nullptr;  // not known: the run did not finish
+    if (!controller) out["energy_drift"] = nullptr;
+  }
   if (!opt.plot.empty()) {
     mechgen::runtime::PlotOptions po;
     po.title = std::string(plant->name()) + ", " + opt.controller + ", " + ref.spec;
@@ -767,7 +786,12 @@ int main(int argc, char** argv) {
     } else if (*eval_cmd) {
       std::cout << eval(eval_opt).dump(2) << '\n';
     } else if (*sim_cmd) {
-      std::cout << simulate(sim_opt).dump(2) << '\n';
+      const Json summary = simulate(sim_opt);
+      std::cout << summary.dump(2) << '\n';
+      if (summary.contains("stopped")) {
+        std::cerr << "mechsim: error: " << summary["stopped"].get<std::string>() << '\n';
+        return 1;
+      }
     }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -27,23 +27,26 @@ Singularity singular(const std::string& what, double r) {
 
 }  // namespace
 
-Singularity check_posture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, bool need_actuation) {
+double constraint_rcond(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const int nq = model.n_coordinates(), ni = model.n_independent(), nc = model.n_constraints();
-  if (nc > 0) {
-    RowMatrix A(nc, nq);
-    model.constraint_jacobian(q.data(), A.data());
-    Eigen::MatrixXd dependent(nc, nq - ni);
-    int column = 0;
-    for (int k = 0; k < nq; ++k) {
-      const auto& ind = model.independent_indices();
-      if (std::find(ind.begin(), ind.end(), k) != ind.end()) continue;
-      if (column < dependent.cols()) dependent.col(column) = A.col(k);
-      ++column;
-    }
-    const double r = rcond(dependent);
-    if (r < kConstraintRcond)
-      return singular("the constraints do not fix the dependent coordinates here (a leg stretched or folded)", r);
+  if (nc == 0) return 1;
+  RowMatrix A(nc, nq);
+  model.constraint_jacobian(q.data(), A.data());
+  Eigen::MatrixXd dependent(nc, nq - ni);
+  int column = 0;
+  const auto ind = model.independent_indices();
+  for (int k = 0; k < nq; ++k) {
+    if (std::find(ind.begin(), ind.end(), k) != ind.end()) continue;
+    if (column < dependent.cols()) dependent.col(column) = A.col(k);
+    ++column;
   }
+  return rcond(dependent);
+}
+
+Singularity check_posture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, bool need_actuation) {
+  const int ni = model.n_independent();
+  if (const double r = constraint_rcond(model, q); r < kConstraintRcond)
+    return singular("the constraints do not fix the dependent coordinates here (a leg stretched or folded)", r);
   RowMatrix Mr(ni, ni);
   model.reduced_mass_matrix(q.data(), Mr.data());
   const double rm = rcond(Mr);

@@ -30,6 +30,10 @@ inline constexpr double kConstraintRcond = 1e-9;
 inline constexpr double kMassRcond = 1e-12;
 inline constexpr double kActuationRcond = 1e-9;
 
+// The reciprocal condition number of A° at q (1 without constraints): how near the posture is to
+// a leg stretched or folded.
+double constraint_rcond(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
+
 // At q (every coordinate). `need_actuation`: also check Q (inverse dynamics, control).
 Singularity check_posture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, bool need_actuation);
 

@@ -476,6 +476,20 @@ TEST(MechsimCli, SingularPosturesAreNamedNeverPrintedAsNaN) {
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
 }
 
+TEST(MechsimCliSimulate, ASingularPostureStopsTheRunWithASummary) {
+  // The unbalanced five-bar released from rest falls until leg 2 folds (about t = 0.26 s).
+  const RunResult r = mechsim({"simulate", "five_bar", "--controller", "none", "--duration", "1"});
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string stopped = j.at("stopped");
+  EXPECT_EQ(stopped.rfind("singular posture at t=0.2", 0), 0u) << stopped;
+  EXPECT_LT(j.at("steps").get<long>(), 1000);
+  EXPECT_TRUE(j.at("max_constraint_residual").is_null());
+  EXPECT_EQ(r.out.find("NaN"), std::string::npos);
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  EXPECT_EQ(r.err.rfind("mechsim: error: singular posture at t=", 0), 0u) << r.err;
+}
+
 TEST(MechsimCliSimulate, ThePointOfASerialArmFollowsACircleInTaskSpace) {
   const RunResult r = mechsim({"simulate", "rr", "--controller", "ctc", "--duration", "1", "--trajectory",
                                "point:tip,circle:cx=0.3,cy=0.1,r=0.05"});
