@@ -19,5 +19,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$root/test
 cmake --build build-asan -j"$(nproc)"
 # A per-test limit: a hang fails its test instead of the CI job. Speed assertions (tests named
 # ...FasterThanRealTime) measure the Release build and mean nothing under the sanitizers (Debug,
-# ~30x slower): they are left to scripts/test.sh.
-ctest --test-dir build-asan --output-on-failure --timeout 600 -j"$(nproc)" -E 'FasterThanRealTime'
+# ~30x slower), and the 60 s long run (LongRun.*: 600 000 steps) needs more than the limit there
+# while its heap check reads glibc's allocator, which ASan replaces: both are left to
+# scripts/test.sh.
+ctest --test-dir build-asan --output-on-failure --timeout 600 -j"$(nproc)" -E 'FasterThanRealTime|LongRun'
