@@ -10,6 +10,8 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
+#include "check_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -31,53 +33,15 @@ using Eigen::Matrix2d;
 using Eigen::Vector2d;
 using Eigen::VectorXd;
 
-const nlohmann::json& cases() {
-  static const nlohmann::json data = [] {
-    std::ifstream in(std::string(MECHGEN_TEST_DATA_DIR) + "/cases.json");
-    if (!in) throw std::runtime_error("cannot open " MECHGEN_TEST_DATA_DIR "/cases.json");
-    return nlohmann::json::parse(in);
-  }();
-  return data;
-}
-
-VectorXd to_vector(const nlohmann::json& values) {
-  VectorXd v(static_cast<Eigen::Index>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<Eigen::Index>(i)) = values[i].get<double>();
-  return v;
-}
-
-// CASES.md's rule: 1e-12 relative per entry, an absolute floor of 1e-12 times the largest entry of
-// the same quantity for exact zeros.
-void expect_matches_case(const Eigen::Ref<const VectorXd>& actual, const VectorXd& expected,
-                         const std::string& what) {
-  ASSERT_EQ(actual.size(), expected.size()) << what;
-  constexpr double rel = 1e-12;
-  const double floor = rel * expected.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < expected.size(); ++i) {
-    const double tol = expected(i) == 0 ? floor : rel * std::abs(expected(i));
-    EXPECT_NEAR(actual(i), expected(i), tol) << what << "[" << i << "]";
-  }
-}
-
-double parameter(const Model& model, std::string_view name) {
-  const int i = mechgen::runtime::index_of(model.parameter_names(), name);
-  if (i < 0) throw std::runtime_error("five_bar has no parameter " + std::string(name));
-  return model.parameter(i);
-}
+const nlohmann::json& cases() { return mechgen::check::cases(MECHGEN_TEST_DATA_DIR); }
+using mechgen::check::expect_matches_case;
+using mechgen::check::parameter;
+using mechgen::check::to_vector;
 
 // q from (x, y): inverse kinematics (METHOD.md §8; leg 1 elbow out to the left, q12 < 0, leg 2 to
 // the right, q22 > 0) as the guess, polished by the runtime's assembly with x, y held.
 VectorXd assemble_five_bar(const Model& model, double x, double y) {
-  const double l1 = parameter(model, "l1"), l2 = parameter(model, "l2"), d = parameter(model, "d");
-  VectorXd q(6);
-  q << x, y, 0, 0, 0, 0;
-  const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
-  for (int i = 0; i < 2; ++i) {
-    const double dx = x - base_x[i], dy = y;
-    const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
-    q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-    q(3 + 2 * i) = q2;
-  }
+  VectorXd q = mechgen::check::five_bar_inverse_kinematics(model, x, y);
   mechgen::runtime::AssemblyWorkspace aws(model);
   const bool fixed[6] = {true, true, false, false, false, false};
   const auto r = mechgen::runtime::assemble(model, aws, q, fixed);

@@ -17,6 +17,8 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
+#include "check_support.hpp"
+
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -38,27 +40,8 @@ using Eigen::Vector2d;
 using Eigen::Vector4d;
 using Eigen::VectorXd;
 
-double parameter(const Model& model, std::string_view name) {
-  const int i = mechgen::runtime::index_of(model.parameter_names(), name);
-  if (i < 0) throw std::runtime_error("five_bar has no parameter " + std::string(name));
-  return model.parameter(i);
-}
-
-// METHOD.md §8's inverse kinematics, leg 1 elbow out to the left (q12 < 0), leg 2 to the right
-// (q22 > 0): the assembly mode of five_bar.yaml's assembly guess.
-VectorXd inverse_kinematics(const Model& m, double x, double y) {
-  const double l1 = parameter(m, "l1"), l2 = parameter(m, "l2"), d = parameter(m, "d");
-  VectorXd q(6);
-  q << x, y, 0, 0, 0, 0;
-  const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
-  for (int i = 0; i < 2; ++i) {
-    const double dx = x - base_x[i], dy = y;
-    const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
-    q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-    q(3 + 2 * i) = q2;
-  }
-  return q;
-}
+using mechgen::check::parameter;
+const auto inverse_kinematics = mechgen::check::five_bar_inverse_kinematics;
 
 
 // The two legs in MJCF, in the pose q (coordinates x, y, th11, th12, th21, th22). Inertia as in

@@ -12,6 +12,7 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
+#include "check_support.hpp"
 #include "rr.hpp"
 
 #include <gtest/gtest.h>
@@ -42,33 +43,9 @@ using Eigen::VectorXd;
 
 // ---- helpers ------------------------------------------------------------------------------
 
-const nlohmann::json& cases() {
-  static const nlohmann::json data = [] {
-    std::ifstream in(std::string(MECHGEN_TEST_DATA_DIR) + "/cases.json");
-    if (!in) throw std::runtime_error("cannot open " MECHGEN_TEST_DATA_DIR "/cases.json");
-    return nlohmann::json::parse(in);
-  }();
-  return data;
-}
-
-VectorXd to_vector(const nlohmann::json& values) {
-  VectorXd v(static_cast<Eigen::Index>(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i) v(static_cast<Eigen::Index>(i)) = values[i].get<double>();
-  return v;
-}
-
-// CASES.md's rule: 1e-12 relative per entry; an exact zero entry gets an absolute floor of 1e-12
-// times the largest entry of the same quantity.
-void expect_matches_case(const Eigen::Ref<const VectorXd>& actual, const VectorXd& expected,
-                         const std::string& what) {
-  ASSERT_EQ(actual.size(), expected.size()) << what;
-  constexpr double rel = 1e-12;
-  const double floor = rel * expected.cwiseAbs().maxCoeff();
-  for (Eigen::Index i = 0; i < expected.size(); ++i) {
-    const double tol = expected(i) == 0 ? floor : rel * std::abs(expected(i));
-    EXPECT_NEAR(actual(i), expected(i), tol) << what << "[" << i << "]";
-  }
-}
+const nlohmann::json& cases() { return mechgen::check::cases(MECHGEN_TEST_DATA_DIR); }
+using mechgen::check::expect_matches_case;
+using mechgen::check::to_vector;
 
 // Norm-wise relative agreement (for round trips, where no entry is special).
 void expect_close(const Eigen::Ref<const VectorXd>& actual, const Eigen::Ref<const VectorXd>& expected,
@@ -521,22 +498,8 @@ TEST(ExamSeedRRMasses, ReducedModelAndTorquesMatchCases) {
 
 // ---- check: the stacked system agrees with the reduced form ---------------------------------
 
-// Five-bar posture by inverse kinematics (METHOD.md §8, leg 1 elbow out to the left, q12 < 0;
-// leg 2 to the right, q22 > 0): the assembly guess, which assembly then polishes.
-VectorXd five_bar_guess(const Model& model, double x, double y) {
-  const auto p = [&](std::string_view n) { return model.parameter(mechgen::runtime::index_of(model.parameter_names(), n)); };
-  const double l1 = p("l1"), l2 = p("l2"), d = p("d");
-  VectorXd q(6);
-  q << x, y, 0, 0, 0, 0;
-  const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
-  for (int i = 0; i < 2; ++i) {
-    const double dx = x - base_x[i], dy = y;
-    const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
-    q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-    q(3 + 2 * i) = q2;
-  }
-  return q;
-}
+// Five-bar posture by inverse kinematics: the assembly guess, which assembly then polishes.
+const auto five_bar_guess = mechgen::check::five_bar_inverse_kinematics;
 
 // A random consistent state of a model with its coordinates' named structure.
 ConsistentState random_consistent_state(const Model& model, std::mt19937& rng) {
