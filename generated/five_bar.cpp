@@ -47,7 +47,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 15 add, 20 mul, 0 div, 2 trig, 0 other calls
+// operations: 15 add, 18 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -64,73 +64,73 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[12] = 0.0;
   M[13] = 0.0;
   const double t0 = P.lg1*P.lg1*P.m1;
-  const double t1 = P.m2*P.lg2*P.lg2;
+  const double t1 = P.lg2*P.lg2;
   const double t2 = std::cos(q[3]);
-  const double t3 = P.m2*P.l1*P.l1;
-  M[14] = t0 + P.Jz1 + t1 + 2.0*t2*P.l1*P.m2*P.lg2 + P.Jz2 + t3;
-  const double t4 = t2*P.l1*P.m2*P.lg2 + t1 + P.Jz2;
-  M[15] = t4;
+  M[14] = t0 + P.m2*(t1 + (P.l1 + 2.0*t2*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t3 = P.Jz2 + P.m2*P.lg2*(t2*P.l1 + P.lg2);
+  M[15] = t3;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t4;
-  const double t5 = t1 + P.Jz2;
-  M[21] = t5;
+  M[20] = t3;
+  const double t4 = P.m2*t1 + P.Jz2;
+  M[21] = t4;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t6 = std::cos(q[5]);
-  M[28] = 2.0*P.l1*P.m2*P.lg2*t6 + t0 + P.Jz1 + t1 + P.Jz2 + t3;
-  const double t7 = P.l1*P.m2*P.lg2*t6 + t1 + P.Jz2;
-  M[29] = t7;
+  const double t5 = std::cos(q[5]);
+  M[28] = t0 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t5) + t1)*P.m2 + P.Jz2;
+  const double t6 = P.m2*(P.l1*t5 + P.lg2)*P.lg2 + P.Jz2;
+  M[29] = t6;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t7;
-  M[35] = t5;
+  M[34] = t6;
+  M[35] = t4;
 }
 
 // v(q, q'), n_coordinates
-// operations: 2 add, 32 mul, 0 div, 2 trig, 0 other calls
+// operations: 2 add, 22 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
   const double t0 = std::sin(q[3]);
-  v[2] = -(P.l1*P.m2*P.lg2*t0*qd[3]*qd[3] + 2.0*P.l1*P.m2*qd[2]*P.lg2*t0*qd[3]);
+  v[2] = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t0*qd[3];
   v[3] = P.l1*P.m2*qd[2]*qd[2]*P.lg2*t0;
   const double t1 = std::sin(q[5]);
-  v[4] = -(P.l1*P.m2*qd[5]*qd[5]*P.lg2*t1 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t1);
+  v[4] = -P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t1;
   v[5] = P.l1*P.m2*qd[4]*qd[4]*P.lg2*t1;
 }
 
 // g(q), n_coordinates
-// operations: 6 add, 23 mul, 0 div, 8 trig, 0 other calls
+// operations: 5 add, 17 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
-  const double t0 = std::cos(q[2]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[3]);
-  const double t4 = -P.g*(t1*t2 - t3*t0)*P.m2*P.lg2;
-  g[2] = P.g*P.l1*P.m2*t0 + t4 + P.g*t0*P.lg1*P.m1;
-  g[3] = t4;
-  const double t5 = std::sin(q[4]);
-  const double t6 = std::sin(q[5]);
-  const double t7 = std::cos(q[4]);
-  const double t8 = std::cos(q[5]);
-  const double t9 = P.g*P.m2*P.lg2*(-t5*t6 + t7*t8);
-  g[4] = t9 + P.g*P.l1*P.m2*t7 + P.g*t7*P.lg1*P.m1;
-  g[5] = t9;
+  const double t0 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t1 = std::cos(q[2]);
+  const double t2 = std::sin(q[2]);
+  const double t3 = std::sin(q[3]);
+  const double t4 = std::cos(q[3]);
+  const double t5 = -P.g*(t2*t3 - t4*t1)*P.m2*P.lg2;
+  g[2] = P.g*t0*t1 + t5;
+  g[3] = t5;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::sin(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::cos(q[5]);
+  const double t10 = P.g*P.m2*P.lg2*(-t6*t7 + t8*t9);
+  g[4] = t10 + P.g*t0*t8;
+  g[5] = t10;
 }
 
 // M, v and g together
-// operations: 23 add, 75 mul, 0 div, 8 trig, 0 other calls
+// operations: 22 add, 57 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -147,54 +147,54 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[12] = 0.0;
   M[13] = 0.0;
   const double t0 = P.lg1*P.lg1*P.m1;
-  const double t1 = P.m2*P.lg2*P.lg2;
+  const double t1 = P.lg2*P.lg2;
   const double t2 = std::cos(q[3]);
-  const double t3 = P.m2*P.l1*P.l1;
-  M[14] = t0 + P.Jz1 + t1 + 2.0*t2*P.l1*P.m2*P.lg2 + P.Jz2 + t3;
-  const double t4 = t2*P.l1*P.m2*P.lg2 + t1 + P.Jz2;
-  M[15] = t4;
+  M[14] = t0 + P.m2*(t1 + (P.l1 + 2.0*t2*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t3 = P.Jz2 + P.m2*P.lg2*(t2*P.l1 + P.lg2);
+  M[15] = t3;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t4;
-  const double t5 = t1 + P.Jz2;
-  M[21] = t5;
+  M[20] = t3;
+  const double t4 = P.m2*t1 + P.Jz2;
+  M[21] = t4;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t6 = std::cos(q[5]);
-  M[28] = 2.0*P.l1*P.m2*P.lg2*t6 + t0 + P.Jz1 + t1 + P.Jz2 + t3;
-  const double t7 = P.l1*P.m2*P.lg2*t6 + t1 + P.Jz2;
-  M[29] = t7;
+  const double t5 = std::cos(q[5]);
+  M[28] = t0 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t5) + t1)*P.m2 + P.Jz2;
+  const double t6 = P.m2*(P.l1*t5 + P.lg2)*P.lg2 + P.Jz2;
+  M[29] = t6;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t7;
-  M[35] = t5;
+  M[34] = t6;
+  M[35] = t4;
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t8 = std::sin(q[3]);
-  v[2] = -(P.l1*P.m2*P.lg2*t8*qd[3]*qd[3] + 2.0*P.l1*P.m2*qd[2]*P.lg2*t8*qd[3]);
-  v[3] = P.l1*P.m2*qd[2]*qd[2]*P.lg2*t8;
-  const double t9 = std::sin(q[5]);
-  v[4] = -(P.l1*P.m2*qd[5]*qd[5]*P.lg2*t9 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t9);
-  v[5] = P.l1*P.m2*qd[4]*qd[4]*P.lg2*t9;
+  const double t7 = std::sin(q[3]);
+  v[2] = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t7*qd[3];
+  v[3] = P.l1*P.m2*qd[2]*qd[2]*P.lg2*t7;
+  const double t8 = std::sin(q[5]);
+  v[4] = -P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t8;
+  v[5] = P.l1*P.m2*qd[4]*qd[4]*P.lg2*t8;
   g[0] = 0.0;
   g[1] = P.g*P.mP;
+  const double t9 = P.lg1*P.m1 + P.l1*P.m2;
   const double t10 = std::cos(q[2]);
   const double t11 = std::sin(q[2]);
-  const double t12 = -P.g*(t11*t8 - t2*t10)*P.m2*P.lg2;
-  g[2] = P.g*P.l1*P.m2*t10 + t12 + P.g*t10*P.lg1*P.m1;
+  const double t12 = -P.g*(t11*t7 - t2*t10)*P.m2*P.lg2;
+  g[2] = P.g*t9*t10 + t12;
   g[3] = t12;
   const double t13 = std::sin(q[4]);
   const double t14 = std::cos(q[4]);
-  const double t15 = P.g*P.m2*P.lg2*(-t13*t9 + t14*t6);
-  g[4] = t15 + P.g*P.l1*P.m2*t14 + P.g*t14*P.lg1*P.m1;
+  const double t15 = P.g*P.m2*P.lg2*(-t13*t8 + t14*t5);
+  g[4] = t15 + P.g*t9*t14;
   g[5] = t15;
 }
 
@@ -258,7 +258,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 16 add, 52 mul, 0 div, 8 trig, 0 other calls
+// operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -266,24 +266,22 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = qd[3]*qd[3];
-  const double t6 = qd[2]*qd[2];
-  b[0] = -(t4*P.l2*t5 + 2.0*t4*P.l2*qd[2]*qd[3] + t4*P.l2*t6 - P.l1*t3*t6);
-  const double t7 = t2*t0 + t3*t1;
-  b[1] = P.l2*t7*t6 + P.l1*t0*t6 + P.l2*t7*t5 + 2.0*P.l2*qd[2]*t7*qd[3];
-  const double t8 = qd[4]*qd[4];
-  const double t9 = std::sin(q[4]);
-  const double t10 = std::sin(q[5]);
-  const double t11 = std::cos(q[4]);
-  const double t12 = std::cos(q[5]);
-  const double t13 = -t9*t10 + t11*t12;
-  const double t14 = qd[5]*qd[5];
-  b[2] = P.l2*t8*t13 + P.l1*t11*t8 + P.l2*t14*t13 + 2.0*P.l2*qd[5]*t13*qd[4];
-  const double t15 = t9*t12 + t11*t10;
-  b[3] = 2.0*P.l2*t15*qd[5]*qd[4] + P.l1*t9*t8 + P.l2*t15*t8 + P.l2*t15*t14;
+  b[0] = -(t4*P.l2*t5 + (2.0*t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2]);
+  const double t6 = t2*t0 + t3*t1;
+  b[1] = P.l2*t6*t5 + ((P.l2*t6 + P.l1*t0)*qd[2] + 2.0*P.l2*t6*qd[3])*qd[2];
+  const double t7 = qd[5]*qd[5];
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  b[2] = P.l2*t7*t12 + qd[4]*(2.0*P.l2*qd[5]*t12 + (P.l2*t12 + P.l1*t10)*qd[4]);
+  const double t13 = t8*t11 + t10*t9;
+  b[3] = qd[4]*(2.0*P.l2*t13*qd[5] + (P.l1*t8 + P.l2*t13)*qd[4]) + P.l2*t13*t7;
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 12 add, 36 mul, 8 div, 8 trig, 0 other calls
+// operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -295,28 +293,26 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  C[4] = -t4/t6;
-  C[5] = t5/t6;
-  const double t7 = P.l1*P.l2*t3*t5 + t4*P.l1*t0*P.l2;
-  C[6] = -(P.l1*t3 - t4*P.l2)/t7;
-  C[7] = -(P.l2*t5 + P.l1*t0)/t7;
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = t8*t11 + t10*t9;
-  const double t14 = -P.l1*t13*t10 + P.l1*t8*t12;
-  C[8] = -t12/t14;
-  C[9] = -t13/t14;
-  const double t15 = P.l1*P.l2*t13*t10 - P.l1*P.l2*t8*t12;
-  C[10] = -(P.l2*t12 + P.l1*t10)/t15;
-  C[11] = -(P.l1*t8 + P.l2*t13)/t15;
+  const double t6 = t4*t0 + t3*t5;
+  C[4] = -t4/(P.l1*t6);
+  C[5] = t5/(P.l1*t6);
+  C[6] = -(P.l1*t3 - t4*P.l2)/(P.l1*P.l2*t6);
+  C[7] = -(P.l2*t5 + P.l1*t0)/(P.l1*P.l2*t6);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = t7*t10 + t9*t8;
+  const double t13 = t12*t9 - t7*t11;
+  C[8] = t11/(P.l1*t13);
+  C[9] = t12/(P.l1*t13);
+  C[10] = -(P.l2*t11 + P.l1*t9)/(P.l1*P.l2*t13);
+  C[11] = -(P.l1*t7 + P.l2*t12)/(P.l1*P.l2*t13);
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 48 add, 186 mul, 4 div, 8 trig, 0 other calls
+// operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
@@ -325,27 +321,33 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*t4;
-  const double t6 = qd[3]*qd[3];
+  const double t5 = -t4*P.l2;
+  const double t6 = P.l1*t3 + t5;
   const double t7 = t2*t0 + t3*t1;
-  const double t8 = t7*t7;
-  const double t9 = qd[2]*qd[2];
-  D[2] = (P.l2*t5*t6 + 2.0*P.l2*qd[2]*t8*qd[3] - t4*P.l1*t3*t9 + P.l2*t6*t8 + P.l1*t0*t7*t9 + P.l2*t9*t8 + P.l2*t5*t9 + 2.0*P.l2*t5*qd[2]*qd[3])/(P.l1*t3*t7 + t4*P.l1*t0);
-  const double t10 = P.l2*P.l2;
-  const double t11 = P.l1*P.l1;
-  D[3] = -(-2.0*t4*P.l1*P.l2*t3*t9 + t9*t10*t8 + t5*t10*t6 - t4*P.l1*P.l2*t3*t6 + 2.0*t5*qd[2]*t10*qd[3] + 2.0*P.l1*t0*P.l2*qd[2]*t7*qd[3] + t0*t0*t11*t9 + t3*t3*t11*t9 - 2.0*t4*P.l1*P.l2*t3*qd[2]*qd[3] + t10*t6*t8 + P.l1*t0*P.l2*t7*t6 + t5*t9*t10 + 2.0*qd[2]*t10*t8*qd[3] + 2.0*P.l1*t0*P.l2*t7*t9)/(P.l1*P.l2*t3*t7 + t4*P.l1*t0*P.l2);
-  const double t12 = std::sin(q[4]);
-  const double t13 = std::cos(q[5]);
-  const double t14 = std::cos(q[4]);
+  const double t8 = P.l2*t7;
+  const double t9 = t8 + P.l1*t0;
+  const double t10 = t4*t4 + t7*t7;
+  const double t11 = qd[3]*qd[3];
+  const double t12 = t4*t0 + t3*t7;
+  D[2] = (qd[2]*(-(t4*t6 - t9*t7)*qd[2] + 2.0*t10*P.l2*qd[3]) + t10*P.l2*t11)/(P.l1*t12);
+  const double t13 = -t9*P.l2*t7 + t4*P.l2*t6;
+  D[3] = -(-t13*t11 + qd[2]*((-t4*P.l2*(2.0*P.l1*t3 + t5) + P.l2*(t8 + 2.0*P.l1*t0)*t7 + (t0*t0 + t3*t3)*P.l1*P.l1)*qd[2] - 2.0*t13*qd[3]))/(P.l1*P.l2*t12);
+  const double t14 = std::sin(q[4]);
   const double t15 = std::sin(q[5]);
-  const double t16 = t12*t13 + t14*t15;
-  const double t17 = t16*t16;
-  const double t18 = qd[4]*qd[4];
-  const double t19 = -t12*t15 + t14*t13;
-  const double t20 = qd[5]*qd[5];
-  const double t21 = t19*t19;
-  D[4] = -(2.0*P.l2*qd[5]*t17*qd[4] + P.l1*t16*t12*t18 + P.l1*t14*t18*t19 + P.l2*t20*t17 + P.l2*t21*t20 + P.l2*t18*t17 + P.l2*t21*t18 + 2.0*P.l2*t21*qd[5]*qd[4])/(-P.l1*t16*t14 + P.l1*t12*t19);
-  D[5] = -(2.0*P.l1*P.l2*qd[5]*t14*t19*qd[4] + P.l1*P.l2*t16*t12*t20 + t21*t18*t10 + t14*t14*t11*t18 + t21*t20*t10 + 2.0*P.l1*P.l2*t16*t12*t18 + 2.0*P.l1*P.l2*t14*t18*t19 + t20*t10*t17 + 2.0*qd[5]*t10*t17*qd[4] + t18*t10*t17 + 2.0*t21*qd[5]*t10*qd[4] + 2.0*P.l1*P.l2*t16*qd[5]*t12*qd[4] + P.l1*P.l2*t14*t20*t19 + t12*t12*t11*t18)/(P.l1*P.l2*t16*t14 - P.l1*P.l2*t12*t19);
+  const double t16 = std::cos(q[4]);
+  const double t17 = std::cos(q[5]);
+  const double t18 = -t14*t15 + t16*t17;
+  const double t19 = t14*t17 + t16*t15;
+  const double t20 = t18*t18 + t19*t19;
+  const double t21 = qd[5]*qd[5];
+  const double t22 = P.l1*t16;
+  const double t23 = P.l2*t18 + t22;
+  const double t24 = P.l1*t14;
+  const double t25 = t24 + P.l2*t19;
+  const double t26 = t19*t16 - t14*t18;
+  D[4] = (P.l2*t20*t21 + ((t23*t18 + t25*t19)*qd[4] + 2.0*P.l2*qd[5]*t20)*qd[4])/(P.l1*t26);
+  const double t27 = P.l2*t23*t18 + t25*P.l2*t19;
+  D[5] = -(((t20*P.l2*P.l2 + P.l1*t14*(t24 + 2.0*P.l2*t19) + P.l1*(2.0*P.l2*t18 + t22)*t16)*qd[4] + 2.0*qd[5]*t27)*qd[4] + t21*t27)/(P.l1*P.l2*t26);
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -357,204 +359,201 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  Q[0] = -t4/t6;
+  const double t6 = t4*t0 + t3*t5;
+  Q[0] = -t4/(P.l1*t6);
   const double t7 = std::sin(q[4]);
   const double t8 = std::sin(q[5]);
   const double t9 = std::cos(q[4]);
   const double t10 = std::cos(q[5]);
   const double t11 = -t7*t8 + t9*t10;
   const double t12 = t7*t10 + t9*t8;
-  const double t13 = -P.l1*t12*t9 + P.l1*t7*t11;
-  Q[1] = -t11/t13;
-  Q[2] = t5/t6;
-  Q[3] = -t12/t13;
+  const double t13 = t12*t9 - t7*t11;
+  Q[1] = t11/(P.l1*t13);
+  Q[2] = t5/(P.l1*t6);
+  Q[3] = t12/(P.l1*t13);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 49 add, 88 mul, 32 div, 8 trig, 0 other calls
+// operations: 47 add, 118 mul, 32 div, 8 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
-  const double t0 = std::sin(q[2]);
-  const double t1 = std::sin(q[3]);
-  const double t2 = std::cos(q[3]);
-  const double t3 = std::cos(q[2]);
-  const double t4 = t0*t1 - t2*t3;
-  const double t5 = P.lg1*P.lg1*P.m1;
-  const double t6 = P.m2*P.lg2*P.lg2;
-  const double t7 = P.m2*P.l1*P.l1;
-  const double t8 = t5 + P.Jz1 + t6 + 2.0*t2*P.l1*P.m2*P.lg2 + P.Jz2 + t7;
-  const double t9 = t2*t0 + t3*t1;
-  const double t10 = P.l1*t3*t9 + t4*P.l1*t0;
-  const double t11 = P.l1*t3 - t4*P.l2;
-  const double t12 = t2*P.l1*P.m2*P.lg2 + t6 + P.Jz2;
-  const double t13 = P.l1*P.l2*t3*t9 + t4*P.l1*t0*P.l2;
-  const double t14 = t4*t8/t10 + t11*t12/t13;
-  const double t15 = std::cos(q[5]);
-  const double t16 = 2.0*P.l1*P.m2*P.lg2*t15 + t5 + P.Jz1 + t6 + P.Jz2 + t7;
-  const double t17 = std::sin(q[4]);
-  const double t18 = std::sin(q[5]);
-  const double t19 = std::cos(q[4]);
-  const double t20 = -t17*t18 + t19*t15;
-  const double t21 = t17*t15 + t19*t18;
-  const double t22 = -P.l1*t21*t19 + P.l1*t17*t20;
-  const double t23 = P.l2*t20 + P.l1*t19;
-  const double t24 = P.l1*P.m2*P.lg2*t15 + t6 + P.Jz2;
-  const double t25 = P.l1*P.l2*t21*t19 - P.l1*P.l2*t17*t20;
-  const double t26 = t16*t20/t22 + t23*t24/t25;
-  const double t27 = t6 + P.Jz2;
-  const double t28 = t20*t24/t22 + t23*t27/t25;
-  const double t29 = t11*t27/t13 + t4*t12/t10;
-  Mr[0] = t4*t14/t10 + t26*t20/t22 + t28*t23/t25 + t11*t29/t13 + P.mP;
-  const double t30 = P.l1*t17 + P.l2*t21;
-  const double t31 = P.l2*t9 + P.l1*t0;
-  Mr[1] = -(t9*t14/t10 - t21*t26/t22 - t30*t28/t25 - t31*t29/t13);
-  const double t32 = t21*t24/t22 + t30*t27/t25;
-  const double t33 = t21*t16/t22 + t30*t24/t25;
-  const double t34 = t31*t27/t13 - t9*t12/t10;
-  const double t35 = t31*t12/t13 - t8*t9/t10;
-  Mr[2] = t32*t23/t25 + t33*t20/t22 + t11*t34/t13 + t4*t35/t10;
-  Mr[3] = t31*t34/t13 + t21*t33/t22 - t9*t35/t10 + t30*t32/t25 + P.mP;
+  const double t0 = std::sin(q[4]);
+  const double t1 = std::sin(q[5]);
+  const double t2 = std::cos(q[4]);
+  const double t3 = std::cos(q[5]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = P.m2*(P.l1*t3 + P.lg2)*P.lg2 + P.Jz2;
+  const double t6 = t0*t3 + t2*t1;
+  const double t7 = t6*t2 - t0*t4;
+  const double t8 = P.l2*t4 + P.l1*t2;
+  const double t9 = P.lg2*P.lg2;
+  const double t10 = P.m2*t9 + P.Jz2;
+  const double t11 = t4*t5/(P.l1*t7) - t8*t10/(P.l1*P.l2*t7);
+  const double t12 = P.lg1*P.lg1*P.m1;
+  const double t13 = t12 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t3) + t9)*P.m2 + P.Jz2;
+  const double t14 = t8*t5/(P.l1*P.l2*t7) - t13*t4/(P.l1*t7);
+  const double t15 = std::sin(q[2]);
+  const double t16 = std::sin(q[3]);
+  const double t17 = std::cos(q[3]);
+  const double t18 = std::cos(q[2]);
+  const double t19 = t15*t16 - t17*t18;
+  const double t20 = t12 + P.m2*(t9 + (P.l1 + 2.0*t17*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t21 = t17*t15 + t18*t16;
+  const double t22 = t19*t15 + t18*t21;
+  const double t23 = P.l1*t18 - t19*P.l2;
+  const double t24 = P.Jz2 + P.m2*P.lg2*(t17*P.l1 + P.lg2);
+  const double t25 = t19*t20/(P.l1*t22) + t23*t24/(P.l1*P.l2*t22);
+  const double t26 = -P.mP;
+  const double t27 = t19*t24/(P.l1*t22) + t23*t10/(P.l1*P.l2*t22);
+  Mr[0] = -(t11*t8/(P.l1*P.l2*t7) + t4*t14/(P.l1*t7) - t19*t25/(P.l1*t22) + t26 - t23*t27/(P.l1*P.l2*t22));
+  const double t28 = P.l1*t0 + P.l2*t6;
+  const double t29 = P.l2*t21 + P.l1*t15;
+  Mr[1] = -(t28*t11/(P.l1*P.l2*t7) + t6*t14/(P.l1*t7) - t29*t27/(P.l1*P.l2*t22) + t21*t25/(P.l1*t22));
+  const double t30 = -t29*t10/(P.l1*P.l2*t22) + t21*t24/(P.l1*t22);
+  const double t31 = t21*t20/(P.l1*t22) - t29*t24/(P.l1*P.l2*t22);
+  const double t32 = t6*t5/(P.l1*t7) - t28*t10/(P.l1*P.l2*t7);
+  const double t33 = -t6*t13/(P.l1*t7) + t28*t5/(P.l1*P.l2*t7);
+  Mr[2] = -(t30*t23/(P.l1*P.l2*t22) + t19*t31/(P.l1*t22) + t32*t8/(P.l1*P.l2*t7) + t33*t4/(P.l1*t7));
+  Mr[3] = -(t29*t30/(P.l1*P.l2*t22) + t28*t32/(P.l1*P.l2*t7) + t26 - t21*t31/(P.l1*t22) + t6*t33/(P.l1*t7));
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 83 add, 257 mul, 16 div, 8 trig, 0 other calls
+// operations: 64 add, 164 mul, 16 div, 8 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
-  const double t0 = std::cos(q[2]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[3]);
-  const double t4 = t1*t2 - t3*t0;
-  const double t5 = P.m2*P.lg2*P.lg2;
-  const double t6 = t3*P.l1*P.m2*P.lg2 + t5 + P.Jz2;
-  const double t7 = t4*t4;
-  const double t8 = qd[3]*qd[3];
-  const double t9 = t3*t1 + t0*t2;
-  const double t10 = t9*t9;
-  const double t11 = qd[2]*qd[2];
-  const double t12 = P.l2*t7*t8 + 2.0*P.l2*qd[2]*t10*qd[3] - t4*P.l1*t0*t11 + P.l2*t8*t10 + P.l1*t1*t9*t11 + P.l2*t11*t10 + P.l2*t7*t11 + 2.0*P.l2*t7*qd[2]*qd[3];
-  const double t13 = P.l1*t0*t9 + t4*P.l1*t1;
-  const double t14 = t5 + P.Jz2;
-  const double t15 = P.l2*P.l2;
-  const double t16 = P.l1*P.l1;
-  const double t17 = -2.0*t4*P.l1*P.l2*t0*t11 + t11*t15*t10 + t7*t15*t8 - t4*P.l1*P.l2*t0*t8 + 2.0*t7*qd[2]*t15*qd[3] + 2.0*P.l1*t1*P.l2*qd[2]*t9*qd[3] + t1*t1*t16*t11 + t0*t0*t16*t11 - 2.0*t4*P.l1*P.l2*t0*qd[2]*qd[3] + t15*t8*t10 + P.l1*t1*P.l2*t9*t8 + t7*t11*t15 + 2.0*qd[2]*t15*t10*qd[3] + 2.0*P.l1*t1*P.l2*t9*t11;
-  const double t18 = P.l1*P.l2*t0*t9 + t4*P.l1*t1*P.l2;
-  const double t19 = t6*t12/t13 + P.l1*P.m2*t11*P.lg2*t2 - t14*t17/t18;
-  const double t20 = std::cos(q[5]);
-  const double t21 = P.lg1*P.lg1*P.m1;
-  const double t22 = P.m2*t16;
-  const double t23 = std::sin(q[4]);
-  const double t24 = std::cos(q[4]);
-  const double t25 = std::sin(q[5]);
-  const double t26 = t23*t20 + t24*t25;
-  const double t27 = t26*t26;
-  const double t28 = qd[4]*qd[4];
-  const double t29 = -t23*t25 + t24*t20;
-  const double t30 = qd[5]*qd[5];
-  const double t31 = t29*t29;
-  const double t32 = 2.0*P.l2*qd[5]*t27*qd[4] + P.l1*t26*t23*t28 + P.l1*t24*t28*t29 + P.l2*t30*t27 + P.l2*t31*t30 + P.l2*t28*t27 + P.l2*t31*t28 + 2.0*P.l2*t31*qd[5]*qd[4];
-  const double t33 = -P.l1*t26*t24 + P.l1*t23*t29;
-  const double t34 = 2.0*P.l1*P.l2*qd[5]*t24*t29*qd[4] + P.l1*P.l2*t26*t23*t30 + t31*t28*t15 + t24*t24*t16*t28 + t31*t30*t15 + 2.0*P.l1*P.l2*t26*t23*t28 + 2.0*P.l1*P.l2*t24*t28*t29 + t30*t15*t27 + 2.0*qd[5]*t15*t27*qd[4] + t28*t15*t27 + 2.0*t31*qd[5]*t15*qd[4] + 2.0*P.l1*P.l2*t26*qd[5]*t23*qd[4] + P.l1*P.l2*t24*t30*t29 + t23*t23*t16*t28;
-  const double t35 = P.l1*P.m2*P.lg2*t20 + t5 + P.Jz2;
-  const double t36 = P.l1*P.l2*t26*t24 - P.l1*P.l2*t23*t29;
-  const double t37 = (2.0*P.l1*P.m2*P.lg2*t20 + t21 + P.Jz1 + t5 + P.Jz2 + t22)*t32/t33 + t34*t35/t36 + P.l1*P.m2*t30*P.lg2*t25 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t25;
-  const double t38 = t32*t35/t33 - P.l1*P.m2*t28*P.lg2*t25 + t34*t14/t36;
-  const double t39 = P.l1*P.m2*P.lg2*t2*t8 - (t21 + P.Jz1 + t5 + 2.0*t3*P.l1*P.m2*P.lg2 + P.Jz2 + t22)*t12/t13 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t2*qd[3] + t6*t17/t18;
-  vr[0] = -((P.l1*t0 - t4*P.l2)*t19/t18 - t37*t29/t33 - t38*(P.l2*t29 + P.l1*t24)/t36 - t4*t39/t13);
-  vr[1] = t26*t37/t33 - (P.l2*t9 + P.l1*t1)*t19/t18 - t39*t9/t13 + (P.l1*t23 + P.l2*t26)*t38/t36;
+  const double t0 = std::cos(q[5]);
+  const double t1 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  const double t2 = std::sin(q[4]);
+  const double t3 = std::sin(q[5]);
+  const double t4 = std::cos(q[4]);
+  const double t5 = -t2*t3 + t4*t0;
+  const double t6 = t2*t0 + t4*t3;
+  const double t7 = t5*t5 + t6*t6;
+  const double t8 = P.l1*t2;
+  const double t9 = P.l1*t4;
+  const double t10 = P.l2*t5 + t9;
+  const double t11 = t8 + P.l2*t6;
+  const double t12 = P.l2*t10*t5 + t11*P.l2*t6;
+  const double t13 = qd[5]*qd[5];
+  const double t14 = ((t7*P.l2*P.l2 + P.l1*t2*(t8 + 2.0*P.l2*t6) + P.l1*(2.0*P.l2*t5 + t9)*t4)*qd[4] + 2.0*qd[5]*t12)*qd[4] + t13*t12;
+  const double t15 = t6*t4 - t2*t5;
+  const double t16 = P.l2*t7*t13 + ((t10*t5 + t11*t6)*qd[4] + 2.0*P.l2*qd[5]*t7)*qd[4];
+  const double t17 = P.lg1*P.lg1*P.m1;
+  const double t18 = P.lg2*P.lg2;
+  const double t19 = -t1*t14/(P.l1*P.l2*t15) + t16*(t17 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t0) + t18)*P.m2 + P.Jz2)/(P.l1*t15) - P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t3;
+  const double t20 = P.m2*t18 + P.Jz2;
+  const double t21 = t20*t14/(P.l1*P.l2*t15) - t16*t1/(P.l1*t15) - P.l1*P.m2*qd[4]*qd[4]*P.lg2*t3;
+  const double t22 = std::cos(q[3]);
+  const double t23 = std::sin(q[2]);
+  const double t24 = std::cos(q[2]);
+  const double t25 = std::sin(q[3]);
+  const double t26 = t22*t23 + t24*t25;
+  const double t27 = P.l2*t26;
+  const double t28 = t27 + P.l1*t23;
+  const double t29 = t23*t25 - t22*t24;
+  const double t30 = -t29*P.l2;
+  const double t31 = P.l1*t24 + t30;
+  const double t32 = -t28*P.l2*t26 + t29*P.l2*t31;
+  const double t33 = qd[3]*qd[3];
+  const double t34 = -t32*t33 + qd[2]*((-t29*P.l2*(2.0*P.l1*t24 + t30) + P.l2*(t27 + 2.0*P.l1*t23)*t26 + (t23*t23 + t24*t24)*P.l1*P.l1)*qd[2] - 2.0*t32*qd[3]);
+  const double t35 = t29*t23 + t24*t26;
+  const double t36 = t29*t29 + t26*t26;
+  const double t37 = qd[2]*(-(t29*t31 - t28*t26)*qd[2] + 2.0*t36*P.l2*qd[3]) + t36*P.l2*t33;
+  const double t38 = P.Jz2 + P.m2*P.lg2*(t22*P.l1 + P.lg2);
+  const double t39 = -t34*t20/(P.l1*P.l2*t35) + t37*t38/(P.l1*t35) + P.l1*P.m2*qd[2]*qd[2]*P.lg2*t25;
+  const double t40 = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t25*qd[3] + t37*(t17 + P.m2*(t18 + (P.l1 + 2.0*t22*P.lg2)*P.l1) + P.Jz1 + P.Jz2)/(P.l1*t35) - t34*t38/(P.l1*P.l2*t35);
+  vr[0] = t19*t5/(P.l1*t15) + t10*t21/(P.l1*P.l2*t15) - t39*t31/(P.l1*P.l2*t35) - t29*t40/(P.l1*t35);
+  vr[1] = t26*t40/(P.l1*t35) + t6*t19/(P.l1*t15) + t11*t21/(P.l1*P.l2*t15) - t28*t39/(P.l1*P.l2*t35);
 }
 
 // g# = C^T g, n_independent
-// operations: 23 add, 75 mul, 8 div, 8 trig, 0 other calls
+// operations: 20 add, 59 mul, 8 div, 8 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = std::sin(q[2]);
-  const double t1 = std::sin(q[3]);
-  const double t2 = std::cos(q[3]);
-  const double t3 = std::cos(q[2]);
-  const double t4 = t0*t1 - t2*t3;
-  const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*P.l2*t3*t5 + t4*P.l1*t0*P.l2;
-  const double t7 = std::sin(q[4]);
-  const double t8 = std::sin(q[5]);
-  const double t9 = std::cos(q[4]);
-  const double t10 = std::cos(q[5]);
-  const double t11 = -t7*t8 + t9*t10;
-  const double t12 = P.g*P.m2*P.lg2*t11 + P.g*P.l1*P.m2*t9 + P.g*t9*P.lg1*P.m1;
-  const double t13 = t7*t10 + t9*t8;
-  const double t14 = -P.l1*t13*t9 + P.l1*t7*t11;
-  const double t15 = P.l1*P.l2*t13*t9 - P.l1*P.l2*t7*t11;
-  const double t16 = P.g*P.l1*P.m2*t3 - P.g*t4*P.m2*P.lg2 + P.g*t3*P.lg1*P.m1;
-  const double t17 = P.l1*t3*t5 + t4*P.l1*t0;
-  gr[0] = P.g*t4*P.m2*(P.l1*t3 - t4*P.l2)*P.lg2/t6 - t12*t11/t14 - P.g*P.m2*(P.l2*t11 + P.l1*t9)*P.lg2*t11/t15 - t4*t16/t17;
-  gr[1] = -P.g*(P.l1*t7 + P.l2*t13)*P.m2*P.lg2*t11/t15 + t16*t5/t17 + P.g*t4*P.m2*(P.l2*t5 + P.l1*t0)*P.lg2/t6 + P.g*P.mP - t12*t13/t14;
+  const double t0 = std::sin(q[4]);
+  const double t1 = std::sin(q[5]);
+  const double t2 = std::cos(q[4]);
+  const double t3 = std::cos(q[5]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = t0*t3 + t2*t1;
+  const double t6 = t5*t2 - t0*t4;
+  const double t7 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t8 = P.g*P.m2*P.lg2*t4 + P.g*t7*t2;
+  const double t9 = std::sin(q[2]);
+  const double t10 = std::sin(q[3]);
+  const double t11 = std::cos(q[3]);
+  const double t12 = std::cos(q[2]);
+  const double t13 = t9*t10 - t11*t12;
+  const double t14 = t11*t9 + t12*t10;
+  const double t15 = t13*t9 + t12*t14;
+  const double t16 = P.g*t7*t12 - P.g*t13*P.m2*P.lg2;
+  gr[0] = -((P.g*P.m2*(P.l2*t4 + P.l1*t2)*P.lg2/(P.l1*P.l2*t6) - t8/(P.l1*t6))*t4 - t13*(P.g*P.m2*(P.l1*t12 - t13*P.l2)*P.lg2/(P.l1*P.l2*t15) - t16/(P.l1*t15)));
+  gr[1] = -P.g*(-P.mP + P.m2*P.lg2*((P.l1*t0 + P.l2*t5)*t4/(P.l1*P.l2*t6) - t13*(P.l2*t14 + P.l1*t9)/(P.l1*P.l2*t15))) + t5*t8/(P.l1*t6) + t16*t14/(P.l1*t15);
 }
 
 // M#, v# and g# together
-// operations: 116 add, 328 mul, 56 div, 8 trig, 0 other calls
+// operations: 96 add, 283 mul, 56 div, 8 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = std::sin(q[2]);
-  const double t1 = std::sin(q[3]);
-  const double t2 = std::cos(q[3]);
-  const double t3 = std::cos(q[2]);
-  const double t4 = t0*t1 - t2*t3;
-  const double t5 = P.lg1*P.lg1*P.m1;
-  const double t6 = P.m2*P.lg2*P.lg2;
-  const double t7 = P.l1*P.l1;
-  const double t8 = P.m2*t7;
-  const double t9 = t5 + P.Jz1 + t6 + 2.0*t2*P.l1*P.m2*P.lg2 + P.Jz2 + t8;
-  const double t10 = t2*t0 + t3*t1;
-  const double t11 = P.l1*t3*t10 + t4*P.l1*t0;
-  const double t12 = P.l1*t3 - t4*P.l2;
-  const double t13 = t2*P.l1*P.m2*P.lg2 + t6 + P.Jz2;
-  const double t14 = P.l1*P.l2*t3*t10 + t4*P.l1*t0*P.l2;
-  const double t15 = t4*t9/t11 + t12*t13/t14;
-  const double t16 = std::cos(q[5]);
-  const double t17 = 2.0*P.l1*P.m2*P.lg2*t16 + t5 + P.Jz1 + t6 + P.Jz2 + t8;
-  const double t18 = std::sin(q[4]);
-  const double t19 = std::sin(q[5]);
-  const double t20 = std::cos(q[4]);
-  const double t21 = -t18*t19 + t20*t16;
-  const double t22 = t18*t16 + t20*t19;
-  const double t23 = -P.l1*t22*t20 + P.l1*t18*t21;
-  const double t24 = P.l2*t21 + P.l1*t20;
-  const double t25 = P.l1*P.m2*P.lg2*t16 + t6 + P.Jz2;
-  const double t26 = P.l1*P.l2*t22*t20 - P.l1*P.l2*t18*t21;
-  const double t27 = t17*t21/t23 + t24*t25/t26;
-  const double t28 = t6 + P.Jz2;
-  const double t29 = t21*t25/t23 + t24*t28/t26;
-  const double t30 = t12*t28/t14 + t4*t13/t11;
-  Mr[0] = t4*t15/t11 + t27*t21/t23 + t29*t24/t26 + t12*t30/t14 + P.mP;
-  const double t31 = P.l1*t18 + P.l2*t22;
-  const double t32 = P.l2*t10 + P.l1*t0;
-  Mr[1] = -(t10*t15/t11 - t22*t27/t23 - t31*t29/t26 - t32*t30/t14);
-  const double t33 = t22*t25/t23 + t31*t28/t26;
-  const double t34 = t22*t17/t23 + t31*t25/t26;
-  const double t35 = t32*t28/t14 - t10*t13/t11;
-  const double t36 = t32*t13/t14 - t9*t10/t11;
-  Mr[2] = t33*t24/t26 + t34*t21/t23 + t12*t35/t14 + t4*t36/t11;
-  Mr[3] = t32*t35/t14 + t22*t34/t23 - t10*t36/t11 + t31*t33/t26 + P.mP;
-  const double t37 = t4*t4;
-  const double t38 = qd[3]*qd[3];
-  const double t39 = t10*t10;
-  const double t40 = qd[2]*qd[2];
-  const double t41 = P.l2*t37*t38 + 2.0*P.l2*qd[2]*t39*qd[3] - t4*P.l1*t3*t40 + P.l2*t38*t39 + P.l1*t0*t10*t40 + P.l2*t40*t39 + P.l2*t37*t40 + 2.0*P.l2*t37*qd[2]*qd[3];
-  const double t42 = P.l2*P.l2;
-  const double t43 = -2.0*t4*P.l1*P.l2*t3*t40 + t40*t42*t39 + t37*t42*t38 - t4*P.l1*P.l2*t3*t38 + 2.0*t37*qd[2]*t42*qd[3] + 2.0*P.l1*t0*P.l2*qd[2]*t10*qd[3] + t0*t0*t7*t40 + t3*t3*t7*t40 - 2.0*t4*P.l1*P.l2*t3*qd[2]*qd[3] + t42*t38*t39 + P.l1*t0*P.l2*t10*t38 + t37*t40*t42 + 2.0*qd[2]*t42*t39*qd[3] + 2.0*P.l1*t0*P.l2*t10*t40;
-  const double t44 = t13*t41/t11 + P.l1*P.m2*t40*P.lg2*t1 - t28*t43/t14;
-  const double t45 = t22*t22;
-  const double t46 = qd[4]*qd[4];
-  const double t47 = qd[5]*qd[5];
-  const double t48 = t21*t21;
-  const double t49 = 2.0*P.l2*qd[5]*t45*qd[4] + P.l1*t22*t18*t46 + P.l1*t20*t46*t21 + P.l2*t47*t45 + P.l2*t48*t47 + P.l2*t46*t45 + P.l2*t48*t46 + 2.0*P.l2*t48*qd[5]*qd[4];
-  const double t50 = 2.0*P.l1*P.l2*qd[5]*t20*t21*qd[4] + P.l1*P.l2*t22*t18*t47 + t48*t46*t42 + t20*t20*t7*t46 + t48*t47*t42 + 2.0*P.l1*P.l2*t22*t18*t46 + 2.0*P.l1*P.l2*t20*t46*t21 + t47*t42*t45 + 2.0*qd[5]*t42*t45*qd[4] + t46*t42*t45 + 2.0*t48*qd[5]*t42*qd[4] + 2.0*P.l1*P.l2*t22*qd[5]*t18*qd[4] + P.l1*P.l2*t20*t47*t21 + t18*t18*t7*t46;
-  const double t51 = t17*t49/t23 + t50*t25/t26 + P.l1*P.m2*t47*P.lg2*t19 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t19;
-  const double t52 = t49*t25/t23 - P.l1*P.m2*t46*P.lg2*t19 + t50*t28/t26;
-  const double t53 = P.l1*P.m2*P.lg2*t1*t38 - t9*t41/t11 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t1*qd[3] + t13*t43/t14;
-  vr[0] = -(t12*t44/t14 - t51*t21/t23 - t52*t24/t26 - t4*t53/t11);
-  vr[1] = t22*t51/t23 - t32*t44/t14 - t53*t10/t11 + t31*t52/t26;
-  const double t54 = P.g*P.m2*P.lg2*t21 + P.g*P.l1*P.m2*t20 + P.g*t20*P.lg1*P.m1;
-  const double t55 = P.g*P.l1*P.m2*t3 - P.g*t4*P.m2*P.lg2 + P.g*t3*P.lg1*P.m1;
-  gr[0] = P.g*t4*P.m2*t12*P.lg2/t14 - t54*t21/t23 - P.g*P.m2*t24*P.lg2*t21/t26 - t4*t55/t11;
-  gr[1] = -P.g*t31*P.m2*P.lg2*t21/t26 + t55*t10/t11 + P.g*t4*P.m2*t32*P.lg2/t14 + P.g*P.mP - t54*t22/t23;
+  const double t0 = std::sin(q[4]);
+  const double t1 = std::sin(q[5]);
+  const double t2 = std::cos(q[4]);
+  const double t3 = std::cos(q[5]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = P.m2*(P.l1*t3 + P.lg2)*P.lg2 + P.Jz2;
+  const double t6 = t0*t3 + t2*t1;
+  const double t7 = t6*t2 - t0*t4;
+  const double t8 = P.l1*t2;
+  const double t9 = P.l2*t4 + t8;
+  const double t10 = P.lg2*P.lg2;
+  const double t11 = P.m2*t10 + P.Jz2;
+  const double t12 = t4*t5/(P.l1*t7) - t9*t11/(P.l1*P.l2*t7);
+  const double t13 = P.lg1*P.lg1*P.m1;
+  const double t14 = t13 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t3) + t10)*P.m2 + P.Jz2;
+  const double t15 = t9*t5/(P.l1*P.l2*t7) - t14*t4/(P.l1*t7);
+  const double t16 = std::sin(q[2]);
+  const double t17 = std::sin(q[3]);
+  const double t18 = std::cos(q[3]);
+  const double t19 = std::cos(q[2]);
+  const double t20 = t16*t17 - t18*t19;
+  const double t21 = t13 + P.m2*(t10 + (P.l1 + 2.0*t18*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t22 = t18*t16 + t19*t17;
+  const double t23 = t20*t16 + t19*t22;
+  const double t24 = -t20*P.l2;
+  const double t25 = P.l1*t19 + t24;
+  const double t26 = P.Jz2 + P.m2*P.lg2*(t18*P.l1 + P.lg2);
+  const double t27 = t20*t21/(P.l1*t23) + t25*t26/(P.l1*P.l2*t23);
+  const double t28 = -P.mP;
+  const double t29 = t20*t26/(P.l1*t23) + t25*t11/(P.l1*P.l2*t23);
+  Mr[0] = -(t12*t9/(P.l1*P.l2*t7) + t4*t15/(P.l1*t7) - t20*t27/(P.l1*t23) + t28 - t25*t29/(P.l1*P.l2*t23));
+  const double t30 = P.l1*t0;
+  const double t31 = t30 + P.l2*t6;
+  const double t32 = P.l2*t22;
+  const double t33 = t32 + P.l1*t16;
+  Mr[1] = -(t31*t12/(P.l1*P.l2*t7) + t6*t15/(P.l1*t7) - t33*t29/(P.l1*P.l2*t23) + t22*t27/(P.l1*t23));
+  const double t34 = -t33*t11/(P.l1*P.l2*t23) + t22*t26/(P.l1*t23);
+  const double t35 = t22*t21/(P.l1*t23) - t33*t26/(P.l1*P.l2*t23);
+  const double t36 = t6*t5/(P.l1*t7) - t31*t11/(P.l1*P.l2*t7);
+  const double t37 = -t6*t14/(P.l1*t7) + t31*t5/(P.l1*P.l2*t7);
+  Mr[2] = -(t34*t25/(P.l1*P.l2*t23) + t20*t35/(P.l1*t23) + t36*t9/(P.l1*P.l2*t7) + t37*t4/(P.l1*t7));
+  Mr[3] = -(t33*t34/(P.l1*P.l2*t23) + t31*t36/(P.l1*P.l2*t7) + t28 - t22*t35/(P.l1*t23) + t6*t37/(P.l1*t7));
+  const double t38 = t4*t4 + t6*t6;
+  const double t39 = P.l2*t9*t4 + t31*P.l2*t6;
+  const double t40 = qd[5]*qd[5];
+  const double t41 = ((t38*P.l2*P.l2 + P.l1*t0*(t30 + 2.0*P.l2*t6) + P.l1*(2.0*P.l2*t4 + t8)*t2)*qd[4] + 2.0*qd[5]*t39)*qd[4] + t40*t39;
+  const double t42 = P.l2*t38*t40 + ((t9*t4 + t31*t6)*qd[4] + 2.0*P.l2*qd[5]*t38)*qd[4];
+  const double t43 = -t5*t41/(P.l1*P.l2*t7) + t42*t14/(P.l1*t7) - P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t1;
+  const double t44 = t11*t41/(P.l1*P.l2*t7) - t42*t5/(P.l1*t7) - P.l1*P.m2*qd[4]*qd[4]*P.lg2*t1;
+  const double t45 = -t33*P.l2*t22 + t20*P.l2*t25;
+  const double t46 = qd[3]*qd[3];
+  const double t47 = -t45*t46 + qd[2]*((-t20*P.l2*(2.0*P.l1*t19 + t24) + P.l2*(t32 + 2.0*P.l1*t16)*t22 + (t16*t16 + t19*t19)*P.l1*P.l1)*qd[2] - 2.0*t45*qd[3]);
+  const double t48 = t20*t20 + t22*t22;
+  const double t49 = qd[2]*(-(t20*t25 - t33*t22)*qd[2] + 2.0*t48*P.l2*qd[3]) + t48*P.l2*t46;
+  const double t50 = -t47*t11/(P.l1*P.l2*t23) + t49*t26/(P.l1*t23) + P.l1*P.m2*qd[2]*qd[2]*P.lg2*t17;
+  const double t51 = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t17*qd[3] + t49*t21/(P.l1*t23) - t47*t26/(P.l1*P.l2*t23);
+  vr[0] = t43*t4/(P.l1*t7) + t9*t44/(P.l1*P.l2*t7) - t50*t25/(P.l1*P.l2*t23) - t20*t51/(P.l1*t23);
+  vr[1] = t22*t51/(P.l1*t23) + t6*t43/(P.l1*t7) + t31*t44/(P.l1*P.l2*t7) - t33*t50/(P.l1*P.l2*t23);
+  const double t52 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t53 = P.g*P.m2*P.lg2*t4 + P.g*t52*t2;
+  const double t54 = P.g*t52*t19 - P.g*t20*P.m2*P.lg2;
+  gr[0] = -((P.g*P.m2*t9*P.lg2/(P.l1*P.l2*t7) - t53/(P.l1*t7))*t4 - t20*(P.g*P.m2*t25*P.lg2/(P.l1*P.l2*t23) - t54/(P.l1*t23)));
+  gr[1] = -P.g*(t28 + P.m2*P.lg2*(t31*t4/(P.l1*P.l2*t7) - t20*t33/(P.l1*P.l2*t23))) + t6*t53/(P.l1*t7) + t54*t22/(P.l1*t23);
 }
 
 // named points in ground coordinates, n_points x n_dimensions
@@ -631,7 +630,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 20 add, 44 mul, 0 div, 8 trig, 0 other calls
+// operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
@@ -640,21 +639,19 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*P.l2*qd[3];
-  c[2] = (t5 - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + (t4*P.l2*qd[2] + t5)*qd[3];
+  const double t5 = qd[2] + qd[3];
+  c[2] = (t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + t4*P.l2*t5*qd[3];
   const double t6 = t2*t0 + t3*t1;
-  const double t7 = P.l2*t6*qd[3];
-  c[3] = -((t7 + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2] + (t7 + P.l2*qd[2]*t6)*qd[3]);
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = P.l2*qd[5]*t12;
-  c[4] = -((t13 + (P.l2*t12 + P.l1*t10)*qd[4])*qd[4] + qd[5]*(P.l2*t12*qd[4] + t13));
-  const double t14 = t8*t11 + t10*t9;
-  const double t15 = P.l2*t14*qd[5];
-  c[5] = -((t15 + P.l2*t14*qd[4])*qd[5] + qd[4]*(t15 + (P.l1*t8 + P.l2*t14)*qd[4]));
+  c[3] = -(P.l2*t6*t5*qd[3] + (P.l2*t6*qd[3] + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2]);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = qd[5] + qd[4];
+  c[4] = -((P.l2*qd[5]*t11 + (P.l2*t11 + P.l1*t9)*qd[4])*qd[4] + P.l2*qd[5]*t12*t11);
+  const double t13 = t7*t10 + t9*t8;
+  c[5] = -(P.l2*t13*qd[5]*t12 + qd[4]*(P.l2*t13*qd[5] + (P.l1*t7 + P.l2*t13)*qd[4]));
 }
 
 }  // namespace mechgen::five_bar

@@ -70,7 +70,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 37 add, 51 mul, 4 div, 2 trig, 0 other calls
+// operations: 33 add, 40 mul, 5 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -86,94 +86,83 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.l1*P.mP;
-  const double t3 = 2.0*P.lg1*P.m1;
-  const double t4 = 2.0*P.l1*P.m2;
-  const double t5 = 2.0*P.l1*P.M12 + t2 + t3 + t4;
-  const double t6 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  const double t7 = t6*t6;
-  const double t8 = 0.25*t7/P.M12;
-  const double t9 = std::cos(q[3]);
-  const double t10 = P.m2*P.lg2*P.lg2;
-  const double t11 = P.m2*t0;
-  M[14] = t0*P.M12 + t1 + 0.25*t5*t5/P.M11 + t8 - t9*P.l1*t6 + P.Jz1 + t10 + 2.0*t9*P.l1*P.m2*P.lg2 + P.Jz2 + t11;
-  const double t12 = t8 + t9*P.l1*P.m2*P.lg2 - 0.5*t9*P.l1*t6 + t10 + P.Jz2;
-  M[15] = t12;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = 2.0*P.lg1*P.m1;
+  const double t2 = 2.0*P.m2;
+  const double t3 = t1 + P.l1*(t2 + 2.0*P.M12 + P.mP);
+  const double t4 = std::cos(q[3]);
+  const double t5 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
+  const double t6 = t5*t5;
+  const double t7 = 0.25*t6/P.M12;
+  const double t8 = P.l1*P.l1;
+  const double t9 = P.lg2*P.lg2;
+  const double t10 = P.m2*t9;
+  M[14] = t0 + 0.25*t3*t3/P.M11 - t4*P.l1*P.l2*P.mP + t7 + P.Jz1 + (P.m2 + P.M12)*t8 + t10 + P.Jz2;
+  const double t11 = t7 - 0.5*t4*P.l1*P.l2*P.mP + t10 + P.Jz2;
+  M[15] = t11;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t12;
-  M[21] = t8 + t10 + P.Jz2;
+  M[20] = t11;
+  M[21] = t7 + t10 + P.Jz2;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
+  const double t12 = 0.25*t6/P.M22;
   const double t13 = std::cos(q[5]);
-  const double t14 = 0.25*t7/P.M22;
-  const double t15 = 2.0*P.l1*P.M22 + t2 + t3 + t4;
-  M[28] = 2.0*P.l1*P.m2*P.lg2*t13 + t1 + t14 + P.M22*t0 - P.l1*t6*t13 + P.Jz1 + 0.25*t15*t15/P.M21 + t10 + P.Jz2 + t11;
-  const double t16 = P.l1*P.m2*P.lg2*t13 + t14 - 0.5*P.l1*t6*t13 + t10 + P.Jz2;
-  M[29] = t16;
+  const double t14 = t1 + P.l1*(t2 + 2.0*P.M22 + P.mP);
+  M[28] = t0 + t12 + t8*(P.m2 + P.M22) + P.Jz1 - P.l1*P.l2*t13*P.mP + 0.25*t14*t14/P.M21 + t10 + P.Jz2;
+  const double t15 = -(-0.25*t6/P.M22 + 0.5*P.l1*P.l2*t13*P.mP - P.m2*t9 - P.Jz2);
+  M[29] = t15;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t16;
-  M[35] = t14 + t10 + P.Jz2;
+  M[34] = t15;
+  M[35] = t12 + t10 + P.Jz2;
 }
 
 // v(q, q'), n_coordinates
-// operations: 9 add, 59 mul, 0 div, 2 trig, 0 other calls
+// operations: 2 add, 32 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t0 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  const double t1 = std::sin(q[3]);
-  const double t2 = qd[3]*qd[3];
-  v[2] = -(-0.5*P.l1*t0*t1*t2 + P.l1*P.m2*P.lg2*t1*t2 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t1*qd[3] - P.l1*qd[2]*t0*t1*qd[3]);
-  const double t3 = qd[2]*qd[2];
-  v[3] = -(0.5*P.l1*t3*t0*t1 - P.l1*P.m2*t3*P.lg2*t1);
-  const double t4 = qd[5]*qd[5];
-  const double t5 = std::sin(q[5]);
-  v[4] = -P.l1*P.m2*t4*P.lg2*t5 + 0.5*P.l1*t4*t0*t5 - 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t5 + P.l1*qd[5]*t0*qd[4]*t5;
-  const double t6 = qd[4]*qd[4];
-  v[5] = P.l1*P.m2*t6*P.lg2*t5 - 0.5*P.l1*t6*t0*t5;
+  const double t0 = std::sin(q[3]);
+  v[2] = 0.5*(2.0*P.l1*P.l2*qd[2]*P.mP + P.l1*P.l2*qd[3]*P.mP)*t0*qd[3];
+  v[3] = -0.5*P.l1*P.l2*qd[2]*qd[2]*t0*P.mP;
+  const double t1 = std::sin(q[5]);
+  v[4] = 0.5*(2.0*P.l1*P.l2*qd[4]*P.mP + P.l1*P.l2*qd[5]*P.mP)*qd[5]*t1;
+  v[5] = -0.5*P.l1*P.l2*qd[4]*qd[4]*t1*P.mP;
 }
 
 // g(q), n_coordinates
-// operations: 21 add, 59 mul, 0 div, 8 trig, 0 other calls
+// operations: 12 add, 32 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
-  const double t0 = std::cos(q[2]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[3]);
-  const double t4 = t1*t2 - t3*t0;
-  const double t5 = P.l1*P.mP;
-  const double t6 = 2.0*P.lg1*P.m1;
-  const double t7 = 2.0*P.l1*P.m2;
-  const double t8 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  g[2] = P.g*P.l1*P.m2*t0 - P.g*t4*P.m2*P.lg2 - 0.5*P.g*(2.0*P.l1*P.M12 + t5 + t6 + t7)*t0 + P.g*t0*P.lg1*P.m1 + P.g*P.l1*t0*P.M12 + 0.5*P.g*t4*t8;
-  g[3] = -(-0.5*P.g*t4*t8 + P.g*t4*P.m2*P.lg2);
-  const double t9 = std::sin(q[4]);
-  const double t10 = std::sin(q[5]);
-  const double t11 = std::cos(q[4]);
-  const double t12 = std::cos(q[5]);
-  const double t13 = -t9*t10 + t11*t12;
-  const double t14 = P.g*P.m2*P.lg2*t13;
-  const double t15 = -0.5*P.g*t8*t13;
-  g[4] = t14 + P.g*P.l1*P.M22*t11 + P.g*P.l1*P.m2*t11 + t15 + P.g*t11*P.lg1*P.m1 - 0.5*P.g*(2.0*P.l1*P.M22 + t5 + t6 + t7)*t11;
-  g[5] = t14 + t15;
+  const double t0 = std::sin(q[2]);
+  const double t1 = std::sin(q[3]);
+  const double t2 = std::cos(q[3]);
+  const double t3 = std::cos(q[2]);
+  const double t4 = 0.5*P.g*(t0*t1 - t2*t3)*P.l2*P.mP;
+  const double t5 = 2.0*P.m2;
+  g[2] = t4 + 0.5*P.g*(2.0*(P.m2 + P.M12)*P.l1 - P.l1*(t5 + 2.0*P.M12 + P.mP))*t3;
+  g[3] = t4;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::sin(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::cos(q[5]);
+  const double t10 = -t6*t7 + t8*t9;
+  g[4] = -(0.5*P.g*P.l2*t10*P.mP + 0.5*(-2.0*P.l1*(P.m2 + P.M22) + P.l1*(t5 + 2.0*P.M22 + P.mP))*P.g*t8);
+  g[5] = -0.5*P.g*P.l2*t10*P.mP;
 }
 
 // M, v and g together
-// operations: 59 add, 154 mul, 4 div, 8 trig, 0 other calls
+// operations: 41 add, 100 mul, 5 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -189,71 +178,68 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.l1*P.mP;
-  const double t3 = 2.0*P.lg1*P.m1;
-  const double t4 = 2.0*P.l1*P.m2;
-  const double t5 = 2.0*P.l1*P.M12 + t2 + t3 + t4;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = 2.0*P.lg1*P.m1;
+  const double t2 = 2.0*P.m2;
+  const double t3 = t2 + 2.0*P.M12 + P.mP;
+  const double t4 = t1 + P.l1*t3;
+  const double t5 = std::cos(q[3]);
   const double t6 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
   const double t7 = t6*t6;
   const double t8 = 0.25*t7/P.M12;
-  const double t9 = std::cos(q[3]);
-  const double t10 = P.m2*P.lg2*P.lg2;
-  const double t11 = P.m2*t0;
-  M[14] = t0*P.M12 + t1 + 0.25*t5*t5/P.M11 + t8 - t9*P.l1*t6 + P.Jz1 + t10 + 2.0*t9*P.l1*P.m2*P.lg2 + P.Jz2 + t11;
-  const double t12 = t8 + t9*P.l1*P.m2*P.lg2 - 0.5*t9*P.l1*t6 + t10 + P.Jz2;
-  M[15] = t12;
+  const double t9 = P.m2 + P.M12;
+  const double t10 = P.l1*P.l1;
+  const double t11 = P.lg2*P.lg2;
+  const double t12 = P.m2*t11;
+  M[14] = t0 + 0.25*t4*t4/P.M11 - t5*P.l1*P.l2*P.mP + t8 + P.Jz1 + t9*t10 + t12 + P.Jz2;
+  const double t13 = t8 - 0.5*t5*P.l1*P.l2*P.mP + t12 + P.Jz2;
+  M[15] = t13;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t12;
-  M[21] = t8 + t10 + P.Jz2;
+  M[20] = t13;
+  M[21] = t8 + t12 + P.Jz2;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t13 = std::cos(q[5]);
   const double t14 = 0.25*t7/P.M22;
-  const double t15 = 2.0*P.l1*P.M22 + t2 + t3 + t4;
-  M[28] = 2.0*P.l1*P.m2*P.lg2*t13 + t1 + t14 + P.M22*t0 - P.l1*t6*t13 + P.Jz1 + 0.25*t15*t15/P.M21 + t10 + P.Jz2 + t11;
-  const double t16 = P.l1*P.m2*P.lg2*t13 + t14 - 0.5*P.l1*t6*t13 + t10 + P.Jz2;
-  M[29] = t16;
+  const double t15 = P.m2 + P.M22;
+  const double t16 = std::cos(q[5]);
+  const double t17 = P.l1*(t2 + 2.0*P.M22 + P.mP);
+  const double t18 = t1 + t17;
+  M[28] = t0 + t14 + t10*t15 + P.Jz1 - P.l1*P.l2*t16*P.mP + 0.25*t18*t18/P.M21 + t12 + P.Jz2;
+  const double t19 = -(-0.25*t7/P.M22 + 0.5*P.l1*P.l2*t16*P.mP - P.m2*t11 - P.Jz2);
+  M[29] = t19;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t16;
-  M[35] = t14 + t10 + P.Jz2;
+  M[34] = t19;
+  M[35] = t14 + t12 + P.Jz2;
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t17 = std::sin(q[3]);
-  const double t18 = qd[3]*qd[3];
-  v[2] = -(-0.5*P.l1*t6*t17*t18 + P.l1*P.m2*P.lg2*t17*t18 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t17*qd[3] - P.l1*qd[2]*t6*t17*qd[3]);
-  const double t19 = qd[2]*qd[2];
-  v[3] = -(0.5*P.l1*t19*t6*t17 - P.l1*P.m2*t19*P.lg2*t17);
-  const double t20 = qd[5]*qd[5];
+  const double t20 = std::sin(q[3]);
+  v[2] = 0.5*(2.0*P.l1*P.l2*qd[2]*P.mP + P.l1*P.l2*qd[3]*P.mP)*t20*qd[3];
+  v[3] = -0.5*P.l1*P.l2*qd[2]*qd[2]*t20*P.mP;
   const double t21 = std::sin(q[5]);
-  v[4] = -P.l1*P.m2*t20*P.lg2*t21 + 0.5*P.l1*t20*t6*t21 - 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t21 + P.l1*qd[5]*t6*qd[4]*t21;
-  const double t22 = qd[4]*qd[4];
-  v[5] = P.l1*P.m2*t22*P.lg2*t21 - 0.5*P.l1*t22*t6*t21;
+  v[4] = 0.5*(2.0*P.l1*P.l2*qd[4]*P.mP + P.l1*P.l2*qd[5]*P.mP)*qd[5]*t21;
+  v[5] = -0.5*P.l1*P.l2*qd[4]*qd[4]*t21*P.mP;
   g[0] = 0.0;
   g[1] = P.g*P.mP;
+  const double t22 = std::sin(q[2]);
   const double t23 = std::cos(q[2]);
-  const double t24 = std::sin(q[2]);
-  const double t25 = t24*t17 - t9*t23;
-  g[2] = P.g*P.l1*P.m2*t23 - P.g*t25*P.m2*P.lg2 - 0.5*P.g*t5*t23 + P.g*t23*P.lg1*P.m1 + P.g*P.l1*t23*P.M12 + 0.5*P.g*t25*t6;
-  g[3] = -(-0.5*P.g*t25*t6 + P.g*t25*P.m2*P.lg2);
-  const double t26 = std::sin(q[4]);
-  const double t27 = std::cos(q[4]);
-  const double t28 = -t26*t21 + t27*t13;
-  const double t29 = P.g*P.m2*P.lg2*t28;
-  const double t30 = -0.5*P.g*t6*t28;
-  g[4] = t29 + P.g*P.l1*P.M22*t27 + P.g*P.l1*P.m2*t27 + t30 + P.g*t27*P.lg1*P.m1 - 0.5*P.g*t15*t27;
-  g[5] = t29 + t30;
+  const double t24 = 0.5*P.g*(t22*t20 - t5*t23)*P.l2*P.mP;
+  g[2] = t24 + 0.5*P.g*(2.0*t9*P.l1 - P.l1*t3)*t23;
+  g[3] = t24;
+  const double t25 = std::sin(q[4]);
+  const double t26 = std::cos(q[4]);
+  const double t27 = -t25*t21 + t26*t16;
+  g[4] = -(0.5*P.g*P.l2*t27*P.mP + 0.5*(-2.0*P.l1*t15 + t17)*P.g*t26);
+  g[5] = -0.5*P.g*P.l2*t27*P.mP;
 }
 
 // phi(q), n_constraints
@@ -316,7 +302,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 16 add, 52 mul, 0 div, 8 trig, 0 other calls
+// operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -324,24 +310,22 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = qd[3]*qd[3];
-  const double t6 = qd[2]*qd[2];
-  b[0] = -(t4*P.l2*t5 + 2.0*t4*P.l2*qd[2]*qd[3] + t4*P.l2*t6 - P.l1*t3*t6);
-  const double t7 = t2*t0 + t3*t1;
-  b[1] = P.l2*t7*t6 + P.l1*t0*t6 + P.l2*t7*t5 + 2.0*P.l2*qd[2]*t7*qd[3];
-  const double t8 = qd[4]*qd[4];
-  const double t9 = std::sin(q[4]);
-  const double t10 = std::sin(q[5]);
-  const double t11 = std::cos(q[4]);
-  const double t12 = std::cos(q[5]);
-  const double t13 = -t9*t10 + t11*t12;
-  const double t14 = qd[5]*qd[5];
-  b[2] = P.l2*t8*t13 + P.l1*t11*t8 + P.l2*t14*t13 + 2.0*P.l2*qd[5]*t13*qd[4];
-  const double t15 = t9*t12 + t11*t10;
-  b[3] = 2.0*P.l2*t15*qd[5]*qd[4] + P.l1*t9*t8 + P.l2*t15*t8 + P.l2*t15*t14;
+  b[0] = -(t4*P.l2*t5 + (2.0*t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2]);
+  const double t6 = t2*t0 + t3*t1;
+  b[1] = P.l2*t6*t5 + ((P.l2*t6 + P.l1*t0)*qd[2] + 2.0*P.l2*t6*qd[3])*qd[2];
+  const double t7 = qd[5]*qd[5];
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  b[2] = P.l2*t7*t12 + qd[4]*(2.0*P.l2*qd[5]*t12 + (P.l2*t12 + P.l1*t10)*qd[4]);
+  const double t13 = t8*t11 + t10*t9;
+  b[3] = qd[4]*(2.0*P.l2*t13*qd[5] + (P.l1*t8 + P.l2*t13)*qd[4]) + P.l2*t13*t7;
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 12 add, 36 mul, 8 div, 8 trig, 0 other calls
+// operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -353,28 +337,26 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  C[4] = -t4/t6;
-  C[5] = t5/t6;
-  const double t7 = P.l1*P.l2*t3*t5 + t4*P.l1*t0*P.l2;
-  C[6] = -(P.l1*t3 - t4*P.l2)/t7;
-  C[7] = -(P.l2*t5 + P.l1*t0)/t7;
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = t8*t11 + t10*t9;
-  const double t14 = -P.l1*t13*t10 + P.l1*t8*t12;
-  C[8] = -t12/t14;
-  C[9] = -t13/t14;
-  const double t15 = P.l1*P.l2*t13*t10 - P.l1*P.l2*t8*t12;
-  C[10] = -(P.l2*t12 + P.l1*t10)/t15;
-  C[11] = -(P.l1*t8 + P.l2*t13)/t15;
+  const double t6 = t4*t0 + t3*t5;
+  C[4] = -t4/(P.l1*t6);
+  C[5] = t5/(P.l1*t6);
+  C[6] = -(P.l1*t3 - t4*P.l2)/(P.l1*P.l2*t6);
+  C[7] = -(P.l2*t5 + P.l1*t0)/(P.l1*P.l2*t6);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = t7*t10 + t9*t8;
+  const double t13 = t12*t9 - t7*t11;
+  C[8] = t11/(P.l1*t13);
+  C[9] = t12/(P.l1*t13);
+  C[10] = -(P.l2*t11 + P.l1*t9)/(P.l1*P.l2*t13);
+  C[11] = -(P.l1*t7 + P.l2*t12)/(P.l1*P.l2*t13);
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 48 add, 186 mul, 4 div, 8 trig, 0 other calls
+// operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
@@ -383,27 +365,33 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*t4;
-  const double t6 = qd[3]*qd[3];
+  const double t5 = -t4*P.l2;
+  const double t6 = P.l1*t3 + t5;
   const double t7 = t2*t0 + t3*t1;
-  const double t8 = t7*t7;
-  const double t9 = qd[2]*qd[2];
-  D[2] = (P.l2*t5*t6 + 2.0*P.l2*qd[2]*t8*qd[3] - t4*P.l1*t3*t9 + P.l2*t6*t8 + P.l1*t0*t7*t9 + P.l2*t9*t8 + P.l2*t5*t9 + 2.0*P.l2*t5*qd[2]*qd[3])/(P.l1*t3*t7 + t4*P.l1*t0);
-  const double t10 = P.l2*P.l2;
-  const double t11 = P.l1*P.l1;
-  D[3] = -(-2.0*t4*P.l1*P.l2*t3*t9 + t9*t10*t8 + t5*t10*t6 - t4*P.l1*P.l2*t3*t6 + 2.0*t5*qd[2]*t10*qd[3] + 2.0*P.l1*t0*P.l2*qd[2]*t7*qd[3] + t0*t0*t11*t9 + t3*t3*t11*t9 - 2.0*t4*P.l1*P.l2*t3*qd[2]*qd[3] + t10*t6*t8 + P.l1*t0*P.l2*t7*t6 + t5*t9*t10 + 2.0*qd[2]*t10*t8*qd[3] + 2.0*P.l1*t0*P.l2*t7*t9)/(P.l1*P.l2*t3*t7 + t4*P.l1*t0*P.l2);
-  const double t12 = std::sin(q[4]);
-  const double t13 = std::cos(q[5]);
-  const double t14 = std::cos(q[4]);
+  const double t8 = P.l2*t7;
+  const double t9 = t8 + P.l1*t0;
+  const double t10 = t4*t4 + t7*t7;
+  const double t11 = qd[3]*qd[3];
+  const double t12 = t4*t0 + t3*t7;
+  D[2] = (qd[2]*(-(t4*t6 - t9*t7)*qd[2] + 2.0*t10*P.l2*qd[3]) + t10*P.l2*t11)/(P.l1*t12);
+  const double t13 = -t9*P.l2*t7 + t4*P.l2*t6;
+  D[3] = -(-t13*t11 + qd[2]*((-t4*P.l2*(2.0*P.l1*t3 + t5) + P.l2*(t8 + 2.0*P.l1*t0)*t7 + (t0*t0 + t3*t3)*P.l1*P.l1)*qd[2] - 2.0*t13*qd[3]))/(P.l1*P.l2*t12);
+  const double t14 = std::sin(q[4]);
   const double t15 = std::sin(q[5]);
-  const double t16 = t12*t13 + t14*t15;
-  const double t17 = t16*t16;
-  const double t18 = qd[4]*qd[4];
-  const double t19 = -t12*t15 + t14*t13;
-  const double t20 = qd[5]*qd[5];
-  const double t21 = t19*t19;
-  D[4] = -(2.0*P.l2*qd[5]*t17*qd[4] + P.l1*t16*t12*t18 + P.l1*t14*t18*t19 + P.l2*t20*t17 + P.l2*t21*t20 + P.l2*t18*t17 + P.l2*t21*t18 + 2.0*P.l2*t21*qd[5]*qd[4])/(-P.l1*t16*t14 + P.l1*t12*t19);
-  D[5] = -(2.0*P.l1*P.l2*qd[5]*t14*t19*qd[4] + P.l1*P.l2*t16*t12*t20 + t21*t18*t10 + t14*t14*t11*t18 + t21*t20*t10 + 2.0*P.l1*P.l2*t16*t12*t18 + 2.0*P.l1*P.l2*t14*t18*t19 + t20*t10*t17 + 2.0*qd[5]*t10*t17*qd[4] + t18*t10*t17 + 2.0*t21*qd[5]*t10*qd[4] + 2.0*P.l1*P.l2*t16*qd[5]*t12*qd[4] + P.l1*P.l2*t14*t20*t19 + t12*t12*t11*t18)/(P.l1*P.l2*t16*t14 - P.l1*P.l2*t12*t19);
+  const double t16 = std::cos(q[4]);
+  const double t17 = std::cos(q[5]);
+  const double t18 = -t14*t15 + t16*t17;
+  const double t19 = t14*t17 + t16*t15;
+  const double t20 = t18*t18 + t19*t19;
+  const double t21 = qd[5]*qd[5];
+  const double t22 = P.l1*t16;
+  const double t23 = P.l2*t18 + t22;
+  const double t24 = P.l1*t14;
+  const double t25 = t24 + P.l2*t19;
+  const double t26 = t19*t16 - t14*t18;
+  D[4] = (P.l2*t20*t21 + ((t23*t18 + t25*t19)*qd[4] + 2.0*P.l2*qd[5]*t20)*qd[4])/(P.l1*t26);
+  const double t27 = P.l2*t23*t18 + t25*P.l2*t19;
+  D[5] = -(((t20*P.l2*P.l2 + P.l1*t14*(t24 + 2.0*P.l2*t19) + P.l1*(2.0*P.l2*t18 + t22)*t16)*qd[4] + 2.0*qd[5]*t27)*qd[4] + t21*t27)/(P.l1*P.l2*t26);
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -415,133 +403,130 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  Q[0] = -t4/t6;
+  const double t6 = t4*t0 + t3*t5;
+  Q[0] = -t4/(P.l1*t6);
   const double t7 = std::sin(q[4]);
   const double t8 = std::sin(q[5]);
   const double t9 = std::cos(q[4]);
   const double t10 = std::cos(q[5]);
   const double t11 = -t7*t8 + t9*t10;
   const double t12 = t7*t10 + t9*t8;
-  const double t13 = -P.l1*t12*t9 + P.l1*t7*t11;
-  Q[1] = -t11/t13;
-  Q[2] = t5/t6;
-  Q[3] = -t12/t13;
+  const double t13 = t12*t9 - t7*t11;
+  Q[1] = t11/(P.l1*t13);
+  Q[2] = t5/(P.l1*t6);
+  Q[3] = t12/(P.l1*t13);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 71 add, 142 mul, 36 div, 8 trig, 0 other calls
+// operations: 65 add, 158 mul, 36 div, 8 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+  const double t0 = 4.0*P.Jz2;
+  const double t1 = 4.0*P.m2*P.lg2*P.lg2;
+  const double t2 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
+  const double t3 = t2*t2;
+  const double t4 = t3/P.M22;
+  const double t5 = t0 + t1 + t4;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::sin(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::cos(q[5]);
+  const double t10 = -t6*t7 + t8*t9;
+  const double t11 = P.l2*t10 + P.l1*t8;
+  const double t12 = t6*t9 + t8*t7;
+  const double t13 = t12*t8 - t6*t10;
+  const double t14 = t0 - 2.0*P.l1*P.l2*t9*P.mP + t1 + t4;
+  const double t15 = -t5*t11/(P.l1*P.l2*t13) + t14*t10/(P.l1*t13);
+  const double t16 = std::cos(q[2]);
+  const double t17 = std::sin(q[2]);
+  const double t18 = std::sin(q[3]);
+  const double t19 = std::cos(q[3]);
+  const double t20 = t17*t18 - t19*t16;
+  const double t21 = P.l1*t16 - t20*P.l2;
+  const double t22 = t3/P.M12;
+  const double t23 = t0 - 2.0*t19*P.l1*P.l2*P.mP + t1 + t22;
+  const double t24 = t19*t17 + t16*t18;
+  const double t25 = t20*t17 + t16*t24;
+  const double t26 = t0 + t1 + t22;
+  const double t27 = t20*t23/(P.l1*t25) + t21*t26/(P.l1*P.l2*t25);
+  const double t28 = P.l1*P.l1;
+  const double t29 = 4.0*P.Jz1;
+  const double t30 = 4.0*P.lg1*P.lg1*P.m1;
+  const double t31 = 2.0*P.lg1*P.m1;
+  const double t32 = 2.0*P.m2;
+  const double t33 = t31 + P.l1*(t32 + 2.0*P.M22 + P.mP);
+  const double t34 = t0 + 4.0*t28*(P.m2 + P.M22) + t29 + t1 + t4 - 4.0*P.l1*P.l2*t9*P.mP + t30 + t33*t33/P.M21;
+  const double t35 = -t14*t11/(P.l1*P.l2*t13) + t34*t10/(P.l1*t13);
+  const double t36 = t31 + P.l1*(t32 + 2.0*P.M12 + P.mP);
+  const double t37 = t0 + t29 + 4.0*(P.m2 + P.M12)*t28 + t1 + t22 + t36*t36/P.M11 + t30 - 4.0*t19*P.l1*P.l2*P.mP;
+  const double t38 = t20*t37/(P.l1*t25) + t21*t23/(P.l1*P.l2*t25);
+  Mr[0] = -(0.25*t15*t11/(P.l1*P.l2*t13) - P.mP - 0.25*t21*t27/(P.l1*P.l2*t25) - 0.25*t35*t10/(P.l1*t13) - 0.25*t20*t38/(P.l1*t25));
+  const double t39 = P.l2*t24 + P.l1*t17;
+  const double t40 = P.l1*t6 + P.l2*t12;
+  Mr[1] = 0.25*t39*t27/(P.l1*P.l2*t25) - 0.25*t38*t24/(P.l1*t25) + 0.25*t12*t35/(P.l1*t13) - 0.25*t40*t15/(P.l1*P.l2*t13);
+  const double t41 = t14*t12/(P.l1*t13) - t40*t5/(P.l1*P.l2*t13);
+  const double t42 = -t14*t40/(P.l1*P.l2*t13) + t34*t12/(P.l1*t13);
+  const double t43 = t39*t26/(P.l1*P.l2*t25) - t23*t24/(P.l1*t25);
+  const double t44 = t39*t23/(P.l1*P.l2*t25) - t37*t24/(P.l1*t25);
+  Mr[2] = -(0.25*t11*t41/(P.l1*P.l2*t13) - 0.25*t42*t10/(P.l1*t13) - 0.25*t21*t43/(P.l1*P.l2*t25) - 0.25*t20*t44/(P.l1*t25));
+  Mr[3] = 0.25*t39*t43/(P.l1*P.l2*t25) - 0.25*t24*t44/(P.l1*t25) + 0.25*t42*t12/(P.l1*t13) - 0.25*t40*t41/(P.l1*P.l2*t13) + P.mP;
+}
+
+// v# = C^T (M D + v), n_independent
+// operations: 82 add, 205 mul, 20 div, 8 trig, 0 other calls
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
   const double t0 = std::cos(q[2]);
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[3]);
   const double t3 = std::cos(q[3]);
   const double t4 = t1*t2 - t3*t0;
-  const double t5 = P.l1*t0 - t4*P.l2;
-  const double t6 = 4.0*P.Jz2;
-  const double t7 = 4.0*P.m2*P.lg2*P.lg2;
-  const double t8 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  const double t9 = t8*t8;
-  const double t10 = t9/P.M12;
-  const double t11 = t6 + t7 + t10;
-  const double t12 = t3*t1 + t0*t2;
-  const double t13 = P.l1*P.l2*t0*t12 + t4*P.l1*t1*P.l2;
-  const double t14 = t6 + 4.0*t3*P.l1*P.m2*P.lg2 - 2.0*t3*P.l1*t8 + t7 + t10;
-  const double t15 = P.l1*t0*t12 + t4*P.l1*t1;
-  const double t16 = t5*t11/t13 + t4*t14/t15;
-  const double t17 = std::cos(q[5]);
-  const double t18 = t9/P.M22;
-  const double t19 = 4.0*P.l1*P.m2*P.lg2*t17 + t6 - 2.0*P.l1*t8*t17 + t7 + t18;
-  const double t20 = std::sin(q[4]);
-  const double t21 = std::sin(q[5]);
-  const double t22 = std::cos(q[4]);
-  const double t23 = -t20*t21 + t22*t17;
-  const double t24 = t20*t17 + t22*t21;
-  const double t25 = -P.l1*t24*t22 + P.l1*t20*t23;
-  const double t26 = t6 + t7 + t18;
-  const double t27 = P.l2*t23 + P.l1*t22;
-  const double t28 = P.l1*P.l2*t24*t22 - P.l1*P.l2*t20*t23;
-  const double t29 = t19*t23/t25 + t26*t27/t28;
-  const double t30 = 4.0*P.Jz1;
-  const double t31 = P.l1*P.l1;
-  const double t32 = 4.0*P.m2*t31;
-  const double t33 = P.l1*P.mP;
-  const double t34 = 2.0*P.lg1*P.m1;
-  const double t35 = 2.0*P.l1*P.m2;
-  const double t36 = 2.0*P.l1*P.M12 + t33 + t34 + t35;
-  const double t37 = 4.0*P.lg1*P.lg1*P.m1;
-  const double t38 = t6 + t30 - 4.0*t3*P.l1*t8 + 8.0*t3*P.l1*P.m2*P.lg2 + t7 + t10 + t32 + 4.0*t31*P.M12 + t36*t36/P.M11 + t37;
-  const double t39 = t5*t14/t13 + t4*t38/t15;
-  const double t40 = 2.0*P.l1*P.M22 + t33 + t34 + t35;
-  const double t41 = 4.0*P.M22*t31 + t6 + t30 + 8.0*P.l1*P.m2*P.lg2*t17 + t40*t40/P.M21 + t7 + t18 + t32 - 4.0*P.l1*t8*t17 + t37;
-  const double t42 = t19*t27/t28 + t23*t41/t25;
-  Mr[0] = 0.25*t16*t5/t13 + 0.25*t29*t27/t28 + 0.25*t4*t39/t15 + 0.25*t23*t42/t25 + P.mP;
-  const double t43 = P.l1*t20 + P.l2*t24;
-  const double t44 = P.l2*t12 + P.l1*t1;
-  Mr[1] = -0.25*t12*t39/t15 + 0.25*t29*t43/t28 + 0.25*t24*t42/t25 + 0.25*t16*t44/t13;
-  const double t45 = -t44*t11/t13 + t12*t14/t15;
-  const double t46 = t43*t26/t28 + t24*t19/t25;
-  const double t47 = t43*t19/t28 + t24*t41/t25;
-  const double t48 = t12*t38/t15 - t44*t14/t13;
-  Mr[2] = -(0.25*t45*t5/t13 - 0.25*t46*t27/t28 - 0.25*t47*t23/t25 + 0.25*t4*t48/t15);
-  Mr[3] = -(-0.25*t48*t12/t15 - P.mP - 0.25*t43*t46/t28 + 0.25*t44*t45/t13 - 0.25*t47*t24/t25);
-}
-
-// v# = C^T (M D + v), n_independent
-// operations: 111 add, 333 mul, 20 div, 8 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
-  const double t0 = std::cos(q[4]);
-  const double t1 = std::sin(q[4]);
-  const double t2 = std::sin(q[5]);
-  const double t3 = std::cos(q[5]);
-  const double t4 = -t1*t2 + t0*t3;
-  const double t5 = t1*t3 + t0*t2;
-  const double t6 = qd[5]*qd[5];
-  const double t7 = t4*t4;
-  const double t8 = qd[4]*qd[4];
-  const double t9 = P.l2*P.l2;
-  const double t10 = P.l1*P.l1;
-  const double t11 = t5*t5;
-  const double t12 = 2.0*P.l1*P.l2*qd[5]*t0*t4*qd[4] + P.l1*P.l2*t5*t1*t6 + t7*t8*t9 + t0*t0*t10*t8 + t7*t6*t9 + 2.0*P.l1*P.l2*t5*t1*t8 + 2.0*P.l1*P.l2*t0*t8*t4 + t6*t9*t11 + 2.0*qd[5]*t9*t11*qd[4] + t8*t9*t11 + 2.0*t7*qd[5]*t9*qd[4] + 2.0*P.l1*P.l2*t5*qd[5]*t1*qd[4] + P.l1*P.l2*t0*t6*t4 + t1*t1*t10*t8;
-  const double t13 = 4.0*P.Jz2;
-  const double t14 = 4.0*P.m2*P.lg2*P.lg2;
-  const double t15 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  const double t16 = t15*t15;
-  const double t17 = t16/P.M22;
-  const double t18 = P.l1*P.l2*t5*t0 - P.l1*P.l2*t1*t4;
-  const double t19 = 4.0*P.l1*P.m2*P.lg2*t3 + t13 - 2.0*P.l1*t15*t3 + t14 + t17;
-  const double t20 = 2.0*P.l2*qd[5]*t11*qd[4] + P.l1*t5*t1*t8 + P.l1*t0*t8*t4 + P.l2*t6*t11 + P.l2*t7*t6 + P.l2*t8*t11 + P.l2*t7*t8 + 2.0*P.l2*t7*qd[5]*qd[4];
-  const double t21 = -P.l1*t5*t0 + P.l1*t1*t4;
-  const double t22 = t12*(t13 + t14 + t17)/t18 - 4.0*P.l1*P.m2*t8*P.lg2*t2 + t19*t20/t21 + 2.0*P.l1*t8*t15*t2;
-  const double t23 = 4.0*P.Jz1;
-  const double t24 = P.l1*P.mP;
-  const double t25 = 2.0*P.lg1*P.m1;
-  const double t26 = 2.0*P.l1*P.m2;
-  const double t27 = 2.0*P.l1*P.M22 + t24 + t25 + t26;
-  const double t28 = 4.0*P.m2*t10;
-  const double t29 = 4.0*P.lg1*P.lg1*P.m1;
-  const double t30 = 4.0*P.l1*P.m2*t6*P.lg2*t2 + t12*t19/t18 + 8.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t2 + t20*(4.0*P.M22*t10 + t13 + t23 + 8.0*P.l1*P.m2*P.lg2*t3 + t27*t27/P.M21 + t14 + t17 + t28 - 4.0*P.l1*t15*t3 + t29)/t21 - 2.0*P.l1*t6*t15*t2 - 4.0*P.l1*qd[5]*t15*qd[4]*t2;
-  const double t31 = qd[2]*qd[2];
-  const double t32 = std::sin(q[3]);
-  const double t33 = std::cos(q[3]);
-  const double t34 = t16/P.M12;
-  const double t35 = t13 + 4.0*t33*P.l1*P.m2*P.lg2 - 2.0*t33*P.l1*t15 + t14 + t34;
-  const double t36 = std::sin(q[2]);
-  const double t37 = std::cos(q[2]);
-  const double t38 = t36*t32 - t33*t37;
-  const double t39 = t38*t38;
-  const double t40 = qd[3]*qd[3];
-  const double t41 = t33*t36 + t37*t32;
-  const double t42 = t41*t41;
-  const double t43 = P.l2*t39*t40 + 2.0*P.l2*qd[2]*t42*qd[3] - t38*P.l1*t37*t31 + P.l2*t40*t42 + P.l1*t36*t41*t31 + P.l2*t31*t42 + P.l2*t39*t31 + 2.0*P.l2*t39*qd[2]*qd[3];
-  const double t44 = P.l1*t37*t41 + t38*P.l1*t36;
-  const double t45 = -2.0*t38*P.l1*P.l2*t37*t31 + t31*t9*t42 + t39*t9*t40 - t38*P.l1*P.l2*t37*t40 + 2.0*t39*qd[2]*t9*qd[3] + 2.0*P.l1*t36*P.l2*qd[2]*t41*qd[3] + t36*t36*t10*t31 + t37*t37*t10*t31 - 2.0*t38*P.l1*P.l2*t37*qd[2]*qd[3] + t9*t40*t42 + P.l1*t36*P.l2*t41*t40 + t39*t31*t9 + 2.0*qd[2]*t9*t42*qd[3] + 2.0*P.l1*t36*P.l2*t41*t31;
-  const double t46 = P.l1*P.l2*t37*t41 + t38*P.l1*t36*P.l2;
-  const double t47 = 2.0*P.l1*t31*t15*t32 - t35*t43/t44 + (t13 + t14 + t34)*t45/t46 - 4.0*P.l1*P.m2*t31*P.lg2*t32;
-  const double t48 = 2.0*P.l1*P.M12 + t24 + t25 + t26;
-  const double t49 = 4.0*P.l1*qd[2]*t15*t32*qd[3] - 4.0*P.l1*P.m2*P.lg2*t32*t40 - 8.0*P.l1*P.m2*qd[2]*P.lg2*t32*qd[3] + (t13 + t23 - 4.0*t33*P.l1*t15 + 8.0*t33*P.l1*P.m2*P.lg2 + t14 + t34 + t28 + 4.0*t10*P.M12 + t48*t48/P.M11 + t29)*t43/t44 - t35*t45/t46 + 2.0*P.l1*t15*t32*t40;
-  vr[0] = 0.25*t22*(P.l2*t4 + P.l1*t0)/t18 + 0.25*t30*t4/t21 + 0.25*t47*(P.l1*t37 - t38*P.l2)/t46 - 0.25*t38*t49/t44;
-  vr[1] = 0.25*(P.l1*t1 + P.l2*t5)*t22/t18 + 0.25*(P.l2*t41 + P.l1*t36)*t47/t46 + 0.25*t30*t5/t21 + 0.25*t41*t49/t44;
+  const double t5 = -t4*P.l2;
+  const double t6 = P.l1*t0 + t5;
+  const double t7 = 4.0*P.Jz2;
+  const double t8 = 4.0*P.m2*P.lg2*P.lg2;
+  const double t9 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
+  const double t10 = t9*t9;
+  const double t11 = t10/P.M12;
+  const double t12 = t7 - 2.0*t3*P.l1*P.l2*P.mP + t8 + t11;
+  const double t13 = t3*t1 + t0*t2;
+  const double t14 = P.l2*t13;
+  const double t15 = t14 + P.l1*t1;
+  const double t16 = t4*t4 + t13*t13;
+  const double t17 = qd[3]*qd[3];
+  const double t18 = qd[2]*(-(t4*t6 - t15*t13)*qd[2] + 2.0*t16*P.l2*qd[3]) + t16*P.l2*t17;
+  const double t19 = t4*t1 + t0*t13;
+  const double t20 = -t15*P.l2*t13 + t4*P.l2*t6;
+  const double t21 = P.l1*P.l1;
+  const double t22 = -t20*t17 + qd[2]*((-t4*P.l2*(2.0*P.l1*t0 + t5) + P.l2*(t14 + 2.0*P.l1*t1)*t13 + (t1*t1 + t0*t0)*t21)*qd[2] - 2.0*t20*qd[3]);
+  const double t23 = -t12*t18/(P.l1*t19) + (t7 + t8 + t11)*t22/(P.l1*P.l2*t19) + 2.0*P.l1*P.l2*qd[2]*qd[2]*t2*P.mP;
+  const double t24 = std::sin(q[4]);
+  const double t25 = std::sin(q[5]);
+  const double t26 = std::cos(q[4]);
+  const double t27 = std::cos(q[5]);
+  const double t28 = -t24*t25 + t26*t27;
+  const double t29 = 4.0*P.Jz1;
+  const double t30 = t10/P.M22;
+  const double t31 = 4.0*P.lg1*P.lg1*P.m1;
+  const double t32 = 2.0*P.lg1*P.m1;
+  const double t33 = 2.0*P.m2;
+  const double t34 = t32 + P.l1*(t33 + 2.0*P.M22 + P.mP);
+  const double t35 = t24*t27 + t26*t25;
+  const double t36 = t28*t28 + t35*t35;
+  const double t37 = qd[5]*qd[5];
+  const double t38 = P.l1*t26;
+  const double t39 = P.l2*t28 + t38;
+  const double t40 = P.l1*t24;
+  const double t41 = t40 + P.l2*t35;
+  const double t42 = P.l2*t36*t37 + ((t39*t28 + t41*t35)*qd[4] + 2.0*P.l2*qd[5]*t36)*qd[4];
+  const double t43 = t35*t26 - t24*t28;
+  const double t44 = t7 - 2.0*P.l1*P.l2*t27*P.mP + t8 + t30;
+  const double t45 = P.l2*t39*t28 + t41*P.l2*t35;
+  const double t46 = ((t36*P.l2*P.l2 + P.l1*t24*(t40 + 2.0*P.l2*t35) + P.l1*(2.0*P.l2*t28 + t38)*t26)*qd[4] + 2.0*qd[5]*t45)*qd[4] + t37*t45;
+  const double t47 = (t7 + 4.0*t21*(P.m2 + P.M22) + t29 + t8 + t30 - 4.0*P.l1*P.l2*t27*P.mP + t31 + t34*t34/P.M21)*t42/(P.l1*t43) + 2.0*(2.0*P.l1*P.l2*qd[4]*P.mP + P.l1*P.l2*qd[5]*P.mP)*qd[5]*t25 - t44*t46/(P.l1*P.l2*t43);
+  const double t48 = t32 + P.l1*(t33 + 2.0*P.M12 + P.mP);
+  const double t49 = (t7 + t29 + 4.0*(P.m2 + P.M12)*t21 + t8 + t11 + t48*t48/P.M11 + t31 - 4.0*t3*P.l1*P.l2*P.mP)*t18/(P.l1*t19) - t12*t22/(P.l1*P.l2*t19) + 2.0*(2.0*P.l1*P.l2*qd[2]*P.mP + P.l1*P.l2*qd[3]*P.mP)*t2*qd[3];
+  const double t50 = -(t7 + t8 + t30)*t46/(P.l1*P.l2*t43) + t44*t42/(P.l1*t43) - 2.0*P.l1*P.l2*qd[4]*qd[4]*t25*P.mP;
+  vr[0] = 0.25*t6*t23/(P.l1*P.l2*t19) + 0.25*t28*t47/(P.l1*t43) - 0.25*t4*t49/(P.l1*t19) - 0.25*t50*t39/(P.l1*P.l2*t43);
+  vr[1] = 0.25*t35*t47/(P.l1*t43) + 0.25*t49*t13/(P.l1*t19) - 0.25*t41*t50/(P.l1*P.l2*t43) + 0.25*t15*t23/(P.l1*P.l2*t19);
 }
 
 // g# = C^T g, n_independent
@@ -552,80 +537,77 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // M#, v# and g# together
-// operations: 133 add, 381 mul, 52 div, 8 trig, 0 other calls
+// operations: 104 add, 301 mul, 52 div, 8 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = std::cos(q[2]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[3]);
-  const double t4 = t1*t2 - t3*t0;
-  const double t5 = P.l1*t0 - t4*P.l2;
-  const double t6 = 4.0*P.Jz2;
-  const double t7 = 4.0*P.m2*P.lg2*P.lg2;
-  const double t8 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
-  const double t9 = t8*t8;
-  const double t10 = t9/P.M12;
-  const double t11 = t6 + t7 + t10;
-  const double t12 = t3*t1 + t0*t2;
-  const double t13 = P.l1*P.l2*t0*t12 + t4*P.l1*t1*P.l2;
-  const double t14 = t6 + 4.0*t3*P.l1*P.m2*P.lg2 - 2.0*t3*P.l1*t8 + t7 + t10;
-  const double t15 = P.l1*t0*t12 + t4*P.l1*t1;
-  const double t16 = t5*t11/t13 + t4*t14/t15;
-  const double t17 = std::cos(q[5]);
-  const double t18 = t9/P.M22;
-  const double t19 = 4.0*P.l1*P.m2*P.lg2*t17 + t6 - 2.0*P.l1*t8*t17 + t7 + t18;
-  const double t20 = std::sin(q[4]);
-  const double t21 = std::sin(q[5]);
-  const double t22 = std::cos(q[4]);
-  const double t23 = -t20*t21 + t22*t17;
-  const double t24 = t20*t17 + t22*t21;
-  const double t25 = -P.l1*t24*t22 + P.l1*t20*t23;
-  const double t26 = t6 + t7 + t18;
-  const double t27 = P.l2*t23 + P.l1*t22;
-  const double t28 = P.l1*P.l2*t24*t22 - P.l1*P.l2*t20*t23;
-  const double t29 = t19*t23/t25 + t26*t27/t28;
-  const double t30 = 4.0*P.Jz1;
-  const double t31 = P.l1*P.l1;
-  const double t32 = 4.0*P.m2*t31;
-  const double t33 = P.l1*P.mP;
-  const double t34 = 2.0*P.lg1*P.m1;
-  const double t35 = 2.0*P.l1*P.m2;
-  const double t36 = 2.0*P.l1*P.M12 + t33 + t34 + t35;
-  const double t37 = 4.0*P.lg1*P.lg1*P.m1;
-  const double t38 = t6 + t30 - 4.0*t3*P.l1*t8 + 8.0*t3*P.l1*P.m2*P.lg2 + t7 + t10 + t32 + 4.0*t31*P.M12 + t36*t36/P.M11 + t37;
-  const double t39 = t5*t14/t13 + t4*t38/t15;
-  const double t40 = 2.0*P.l1*P.M22 + t33 + t34 + t35;
-  const double t41 = 4.0*P.M22*t31 + t6 + t30 + 8.0*P.l1*P.m2*P.lg2*t17 + t40*t40/P.M21 + t7 + t18 + t32 - 4.0*P.l1*t8*t17 + t37;
-  const double t42 = t19*t27/t28 + t23*t41/t25;
-  Mr[0] = 0.25*t16*t5/t13 + 0.25*t29*t27/t28 + 0.25*t4*t39/t15 + 0.25*t23*t42/t25 + P.mP;
-  const double t43 = P.l1*t20 + P.l2*t24;
-  const double t44 = P.l2*t12 + P.l1*t1;
-  Mr[1] = -0.25*t12*t39/t15 + 0.25*t29*t43/t28 + 0.25*t24*t42/t25 + 0.25*t16*t44/t13;
-  const double t45 = -t44*t11/t13 + t12*t14/t15;
-  const double t46 = t43*t26/t28 + t24*t19/t25;
-  const double t47 = t43*t19/t28 + t24*t41/t25;
-  const double t48 = t12*t38/t15 - t44*t14/t13;
-  Mr[2] = -(0.25*t45*t5/t13 - 0.25*t46*t27/t28 - 0.25*t47*t23/t25 + 0.25*t4*t48/t15);
-  Mr[3] = -(-0.25*t48*t12/t15 - P.mP - 0.25*t43*t46/t28 + 0.25*t44*t45/t13 - 0.25*t47*t24/t25);
-  const double t49 = qd[5]*qd[5];
-  const double t50 = t23*t23;
-  const double t51 = qd[4]*qd[4];
-  const double t52 = P.l2*P.l2;
-  const double t53 = t24*t24;
-  const double t54 = 2.0*P.l1*P.l2*qd[5]*t22*t23*qd[4] + P.l1*P.l2*t24*t20*t49 + t50*t51*t52 + t22*t22*t31*t51 + t50*t49*t52 + 2.0*P.l1*P.l2*t24*t20*t51 + 2.0*P.l1*P.l2*t22*t51*t23 + t49*t52*t53 + 2.0*qd[5]*t52*t53*qd[4] + t51*t52*t53 + 2.0*t50*qd[5]*t52*qd[4] + 2.0*P.l1*P.l2*t24*qd[5]*t20*qd[4] + P.l1*P.l2*t22*t49*t23 + t20*t20*t31*t51;
-  const double t55 = 2.0*P.l2*qd[5]*t53*qd[4] + P.l1*t24*t20*t51 + P.l1*t22*t51*t23 + P.l2*t49*t53 + P.l2*t50*t49 + P.l2*t51*t53 + P.l2*t50*t51 + 2.0*P.l2*t50*qd[5]*qd[4];
-  const double t56 = t54*t26/t28 - 4.0*P.l1*P.m2*t51*P.lg2*t21 + t19*t55/t25 + 2.0*P.l1*t51*t8*t21;
-  const double t57 = 4.0*P.l1*P.m2*t49*P.lg2*t21 + t54*t19/t28 + 8.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t21 + t55*t41/t25 - 2.0*P.l1*t49*t8*t21 - 4.0*P.l1*qd[5]*t8*qd[4]*t21;
-  const double t58 = qd[2]*qd[2];
-  const double t59 = t4*t4;
-  const double t60 = qd[3]*qd[3];
-  const double t61 = t12*t12;
-  const double t62 = P.l2*t59*t60 + 2.0*P.l2*qd[2]*t61*qd[3] - t4*P.l1*t0*t58 + P.l2*t60*t61 + P.l1*t1*t12*t58 + P.l2*t58*t61 + P.l2*t59*t58 + 2.0*P.l2*t59*qd[2]*qd[3];
-  const double t63 = -2.0*t4*P.l1*P.l2*t0*t58 + t58*t52*t61 + t59*t52*t60 - t4*P.l1*P.l2*t0*t60 + 2.0*t59*qd[2]*t52*qd[3] + 2.0*P.l1*t1*P.l2*qd[2]*t12*qd[3] + t1*t1*t31*t58 + t0*t0*t31*t58 - 2.0*t4*P.l1*P.l2*t0*qd[2]*qd[3] + t52*t60*t61 + P.l1*t1*P.l2*t12*t60 + t59*t58*t52 + 2.0*qd[2]*t52*t61*qd[3] + 2.0*P.l1*t1*P.l2*t12*t58;
-  const double t64 = 2.0*P.l1*t58*t8*t2 - t14*t62/t15 + t11*t63/t13 - 4.0*P.l1*P.m2*t58*P.lg2*t2;
-  const double t65 = 4.0*P.l1*qd[2]*t8*t2*qd[3] - 4.0*P.l1*P.m2*P.lg2*t2*t60 - 8.0*P.l1*P.m2*qd[2]*P.lg2*t2*qd[3] + t38*t62/t15 - t14*t63/t13 + 2.0*P.l1*t8*t2*t60;
-  vr[0] = 0.25*t56*t27/t28 + 0.25*t57*t23/t25 + 0.25*t64*t5/t13 - 0.25*t4*t65/t15;
-  vr[1] = 0.25*t43*t56/t28 + 0.25*t44*t64/t13 + 0.25*t57*t24/t25 + 0.25*t12*t65/t15;
+  const double t0 = 4.0*P.Jz2;
+  const double t1 = 4.0*P.m2*P.lg2*P.lg2;
+  const double t2 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
+  const double t3 = t2*t2;
+  const double t4 = t3/P.M22;
+  const double t5 = t0 + t1 + t4;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::sin(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::cos(q[5]);
+  const double t10 = -t6*t7 + t8*t9;
+  const double t11 = P.l1*t8;
+  const double t12 = P.l2*t10 + t11;
+  const double t13 = t6*t9 + t8*t7;
+  const double t14 = t13*t8 - t6*t10;
+  const double t15 = t0 - 2.0*P.l1*P.l2*t9*P.mP + t1 + t4;
+  const double t16 = -t5*t12/(P.l1*P.l2*t14) + t15*t10/(P.l1*t14);
+  const double t17 = std::cos(q[2]);
+  const double t18 = std::sin(q[2]);
+  const double t19 = std::sin(q[3]);
+  const double t20 = std::cos(q[3]);
+  const double t21 = t18*t19 - t20*t17;
+  const double t22 = -t21*P.l2;
+  const double t23 = P.l1*t17 + t22;
+  const double t24 = t3/P.M12;
+  const double t25 = t0 - 2.0*t20*P.l1*P.l2*P.mP + t1 + t24;
+  const double t26 = t20*t18 + t17*t19;
+  const double t27 = t21*t18 + t17*t26;
+  const double t28 = t0 + t1 + t24;
+  const double t29 = t21*t25/(P.l1*t27) + t23*t28/(P.l1*P.l2*t27);
+  const double t30 = P.l1*P.l1;
+  const double t31 = 4.0*P.Jz1;
+  const double t32 = 4.0*P.lg1*P.lg1*P.m1;
+  const double t33 = 2.0*P.lg1*P.m1;
+  const double t34 = 2.0*P.m2;
+  const double t35 = t33 + P.l1*(t34 + 2.0*P.M22 + P.mP);
+  const double t36 = t0 + 4.0*t30*(P.m2 + P.M22) + t31 + t1 + t4 - 4.0*P.l1*P.l2*t9*P.mP + t32 + t35*t35/P.M21;
+  const double t37 = -t15*t12/(P.l1*P.l2*t14) + t36*t10/(P.l1*t14);
+  const double t38 = t33 + P.l1*(t34 + 2.0*P.M12 + P.mP);
+  const double t39 = t0 + t31 + 4.0*(P.m2 + P.M12)*t30 + t1 + t24 + t38*t38/P.M11 + t32 - 4.0*t20*P.l1*P.l2*P.mP;
+  const double t40 = t21*t39/(P.l1*t27) + t23*t25/(P.l1*P.l2*t27);
+  Mr[0] = -(0.25*t16*t12/(P.l1*P.l2*t14) - P.mP - 0.25*t23*t29/(P.l1*P.l2*t27) - 0.25*t37*t10/(P.l1*t14) - 0.25*t21*t40/(P.l1*t27));
+  const double t41 = P.l2*t26;
+  const double t42 = t41 + P.l1*t18;
+  const double t43 = P.l1*t6;
+  const double t44 = t43 + P.l2*t13;
+  Mr[1] = 0.25*t42*t29/(P.l1*P.l2*t27) - 0.25*t40*t26/(P.l1*t27) + 0.25*t13*t37/(P.l1*t14) - 0.25*t44*t16/(P.l1*P.l2*t14);
+  const double t45 = t15*t13/(P.l1*t14) - t44*t5/(P.l1*P.l2*t14);
+  const double t46 = -t15*t44/(P.l1*P.l2*t14) + t36*t13/(P.l1*t14);
+  const double t47 = t42*t28/(P.l1*P.l2*t27) - t25*t26/(P.l1*t27);
+  const double t48 = t42*t25/(P.l1*P.l2*t27) - t39*t26/(P.l1*t27);
+  Mr[2] = -(0.25*t12*t45/(P.l1*P.l2*t14) - 0.25*t46*t10/(P.l1*t14) - 0.25*t23*t47/(P.l1*P.l2*t27) - 0.25*t21*t48/(P.l1*t27));
+  Mr[3] = 0.25*t42*t47/(P.l1*P.l2*t27) - 0.25*t26*t48/(P.l1*t27) + 0.25*t46*t13/(P.l1*t14) - 0.25*t44*t45/(P.l1*P.l2*t14) + P.mP;
+  const double t49 = t21*t21 + t26*t26;
+  const double t50 = qd[3]*qd[3];
+  const double t51 = qd[2]*(-(t21*t23 - t42*t26)*qd[2] + 2.0*t49*P.l2*qd[3]) + t49*P.l2*t50;
+  const double t52 = -t42*P.l2*t26 + t21*P.l2*t23;
+  const double t53 = -t52*t50 + qd[2]*((-t21*P.l2*(2.0*P.l1*t17 + t22) + P.l2*(t41 + 2.0*P.l1*t18)*t26 + (t18*t18 + t17*t17)*t30)*qd[2] - 2.0*t52*qd[3]);
+  const double t54 = -t25*t51/(P.l1*t27) + t28*t53/(P.l1*P.l2*t27) + 2.0*P.l1*P.l2*qd[2]*qd[2]*t19*P.mP;
+  const double t55 = t10*t10 + t13*t13;
+  const double t56 = qd[5]*qd[5];
+  const double t57 = P.l2*t55*t56 + ((t12*t10 + t44*t13)*qd[4] + 2.0*P.l2*qd[5]*t55)*qd[4];
+  const double t58 = P.l2*t12*t10 + t44*P.l2*t13;
+  const double t59 = ((t55*P.l2*P.l2 + P.l1*t6*(t43 + 2.0*P.l2*t13) + P.l1*(2.0*P.l2*t10 + t11)*t8)*qd[4] + 2.0*qd[5]*t58)*qd[4] + t56*t58;
+  const double t60 = t36*t57/(P.l1*t14) + 2.0*(2.0*P.l1*P.l2*qd[4]*P.mP + P.l1*P.l2*qd[5]*P.mP)*qd[5]*t7 - t15*t59/(P.l1*P.l2*t14);
+  const double t61 = t39*t51/(P.l1*t27) - t25*t53/(P.l1*P.l2*t27) + 2.0*(2.0*P.l1*P.l2*qd[2]*P.mP + P.l1*P.l2*qd[3]*P.mP)*t19*qd[3];
+  const double t62 = -t5*t59/(P.l1*P.l2*t14) + t15*t57/(P.l1*t14) - 2.0*P.l1*P.l2*qd[4]*qd[4]*t7*P.mP;
+  vr[0] = 0.25*t23*t54/(P.l1*P.l2*t27) + 0.25*t10*t60/(P.l1*t14) - 0.25*t21*t61/(P.l1*t27) - 0.25*t62*t12/(P.l1*P.l2*t14);
+  vr[1] = 0.25*t13*t60/(P.l1*t14) + 0.25*t61*t26/(P.l1*t27) - 0.25*t44*t62/(P.l1*P.l2*t14) + 0.25*t42*t54/(P.l1*P.l2*t27);
   gr[0] = 0.0;
   gr[1] = 0.0;
 }
@@ -704,7 +686,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 20 add, 44 mul, 0 div, 8 trig, 0 other calls
+// operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
@@ -713,21 +695,19 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*P.l2*qd[3];
-  c[2] = (t5 - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + (t4*P.l2*qd[2] + t5)*qd[3];
+  const double t5 = qd[2] + qd[3];
+  c[2] = (t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + t4*P.l2*t5*qd[3];
   const double t6 = t2*t0 + t3*t1;
-  const double t7 = P.l2*t6*qd[3];
-  c[3] = -((t7 + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2] + (t7 + P.l2*qd[2]*t6)*qd[3]);
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = P.l2*qd[5]*t12;
-  c[4] = -((t13 + (P.l2*t12 + P.l1*t10)*qd[4])*qd[4] + qd[5]*(P.l2*t12*qd[4] + t13));
-  const double t14 = t8*t11 + t10*t9;
-  const double t15 = P.l2*t14*qd[5];
-  c[5] = -((t15 + P.l2*t14*qd[4])*qd[5] + qd[4]*(t15 + (P.l1*t8 + P.l2*t14)*qd[4]));
+  c[3] = -(P.l2*t6*t5*qd[3] + (P.l2*t6*qd[3] + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2]);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = qd[5] + qd[4];
+  c[4] = -((P.l2*qd[5]*t11 + (P.l2*t11 + P.l1*t9)*qd[4])*qd[4] + P.l2*qd[5]*t12*t11);
+  const double t13 = t7*t10 + t9*t8;
+  c[5] = -(P.l2*t13*qd[5]*t12 + qd[4]*(P.l2*t13*qd[5] + (P.l1*t7 + P.l2*t13)*qd[4]));
 }
 
 }  // namespace mechgen::five_bar_balanced

@@ -63,7 +63,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 30 add, 44 mul, 0 div, 2 trig, 0 other calls
+// operations: 27 add, 29 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -79,82 +79,87 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.L12*P.L12*P.M12;
-  const double t3 = std::cos(q[3]);
-  const double t4 = P.m2*P.lg2*P.lg2;
-  const double t5 = P.m2*t0;
-  M[14] = P.M11*P.L11*P.L11 + t0*P.M12 + t1 + t2 + P.Jz1 + 2.0*t3*P.l1*P.L12*P.M12 + t4 + 2.0*t3*P.l1*P.m2*P.lg2 + P.Jz2 + t5;
-  const double t6 = t3*P.l1*P.L12*P.M12 + t2 + t3*P.l1*P.m2*P.lg2 + t4 + P.Jz2;
-  M[15] = t6;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = P.l1*P.l1;
+  const double t2 = P.lg2*P.lg2;
+  const double t3 = P.m2*(t1 + t2);
+  const double t4 = std::cos(q[3]);
+  const double t5 = P.m2*P.lg2;
+  const double t6 = t5 + P.L12*P.M12;
+  const double t7 = P.L12*P.L12;
+  M[14] = P.M11*P.L11*P.L11 + t0 + t3 + P.Jz1 + 2.0*t4*P.l1*t6 + P.Jz2 + (t7 + t1)*P.M12;
+  const double t8 = t7*P.M12;
+  const double t9 = P.m2*t2;
+  const double t10 = t4*P.l1*t6 + t8 + t9 + P.Jz2;
+  M[15] = t10;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t6;
-  M[21] = t2 + t4 + P.Jz2;
+  M[20] = t10;
+  M[21] = t8 + t9 + P.Jz2;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t7 = std::cos(q[5]);
-  const double t8 = P.M22*P.L22*P.L22;
-  M[28] = 2.0*P.l1*P.M22*P.L22*t7 + 2.0*P.l1*P.m2*P.lg2*t7 + t1 + P.M22*t0 + P.Jz1 + t8 + t4 + P.M21*P.L21*P.L21 + P.Jz2 + t5;
-  const double t9 = P.l1*P.m2*P.lg2*t7 + P.l1*P.M22*P.L22*t7 + t8 + t4 + P.Jz2;
-  M[29] = t9;
+  const double t11 = P.L22*P.L22;
+  const double t12 = std::cos(q[5]);
+  const double t13 = t5 + P.M22*P.L22;
+  M[28] = t0 + P.M22*(t1 + t11) + 2.0*P.l1*t12*t13 + t3 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2;
+  const double t14 = P.M22*t11;
+  const double t15 = P.l1*t12*t13 + t14 + t9 + P.Jz2;
+  M[29] = t15;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t9;
-  M[35] = t8 + t4 + P.Jz2;
+  M[34] = t15;
+  M[35] = t14 + t9 + P.Jz2;
 }
 
 // v(q, q'), n_coordinates
-// operations: 8 add, 60 mul, 0 div, 2 trig, 0 other calls
+// operations: 4 add, 25 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t0 = std::sin(q[3]);
-  const double t1 = qd[3]*qd[3];
-  v[2] = -(2.0*P.l1*P.L12*qd[2]*t0*P.M12*qd[3] + P.l1*P.m2*P.lg2*t0*t1 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t0*qd[3] + P.l1*P.L12*t0*t1*P.M12);
-  const double t2 = qd[2]*qd[2];
-  v[3] = P.l1*P.L12*t2*t0*P.M12 + P.l1*P.m2*t2*P.lg2*t0;
-  const double t3 = qd[5]*qd[5];
+  const double t0 = P.m2*P.lg2;
+  const double t1 = t0 + P.L12*P.M12;
+  const double t2 = std::sin(q[3]);
+  v[2] = -(P.l1*t1*qd[3] + 2.0*P.l1*qd[2]*t1)*t2*qd[3];
+  v[3] = P.l1*qd[2]*qd[2]*t2*t1;
+  const double t3 = t0 + P.M22*P.L22;
   const double t4 = std::sin(q[5]);
-  v[4] = -(P.l1*P.m2*t3*P.lg2*t4 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t4 + P.l1*P.M22*P.L22*t3*t4 + 2.0*P.l1*P.M22*qd[5]*P.L22*qd[4]*t4);
-  const double t5 = qd[4]*qd[4];
-  v[5] = P.l1*P.m2*t5*P.lg2*t4 + P.l1*P.M22*P.L22*t5*t4;
+  v[4] = -(2.0*P.l1*qd[4]*t3 + P.l1*qd[5]*t3)*qd[5]*t4;
+  v[5] = P.l1*qd[4]*qd[4]*t4*t3;
 }
 
 // g(q), n_coordinates
-// operations: 14 add, 47 mul, 0 div, 8 trig, 0 other calls
+// operations: 12 add, 21 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
   const double t0 = std::cos(q[2]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[3]);
-  const double t4 = t1*t2 - t3*t0;
-  g[2] = P.g*P.l1*P.m2*t0 - P.g*t4*P.m2*P.lg2 + P.g*P.M11*P.L11*t0 + P.g*t0*P.lg1*P.m1 - P.g*t4*P.L12*P.M12 + P.g*P.l1*t0*P.M12;
-  g[3] = -(P.g*t4*P.L12*P.M12 + P.g*t4*P.m2*P.lg2);
-  const double t5 = std::sin(q[4]);
-  const double t6 = std::sin(q[5]);
-  const double t7 = std::cos(q[4]);
-  const double t8 = std::cos(q[5]);
-  const double t9 = -t5*t6 + t7*t8;
-  const double t10 = P.g*P.m2*P.lg2*t9;
-  const double t11 = P.g*P.M22*P.L22*t9;
-  g[4] = t10 + P.g*t7*P.M21*P.L21 + P.g*P.l1*P.M22*t7 + P.g*P.l1*P.m2*t7 + t11 + P.g*t7*P.lg1*P.m1;
-  g[5] = t10 + t11;
+  const double t1 = P.lg1*P.m1;
+  const double t2 = std::sin(q[2]);
+  const double t3 = std::sin(q[3]);
+  const double t4 = std::cos(q[3]);
+  const double t5 = P.m2*P.lg2;
+  const double t6 = -P.g*(t2*t3 - t4*t0)*(t5 + P.L12*P.M12);
+  g[2] = P.g*t0*((P.m2 + P.M12)*P.l1 + P.M11*P.L11 + t1) + t6;
+  g[3] = t6;
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = P.g*(-t7*t8 + t9*t10)*(t5 + P.M22*P.L22);
+  g[4] = t11 + P.g*t9*(P.M21*P.L21 + P.l1*(P.m2 + P.M22) + t1);
+  g[5] = t11;
 }
 
 // M, v and g together
-// operations: 52 add, 151 mul, 0 div, 8 trig, 0 other calls
+// operations: 39 add, 69 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -170,64 +175,65 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.L12*P.L12*P.M12;
-  const double t3 = std::cos(q[3]);
-  const double t4 = P.m2*P.lg2*P.lg2;
-  const double t5 = P.m2*t0;
-  M[14] = P.M11*P.L11*P.L11 + t0*P.M12 + t1 + t2 + P.Jz1 + 2.0*t3*P.l1*P.L12*P.M12 + t4 + 2.0*t3*P.l1*P.m2*P.lg2 + P.Jz2 + t5;
-  const double t6 = t3*P.l1*P.L12*P.M12 + t2 + t3*P.l1*P.m2*P.lg2 + t4 + P.Jz2;
-  M[15] = t6;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = P.l1*P.l1;
+  const double t2 = P.lg2*P.lg2;
+  const double t3 = P.m2*(t1 + t2);
+  const double t4 = std::cos(q[3]);
+  const double t5 = P.m2*P.lg2;
+  const double t6 = t5 + P.L12*P.M12;
+  const double t7 = P.L12*P.L12;
+  M[14] = P.M11*P.L11*P.L11 + t0 + t3 + P.Jz1 + 2.0*t4*P.l1*t6 + P.Jz2 + (t7 + t1)*P.M12;
+  const double t8 = t7*P.M12;
+  const double t9 = P.m2*t2;
+  const double t10 = t4*P.l1*t6 + t8 + t9 + P.Jz2;
+  M[15] = t10;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
-  M[20] = t6;
-  M[21] = t2 + t4 + P.Jz2;
+  M[20] = t10;
+  M[21] = t8 + t9 + P.Jz2;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t7 = std::cos(q[5]);
-  const double t8 = P.M22*P.L22*P.L22;
-  M[28] = 2.0*P.l1*P.M22*P.L22*t7 + 2.0*P.l1*P.m2*P.lg2*t7 + t1 + P.M22*t0 + P.Jz1 + t8 + t4 + P.M21*P.L21*P.L21 + P.Jz2 + t5;
-  const double t9 = P.l1*P.m2*P.lg2*t7 + P.l1*P.M22*P.L22*t7 + t8 + t4 + P.Jz2;
-  M[29] = t9;
+  const double t11 = P.L22*P.L22;
+  const double t12 = std::cos(q[5]);
+  const double t13 = t5 + P.M22*P.L22;
+  M[28] = t0 + P.M22*(t1 + t11) + 2.0*P.l1*t12*t13 + t3 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2;
+  const double t14 = P.M22*t11;
+  const double t15 = P.l1*t12*t13 + t14 + t9 + P.Jz2;
+  M[29] = t15;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t9;
-  M[35] = t8 + t4 + P.Jz2;
+  M[34] = t15;
+  M[35] = t14 + t9 + P.Jz2;
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t10 = std::sin(q[3]);
-  const double t11 = qd[3]*qd[3];
-  v[2] = -(2.0*P.l1*P.L12*qd[2]*t10*P.M12*qd[3] + P.l1*P.m2*P.lg2*t10*t11 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t10*qd[3] + P.l1*P.L12*t10*t11*P.M12);
-  const double t12 = qd[2]*qd[2];
-  v[3] = P.l1*P.L12*t12*t10*P.M12 + P.l1*P.m2*t12*P.lg2*t10;
-  const double t13 = qd[5]*qd[5];
-  const double t14 = std::sin(q[5]);
-  v[4] = -(P.l1*P.m2*t13*P.lg2*t14 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t14 + P.l1*P.M22*P.L22*t13*t14 + 2.0*P.l1*P.M22*qd[5]*P.L22*qd[4]*t14);
-  const double t15 = qd[4]*qd[4];
-  v[5] = P.l1*P.m2*t15*P.lg2*t14 + P.l1*P.M22*P.L22*t15*t14;
+  const double t16 = std::sin(q[3]);
+  v[2] = -(P.l1*t6*qd[3] + 2.0*P.l1*qd[2]*t6)*t16*qd[3];
+  v[3] = P.l1*qd[2]*qd[2]*t16*t6;
+  const double t17 = std::sin(q[5]);
+  v[4] = -(2.0*P.l1*qd[4]*t13 + P.l1*qd[5]*t13)*qd[5]*t17;
+  v[5] = P.l1*qd[4]*qd[4]*t17*t13;
   g[0] = 0.0;
   g[1] = P.g*P.mP;
-  const double t16 = std::cos(q[2]);
-  const double t17 = std::sin(q[2]);
-  const double t18 = t17*t10 - t3*t16;
-  g[2] = P.g*P.l1*P.m2*t16 - P.g*t18*P.m2*P.lg2 + P.g*P.M11*P.L11*t16 + P.g*t16*P.lg1*P.m1 - P.g*t18*P.L12*P.M12 + P.g*P.l1*t16*P.M12;
-  g[3] = -(P.g*t18*P.L12*P.M12 + P.g*t18*P.m2*P.lg2);
-  const double t19 = std::sin(q[4]);
-  const double t20 = std::cos(q[4]);
-  const double t21 = -t19*t14 + t20*t7;
-  const double t22 = P.g*P.m2*P.lg2*t21;
-  const double t23 = P.g*P.M22*P.L22*t21;
-  g[4] = t22 + P.g*t20*P.M21*P.L21 + P.g*P.l1*P.M22*t20 + P.g*P.l1*P.m2*t20 + t23 + P.g*t20*P.lg1*P.m1;
-  g[5] = t22 + t23;
+  const double t18 = std::cos(q[2]);
+  const double t19 = P.lg1*P.m1;
+  const double t20 = std::sin(q[2]);
+  const double t21 = -P.g*(t20*t16 - t4*t18)*t6;
+  g[2] = P.g*t18*((P.m2 + P.M12)*P.l1 + P.M11*P.L11 + t19) + t21;
+  g[3] = t21;
+  const double t22 = std::sin(q[4]);
+  const double t23 = std::cos(q[4]);
+  const double t24 = P.g*(-t22*t17 + t23*t12)*t13;
+  g[4] = t24 + P.g*t23*(P.M21*P.L21 + P.l1*(P.m2 + P.M22) + t19);
+  g[5] = t24;
 }
 
 // phi(q), n_constraints
@@ -290,7 +296,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 16 add, 52 mul, 0 div, 8 trig, 0 other calls
+// operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -298,24 +304,22 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = qd[3]*qd[3];
-  const double t6 = qd[2]*qd[2];
-  b[0] = -(t4*P.l2*t5 + 2.0*t4*P.l2*qd[2]*qd[3] + t4*P.l2*t6 - P.l1*t3*t6);
-  const double t7 = t2*t0 + t3*t1;
-  b[1] = P.l2*t7*t6 + P.l1*t0*t6 + P.l2*t7*t5 + 2.0*P.l2*qd[2]*t7*qd[3];
-  const double t8 = qd[4]*qd[4];
-  const double t9 = std::sin(q[4]);
-  const double t10 = std::sin(q[5]);
-  const double t11 = std::cos(q[4]);
-  const double t12 = std::cos(q[5]);
-  const double t13 = -t9*t10 + t11*t12;
-  const double t14 = qd[5]*qd[5];
-  b[2] = P.l2*t8*t13 + P.l1*t11*t8 + P.l2*t14*t13 + 2.0*P.l2*qd[5]*t13*qd[4];
-  const double t15 = t9*t12 + t11*t10;
-  b[3] = 2.0*P.l2*t15*qd[5]*qd[4] + P.l1*t9*t8 + P.l2*t15*t8 + P.l2*t15*t14;
+  b[0] = -(t4*P.l2*t5 + (2.0*t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2]);
+  const double t6 = t2*t0 + t3*t1;
+  b[1] = P.l2*t6*t5 + ((P.l2*t6 + P.l1*t0)*qd[2] + 2.0*P.l2*t6*qd[3])*qd[2];
+  const double t7 = qd[5]*qd[5];
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  b[2] = P.l2*t7*t12 + qd[4]*(2.0*P.l2*qd[5]*t12 + (P.l2*t12 + P.l1*t10)*qd[4]);
+  const double t13 = t8*t11 + t10*t9;
+  b[3] = qd[4]*(2.0*P.l2*t13*qd[5] + (P.l1*t8 + P.l2*t13)*qd[4]) + P.l2*t13*t7;
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 12 add, 36 mul, 8 div, 8 trig, 0 other calls
+// operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -327,28 +331,26 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  C[4] = -t4/t6;
-  C[5] = t5/t6;
-  const double t7 = P.l1*P.l2*t3*t5 + t4*P.l1*t0*P.l2;
-  C[6] = -(P.l1*t3 - t4*P.l2)/t7;
-  C[7] = -(P.l2*t5 + P.l1*t0)/t7;
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = t8*t11 + t10*t9;
-  const double t14 = -P.l1*t13*t10 + P.l1*t8*t12;
-  C[8] = -t12/t14;
-  C[9] = -t13/t14;
-  const double t15 = P.l1*P.l2*t13*t10 - P.l1*P.l2*t8*t12;
-  C[10] = -(P.l2*t12 + P.l1*t10)/t15;
-  C[11] = -(P.l1*t8 + P.l2*t13)/t15;
+  const double t6 = t4*t0 + t3*t5;
+  C[4] = -t4/(P.l1*t6);
+  C[5] = t5/(P.l1*t6);
+  C[6] = -(P.l1*t3 - t4*P.l2)/(P.l1*P.l2*t6);
+  C[7] = -(P.l2*t5 + P.l1*t0)/(P.l1*P.l2*t6);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = t7*t10 + t9*t8;
+  const double t13 = t12*t9 - t7*t11;
+  C[8] = t11/(P.l1*t13);
+  C[9] = t12/(P.l1*t13);
+  C[10] = -(P.l2*t11 + P.l1*t9)/(P.l1*P.l2*t13);
+  C[11] = -(P.l1*t7 + P.l2*t12)/(P.l1*P.l2*t13);
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 48 add, 186 mul, 4 div, 8 trig, 0 other calls
+// operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
@@ -357,27 +359,33 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*t4;
-  const double t6 = qd[3]*qd[3];
+  const double t5 = -t4*P.l2;
+  const double t6 = P.l1*t3 + t5;
   const double t7 = t2*t0 + t3*t1;
-  const double t8 = t7*t7;
-  const double t9 = qd[2]*qd[2];
-  D[2] = (P.l2*t5*t6 + 2.0*P.l2*qd[2]*t8*qd[3] - t4*P.l1*t3*t9 + P.l2*t6*t8 + P.l1*t0*t7*t9 + P.l2*t9*t8 + P.l2*t5*t9 + 2.0*P.l2*t5*qd[2]*qd[3])/(P.l1*t3*t7 + t4*P.l1*t0);
-  const double t10 = P.l2*P.l2;
-  const double t11 = P.l1*P.l1;
-  D[3] = -(-2.0*t4*P.l1*P.l2*t3*t9 + t9*t10*t8 + t5*t10*t6 - t4*P.l1*P.l2*t3*t6 + 2.0*t5*qd[2]*t10*qd[3] + 2.0*P.l1*t0*P.l2*qd[2]*t7*qd[3] + t0*t0*t11*t9 + t3*t3*t11*t9 - 2.0*t4*P.l1*P.l2*t3*qd[2]*qd[3] + t10*t6*t8 + P.l1*t0*P.l2*t7*t6 + t5*t9*t10 + 2.0*qd[2]*t10*t8*qd[3] + 2.0*P.l1*t0*P.l2*t7*t9)/(P.l1*P.l2*t3*t7 + t4*P.l1*t0*P.l2);
-  const double t12 = std::sin(q[4]);
-  const double t13 = std::cos(q[5]);
-  const double t14 = std::cos(q[4]);
+  const double t8 = P.l2*t7;
+  const double t9 = t8 + P.l1*t0;
+  const double t10 = t4*t4 + t7*t7;
+  const double t11 = qd[3]*qd[3];
+  const double t12 = t4*t0 + t3*t7;
+  D[2] = (qd[2]*(-(t4*t6 - t9*t7)*qd[2] + 2.0*t10*P.l2*qd[3]) + t10*P.l2*t11)/(P.l1*t12);
+  const double t13 = -t9*P.l2*t7 + t4*P.l2*t6;
+  D[3] = -(-t13*t11 + qd[2]*((-t4*P.l2*(2.0*P.l1*t3 + t5) + P.l2*(t8 + 2.0*P.l1*t0)*t7 + (t0*t0 + t3*t3)*P.l1*P.l1)*qd[2] - 2.0*t13*qd[3]))/(P.l1*P.l2*t12);
+  const double t14 = std::sin(q[4]);
   const double t15 = std::sin(q[5]);
-  const double t16 = t12*t13 + t14*t15;
-  const double t17 = t16*t16;
-  const double t18 = qd[4]*qd[4];
-  const double t19 = -t12*t15 + t14*t13;
-  const double t20 = qd[5]*qd[5];
-  const double t21 = t19*t19;
-  D[4] = -(2.0*P.l2*qd[5]*t17*qd[4] + P.l1*t16*t12*t18 + P.l1*t14*t18*t19 + P.l2*t20*t17 + P.l2*t21*t20 + P.l2*t18*t17 + P.l2*t21*t18 + 2.0*P.l2*t21*qd[5]*qd[4])/(-P.l1*t16*t14 + P.l1*t12*t19);
-  D[5] = -(2.0*P.l1*P.l2*qd[5]*t14*t19*qd[4] + P.l1*P.l2*t16*t12*t20 + t21*t18*t10 + t14*t14*t11*t18 + t21*t20*t10 + 2.0*P.l1*P.l2*t16*t12*t18 + 2.0*P.l1*P.l2*t14*t18*t19 + t20*t10*t17 + 2.0*qd[5]*t10*t17*qd[4] + t18*t10*t17 + 2.0*t21*qd[5]*t10*qd[4] + 2.0*P.l1*P.l2*t16*qd[5]*t12*qd[4] + P.l1*P.l2*t14*t20*t19 + t12*t12*t11*t18)/(P.l1*P.l2*t16*t14 - P.l1*P.l2*t12*t19);
+  const double t16 = std::cos(q[4]);
+  const double t17 = std::cos(q[5]);
+  const double t18 = -t14*t15 + t16*t17;
+  const double t19 = t14*t17 + t16*t15;
+  const double t20 = t18*t18 + t19*t19;
+  const double t21 = qd[5]*qd[5];
+  const double t22 = P.l1*t16;
+  const double t23 = P.l2*t18 + t22;
+  const double t24 = P.l1*t14;
+  const double t25 = t24 + P.l2*t19;
+  const double t26 = t19*t16 - t14*t18;
+  D[4] = (P.l2*t20*t21 + ((t23*t18 + t25*t19)*qd[4] + 2.0*P.l2*qd[5]*t20)*qd[4])/(P.l1*t26);
+  const double t27 = P.l2*t23*t18 + t25*P.l2*t19;
+  D[5] = -(((t20*P.l2*P.l2 + P.l1*t14*(t24 + 2.0*P.l2*t19) + P.l1*(2.0*P.l2*t18 + t22)*t16)*qd[4] + 2.0*qd[5]*t27)*qd[4] + t21*t27)/(P.l1*P.l2*t26);
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -389,220 +397,233 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
-  const double t6 = P.l1*t3*t5 + t4*P.l1*t0;
-  Q[0] = -t4/t6;
+  const double t6 = t4*t0 + t3*t5;
+  Q[0] = -t4/(P.l1*t6);
   const double t7 = std::sin(q[4]);
   const double t8 = std::sin(q[5]);
   const double t9 = std::cos(q[4]);
   const double t10 = std::cos(q[5]);
   const double t11 = -t7*t8 + t9*t10;
   const double t12 = t7*t10 + t9*t8;
-  const double t13 = -P.l1*t12*t9 + P.l1*t7*t11;
-  Q[1] = -t11/t13;
-  Q[2] = t5/t6;
-  Q[3] = -t12/t13;
+  const double t13 = t12*t9 - t7*t11;
+  Q[1] = t11/(P.l1*t13);
+  Q[2] = t5/(P.l1*t6);
+  Q[3] = t12/(P.l1*t13);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 64 add, 112 mul, 32 div, 8 trig, 0 other calls
+// operations: 59 add, 129 mul, 32 div, 8 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
-  const double t0 = P.M22*P.L22*P.L22;
-  const double t1 = P.m2*P.lg2*P.lg2;
-  const double t2 = t0 + t1 + P.Jz2;
-  const double t3 = std::sin(q[4]);
-  const double t4 = std::sin(q[5]);
-  const double t5 = std::cos(q[4]);
-  const double t6 = std::cos(q[5]);
-  const double t7 = -t3*t4 + t5*t6;
-  const double t8 = P.l2*t7 + P.l1*t5;
-  const double t9 = t3*t6 + t5*t4;
-  const double t10 = P.l1*P.l2*t9*t5 - P.l1*P.l2*t3*t7;
-  const double t11 = P.l1*P.m2*P.lg2*t6 + P.l1*P.M22*P.L22*t6 + t0 + t1 + P.Jz2;
-  const double t12 = -P.l1*t9*t5 + P.l1*t3*t7;
-  const double t13 = t2*t8/t10 + t11*t7/t12;
-  const double t14 = std::sin(q[2]);
-  const double t15 = std::sin(q[3]);
-  const double t16 = std::cos(q[3]);
-  const double t17 = std::cos(q[2]);
-  const double t18 = t14*t15 - t16*t17;
-  const double t19 = P.L12*P.L12*P.M12;
-  const double t20 = t16*P.l1*P.L12*P.M12 + t19 + t16*P.l1*P.m2*P.lg2 + t1 + P.Jz2;
-  const double t21 = P.l1*t17 - t18*P.l2;
-  const double t22 = t16*t14 + t17*t15;
-  const double t23 = P.l1*P.l2*t17*t22 + t18*P.l1*t14*P.l2;
-  const double t24 = P.l1*P.l1;
-  const double t25 = P.lg1*P.lg1*P.m1;
-  const double t26 = P.m2*t24;
-  const double t27 = P.M11*P.L11*P.L11 + t24*P.M12 + t25 + t19 + P.Jz1 + 2.0*t16*P.l1*P.L12*P.M12 + t1 + 2.0*t16*P.l1*P.m2*P.lg2 + P.Jz2 + t26;
-  const double t28 = P.l1*t17*t22 + t18*P.l1*t14;
-  const double t29 = t20*t21/t23 + t18*t27/t28;
-  const double t30 = t19 + t1 + P.Jz2;
-  const double t31 = t30*t21/t23 + t18*t20/t28;
-  const double t32 = 2.0*P.l1*P.M22*P.L22*t6 + 2.0*P.l1*P.m2*P.lg2*t6 + t25 + P.M22*t24 + P.Jz1 + t0 + t1 + P.M21*P.L21*P.L21 + P.Jz2 + t26;
-  const double t33 = t11*t8/t10 + t32*t7/t12;
-  Mr[0] = t13*t8/t10 + t18*t29/t28 + t21*t31/t23 + t33*t7/t12 + P.mP;
-  const double t34 = P.l1*t3 + P.l2*t9;
-  const double t35 = P.l2*t22 + P.l1*t14;
-  Mr[1] = -(-t33*t9/t12 + t22*t29/t28 - t34*t13/t10 - t35*t31/t23);
-  const double t36 = t11*t9/t12 + t2*t34/t10;
-  const double t37 = -t35*t20/t23 + t27*t22/t28;
-  const double t38 = t32*t9/t12 + t34*t11/t10;
-  const double t39 = t30*t35/t23 - t20*t22/t28;
-  Mr[2] = -(-t36*t8/t10 + t18*t37/t28 - t38*t7/t12 - t39*t21/t23);
-  Mr[3] = t37*t22/t28 + t39*t35/t23 + t34*t36/t10 + t38*t9/t12 + P.mP;
+  const double t0 = std::cos(q[5]);
+  const double t1 = P.m2*P.lg2;
+  const double t2 = t1 + P.M22*P.L22;
+  const double t3 = P.L22*P.L22;
+  const double t4 = P.M22*t3;
+  const double t5 = P.lg2*P.lg2;
+  const double t6 = P.m2*t5;
+  const double t7 = P.l1*t0*t2 + t4 + t6 + P.Jz2;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = -t8*t9 + t10*t0;
+  const double t12 = P.l2*t11 + P.l1*t10;
+  const double t13 = t8*t0 + t10*t9;
+  const double t14 = t13*t10 - t8*t11;
+  const double t15 = P.lg1*P.lg1*P.m1;
+  const double t16 = P.l1*P.l1;
+  const double t17 = P.m2*(t16 + t5);
+  const double t18 = t15 + P.M22*(t16 + t3) + 2.0*P.l1*t0*t2 + t17 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2;
+  const double t19 = -t7*t12/(P.l1*P.l2*t14) + t11*t18/(P.l1*t14);
+  const double t20 = std::sin(q[2]);
+  const double t21 = std::sin(q[3]);
+  const double t22 = std::cos(q[3]);
+  const double t23 = std::cos(q[2]);
+  const double t24 = t20*t21 - t22*t23;
+  const double t25 = P.l1*t23 - t24*P.l2;
+  const double t26 = t1 + P.L12*P.M12;
+  const double t27 = P.L12*P.L12;
+  const double t28 = t27*P.M12;
+  const double t29 = t22*P.l1*t26 + t28 + t6 + P.Jz2;
+  const double t30 = t22*t20 + t23*t21;
+  const double t31 = t24*t20 + t23*t30;
+  const double t32 = P.M11*P.L11*P.L11 + t15 + t17 + P.Jz1 + 2.0*t22*P.l1*t26 + P.Jz2 + (t27 + t16)*P.M12;
+  const double t33 = t25*t29/(P.l1*P.l2*t31) + t24*t32/(P.l1*t31);
+  const double t34 = t4 + t6 + P.Jz2;
+  const double t35 = -t34*t12/(P.l1*P.l2*t14) + t7*t11/(P.l1*t14);
+  const double t36 = t28 + t6 + P.Jz2;
+  const double t37 = t36*t25/(P.l1*P.l2*t31) + t24*t29/(P.l1*t31);
+  Mr[0] = t19*t11/(P.l1*t14) + t24*t33/(P.l1*t31) - t35*t12/(P.l1*P.l2*t14) + t25*t37/(P.l1*P.l2*t31) + P.mP;
+  const double t38 = P.l2*t30 + P.l1*t20;
+  const double t39 = P.l1*t8 + P.l2*t13;
+  Mr[1] = t38*t37/(P.l1*P.l2*t31) - t39*t35/(P.l1*P.l2*t14) + t13*t19/(P.l1*t14) - t30*t33/(P.l1*t31);
+  const double t40 = t34*t39/(P.l1*P.l2*t14) - t13*t7/(P.l1*t14);
+  const double t41 = -t39*t7/(P.l1*P.l2*t14) + t13*t18/(P.l1*t14);
+  const double t42 = -t38*t29/(P.l1*P.l2*t31) + t30*t32/(P.l1*t31);
+  const double t43 = t36*t38/(P.l1*P.l2*t31) - t29*t30/(P.l1*t31);
+  Mr[2] = t12*t40/(P.l1*P.l2*t14) + t41*t11/(P.l1*t14) - t24*t42/(P.l1*t31) + t43*t25/(P.l1*P.l2*t31);
+  Mr[3] = t30*t42/(P.l1*t31) + t13*t41/(P.l1*t14) + t39*t40/(P.l1*P.l2*t14) + t38*t43/(P.l1*P.l2*t31) + P.mP;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 104 add, 309 mul, 16 div, 8 trig, 0 other calls
+// operations: 76 add, 174 mul, 16 div, 8 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = qd[3]*qd[3];
-  const double t6 = P.l1*P.l1;
-  const double t7 = P.lg1*P.lg1*P.m1;
-  const double t8 = P.L12*P.L12*P.M12;
-  const double t9 = P.m2*P.lg2*P.lg2;
-  const double t10 = P.m2*t6;
-  const double t11 = t4*t4;
-  const double t12 = t2*t0 + t3*t1;
-  const double t13 = t12*t12;
-  const double t14 = qd[2]*qd[2];
-  const double t15 = P.l2*t11*t5 + 2.0*P.l2*qd[2]*t13*qd[3] - t4*P.l1*t3*t14 + P.l2*t5*t13 + P.l1*t0*t12*t14 + P.l2*t14*t13 + P.l2*t11*t14 + 2.0*P.l2*t11*qd[2]*qd[3];
-  const double t16 = P.l1*t3*t12 + t4*P.l1*t0;
-  const double t17 = t2*P.l1*P.L12*P.M12 + t8 + t2*P.l1*P.m2*P.lg2 + t9 + P.Jz2;
-  const double t18 = P.l2*P.l2;
-  const double t19 = -2.0*t4*P.l1*P.l2*t3*t14 + t14*t18*t13 + t11*t18*t5 - t4*P.l1*P.l2*t3*t5 + 2.0*t11*qd[2]*t18*qd[3] + 2.0*P.l1*t0*P.l2*qd[2]*t12*qd[3] + t0*t0*t6*t14 + t3*t3*t6*t14 - 2.0*t4*P.l1*P.l2*t3*qd[2]*qd[3] + t18*t5*t13 + P.l1*t0*P.l2*t12*t5 + t11*t14*t18 + 2.0*qd[2]*t18*t13*qd[3] + 2.0*P.l1*t0*P.l2*t12*t14;
-  const double t20 = P.l1*P.l2*t3*t12 + t4*P.l1*t0*P.l2;
-  const double t21 = 2.0*P.l1*P.L12*qd[2]*t1*P.M12*qd[3] + P.l1*P.m2*P.lg2*t1*t5 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t1*qd[3] + P.l1*P.L12*t1*t5*P.M12 - (P.M11*P.L11*P.L11 + t6*P.M12 + t7 + t8 + P.Jz1 + 2.0*t2*P.l1*P.L12*P.M12 + t9 + 2.0*t2*P.l1*P.m2*P.lg2 + P.Jz2 + t10)*t15/t16 + t17*t19/t20;
-  const double t22 = t17*t15/t16 + P.l1*P.L12*t14*t1*P.M12 + P.l1*P.m2*t14*P.lg2*t1 - (t8 + t9 + P.Jz2)*t19/t20;
-  const double t23 = std::sin(q[4]);
-  const double t24 = std::sin(q[5]);
-  const double t25 = std::cos(q[4]);
-  const double t26 = std::cos(q[5]);
-  const double t27 = -t23*t24 + t25*t26;
-  const double t28 = P.M22*P.L22*P.L22;
-  const double t29 = P.l1*P.m2*P.lg2*t26 + P.l1*P.M22*P.L22*t26 + t28 + t9 + P.Jz2;
-  const double t30 = t23*t26 + t25*t24;
-  const double t31 = qd[5]*qd[5];
-  const double t32 = t27*t27;
-  const double t33 = qd[4]*qd[4];
-  const double t34 = t30*t30;
-  const double t35 = 2.0*P.l1*P.l2*qd[5]*t25*t27*qd[4] + P.l1*P.l2*t30*t23*t31 + t32*t33*t18 + t25*t25*t6*t33 + t32*t31*t18 + 2.0*P.l1*P.l2*t30*t23*t33 + 2.0*P.l1*P.l2*t25*t33*t27 + t31*t18*t34 + 2.0*qd[5]*t18*t34*qd[4] + t33*t18*t34 + 2.0*t32*qd[5]*t18*qd[4] + 2.0*P.l1*P.l2*t30*qd[5]*t23*qd[4] + P.l1*P.l2*t25*t31*t27 + t23*t23*t6*t33;
-  const double t36 = P.l1*P.l2*t30*t25 - P.l1*P.l2*t23*t27;
-  const double t37 = 2.0*P.l2*qd[5]*t34*qd[4] + P.l1*t30*t23*t33 + P.l1*t25*t33*t27 + P.l2*t31*t34 + P.l2*t32*t31 + P.l2*t33*t34 + P.l2*t32*t33 + 2.0*P.l2*t32*qd[5]*qd[4];
-  const double t38 = -P.l1*t30*t25 + P.l1*t23*t27;
-  const double t39 = t29*t35/t36 + P.l1*P.m2*t31*P.lg2*t24 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t24 + P.l1*P.M22*P.L22*t31*t24 + 2.0*P.l1*P.M22*qd[5]*P.L22*qd[4]*t24 + (2.0*P.l1*P.M22*P.L22*t26 + 2.0*P.l1*P.m2*P.lg2*t26 + t7 + P.M22*t6 + P.Jz1 + t28 + t9 + P.M21*P.L21*P.L21 + P.Jz2 + t10)*t37/t38;
-  const double t40 = -t29*t37/t38 + P.l1*P.m2*t33*P.lg2*t24 + P.l1*P.M22*P.L22*t33*t24 - (t28 + t9 + P.Jz2)*t35/t36;
-  vr[0] = -(-t4*t21/t16 + t22*(P.l1*t3 - t4*P.l2)/t20 - t27*t39/t38 + (P.l2*t27 + P.l1*t25)*t40/t36);
-  vr[1] = -(t12*t21/t16 + t22*(P.l2*t12 + P.l1*t0)/t20 + (P.l1*t23 + P.l2*t30)*t40/t36 - t30*t39/t38);
+  const double t5 = P.m2*P.lg2;
+  const double t6 = t5 + P.L12*P.M12;
+  const double t7 = -t4*P.l2;
+  const double t8 = P.l1*t3 + t7;
+  const double t9 = t2*t0 + t3*t1;
+  const double t10 = P.l2*t9;
+  const double t11 = t10 + P.l1*t0;
+  const double t12 = t4*t4 + t9*t9;
+  const double t13 = qd[3]*qd[3];
+  const double t14 = qd[2]*(-(t4*t8 - t11*t9)*qd[2] + 2.0*t12*P.l2*qd[3]) + t12*P.l2*t13;
+  const double t15 = P.lg1*P.lg1*P.m1;
+  const double t16 = P.l1*P.l1;
+  const double t17 = P.lg2*P.lg2;
+  const double t18 = P.m2*(t16 + t17);
+  const double t19 = P.L12*P.L12;
+  const double t20 = t4*t0 + t3*t9;
+  const double t21 = t19*P.M12;
+  const double t22 = P.m2*t17;
+  const double t23 = t2*P.l1*t6 + t21 + t22 + P.Jz2;
+  const double t24 = -t11*P.l2*t9 + t4*P.l2*t8;
+  const double t25 = -t24*t13 + qd[2]*((-t4*P.l2*(2.0*P.l1*t3 + t7) + P.l2*(t10 + 2.0*P.l1*t0)*t9 + (t0*t0 + t3*t3)*t16)*qd[2] - 2.0*t24*qd[3]);
+  const double t26 = -(P.l1*t6*qd[3] + 2.0*P.l1*qd[2]*t6)*t1*qd[3] + t14*(P.M11*P.L11*P.L11 + t15 + t18 + P.Jz1 + 2.0*t2*P.l1*t6 + P.Jz2 + (t19 + t16)*P.M12)/(P.l1*t20) - t23*t25/(P.l1*P.l2*t20);
+  const double t27 = t5 + P.M22*P.L22;
+  const double t28 = std::sin(q[5]);
+  const double t29 = std::cos(q[5]);
+  const double t30 = P.L22*P.L22;
+  const double t31 = P.M22*t30;
+  const double t32 = P.l1*t29*t27 + t31 + t22 + P.Jz2;
+  const double t33 = std::sin(q[4]);
+  const double t34 = std::cos(q[4]);
+  const double t35 = -t33*t28 + t34*t29;
+  const double t36 = t33*t29 + t34*t28;
+  const double t37 = t35*t35 + t36*t36;
+  const double t38 = P.l1*t33;
+  const double t39 = P.l1*t34;
+  const double t40 = P.l2*t35 + t39;
+  const double t41 = t38 + P.l2*t36;
+  const double t42 = P.l2*t40*t35 + t41*P.l2*t36;
+  const double t43 = qd[5]*qd[5];
+  const double t44 = ((t37*P.l2*P.l2 + P.l1*t33*(t38 + 2.0*P.l2*t36) + P.l1*(2.0*P.l2*t35 + t39)*t34)*qd[4] + 2.0*qd[5]*t42)*qd[4] + t43*t42;
+  const double t45 = t36*t34 - t33*t35;
+  const double t46 = P.l2*t37*t43 + ((t40*t35 + t41*t36)*qd[4] + 2.0*P.l2*qd[5]*t37)*qd[4];
+  const double t47 = (2.0*P.l1*qd[4]*t27 + P.l1*qd[5]*t27)*qd[5]*t28 + t32*t44/(P.l1*P.l2*t45) - t46*(t15 + P.M22*(t16 + t30) + 2.0*P.l1*t29*t27 + t18 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2)/(P.l1*t45);
+  const double t48 = (t21 + t22 + P.Jz2)*t25/(P.l1*P.l2*t20) - P.l1*qd[2]*qd[2]*t1*t6 - t23*t14/(P.l1*t20);
+  const double t49 = (t31 + t22 + P.Jz2)*t44/(P.l1*P.l2*t45) - t46*t32/(P.l1*t45) - P.l1*qd[4]*qd[4]*t28*t27;
+  vr[0] = -(t4*t26/(P.l1*t20) + t47*t35/(P.l1*t45) - t8*t48/(P.l1*P.l2*t20) - t49*t40/(P.l1*P.l2*t45));
+  vr[1] = -(t36*t47/(P.l1*t45) - t11*t48/(P.l1*P.l2*t20) - t26*t9/(P.l1*t20) - t49*t41/(P.l1*P.l2*t45));
 }
 
 // g# = C^T g, n_independent
-// operations: 31 add, 87 mul, 8 div, 8 trig, 0 other calls
+// operations: 27 add, 65 mul, 8 div, 8 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = P.g*t4*P.L12*P.M12 + P.g*t4*P.m2*P.lg2;
-  const double t6 = t2*t0 + t3*t1;
-  const double t7 = P.l1*P.l2*t3*t6 + t4*P.l1*t0*P.l2;
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = P.g*P.m2*P.lg2*t12;
-  const double t14 = P.g*P.M22*P.L22*t12;
-  const double t15 = t13 + t14;
-  const double t16 = t8*t11 + t10*t9;
-  const double t17 = P.l1*P.l2*t16*t10 - P.l1*P.l2*t8*t12;
-  const double t18 = P.g*P.l1*P.m2*t3 - P.g*t4*P.m2*P.lg2 + P.g*P.M11*P.L11*t3 + P.g*t3*P.lg1*P.m1 - P.g*t4*P.L12*P.M12 + P.g*P.l1*t3*P.M12;
-  const double t19 = P.l1*t3*t6 + t4*P.l1*t0;
-  const double t20 = t13 + P.g*t10*P.M21*P.L21 + P.g*P.l1*P.M22*t10 + P.g*P.l1*P.m2*t10 + t14 + P.g*t10*P.lg1*P.m1;
-  const double t21 = -P.l1*t16*t10 + P.l1*t8*t12;
-  gr[0] = -(-t5*(P.l1*t3 - t4*P.l2)/t7 + t15*(P.l2*t12 + P.l1*t10)/t17 + t4*t18/t19 + t12*t20/t21);
-  gr[1] = -t16*t20/t21 + P.g*P.mP - (P.l1*t8 + P.l2*t16)*t15/t17 + t6*t18/t19 + t5*(P.l2*t6 + P.l1*t0)/t7;
+  const double t5 = P.m2*P.lg2;
+  const double t6 = t5 + P.L12*P.M12;
+  const double t7 = t2*t0 + t3*t1;
+  const double t8 = t4*t0 + t3*t7;
+  const double t9 = std::sin(q[4]);
+  const double t10 = std::sin(q[5]);
+  const double t11 = std::cos(q[4]);
+  const double t12 = std::cos(q[5]);
+  const double t13 = -t9*t10 + t11*t12;
+  const double t14 = t5 + P.M22*P.L22;
+  const double t15 = P.lg1*P.m1;
+  const double t16 = P.g*t13*t14 + P.g*t11*(P.M21*P.L21 + P.l1*(P.m2 + P.M22) + t15);
+  const double t17 = t9*t12 + t11*t10;
+  const double t18 = t17*t11 - t9*t13;
+  const double t19 = P.g*t3*((P.m2 + P.M12)*P.l1 + P.M11*P.L11 + t15) - P.g*t4*t6;
+  gr[0] = P.g*t4*(P.l1*t3 - t4*P.l2)*t6/(P.l1*P.l2*t8) + t16*t13/(P.l1*t18) - P.g*(P.l2*t13 + P.l1*t11)*t13*t14/(P.l1*P.l2*t18) - t19*t4/(P.l1*t8);
+  gr[1] = P.g*t4*(P.l2*t7 + P.l1*t0)*t6/(P.l1*P.l2*t8) + P.g*P.mP + t19*t7/(P.l1*t8) - P.g*(P.l1*t9 + P.l2*t17)*t13*t14/(P.l1*P.l2*t18) + t16*t17/(P.l1*t18);
 }
 
 // M#, v# and g# together
-// operations: 145 add, 392 mul, 56 div, 8 trig, 0 other calls
+// operations: 113 add, 296 mul, 56 div, 8 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = P.M22*P.L22*P.L22;
-  const double t1 = P.m2*P.lg2*P.lg2;
-  const double t2 = t0 + t1 + P.Jz2;
-  const double t3 = std::sin(q[4]);
-  const double t4 = std::sin(q[5]);
-  const double t5 = std::cos(q[4]);
-  const double t6 = std::cos(q[5]);
-  const double t7 = -t3*t4 + t5*t6;
-  const double t8 = P.l2*t7 + P.l1*t5;
-  const double t9 = t3*t6 + t5*t4;
-  const double t10 = P.l1*P.l2*t9*t5 - P.l1*P.l2*t3*t7;
-  const double t11 = P.l1*P.m2*P.lg2*t6 + P.l1*P.M22*P.L22*t6 + t0 + t1 + P.Jz2;
-  const double t12 = -P.l1*t9*t5 + P.l1*t3*t7;
-  const double t13 = t2*t8/t10 + t11*t7/t12;
-  const double t14 = std::sin(q[2]);
-  const double t15 = std::sin(q[3]);
-  const double t16 = std::cos(q[3]);
-  const double t17 = std::cos(q[2]);
-  const double t18 = t14*t15 - t16*t17;
-  const double t19 = P.L12*P.L12*P.M12;
-  const double t20 = t16*P.l1*P.L12*P.M12 + t19 + t16*P.l1*P.m2*P.lg2 + t1 + P.Jz2;
-  const double t21 = P.l1*t17 - t18*P.l2;
-  const double t22 = t16*t14 + t17*t15;
-  const double t23 = P.l1*P.l2*t17*t22 + t18*P.l1*t14*P.l2;
-  const double t24 = P.l1*P.l1;
-  const double t25 = P.lg1*P.lg1*P.m1;
-  const double t26 = P.m2*t24;
-  const double t27 = P.M11*P.L11*P.L11 + t24*P.M12 + t25 + t19 + P.Jz1 + 2.0*t16*P.l1*P.L12*P.M12 + t1 + 2.0*t16*P.l1*P.m2*P.lg2 + P.Jz2 + t26;
-  const double t28 = P.l1*t17*t22 + t18*P.l1*t14;
-  const double t29 = t20*t21/t23 + t18*t27/t28;
-  const double t30 = t19 + t1 + P.Jz2;
-  const double t31 = t30*t21/t23 + t18*t20/t28;
-  const double t32 = 2.0*P.l1*P.M22*P.L22*t6 + 2.0*P.l1*P.m2*P.lg2*t6 + t25 + P.M22*t24 + P.Jz1 + t0 + t1 + P.M21*P.L21*P.L21 + P.Jz2 + t26;
-  const double t33 = t11*t8/t10 + t32*t7/t12;
-  Mr[0] = t13*t8/t10 + t18*t29/t28 + t21*t31/t23 + t33*t7/t12 + P.mP;
-  const double t34 = P.l1*t3 + P.l2*t9;
-  const double t35 = P.l2*t22 + P.l1*t14;
-  Mr[1] = -(-t33*t9/t12 + t22*t29/t28 - t34*t13/t10 - t35*t31/t23);
-  const double t36 = t11*t9/t12 + t2*t34/t10;
-  const double t37 = -t35*t20/t23 + t27*t22/t28;
-  const double t38 = t32*t9/t12 + t34*t11/t10;
-  const double t39 = t30*t35/t23 - t20*t22/t28;
-  Mr[2] = -(-t36*t8/t10 + t18*t37/t28 - t38*t7/t12 - t39*t21/t23);
-  Mr[3] = t37*t22/t28 + t39*t35/t23 + t34*t36/t10 + t38*t9/t12 + P.mP;
-  const double t40 = qd[3]*qd[3];
-  const double t41 = t18*t18;
-  const double t42 = t22*t22;
-  const double t43 = qd[2]*qd[2];
-  const double t44 = P.l2*t41*t40 + 2.0*P.l2*qd[2]*t42*qd[3] - t18*P.l1*t17*t43 + P.l2*t40*t42 + P.l1*t14*t22*t43 + P.l2*t43*t42 + P.l2*t41*t43 + 2.0*P.l2*t41*qd[2]*qd[3];
-  const double t45 = P.l2*P.l2;
-  const double t46 = -2.0*t18*P.l1*P.l2*t17*t43 + t43*t45*t42 + t41*t45*t40 - t18*P.l1*P.l2*t17*t40 + 2.0*t41*qd[2]*t45*qd[3] + 2.0*P.l1*t14*P.l2*qd[2]*t22*qd[3] + t14*t14*t24*t43 + t17*t17*t24*t43 - 2.0*t18*P.l1*P.l2*t17*qd[2]*qd[3] + t45*t40*t42 + P.l1*t14*P.l2*t22*t40 + t41*t43*t45 + 2.0*qd[2]*t45*t42*qd[3] + 2.0*P.l1*t14*P.l2*t22*t43;
-  const double t47 = 2.0*P.l1*P.L12*qd[2]*t15*P.M12*qd[3] + P.l1*P.m2*P.lg2*t15*t40 + 2.0*P.l1*P.m2*qd[2]*P.lg2*t15*qd[3] + P.l1*P.L12*t15*t40*P.M12 - t27*t44/t28 + t20*t46/t23;
-  const double t48 = t20*t44/t28 + P.l1*P.L12*t43*t15*P.M12 + P.l1*P.m2*t43*P.lg2*t15 - t30*t46/t23;
-  const double t49 = qd[5]*qd[5];
-  const double t50 = t7*t7;
-  const double t51 = qd[4]*qd[4];
-  const double t52 = t9*t9;
-  const double t53 = 2.0*P.l1*P.l2*qd[5]*t5*t7*qd[4] + P.l1*P.l2*t9*t3*t49 + t50*t51*t45 + t5*t5*t24*t51 + t50*t49*t45 + 2.0*P.l1*P.l2*t9*t3*t51 + 2.0*P.l1*P.l2*t5*t51*t7 + t49*t45*t52 + 2.0*qd[5]*t45*t52*qd[4] + t51*t45*t52 + 2.0*t50*qd[5]*t45*qd[4] + 2.0*P.l1*P.l2*t9*qd[5]*t3*qd[4] + P.l1*P.l2*t5*t49*t7 + t3*t3*t24*t51;
-  const double t54 = 2.0*P.l2*qd[5]*t52*qd[4] + P.l1*t9*t3*t51 + P.l1*t5*t51*t7 + P.l2*t49*t52 + P.l2*t50*t49 + P.l2*t51*t52 + P.l2*t50*t51 + 2.0*P.l2*t50*qd[5]*qd[4];
-  const double t55 = t11*t53/t10 + P.l1*P.m2*t49*P.lg2*t4 + 2.0*P.l1*P.m2*qd[5]*P.lg2*qd[4]*t4 + P.l1*P.M22*P.L22*t49*t4 + 2.0*P.l1*P.M22*qd[5]*P.L22*qd[4]*t4 + t32*t54/t12;
-  const double t56 = -t11*t54/t12 + P.l1*P.m2*t51*P.lg2*t4 + P.l1*P.M22*P.L22*t51*t4 - t2*t53/t10;
-  vr[0] = -(-t18*t47/t28 + t48*t21/t23 - t7*t55/t12 + t8*t56/t10);
-  vr[1] = -(t22*t47/t28 + t48*t35/t23 + t34*t56/t10 - t9*t55/t12);
-  const double t57 = P.g*t18*P.L12*P.M12 + P.g*t18*P.m2*P.lg2;
-  const double t58 = P.g*P.m2*P.lg2*t7;
-  const double t59 = P.g*P.M22*P.L22*t7;
-  const double t60 = t58 + t59;
-  const double t61 = P.g*P.l1*P.m2*t17 - P.g*t18*P.m2*P.lg2 + P.g*P.M11*P.L11*t17 + P.g*t17*P.lg1*P.m1 - P.g*t18*P.L12*P.M12 + P.g*P.l1*t17*P.M12;
-  const double t62 = t58 + P.g*t5*P.M21*P.L21 + P.g*P.l1*P.M22*t5 + P.g*P.l1*P.m2*t5 + t59 + P.g*t5*P.lg1*P.m1;
-  gr[0] = -(-t57*t21/t23 + t60*t8/t10 + t18*t61/t28 + t7*t62/t12);
-  gr[1] = -t9*t62/t12 + P.g*P.mP - t34*t60/t10 + t22*t61/t28 + t57*t35/t23;
+  const double t0 = std::cos(q[5]);
+  const double t1 = P.m2*P.lg2;
+  const double t2 = t1 + P.M22*P.L22;
+  const double t3 = P.L22*P.L22;
+  const double t4 = P.M22*t3;
+  const double t5 = P.lg2*P.lg2;
+  const double t6 = P.m2*t5;
+  const double t7 = P.l1*t0*t2 + t4 + t6 + P.Jz2;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = -t8*t9 + t10*t0;
+  const double t12 = P.l1*t10;
+  const double t13 = P.l2*t11 + t12;
+  const double t14 = t8*t0 + t10*t9;
+  const double t15 = t14*t10 - t8*t11;
+  const double t16 = P.lg1*P.lg1*P.m1;
+  const double t17 = P.l1*P.l1;
+  const double t18 = P.m2*(t17 + t5);
+  const double t19 = t16 + P.M22*(t17 + t3) + 2.0*P.l1*t0*t2 + t18 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2;
+  const double t20 = -t7*t13/(P.l1*P.l2*t15) + t11*t19/(P.l1*t15);
+  const double t21 = std::sin(q[2]);
+  const double t22 = std::sin(q[3]);
+  const double t23 = std::cos(q[3]);
+  const double t24 = std::cos(q[2]);
+  const double t25 = t21*t22 - t23*t24;
+  const double t26 = -t25*P.l2;
+  const double t27 = P.l1*t24 + t26;
+  const double t28 = t1 + P.L12*P.M12;
+  const double t29 = P.L12*P.L12;
+  const double t30 = t29*P.M12;
+  const double t31 = t23*P.l1*t28 + t30 + t6 + P.Jz2;
+  const double t32 = t23*t21 + t24*t22;
+  const double t33 = t25*t21 + t24*t32;
+  const double t34 = P.M11*P.L11*P.L11 + t16 + t18 + P.Jz1 + 2.0*t23*P.l1*t28 + P.Jz2 + (t29 + t17)*P.M12;
+  const double t35 = t27*t31/(P.l1*P.l2*t33) + t25*t34/(P.l1*t33);
+  const double t36 = t4 + t6 + P.Jz2;
+  const double t37 = -t36*t13/(P.l1*P.l2*t15) + t7*t11/(P.l1*t15);
+  const double t38 = t30 + t6 + P.Jz2;
+  const double t39 = t38*t27/(P.l1*P.l2*t33) + t25*t31/(P.l1*t33);
+  Mr[0] = t20*t11/(P.l1*t15) + t25*t35/(P.l1*t33) - t37*t13/(P.l1*P.l2*t15) + t27*t39/(P.l1*P.l2*t33) + P.mP;
+  const double t40 = P.l2*t32;
+  const double t41 = t40 + P.l1*t21;
+  const double t42 = P.l1*t8;
+  const double t43 = t42 + P.l2*t14;
+  Mr[1] = t41*t39/(P.l1*P.l2*t33) - t43*t37/(P.l1*P.l2*t15) + t14*t20/(P.l1*t15) - t32*t35/(P.l1*t33);
+  const double t44 = t36*t43/(P.l1*P.l2*t15) - t14*t7/(P.l1*t15);
+  const double t45 = -t43*t7/(P.l1*P.l2*t15) + t14*t19/(P.l1*t15);
+  const double t46 = -t41*t31/(P.l1*P.l2*t33) + t32*t34/(P.l1*t33);
+  const double t47 = t38*t41/(P.l1*P.l2*t33) - t31*t32/(P.l1*t33);
+  Mr[2] = t13*t44/(P.l1*P.l2*t15) + t45*t11/(P.l1*t15) - t25*t46/(P.l1*t33) + t47*t27/(P.l1*P.l2*t33);
+  Mr[3] = t32*t46/(P.l1*t33) + t14*t45/(P.l1*t15) + t43*t44/(P.l1*P.l2*t15) + t41*t47/(P.l1*P.l2*t33) + P.mP;
+  const double t48 = t25*t25 + t32*t32;
+  const double t49 = qd[3]*qd[3];
+  const double t50 = qd[2]*(-(t25*t27 - t41*t32)*qd[2] + 2.0*t48*P.l2*qd[3]) + t48*P.l2*t49;
+  const double t51 = -t41*P.l2*t32 + t25*P.l2*t27;
+  const double t52 = -t51*t49 + qd[2]*((-t25*P.l2*(2.0*P.l1*t24 + t26) + P.l2*(t40 + 2.0*P.l1*t21)*t32 + (t21*t21 + t24*t24)*t17)*qd[2] - 2.0*t51*qd[3]);
+  const double t53 = -(P.l1*t28*qd[3] + 2.0*P.l1*qd[2]*t28)*t22*qd[3] + t50*t34/(P.l1*t33) - t31*t52/(P.l1*P.l2*t33);
+  const double t54 = t11*t11 + t14*t14;
+  const double t55 = P.l2*t13*t11 + t43*P.l2*t14;
+  const double t56 = qd[5]*qd[5];
+  const double t57 = ((t54*P.l2*P.l2 + P.l1*t8*(t42 + 2.0*P.l2*t14) + P.l1*(2.0*P.l2*t11 + t12)*t10)*qd[4] + 2.0*qd[5]*t55)*qd[4] + t56*t55;
+  const double t58 = P.l2*t54*t56 + ((t13*t11 + t43*t14)*qd[4] + 2.0*P.l2*qd[5]*t54)*qd[4];
+  const double t59 = (2.0*P.l1*qd[4]*t2 + P.l1*qd[5]*t2)*qd[5]*t9 + t7*t57/(P.l1*P.l2*t15) - t58*t19/(P.l1*t15);
+  const double t60 = t38*t52/(P.l1*P.l2*t33) - P.l1*qd[2]*qd[2]*t22*t28 - t31*t50/(P.l1*t33);
+  const double t61 = t36*t57/(P.l1*P.l2*t15) - t58*t7/(P.l1*t15) - P.l1*qd[4]*qd[4]*t9*t2;
+  vr[0] = -(t25*t53/(P.l1*t33) + t59*t11/(P.l1*t15) - t27*t60/(P.l1*P.l2*t33) - t61*t13/(P.l1*P.l2*t15));
+  vr[1] = -(t14*t59/(P.l1*t15) - t41*t60/(P.l1*P.l2*t33) - t53*t32/(P.l1*t33) - t61*t43/(P.l1*P.l2*t15));
+  const double t62 = P.lg1*P.m1;
+  const double t63 = P.g*t11*t2 + P.g*t10*(P.M21*P.L21 + P.l1*(P.m2 + P.M22) + t62);
+  const double t64 = P.g*t24*((P.m2 + P.M12)*P.l1 + P.M11*P.L11 + t62) - P.g*t25*t28;
+  gr[0] = P.g*t25*t27*t28/(P.l1*P.l2*t33) + t63*t11/(P.l1*t15) - P.g*t13*t11*t2/(P.l1*P.l2*t15) - t64*t25/(P.l1*t33);
+  gr[1] = P.g*t25*t41*t28/(P.l1*P.l2*t33) + P.g*P.mP + t64*t32/(P.l1*t33) - P.g*t43*t11*t2/(P.l1*P.l2*t15) + t63*t14/(P.l1*t15);
 }
 
 // named points in ground coordinates, n_points x n_dimensions
@@ -679,7 +700,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 20 add, 44 mul, 0 div, 8 trig, 0 other calls
+// operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
@@ -688,21 +709,19 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
-  const double t5 = t4*P.l2*qd[3];
-  c[2] = (t5 - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + (t4*P.l2*qd[2] + t5)*qd[3];
+  const double t5 = qd[2] + qd[3];
+  c[2] = (t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + t4*P.l2*t5*qd[3];
   const double t6 = t2*t0 + t3*t1;
-  const double t7 = P.l2*t6*qd[3];
-  c[3] = -((t7 + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2] + (t7 + P.l2*qd[2]*t6)*qd[3]);
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = P.l2*qd[5]*t12;
-  c[4] = -((t13 + (P.l2*t12 + P.l1*t10)*qd[4])*qd[4] + qd[5]*(P.l2*t12*qd[4] + t13));
-  const double t14 = t8*t11 + t10*t9;
-  const double t15 = P.l2*t14*qd[5];
-  c[5] = -((t15 + P.l2*t14*qd[4])*qd[5] + qd[4]*(t15 + (P.l1*t8 + P.l2*t14)*qd[4]));
+  c[3] = -(P.l2*t6*t5*qd[3] + (P.l2*t6*qd[3] + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2]);
+  const double t7 = std::sin(q[4]);
+  const double t8 = std::sin(q[5]);
+  const double t9 = std::cos(q[4]);
+  const double t10 = std::cos(q[5]);
+  const double t11 = -t7*t8 + t9*t10;
+  const double t12 = qd[5] + qd[4];
+  c[4] = -((P.l2*qd[5]*t11 + (P.l2*t11 + P.l1*t9)*qd[4])*qd[4] + P.l2*qd[5]*t12*t11);
+  const double t13 = t7*t10 + t9*t8;
+  c[5] = -(P.l2*t13*qd[5]*t12 + qd[4]*(P.l2*t13*qd[5] + (P.l1*t7 + P.l2*t13)*qd[4]));
 }
 
 }  // namespace mechgen::five_bar_counter_masses

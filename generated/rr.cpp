@@ -43,54 +43,54 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 8 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = t2;
-  M[3] = t1 + P.Jz2;
+  M[3] = P.m2*t1 + P.Jz2;
 }
 
 // v(q, q'), n_coordinates
-// operations: 1 add, 16 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   const double t0 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t0*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t0*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
 }
 
 // g(q), n_coordinates
-// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t0 + t4 + P.g*P.lg1*t0*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
   g[1] = t4;
 }
 
 // M, v and g together
-// operations: 12 add, 40 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = t2;
-  M[3] = t1 + P.Jz2;
+  M[3] = P.m2*t1 + P.Jz2;
   const double t3 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t3*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t3*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   const double t4 = std::cos(q[0]);
   const double t5 = std::sin(q[0]);
   const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t4 + t6 + P.g*P.lg1*t4*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
   g[1] = t6;
 }
 
@@ -138,54 +138,54 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 8 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t2;
   Mr[2] = t2;
-  Mr[3] = t1 + P.Jz2;
+  Mr[3] = P.m2*t1 + P.Jz2;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 1 add, 16 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
   const double t0 = std::sin(q[1]);
-  vr[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t0*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t0*P.lg2);
+  vr[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   vr[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
 }
 
 // g# = C^T g, n_independent
-// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  gr[0] = P.g*P.l1*P.m2*t0 + t4 + P.g*P.lg1*t0*P.m1;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
   gr[1] = t4;
 }
 
 // M#, v# and g# together
-// operations: 12 add, 40 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t2;
   Mr[2] = t2;
-  Mr[3] = t1 + P.Jz2;
+  Mr[3] = P.m2*t1 + P.Jz2;
   const double t3 = std::sin(q[1]);
-  vr[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t3*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t3*P.lg2);
+  vr[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
   vr[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   const double t4 = std::cos(q[0]);
   const double t5 = std::sin(q[0]);
   const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  gr[0] = P.g*P.l1*P.m2*t4 + t6 + P.g*P.lg1*t4*P.m1;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
   gr[1] = t6;
 }
 
@@ -216,18 +216,17 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 10 add, 22 mul, 0 div, 4 trig, 0 other calls
+// operations: 9 add, 22 mul, 0 div, 4 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -t0*t1 + t2*t3;
-  const double t5 = qd[1]*t4*P.l2;
-  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t5 = qd[0] + qd[1];
+  c[0] = qd[0]*(qd[1]*t4*P.l2 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*t4*P.l2*t5;
   const double t6 = t0*t3 + t2*t1;
-  const double t7 = qd[1]*P.l2*t6;
-  c[1] = -(qd[1]*(t7 + qd[0]*P.l2*t6) + qd[0]*(t7 + qd[0]*(P.l2*t6 + P.l1*t3)));
+  c[1] = -(qd[1]*P.l2*t5*t6 + qd[0]*(qd[1]*P.l2*t6 + qd[0]*(P.l2*t6 + P.l1*t3)));
 }
 
 }  // namespace mechgen::rr

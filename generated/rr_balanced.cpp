@@ -52,19 +52,19 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 8 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1 + P.Jz2;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -96,10 +96,10 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 1 add, 16 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   const double t0 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t0*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t0*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
@@ -108,14 +108,14 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // g(q), n_coordinates
-// operations: 3 add, 13 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t0 + t4 + P.g*P.lg1*t0*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
   g[1] = t4;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
@@ -124,19 +124,19 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 }
 
 // M, v and g together
-// operations: 12 add, 42 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1 + P.Jz2;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -166,7 +166,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[34] = 0.0;
   M[35] = P.M2;
   const double t3 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t3*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t3*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
@@ -175,7 +175,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   const double t4 = std::cos(q[0]);
   const double t5 = std::sin(q[0]);
   const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t4 + t6 + P.g*P.lg1*t4*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
   g[1] = t6;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
@@ -184,11 +184,11 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 }
 
 // phi(q), n_constraints
-// operations: 10 add, 15 mul, 4 div, 4 trig, 0 other calls
+// operations: 10 add, 14 mul, 4 div, 4 trig, 0 other calls
 void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
   const double t0 = std::cos(q[0]);
-  const double t1 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
-  phi[0] = -(t0*t1/P.M1 + q[2]);
+  const double t1 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
+  phi[0] = -(q[2] + t0*t1/P.M1);
   const double t2 = std::sin(q[0]);
   phi[1] = -(q[3] + t1*t2/P.M1);
   const double t3 = std::cos(q[1]);
@@ -198,9 +198,9 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
-// operations: 6 add, 15 mul, 4 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
 void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
-  const double t0 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t0 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   const double t1 = std::sin(q[0]);
   A[0] = t0*t1/P.M1;
   A[1] = 0.0;
@@ -234,31 +234,31 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 10 add, 39 mul, 8 div, 4 trig, 0 other calls
+// operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
-  const double t2 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t2 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   b[0] = t0*t1*t2/P.M1;
   const double t3 = std::sin(q[0]);
   b[1] = t0*t2*t3/P.M1;
-  const double t4 = std::cos(q[1]);
-  const double t5 = std::sin(q[1]);
-  const double t6 = -t4*t1 + t5*t3;
-  const double t7 = qd[1]*qd[1];
-  b[2] = -(P.l1*t0*t1 + P.m2*t6*t0*P.lg2/P.M2 + t7*P.m2*t6*P.lg2/P.M2 + 2.0*qd[0]*qd[1]*P.m2*t6*P.lg2/P.M2);
-  const double t8 = t4*t3 + t5*t1;
-  b[3] = t7*P.m2*P.lg2*t8/P.M2 - P.l1*t0*t3 + P.m2*t0*P.lg2*t8/P.M2 + 2.0*qd[0]*qd[1]*P.m2*P.lg2*t8/P.M2;
+  const double t4 = qd[1]*qd[1];
+  const double t5 = std::cos(q[1]);
+  const double t6 = std::sin(q[1]);
+  const double t7 = -t5*t1 + t6*t3;
+  b[2] = -(t4*P.m2*t7*P.lg2/P.M2 + qd[0]*(qd[0]*(P.m2*t7*P.lg2/P.M2 + P.l1*t1) + 2.0*qd[1]*P.m2*t7*P.lg2/P.M2));
+  const double t8 = t5*t3 + t6*t1;
+  b[3] = t4*P.m2*P.lg2*t8/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t8/P.M2 + qd[0]*(P.m2*P.lg2*t8/P.M2 - P.l1*t3));
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 6 add, 15 mul, 4 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
   C[3] = 1.0;
-  const double t0 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t0 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   const double t1 = std::sin(q[0]);
   C[4] = t0*t1/P.M1;
   C[5] = 0.0;
@@ -276,23 +276,23 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 10 add, 39 mul, 8 div, 4 trig, 0 other calls
+// operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
-  const double t2 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t2 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   D[2] = t0*t1*t2/P.M1;
   const double t3 = std::sin(q[0]);
   D[3] = t0*t2*t3/P.M1;
-  const double t4 = std::cos(q[1]);
-  const double t5 = std::sin(q[1]);
-  const double t6 = -t4*t1 + t5*t3;
-  const double t7 = qd[1]*qd[1];
-  D[4] = -(P.l1*t0*t1 + P.m2*t6*t0*P.lg2/P.M2 + t7*P.m2*t6*P.lg2/P.M2 + 2.0*qd[0]*qd[1]*P.m2*t6*P.lg2/P.M2);
-  const double t8 = t4*t3 + t5*t1;
-  D[5] = t7*P.m2*P.lg2*t8/P.M2 - P.l1*t0*t3 + P.m2*t0*P.lg2*t8/P.M2 + 2.0*qd[0]*qd[1]*P.m2*P.lg2*t8/P.M2;
+  const double t4 = qd[1]*qd[1];
+  const double t5 = std::cos(q[1]);
+  const double t6 = std::sin(q[1]);
+  const double t7 = -t5*t1 + t6*t3;
+  D[4] = -(t4*P.m2*t7*P.lg2/P.M2 + qd[0]*(qd[0]*(P.m2*t7*P.lg2/P.M2 + P.l1*t1) + 2.0*qd[1]*P.m2*t7*P.lg2/P.M2));
+  const double t8 = t5*t3 + t6*t1;
+  D[5] = t4*P.m2*P.lg2*t8/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t8/P.M2 + qd[0]*(P.m2*P.lg2*t8/P.M2 - P.l1*t3));
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -305,18 +305,17 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 14 add, 47 mul, 2 div, 0 trig, 0 other calls
+// operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.M2*P.M2;
-  const double t2 = P.lg1*P.lg1;
+  const double t0 = P.lg1*P.lg1;
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = P.m2*t1;
   const double t3 = P.m2*P.m2;
-  const double t4 = P.lg2*P.lg2;
-  Mr[0] = (t0*P.M1*t1 + P.M2*t2*P.m1*P.m1 + P.M2*t0*t3 + P.M2*t2*P.M1*P.m1 + P.m2*P.M2*t0*P.M1 + 2.0*P.l1*P.lg1*P.m1*t1 + P.M2*P.M1*P.Jz2 + P.M2*P.M1*P.Jz1 + P.m2*P.M2*P.M1*t4 + P.M1*t4*t3 + 2.0*P.l1*P.m2*P.M2*P.lg1*P.m1 + t0*P.M2*P.M2*P.M2 + 2.0*P.m2*t0*t1)/(P.M2*P.M1);
-  const double t5 = (P.m2*P.M2*t4 + t4*t3 + P.M2*P.Jz2)/P.M2;
-  Mr[1] = t5;
-  Mr[2] = t5;
-  Mr[3] = t5;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*(P.m2 + P.M2)) + P.M1*(t0*P.m1 + P.Jz1 + t2 + P.Jz2)) + P.M1*t1*t3)/(P.M2*P.M1);
+  const double t4 = (P.M2*(t2 + P.Jz2) + t1*t3)/P.M2;
+  Mr[1] = t4;
+  Mr[2] = t4;
+  Mr[3] = t4;
 }
 
 // v# = C^T (M D + v), n_independent
@@ -334,18 +333,17 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // M#, v# and g# together
-// operations: 14 add, 47 mul, 2 div, 0 trig, 0 other calls
+// operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = P.l1*P.l1;
-  const double t1 = P.M2*P.M2;
-  const double t2 = P.lg1*P.lg1;
+  const double t0 = P.lg1*P.lg1;
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = P.m2*t1;
   const double t3 = P.m2*P.m2;
-  const double t4 = P.lg2*P.lg2;
-  Mr[0] = (t0*P.M1*t1 + P.M2*t2*P.m1*P.m1 + P.M2*t0*t3 + P.M2*t2*P.M1*P.m1 + P.m2*P.M2*t0*P.M1 + 2.0*P.l1*P.lg1*P.m1*t1 + P.M2*P.M1*P.Jz2 + P.M2*P.M1*P.Jz1 + P.m2*P.M2*P.M1*t4 + P.M1*t4*t3 + 2.0*P.l1*P.m2*P.M2*P.lg1*P.m1 + t0*P.M2*P.M2*P.M2 + 2.0*P.m2*t0*t1)/(P.M2*P.M1);
-  const double t5 = (P.m2*P.M2*t4 + t4*t3 + P.M2*P.Jz2)/P.M2;
-  Mr[1] = t5;
-  Mr[2] = t5;
-  Mr[3] = t5;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*(P.m2 + P.M2)) + P.M1*(t0*P.m1 + P.Jz1 + t2 + P.Jz2)) + P.M1*t1*t3)/(P.M2*P.M1);
+  const double t4 = (P.M2*(t2 + P.Jz2) + t1*t3)/P.M2;
+  Mr[1] = t4;
+  Mr[2] = t4;
+  Mr[3] = t4;
   vr[0] = 0.0;
   vr[1] = 0.0;
   gr[0] = 0.0;
@@ -353,7 +351,7 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
 }
 
 // named points in ground coordinates, n_points x n_dimensions
-// operations: 8 add, 19 mul, 4 div, 4 trig, 0 other calls
+// operations: 8 add, 18 mul, 4 div, 4 trig, 0 other calls
 void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
@@ -363,7 +361,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   r[0] = -(t4*P.l2 - P.l1*t1);
   const double t5 = t0*t3 + t2*t1;
   r[1] = P.l2*t5 + P.l1*t3;
-  const double t6 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t6 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   r[2] = -t1*t6/P.M1;
   r[3] = -t6*t3/P.M1;
   r[4] = P.m2*t4*P.lg2/P.M2 + P.l1*t1;
@@ -375,7 +373,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
-// operations: 8 add, 21 mul, 4 div, 4 trig, 0 other calls
+// operations: 8 add, 20 mul, 4 div, 4 trig, 0 other calls
 void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
@@ -395,7 +393,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   J[9] = 0.0;
   J[10] = 0.0;
   J[11] = 0.0;
-  const double t6 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
+  const double t6 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   J[12] = t6*t1/P.M1;
   J[13] = 0.0;
   J[14] = 0.0;
@@ -449,26 +447,23 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 20 add, 54 mul, 8 div, 4 trig, 0 other calls
+// operations: 17 add, 53 mul, 8 div, 4 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -t0*t1 + t2*t3;
-  const double t5 = qd[1]*t4*P.l2;
-  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t5 = qd[0] + qd[1];
+  c[0] = qd[0]*(qd[1]*t4*P.l2 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*t4*P.l2*t5;
   const double t6 = t0*t3 + t2*t1;
-  const double t7 = qd[1]*P.l2*t6;
-  c[1] = -(qd[1]*(t7 + qd[0]*P.l2*t6) + qd[0]*(t7 + qd[0]*(P.l2*t6 + P.l1*t3)));
-  const double t8 = qd[0]*qd[0];
-  const double t9 = P.lg1*P.m1 + P.l1*P.M2 + P.l1*P.m2;
-  c[2] = t8*t1*t9/P.M1;
-  c[3] = t8*t9*t3/P.M1;
-  const double t10 = qd[1]*P.m2*t4*P.lg2/P.M2;
-  c[4] = -(qd[0]*(qd[0]*(P.m2*t4*P.lg2/P.M2 + P.l1*t1) + t10) + qd[1]*(qd[0]*P.m2*t4*P.lg2/P.M2 + t10));
-  const double t11 = qd[1]*P.m2*P.lg2*t6/P.M2;
-  c[5] = qd[0]*(t11 + qd[0]*(P.m2*P.lg2*t6/P.M2 - P.l1*t3)) + qd[1]*(t11 + qd[0]*P.m2*P.lg2*t6/P.M2);
+  c[1] = -(qd[1]*P.l2*t5*t6 + qd[0]*(qd[1]*P.l2*t6 + qd[0]*(P.l2*t6 + P.l1*t3)));
+  const double t7 = qd[0]*qd[0];
+  const double t8 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
+  c[2] = t7*t1*t8/P.M1;
+  c[3] = t7*t8*t3/P.M1;
+  c[4] = -(qd[0]*(qd[0]*(P.m2*t4*P.lg2/P.M2 + P.l1*t1) + qd[1]*P.m2*t4*P.lg2/P.M2) + qd[1]*P.m2*t4*t5*P.lg2/P.M2);
+  c[5] = qd[1]*P.m2*t5*P.lg2*t6/P.M2 + qd[0]*(qd[1]*P.m2*P.lg2*t6/P.M2 + qd[0]*(P.m2*P.lg2*t6/P.M2 - P.l1*t3));
   c[6] = 0.0;
   c[7] = 0.0;
   c[8] = 0.0;

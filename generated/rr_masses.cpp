@@ -51,19 +51,19 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 8 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1 + P.Jz2;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -95,10 +95,10 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 1 add, 16 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
   const double t0 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t0*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t0*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
@@ -107,14 +107,14 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // g(q), n_coordinates
-// operations: 3 add, 13 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t0 + t4 + P.g*P.lg1*t0*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
   g[1] = t4;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
@@ -123,19 +123,19 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 }
 
 // M, v and g together
-// operations: 12 add, 42 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + 2.0*P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1 + P.Jz2;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -165,7 +165,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[34] = 0.0;
   M[35] = P.M2;
   const double t3 = std::sin(q[1]);
-  v[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t3*P.lg2 + qd[1]*qd[1]*P.l1*P.m2*t3*P.lg2);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
@@ -174,7 +174,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   const double t4 = std::cos(q[0]);
   const double t5 = std::sin(q[0]);
   const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  g[0] = P.g*P.l1*P.m2*t4 + t6 + P.g*P.lg1*t4*P.m1;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
   g[1] = t6;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
@@ -231,7 +231,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 8 add, 30 mul, 0 div, 4 trig, 0 other calls
+// operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
@@ -242,9 +242,9 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t4 = std::cos(q[1]);
   const double t5 = std::sin(q[1]);
   const double t6 = -t4*t1 + t5*t2;
-  b[2] = -P.l1*t0*t1 + t3*t6*P.L2 + 2.0*qd[0]*qd[1]*t6*P.L2 + t6*P.L2*t0;
+  b[2] = t3*t6*P.L2 + qd[0]*(2.0*qd[1]*t6*P.L2 + qd[0]*(t6*P.L2 - P.l1*t1));
   const double t7 = t4*t2 + t5*t1;
-  b[3] = -(2.0*qd[0]*qd[1]*P.L2*t7 + P.L2*t0*t7 + t3*P.L2*t7 + P.l1*t0*t2);
+  b[3] = -(t3*P.L2*t7 + qd[0]*(qd[0]*(P.L2*t7 + P.l1*t2) + 2.0*qd[1]*P.L2*t7));
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
@@ -271,7 +271,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 8 add, 30 mul, 0 div, 4 trig, 0 other calls
+// operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
@@ -284,9 +284,9 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t4 = std::cos(q[1]);
   const double t5 = std::sin(q[1]);
   const double t6 = -t4*t1 + t5*t2;
-  D[4] = -P.l1*t0*t1 + t3*t6*P.L2 + 2.0*qd[0]*qd[1]*t6*P.L2 + t6*P.L2*t0;
+  D[4] = t3*t6*P.L2 + qd[0]*(2.0*qd[1]*t6*P.L2 + qd[0]*(t6*P.L2 - P.l1*t1));
   const double t7 = t4*t2 + t5*t1;
-  D[5] = -(2.0*qd[0]*qd[1]*P.L2*t7 + P.L2*t0*t7 + t3*P.L2*t7 + P.l1*t0*t2);
+  D[5] = -(t3*P.L2*t7 + qd[0]*(qd[0]*(P.L2*t7 + P.l1*t2) + 2.0*qd[1]*P.L2*t7));
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -299,82 +299,78 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 20 add, 45 mul, 0 div, 4 trig, 0 other calls
+// operations: 20 add, 36 mul, 0 div, 4 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
-  const double t0 = P.L1*P.L1;
-  const double t1 = std::sin(q[0]);
-  const double t2 = std::cos(q[1]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = std::sin(q[0]);
   const double t3 = std::sin(q[1]);
   const double t4 = std::cos(q[0]);
-  const double t5 = t2*t1 + t3*t4;
-  const double t6 = P.L2*t5 + P.l1*t1;
-  const double t7 = -t2*t4 + t3*t1;
+  const double t5 = t0*t2 + t3*t4;
+  const double t6 = P.L2*t5 + P.l1*t2;
+  const double t7 = -t0*t4 + t3*t2;
   const double t8 = t7*P.L2 - P.l1*t4;
-  const double t9 = P.m2*P.lg2*P.lg2;
-  Mr[0] = t0*P.M1*t1*t1 + P.lg1*P.lg1*P.m1 + P.M2*t6*t6 + t0*P.M1*t4*t4 + P.M2*t8*t8 + P.Jz1 + 2.0*P.l1*P.m2*t2*P.lg2 + t9 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t10 = t8*P.M2*t7*P.L2 + P.l1*P.m2*t2*P.lg2 + P.M2*t6*P.L2*t5 + t9 + P.Jz2;
-  Mr[1] = t10;
-  Mr[2] = t10;
-  const double t11 = P.L2*P.L2;
-  Mr[3] = t11*P.M2*t5*t5 + t9 + t11*P.M2*t7*t7 + P.Jz2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  Mr[1] = t9;
+  Mr[2] = t9;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 15 add, 54 mul, 0 div, 4 trig, 0 other calls
+// operations: 13 add, 41 mul, 0 div, 4 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
-  const double t0 = std::sin(q[1]);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[0]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = std::sin(q[1]);
   const double t3 = std::cos(q[0]);
-  const double t4 = t1*t2 + t0*t3;
-  const double t5 = qd[0]*qd[0];
+  const double t4 = t0*t1 + t2*t3;
+  const double t5 = P.L2*t4 + P.l1*t1;
   const double t6 = qd[1]*qd[1];
-  const double t7 = -t1*t3 + t0*t2;
-  const double t8 = -P.l1*t5*t3 + t6*t7*P.L2 + 2.0*qd[0]*qd[1]*t7*P.L2 + t7*P.L2*t5;
-  const double t9 = 2.0*qd[0]*qd[1]*P.L2*t4 + P.L2*t5*t4 + t6*P.L2*t4 + P.l1*t5*t2;
-  vr[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t0*P.lg2 + P.M2*(P.L2*t4 + P.l1*t2)*t8 - (t7*P.L2 - P.l1*t3)*P.M2*t9 + t6*P.l1*P.m2*t0*P.lg2);
-  vr[1] = -(-P.l1*P.m2*t0*t5*P.lg2 + P.M2*P.L2*t4*t8 - P.M2*t7*t9*P.L2);
+  const double t7 = -t0*t3 + t2*t1;
+  const double t8 = t7*P.L2 - P.l1*t3;
+  const double t9 = t6*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
+  const double t10 = t6*P.L2*t4 + qd[0]*(qd[0]*t5 + 2.0*qd[1]*P.L2*t4);
+  vr[0] = -(P.M2*(t5*t9 - t8*t10) + qd[1]*P.l1*P.m2*t2*P.lg2*(qd[1] + 2.0*qd[0]));
+  vr[1] = -P.M2*(t9*t4 - t7*t10)*P.L2 + P.l1*P.m2*t2*qd[0]*qd[0]*P.lg2;
 }
 
 // g# = C^T g, n_independent
-// operations: 7 add, 24 mul, 0 div, 4 trig, 0 other calls
+// operations: 7 add, 17 mul, 0 div, 4 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  gr[0] = -P.g*(t4*P.L2 - P.l1*t1)*P.M2 + P.g*P.M1*t1*P.L1 + P.g*P.l1*P.m2*t1 - P.g*P.m2*t4*P.lg2 + P.g*P.lg1*t1*P.m1;
-  gr[1] = -(P.g*P.m2*t4*P.lg2 + P.g*P.M2*t4*P.L2);
+  const double t4 = -t1*t0 + t2*t3;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t0 - P.g*((t4*P.L2 - P.l1*t0)*P.M2 + P.m2*t4*P.lg2);
+  gr[1] = -P.g*t4*(P.m2*P.lg2 + P.M2*P.L2);
 }
 
 // M#, v# and g# together
-// operations: 36 add, 111 mul, 0 div, 4 trig, 0 other calls
+// operations: 34 add, 82 mul, 0 div, 4 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
-  const double t0 = P.L1*P.L1;
-  const double t1 = std::sin(q[0]);
-  const double t2 = std::cos(q[1]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = std::sin(q[0]);
   const double t3 = std::sin(q[1]);
   const double t4 = std::cos(q[0]);
-  const double t5 = t2*t1 + t3*t4;
-  const double t6 = P.L2*t5 + P.l1*t1;
-  const double t7 = -t2*t4 + t3*t1;
+  const double t5 = t0*t2 + t3*t4;
+  const double t6 = P.L2*t5 + P.l1*t2;
+  const double t7 = -t0*t4 + t3*t2;
   const double t8 = t7*P.L2 - P.l1*t4;
-  const double t9 = P.m2*P.lg2*P.lg2;
-  Mr[0] = t0*P.M1*t1*t1 + P.lg1*P.lg1*P.m1 + P.M2*t6*t6 + t0*P.M1*t4*t4 + P.M2*t8*t8 + P.Jz1 + 2.0*P.l1*P.m2*t2*P.lg2 + t9 + P.Jz2 + P.m2*P.l1*P.l1;
-  const double t10 = t8*P.M2*t7*P.L2 + P.l1*P.m2*t2*P.lg2 + P.M2*t6*P.L2*t5 + t9 + P.Jz2;
-  Mr[1] = t10;
-  Mr[2] = t10;
-  const double t11 = P.L2*P.L2;
-  Mr[3] = t11*P.M2*t5*t5 + t9 + t11*P.M2*t7*t7 + P.Jz2;
-  const double t12 = qd[0]*qd[0];
-  const double t13 = qd[1]*qd[1];
-  const double t14 = -P.l1*t12*t4 + t13*t7*P.L2 + 2.0*qd[0]*qd[1]*t7*P.L2 + t7*P.L2*t12;
-  const double t15 = 2.0*qd[0]*qd[1]*P.L2*t5 + P.L2*t12*t5 + t13*P.L2*t5 + P.l1*t12*t1;
-  vr[0] = -(2.0*qd[0]*qd[1]*P.l1*P.m2*t3*P.lg2 + P.M2*t6*t14 - t8*P.M2*t15 + t13*P.l1*P.m2*t3*P.lg2);
-  vr[1] = -(-P.l1*P.m2*t3*t12*P.lg2 + P.M2*P.L2*t5*t14 - P.M2*t7*t15*P.L2);
-  gr[0] = -P.g*t8*P.M2 + P.g*P.M1*t4*P.L1 + P.g*P.l1*P.m2*t4 - P.g*P.m2*t7*P.lg2 + P.g*P.lg1*t4*P.m1;
-  gr[1] = -(P.g*P.m2*t7*P.lg2 + P.g*P.M2*t7*P.L2);
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  Mr[1] = t9;
+  Mr[2] = t9;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
+  const double t10 = qd[1]*qd[1];
+  const double t11 = t10*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
+  const double t12 = t10*P.L2*t5 + qd[0]*(qd[0]*t6 + 2.0*qd[1]*P.L2*t5);
+  vr[0] = -(P.M2*(t6*t11 - t8*t12) + qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]));
+  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t4 - P.g*(t8*P.M2 + P.m2*t7*P.lg2);
+  gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
 }
 
 // named points in ground coordinates, n_points x n_dimensions
@@ -474,27 +470,24 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 18 add, 43 mul, 0 div, 4 trig, 0 other calls
+// operations: 15 add, 43 mul, 0 div, 4 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
   const double t4 = -t0*t1 + t2*t3;
-  const double t5 = qd[1]*t4*P.l2;
-  const double t6 = -P.l1*t1;
-  c[0] = qd[0]*(t5 + qd[0]*(t4*P.l2 + t6)) + qd[1]*(qd[0]*t4*P.l2 + t5);
+  const double t5 = -P.l1*t1;
+  const double t6 = qd[0] + qd[1];
+  c[0] = qd[0]*(qd[1]*t4*P.l2 + qd[0]*(t4*P.l2 + t5)) + qd[1]*t4*P.l2*t6;
   const double t7 = t0*t3 + t2*t1;
-  const double t8 = qd[1]*P.l2*t7;
-  const double t9 = P.l1*t3;
-  c[1] = -(qd[1]*(t8 + qd[0]*P.l2*t7) + qd[0]*(t8 + qd[0]*(P.l2*t7 + t9)));
-  const double t10 = qd[0]*qd[0];
-  c[2] = -t10*t1*P.L1;
-  c[3] = -t10*P.L1*t3;
-  const double t11 = qd[1]*t4*P.L2;
-  c[4] = qd[1]*(t11 + qd[0]*t4*P.L2) + qd[0]*(t11 + qd[0]*(t4*P.L2 + t6));
-  const double t12 = qd[1]*P.L2*t7;
-  c[5] = -(qd[0]*(t12 + qd[0]*(P.L2*t7 + t9)) + qd[1]*(t12 + qd[0]*P.L2*t7));
+  const double t8 = P.l1*t3;
+  c[1] = -(qd[1]*P.l2*t6*t7 + qd[0]*(qd[1]*P.l2*t7 + qd[0]*(P.l2*t7 + t8)));
+  const double t9 = qd[0]*qd[0];
+  c[2] = -t9*t1*P.L1;
+  c[3] = -t9*P.L1*t3;
+  c[4] = qd[1]*t4*t6*P.L2 + qd[0]*(qd[1]*t4*P.L2 + qd[0]*(t4*P.L2 + t5));
+  c[5] = -(qd[0]*(qd[1]*P.L2*t7 + qd[0]*(P.L2*t7 + t8)) + qd[1]*t6*P.L2*t7);
   c[6] = 0.0;
   c[7] = 0.0;
   c[8] = 0.0;

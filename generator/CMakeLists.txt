@@ -8,6 +8,7 @@ add_library(mechgen_core STATIC
   balancing.cpp
   trig.cpp
   cse.cpp
+  nesting.cpp
   emit.cpp
   write_files.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "emit.hpp"
 
+#include "nesting.hpp"
+
 #include "trig.hpp"
 
 #include <kainjow/mustache.hpp>
@@ -7,6 +9,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -96,6 +99,15 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   for (const matrix* mat : matrices)
     for (unsigned i = 0; i < mat->rows(); ++i)
       for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
+  {
+    ExpressionGraph keys = graph;  // same spellings; its text orders factors deterministically
+    std::set<std::string> parameter_names;
+    for (const Parameter& p : d.parameters) parameter_names.insert(p.name);
+    const NestingRules rules{
+        [&](const GiNaC::symbol& s) { return parameter_names.count(s.get_name()) > 0; },
+        [&](const ex& atom) { return keys.inline_text(keys.add(atom)); }};
+    for (ex& e : entries) e = nest(e, rules);
+  }
   entries = share_angle_sums(entries, angles);
   std::map<const matrix*, std::vector<int>> nodes;
   std::size_t next = 0;

@@ -19,8 +19,9 @@ matrix map_entries(const matrix& m, const std::function<ex(const ex&)>& f) {
   return r;
 }
 
-matrix expanded(const matrix& m) {
-  return map_entries(m, [](const ex& e) { return e.expand(); });
+// Expanded, with products of sines and cosines turned into sums (trig.hpp).
+matrix linearized(const matrix& m, const std::vector<symbol>& angles) {
+  return map_entries(m, [&](const ex& e) { return linearize_trig(e, angles); });
 }
 
 matrix substituted(const matrix& m, const exmap& s) {
@@ -46,6 +47,8 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   const SubsystemKinematics kin = compute_kinematics(sub);
   const auto& coords = sub.coordinates;
   const unsigned n = static_cast<unsigned>(coords.size());
+  std::vector<symbol> angles;
+  for (const Coordinate& c : coords) angles.push_back(c.symbol);
 
   SubsystemModel m;
   m.subsystem = &sub;
@@ -82,14 +85,14 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
     w.push_back({"wz_" + b.name, kin.frames.at(b.frame).omega(2, 0)});
   std::vector<matrix> body_velocity;
   for (const RigidBody& b : sub.bodies) {
-    const matrix vG = expanded(kin.velocity_in_frame(b.frame, column(b.com), coords));
+    const matrix vG = linearized(kin.velocity_in_frame(b.frame, column(b.com), coords), angles);
     body_velocity.push_back(vG);
     w.push_back({"vx_" + b.name, vG(0, 0)});
     w.push_back({"vy_" + b.name, vG(1, 0)});
   }
   for (const PointMass& pm : sub.masses) {
     const matrix v0 =
-        expanded(kin.frames.at(pm.frame).R.mul(kin.velocity_in_frame(pm.frame, column(pm.at), coords)));
+        linearized(kin.frames.at(pm.frame).R.mul(kin.velocity_in_frame(pm.frame, column(pm.at), coords)), angles);
     w.push_back({"vx_" + pm.name, v0(0, 0)});
     w.push_back({"vy_" + pm.name, v0(1, 0)});
   }
@@ -115,7 +118,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.Upsilon = matrix(nd, n);
   for (unsigned i = 0; i < nd; ++i)
     for (unsigned j = 0; j < n; ++j) m.Upsilon(i, j) = m.p[n + i].definition.diff(coords[j].rate);
-  const matrix UP = expanded(m.Upsilon.mul(m.Psi_inv));
+  const matrix UP = linearized(m.Upsilon.mul(m.Psi_inv), angles);
   m.A = matrix(nd, np);
   m.C = matrix(np, n);
   for (unsigned i = 0; i < n; ++i) m.C(i, i) = 1;
@@ -139,7 +142,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   for (unsigned k = 0; k < n; ++k)
     A_rate = A_rate.add(map_entries(m.A, [&](const ex& e) { return e.diff(coords[k].symbol); })
                             .mul_scalar(q_rate(k, 0)));
-  m.b = expanded(A_rate.mul(p_vec));
+  m.b = linearized(A_rate.mul(p_vec), angles);
 
   // q = [q#; q°] with q° the CoM coordinates; Gamma = d q'*/dp (§1.7).
   std::vector<ex> q_rate_star;
@@ -208,7 +211,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   matrix grad(nq, 1);
   for (unsigned i = 0; i < n; ++i) grad(i, 0) = m.Ep.diff(coords[i].symbol);
   for (unsigned i = n; i < nq; ++i) grad(i, 0) = m.Ep.diff(m.q_dependent[i - n]);
-  m.g = expanded(m.Gamma.transpose().mul(grad));
+  m.g = linearized(m.Gamma.transpose().mul(grad), angles);
 
   // Joint space (§5): p = C Psi q#', p' = C (Psi q#'' + Psi' q#') + D, D = [0; b].
   exmap on_motion;
@@ -223,14 +226,13 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   matrix D(np, 1);
   for (unsigned i = 0; i < nd; ++i) D(n + i, 0) = m.b(i, 0);
   const matrix CPsiT = CPsi.transpose();
-  m.Mr = map_entries(CPsiT.mul(m.M).mul(CPsi), [](const ex& e) { return fold_squares(e.expand()); });
+  m.Mr = linearized(CPsiT.mul(m.M).mul(CPsi), angles);
   const matrix inner = m.M.mul(m.C.mul(Psi_rate).mul(qd).add(D)).add(m.v);
-  m.vr = map_entries(substituted(CPsiT.mul(inner), on_motion),
-                     [](const ex& e) { return fold_squares(e.expand()); });
+  m.vr = linearized(substituted(CPsiT.mul(inner), on_motion), angles);
   // g# = Psi^T C^T g equals dEp/dq# on the motion (the tests check it); the gradient of Ep in
   // q# is the shorter expression (no sin^2 + cos^2 to fold).
   m.gr = matrix(n, 1);
-  for (unsigned i = 0; i < n; ++i) m.gr(i, 0) = m.Ep_joint.diff(coords[i].symbol).expand();
+  for (unsigned i = 0; i < n; ++i) m.gr(i, 0) = linearize_trig(m.Ep_joint.diff(coords[i].symbol), angles);
 
   for (const Point& pt : sub.points) m.points.push_back(kin.position(pt.frame, column(pt.at)));
   return m;

@@ -1,5 +1,7 @@
 #include "kinematics.hpp"
 
+#include "trig.hpp"
+
 namespace mechgen {
 
 using GiNaC::ex;
@@ -46,6 +48,8 @@ matrix SubsystemKinematics::velocity_in_frame(const std::string& frame, const ma
 
 SubsystemKinematics compute_kinematics(const Subsystem& subsystem) {
   SubsystemKinematics k;
+  std::vector<GiNaC::symbol> angles;
+  for (const Coordinate& c : subsystem.coordinates) angles.push_back(c.symbol);
   const matrix zero(3, 1);
   k.frames["ground"] = FrameState{0, GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)), zero, zero, zero};
   for (const Frame& f : subsystem.frames) {  // parents come before children
@@ -66,7 +70,7 @@ SubsystemKinematics compute_kinematics(const Subsystem& subsystem) {
     const matrix o_rate = time_derivative(o, subsystem.coordinates);
     s.v = R_rel_T.mul(parent.v.add(cross(parent.omega, o)).add(o_rate));
     for (matrix* m : {&s.omega, &s.v})
-      for (unsigned i = 0; i < 3; ++i) (*m)(i, 0) = (*m)(i, 0).expand();
+      for (unsigned i = 0; i < 3; ++i) (*m)(i, 0) = linearize_trig((*m)(i, 0), angles);
     k.frames[f.name] = s;
   }
   return k;

@@ -116,6 +116,117 @@ ex fold_squares(const ex& e) {
   return tree_size(folded) < tree_size(e) ? folded : e;
 }
 
+namespace {
+
+struct TrigFactor {
+  bool is_sin;
+  ex arg;
+};
+
+// sin/cos of arg with arg's sign made canonical; returns the sign taken out (sin is odd).
+std::pair<ex, int> canonical_trig(bool is_sin, const ex& arg, const std::vector<symbol>& angles) {
+  const ex a = arg.expand();
+  if (a.is_zero()) return {is_sin ? ex(0) : ex(1), 1};
+  bool negate = false;
+  bool decided = false;
+  for (const symbol& s : angles) {
+    const ex k = a.coeff(s, 1);
+    if (k.is_zero()) continue;
+    if (is_a<numeric>(k)) negate = ex_to<numeric>(k).is_negative();
+    decided = true;
+    break;
+  }
+  if (!decided && is_a<numeric>(a)) negate = ex_to<numeric>(a).is_negative();
+  const ex c = negate ? (-a).expand() : a;
+  if (is_sin) return {GiNaC::sin(c), negate ? -1 : 1};
+  return {GiNaC::cos(c), 1};
+}
+
+bool trig_function(const ex& e, bool& is_sin) {
+  if (!is_a<GiNaC::function>(e)) return false;
+  const std::string name = ex_to<GiNaC::function>(e).get_name();
+  if (name != "sin" && name != "cos") return false;
+  is_sin = name == "sin";
+  return true;
+}
+
+// One expanded term: its trigonometric factors multiplied out into a sum.
+ex linearize_term(const ex& term, const std::vector<symbol>& angles) {
+  std::vector<TrigFactor> trig;
+  ex rest = 1;
+  auto take = [&](const ex& f) {
+    bool is_sin = false;
+    if (trig_function(f, is_sin)) {
+      trig.push_back({is_sin, f.op(0)});
+    } else if (is_a<GiNaC::power>(f) && trig_function(f.op(0), is_sin) && is_a<numeric>(f.op(1)) &&
+               ex_to<numeric>(f.op(1)).is_pos_integer()) {
+      for (int i = 0; i < ex_to<numeric>(f.op(1)).to_int(); ++i) trig.push_back({is_sin, f.op(0).op(0)});
+    } else {
+      rest *= f;
+    }
+  };
+  if (is_a<GiNaC::mul>(term)) {
+    for (std::size_t i = 0; i < term.nops(); ++i) take(term.op(i));
+  } else {
+    take(term);
+  }
+  if (trig.size() < 2) {
+    if (trig.size() == 1) {
+      const auto [t, sign] = canonical_trig(trig[0].is_sin, trig[0].arg, angles);
+      return rest * sign * t;
+    }
+    return term;
+  }
+  // Sum of (coefficient, one trig factor or none) as the factors are multiplied in.
+  struct Piece {
+    ex coefficient;
+    bool has_trig;
+    TrigFactor f;
+  };
+  std::vector<Piece> sum{{1, false, {false, 0}}};
+  for (const TrigFactor& t : trig) {
+    std::vector<Piece> next;
+    for (const Piece& p : sum) {
+      if (!p.has_trig) {
+        next.push_back({p.coefficient, true, t});
+        continue;
+      }
+      const ex x = p.f.arg, y = t.arg, half = p.coefficient / 2;
+      if (!p.f.is_sin && !t.is_sin) {  // cos x cos y
+        next.push_back({half, true, {false, x - y}});
+        next.push_back({half, true, {false, x + y}});
+      } else if (p.f.is_sin && t.is_sin) {  // sin x sin y
+        next.push_back({half, true, {false, x - y}});
+        next.push_back({-half, true, {false, x + y}});
+      } else if (p.f.is_sin) {  // sin x cos y
+        next.push_back({half, true, {true, x + y}});
+        next.push_back({half, true, {true, x - y}});
+      } else {  // cos x sin y
+        next.push_back({half, true, {true, x + y}});
+        next.push_back({-half, true, {true, x - y}});
+      }
+    }
+    sum = std::move(next);
+  }
+  ex r = 0;
+  for (const Piece& p : sum) {
+    const auto [t, sign] = canonical_trig(p.f.is_sin, p.f.arg, angles);
+    r += p.coefficient * sign * t;
+  }
+  return (rest * r).expand();
+}
+
+}  // namespace
+
+ex linearize_trig(const ex& e, const std::vector<symbol>& angles) {
+  const ex x = e.expand();
+  if (!is_a<GiNaC::add>(x)) return linearize_term(x, angles);
+  GiNaC::exvector terms;
+  terms.reserve(x.nops());
+  for (std::size_t i = 0; i < x.nops(); ++i) terms.push_back(linearize_term(x.op(i), angles));
+  return ex(GiNaC::add(terms)).expand();
+}
+
 bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {
   if (e.is_zero()) return true;
   const TrigBasis basis = make_trig_basis(angles);

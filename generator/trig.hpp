@@ -29,6 +29,14 @@ GiNaC::ex trig_reduce(const GiNaC::ex& e, const TrigBasis& basis);
 // True when e vanishes identically (as a function of the angles and every other symbol).
 bool is_identically_zero(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& angles);
 
+// Products of sines and cosines turned into sums (cos a cos b = (cos(a-b) + cos(a+b))/2 and
+// its siblings), arguments in a canonical sign (the first of the angles with a nonzero coefficient
+// has a positive one). The result is expanded and linear in sines and cosines, so that
+// rotations composed along a chain stay cos(th2 + th3) instead of growing into products of
+// single-angle terms (2^k terms after k links), and squares cancel (sin^2 + cos^2 = 1) by
+// themselves.
+GiNaC::ex linearize_trig(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& angles);
+
 // Replaces sin(x)^2 by 1 - cos(x)^2 and expands, when that makes the expression smaller
 // (M# of a serial arm: l1^2 (c2^2 + s2^2) becomes l1^2).
 GiNaC::ex fold_squares(const GiNaC::ex& e);
