@@ -34,13 +34,19 @@ set(MECHGEN_MECHANISMS five_bar five_bar_balanced point_mass rr rr_balanced rr_m
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
 # five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free
 # parameters (--no-balance), a plant whose counter-masses stay put when its payload changes.
-set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses)
+# rr_folded, five_bar_folded: the kernels with the parameters folded in (--fold-parameters), for
+# the benchmarks (README: Performance); not registered with the runtime by name.
+set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses rr_folded five_bar_folded)
 foreach(name IN LISTS MECHGEN_MECHANISMS)
   set(MECHGEN_KERNEL_${name}_DESCRIPTION ${name})
   set(MECHGEN_KERNEL_${name}_OPTIONS "")
 endforeach()
 set(MECHGEN_KERNEL_five_bar_counter_masses_DESCRIPTION five_bar_balanced)
 set(MECHGEN_KERNEL_five_bar_counter_masses_OPTIONS --no-balance --name five_bar_counter_masses)
+set(MECHGEN_KERNEL_rr_folded_DESCRIPTION rr)
+set(MECHGEN_KERNEL_rr_folded_OPTIONS --fold-parameters --name rr_folded)
+set(MECHGEN_KERNEL_five_bar_folded_DESCRIPTION five_bar)
+set(MECHGEN_KERNEL_five_bar_folded_OPTIONS --fold-parameters --name five_bar_folded)
 
 file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
 file(GLOB_RECURSE MECHGEN_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mechanisms/parts/*.yaml)
@@ -74,6 +80,9 @@ endforeach()
 add_dependencies(regenerate mechgen)
 
 add_subdirectory(runtime)
+# MuJoCo: the independent engine of the comparison tests and the benchmarks' reference.
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 add_subdirectory(bench)
 
 if(MECHGEN_BUILD_TESTS)

@@ -1,122 +1,239 @@
-// forward_dynamics_bench — time per call of the runtime's forward dynamics through the generated
-// kernels: five_bar in reduced form (M# q#'' = Q u - v# - g#, q'' = C q#'' + D) and through the
-// seed's stacked system ([C^T M; A] q'' = [Q u - C^T (v + g); -b], one 6 x 6 LU), and the serial
-// rr arm. Inputs cycle through a ring of precomputed consistent states, so that no call sees the
-// previous one's arguments; every result goes through benchmark::DoNotOptimize.
-#include "runtime/assembly.hpp"
-#include "runtime/dynamics.hpp"
-#include "runtime/registry.hpp"
+// forward_dynamics_bench — time per call of forward dynamics (state -> accelerations of every
+// coordinate) through the generated kernels, against the references of issue #6:
+//   rr:       the kernels at fixed size (runtime/fixed_dynamics.hpp), also with the parameters
+//             folded in at generation time (rr_folded: --fold-parameters), and through the Model
+//             interface; the hand closed form of seed eq. (47) with the same trig savings (two
+//             sincos), its parameter products folded once outside the loop; MuJoCo's mj_forward.
+//   five_bar: the kernels at fixed size (also folded), through the Model interface (reduced form), through the
+//             seed's stacked system; MuJoCo's mj_forward on the same closed chain (its loop closed
+//             by a soft `connect`).
+// The MuJoCo mechanisms are built from the models' own parameters (tests/mujoco_models.hpp) and
+// checked against ours in the set-up: mass matrix and bias forces to 1e-10 relative.
+#include "bench_states.hpp"
+#include "mujoco_models.hpp"
 
-#include <benchmark/benchmark.h>
+#include "runtime/fixed_dynamics.hpp"
 
-#include <cmath>
-#include <memory>
-#include <random>
-#include <stdexcept>
+#include "five_bar.hpp"
+#include "five_bar_folded.hpp"
+#include "rr.hpp"
+#include "rr_folded.hpp"
+
+#include <Eigen/Core>
+
 #include <string>
-#include <vector>
 
 namespace {
 
+using mechgen::bench::cycle;
+using mechgen::bench::parameter;
+using mechgen::bench::State;
 using mechgen::runtime::Model;
 using Eigen::VectorXd;
 
-struct State {
-  VectorXd q, qd, u;
-};
-
-constexpr int kRing = 64;
-
-double parameter(const Model& m, std::string_view name) {
-  return m.parameter(mechgen::runtime::index_of(m.parameter_names(), name));
+// The model's parameter values as the kernels' Params (the defaults unless a test changed them).
+template <class K>
+typename K::Params params_of(const Model& m) {
+  typename K::Params P;
+  for (int i = 0; i < K::n_parameters; ++i) K::set_parameter(P, i, m.parameter(i));
+  return P;
 }
 
-// Consistent five_bar states: (x, y) in the workspace above the bases, legs by inverse kinematics
-// (METHOD.md §8, the description's assembly mode) polished by assembly, rates through C.
-std::vector<State> five_bar_states(const Model& m) {
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> x(-0.08, 0.08), y(0.22, 0.38), rate(-0.5, 0.5), torque(-3, 3);
-  const double l1 = parameter(m, "l1"), l2 = parameter(m, "l2"), d = parameter(m, "d");
-  mechgen::runtime::AssemblyWorkspace aws(m);
-  const bool fixed[6] = {true, true, false, false, false, false};
-  mechgen::runtime::RowMatrix C(6, 2);
-  std::vector<State> states;
-  for (int k = 0; k < kRing; ++k) {
-    State s{VectorXd(6), VectorXd(6), VectorXd(2)};
-    s.q << x(rng), y(rng), 0, 0, 0, 0;
-    const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
-    for (int i = 0; i < 2; ++i) {
-      const double dx = s.q(0) - base_x[i], dy = s.q(1);
-      const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
-      s.q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-      s.q(3 + 2 * i) = q2;
+void require_close(const Eigen::MatrixXd& ours, const Eigen::MatrixXd& theirs, const std::string& what) {
+  const double scale = std::max(1.0, theirs.cwiseAbs().maxCoeff());
+  if ((ours - theirs).cwiseAbs().maxCoeff() > 1e-10 * scale)
+    throw std::runtime_error("the MuJoCo " + what + " does not match ours: the benchmark compares different mechanisms");
+}
+
+template <class K>
+void rr_fixed(benchmark::State& bench) {
+  const auto model = mechgen::runtime::make_model("rr");
+  const auto P = params_of<K>(*model);
+  double qdd[2];
+  cycle(bench, mechgen::bench::rr_states(), [&](const State& s) {
+    if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+      throw std::runtime_error("M# not positive definite");
+    return qdd;
+  });
+}
+
+// The kernel alone: M#, v# and g# (what forward dynamics adds to it is the solve).
+void rr_kernel(benchmark::State& bench) {
+  using K = mechgen::rr::Kernels;
+  const auto model = mechgen::runtime::make_model("rr");
+  const auto P = params_of<K>(*model);
+  double out[8];
+  cycle(bench, mechgen::bench::rr_states(), [&](const State& s) {
+    K::reduced_model(P, s.q.data(), s.qd.data(), out, out + 4, out + 6);
+    return out;
+  });
+}
+
+void rr_dynamic(benchmark::State& bench) {
+  const auto model = mechgen::runtime::make_model("rr");
+  mechgen::runtime::Workspace ws(*model);
+  VectorXd qdd(2);
+  cycle(bench, mechgen::bench::rr_states(), [&](const State& s) {
+    if (!mechgen::runtime::forward_dynamics(*model, ws, s.q, s.qd, s.u, qdd)) throw std::runtime_error("singular");
+    return qdd.data();
+  });
+}
+
+// Seed eq. (47) by hand: M = [a + 2 b c2, d + b c2; d + b c2, d], v = b s2 [-(2 th1' th2' + th2'^2);
+// th1'^2], g = [e c1 + f c12; f c12], with the parameter products a..f folded once, two sincos,
+// and the 2 x 2 solve by Cramer's rule.
+void rr_closed_form(benchmark::State& bench) {
+  const auto model = mechgen::runtime::make_model("rr");
+  const double l1 = parameter(*model, "l1"), lg1 = parameter(*model, "lg1"), lg2 = parameter(*model, "lg2");
+  const double m1 = parameter(*model, "m1"), m2 = parameter(*model, "m2"), g = parameter(*model, "g");
+  const double J1 = parameter(*model, "Jz1"), J2 = parameter(*model, "Jz2");
+  const double a = m1 * lg1 * lg1 + J1 + m2 * (l1 * l1 + lg2 * lg2) + J2 - (m2 * lg2 * lg2 + J2);
+  const double b = m2 * l1 * lg2, d = m2 * lg2 * lg2 + J2, e = g * (m1 * lg1 + m2 * l1), f = g * m2 * lg2;
+  // Checked against the kernels once, so that the reference computes the same thing.
+  {
+    const auto states = mechgen::bench::rr_states();
+    VectorXd ours(2);
+    mechgen::runtime::Workspace ws(*model);
+    if (!mechgen::runtime::forward_dynamics(*model, ws, states[0].q, states[0].qd, states[0].u, ours))
+      throw std::runtime_error("singular");
+    const double s1 = std::sin(states[0].q(0)), c1 = std::cos(states[0].q(0));
+    const double s2 = std::sin(states[0].q(1)), c2 = std::cos(states[0].q(1));
+    const double w1 = states[0].qd(0), w2 = states[0].qd(1), c12 = c1 * c2 - s1 * s2;
+    const double M11 = a + d + 2 * b * c2, M12 = d + b * c2, M22 = d;
+    const double r1 = states[0].u(0) + b * s2 * (2 * w1 * w2 + w2 * w2) - e * c1 - f * c12;
+    const double r2 = states[0].u(1) - b * s2 * w1 * w1 - f * c12;
+    const double det = M11 * M22 - M12 * M12;
+    require_close(Eigen::Vector2d((M22 * r1 - M12 * r2) / det, (M11 * r2 - M12 * r1) / det), ours,
+                  "closed form (not MuJoCo: the hand closed form)");
+  }
+  double qdd[2];
+  cycle(bench, mechgen::bench::rr_states(), [&](const State& s) {
+    const double s1 = std::sin(s.q(0)), c1 = std::cos(s.q(0));
+    const double s2 = std::sin(s.q(1)), c2 = std::cos(s.q(1));
+    const double w1 = s.qd(0), w2 = s.qd(1), c12 = c1 * c2 - s1 * s2, bc2 = b * c2, bs2 = b * s2;
+    const double M12 = d + bc2, M11 = a + M12 + bc2;
+    const double fc12 = f * c12;
+    const double r1 = s.u(0) + bs2 * (2 * w1 + w2) * w2 - e * c1 - fc12;
+    const double r2 = s.u(1) - bs2 * w1 * w1 - fc12;
+    const double inv = 1.0 / (M11 * d - M12 * M12);
+    qdd[0] = (d * r1 - M12 * r2) * inv;
+    qdd[1] = (M11 * r2 - M12 * r1) * inv;
+    return qdd;
+  });
+}
+
+void rr_mujoco(benchmark::State& bench) {
+  const auto model = mechgen::runtime::make_model("rr");
+  mechgen::mujoco::Instance mj(mechgen::mujoco::rr_mjcf(*model));
+  mjModel* m = mj.model();
+  mjData* d = mj.data();
+  const auto states = mechgen::bench::rr_states();
+  {  // set-up check: M and the bias forces v + g at a few states
+    Eigen::Matrix2d M, Mmj;
+    Eigen::Vector2d v, g, bias;
+    for (int k = 0; k < 4; ++k) {
+      const State& s = states[static_cast<std::size_t>(k)];
+      model->model(s.q.data(), s.qd.data(), M.data(), v.data(), g.data());
+      for (int i = 0; i < 2; ++i) d->qpos[i] = s.q(i), d->qvel[i] = s.qd(i);
+      mj_forward(m, d);
+      mj_fullM(m, Mmj.data(), d->qM);
+      for (int i = 0; i < 2; ++i) bias(i) = d->qfrc_bias[i];
+      require_close(M, Mmj, "rr mass matrix");
+      require_close(v + g, bias, "rr bias forces");
     }
-    if (!mechgen::runtime::assemble(m, aws, s.q, fixed).ok) throw std::runtime_error("five_bar assembly failed");
-    m.complement(s.q.data(), C.data());
-    s.qd = C * Eigen::Vector2d(rate(rng), rate(rng));
-    s.u << torque(rng), torque(rng);
-    states.push_back(s);
   }
-  return states;
+  cycle(bench, states, [&](const State& s) {
+    for (int i = 0; i < 2; ++i) {
+      d->qpos[i] = s.q(i);
+      d->qvel[i] = s.qd(i);
+      d->qfrc_applied[i] = s.u(i);
+    }
+    mj_forward(m, d);
+    return d->qacc;
+  });
 }
 
-std::vector<State> rr_states() {
-  std::mt19937 rng(2);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3, 3), torque(-3, 3);
-  std::vector<State> states;
-  for (int k = 0; k < kRing; ++k) {
-    State s{VectorXd(2), VectorXd(2), VectorXd(2)};
-    s.q << angle(rng), angle(rng);
-    s.qd << rate(rng), rate(rng);
-    s.u << torque(rng), torque(rng);
-    states.push_back(s);
-  }
-  return states;
-}
-
-template <class Solve>
-void run(benchmark::State& bench, const std::vector<State>& states, int n, Solve&& solve) {
-  VectorXd qdd(n);
-  std::size_t k = 0;
-  for (auto _ : bench) {
-    const State& s = states[k];
-    k = (k + 1) % states.size();
-    const bool ok = solve(s, qdd);
-    benchmark::DoNotOptimize(ok);
-    benchmark::DoNotOptimize(qdd.data());
-    benchmark::ClobberMemory();
-  }
+template <class K>
+void five_bar_fixed(benchmark::State& bench) {
+  const auto model = mechgen::runtime::make_model("five_bar");
+  const auto P = params_of<K>(*model);
+  double qdd[6];
+  cycle(bench, mechgen::bench::five_bar_states(*model), [&](const State& s) {
+    if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+      throw std::runtime_error("M# not positive definite");
+    return qdd;
+  });
 }
 
 void five_bar_reduced(benchmark::State& bench) {
   const auto model = mechgen::runtime::make_model("five_bar");
-  const auto states = five_bar_states(*model);
   mechgen::runtime::Workspace ws(*model);
-  run(bench, states, 6, [&](const State& s, VectorXd& qdd) {
-    return mechgen::runtime::forward_dynamics(*model, ws, s.q, s.qd, s.u, qdd);
+  VectorXd qdd(6);
+  cycle(bench, mechgen::bench::five_bar_states(*model), [&](const State& s) {
+    if (!mechgen::runtime::forward_dynamics(*model, ws, s.q, s.qd, s.u, qdd)) throw std::runtime_error("singular");
+    return qdd.data();
   });
 }
 
 void five_bar_stacked(benchmark::State& bench) {
   const auto model = mechgen::runtime::make_model("five_bar");
-  const auto states = five_bar_states(*model);
   mechgen::runtime::StackedWorkspace ws(*model);
-  run(bench, states, 6, [&](const State& s, VectorXd& qdd) {
-    return mechgen::runtime::forward_dynamics_stacked(*model, ws, s.q, s.qd, s.u, qdd);
+  VectorXd qdd(6);
+  cycle(bench, mechgen::bench::five_bar_states(*model), [&](const State& s) {
+    if (!mechgen::runtime::forward_dynamics_stacked(*model, ws, s.q, s.qd, s.u, qdd))
+      throw std::runtime_error("singular");
+    return qdd.data();
   });
 }
 
-void rr_reduced(benchmark::State& bench) {
-  const auto model = mechgen::runtime::make_model("rr");
-  const auto states = rr_states();
-  mechgen::runtime::Workspace ws(*model);
-  run(bench, states, 2, [&](const State& s, VectorXd& qdd) {
-    return mechgen::runtime::forward_dynamics(*model, ws, s.q, s.qd, s.u, qdd);
+// MuJoCo's five-bar: the two legs (joints th11, th12, th21, th22) and a connect equality. The
+// effector point mass of our description is set to 0 in both (MuJoCo's legs carry no effector
+// body), so that the two mechanisms are the same.
+void five_bar_mujoco(benchmark::State& bench) {
+  auto model = mechgen::runtime::make_model("five_bar");
+  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "mP"), 0.0);
+  const auto states = mechgen::bench::five_bar_states(*model);
+  mechgen::mujoco::Instance mj(mechgen::mujoco::five_bar_mjcf(*model, states[0].q, 1e-4));
+  mjModel* m = mj.model();
+  mjData* d = mj.data();
+  {  // set-up check: the legs' mass matrix and bias forces against our open-tree M, v + g
+    mechgen::runtime::RowMatrix M(6, 6);
+    VectorXd v(6), g(6);
+    Eigen::Matrix4d Mmj;
+    for (int k = 0; k < 4; ++k) {
+      const State& s = states[static_cast<std::size_t>(k)];
+      model->model(s.q.data(), s.qd.data(), M.data(), v.data(), g.data());
+      for (int i = 0; i < 4; ++i) d->qpos[i] = s.q(2 + i), d->qvel[i] = s.qd(2 + i);
+      mj_forward(m, d);
+      mj_fullM(m, Mmj.data(), d->qM);
+      Eigen::Vector4d bias;
+      for (int i = 0; i < 4; ++i) bias(i) = d->qfrc_bias[i];
+      require_close(M.block(2, 2, 4, 4), Mmj, "five_bar legs' mass matrix");
+      require_close((v + g).tail(4), bias, "five_bar legs' bias forces");
+    }
+  }
+  cycle(bench, states, [&](const State& s) {
+    for (int i = 0; i < 4; ++i) {
+      d->qpos[i] = s.q(2 + i);
+      d->qvel[i] = s.qd(2 + i);
+    }
+    d->qfrc_applied[0] = s.u(0);
+    d->qfrc_applied[2] = s.u(1);
+    mj_forward(m, d);
+    return d->qacc;
   });
 }
 
-BENCHMARK(five_bar_reduced)->Name("five_bar/forward_dynamics/generated");
+BENCHMARK(rr_fixed<mechgen::rr::Kernels>)->Name("rr/forward_dynamics/generated");
+BENCHMARK(rr_fixed<mechgen::rr_folded::Kernels>)->Name("rr/forward_dynamics/generated_folded");
+BENCHMARK(rr_kernel)->Name("rr/reduced_model/generated");
+BENCHMARK(rr_dynamic)->Name("rr/forward_dynamics/generated_model_interface");
+BENCHMARK(rr_closed_form)->Name("rr/forward_dynamics/closed_form");
+BENCHMARK(rr_mujoco)->Name("rr/forward_dynamics/mujoco");
+BENCHMARK(five_bar_fixed<mechgen::five_bar::Kernels>)->Name("five_bar/forward_dynamics/generated");
+BENCHMARK(five_bar_fixed<mechgen::five_bar_folded::Kernels>)->Name("five_bar/forward_dynamics/generated_folded");
+BENCHMARK(five_bar_reduced)->Name("five_bar/forward_dynamics/generated_model_interface");
 BENCHMARK(five_bar_stacked)->Name("five_bar/forward_dynamics/stacked");
-BENCHMARK(rr_reduced)->Name("rr/forward_dynamics/generated");
+BENCHMARK(five_bar_mujoco)->Name("five_bar/forward_dynamics/mujoco");
 
 }  // namespace

@@ -48,7 +48,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 15 add, 18 mul, 0 div, 2 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -96,7 +96,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 2 add, 22 mul, 0 div, 2 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
   const double t0 = std::sin(q[3]);
@@ -109,7 +109,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 5 add, 17 mul, 0 div, 8 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
   const double t0 = P.lg1*P.m1 + P.l1*P.m2;
@@ -131,7 +131,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 22 add, 57 mul, 0 div, 8 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -200,7 +200,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 14 add, 17 mul, 0 div, 8 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = 0.5*P.d;
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[3]);
@@ -218,7 +218,7 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   A[0] = 1.0;
   A[1] = 0.0;
   const double t0 = std::cos(q[3]);
@@ -259,7 +259,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -282,7 +282,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -313,7 +313,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = std::sin(q[2]);
@@ -352,7 +352,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 6 add, 16 mul, 4 div, 8 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -375,7 +375,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 47 add, 118 mul, 32 div, 8 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::sin(q[4]);
   const double t1 = std::sin(q[5]);
   const double t2 = std::cos(q[4]);
@@ -418,7 +418,7 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 64 add, 164 mul, 16 div, 8 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::cos(q[5]);
   const double t1 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   const double t2 = std::sin(q[4]);
@@ -466,7 +466,7 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 
 // g# = C^T g, n_independent
 // operations: 20 add, 59 mul, 8 div, 8 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::sin(q[4]);
   const double t1 = std::sin(q[5]);
   const double t2 = std::cos(q[4]);
@@ -490,7 +490,7 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // M#, v# and g# together
 // operations: 96 add, 283 mul, 56 div, 8 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::sin(q[4]);
   const double t1 = std::sin(q[5]);
   const double t2 = std::cos(q[4]);
@@ -556,9 +556,103 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = -P.g*(t28 + P.m2*P.lg2*(t31*t4/(P.l1*P.l2*t7) - t20*t33/(P.l1*P.l2*t23))) + t6*t53/(P.l1*t7) + t54*t22/(P.l1*t23);
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 96 add, 301 mul, 68 div, 8 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = std::sin(q[4]);
+  const double t1 = std::sin(q[5]);
+  const double t2 = std::cos(q[4]);
+  const double t3 = std::cos(q[5]);
+  const double t4 = -t0*t1 + t2*t3;
+  const double t5 = P.m2*(P.l1*t3 + P.lg2)*P.lg2 + P.Jz2;
+  const double t6 = t0*t3 + t2*t1;
+  const double t7 = t6*t2 - t0*t4;
+  const double t8 = P.l1*t2;
+  const double t9 = P.l2*t4 + t8;
+  const double t10 = P.lg2*P.lg2;
+  const double t11 = P.m2*t10 + P.Jz2;
+  const double t12 = t4*t5/(P.l1*t7) - t9*t11/(P.l1*P.l2*t7);
+  const double t13 = P.lg1*P.lg1*P.m1;
+  const double t14 = t13 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t3) + t10)*P.m2 + P.Jz2;
+  const double t15 = t9*t5/(P.l1*P.l2*t7) - t14*t4/(P.l1*t7);
+  const double t16 = std::sin(q[2]);
+  const double t17 = std::sin(q[3]);
+  const double t18 = std::cos(q[3]);
+  const double t19 = std::cos(q[2]);
+  const double t20 = t16*t17 - t18*t19;
+  const double t21 = t13 + P.m2*(t10 + (P.l1 + 2.0*t18*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t22 = t18*t16 + t19*t17;
+  const double t23 = t20*t16 + t19*t22;
+  const double t24 = -t20*P.l2;
+  const double t25 = P.l1*t19 + t24;
+  const double t26 = P.Jz2 + P.m2*P.lg2*(t18*P.l1 + P.lg2);
+  const double t27 = t20*t21/(P.l1*t23) + t25*t26/(P.l1*P.l2*t23);
+  const double t28 = -P.mP;
+  const double t29 = t20*t26/(P.l1*t23) + t25*t11/(P.l1*P.l2*t23);
+  Mr[0] = -(t12*t9/(P.l1*P.l2*t7) + t4*t15/(P.l1*t7) - t20*t27/(P.l1*t23) + t28 - t25*t29/(P.l1*P.l2*t23));
+  const double t30 = P.l1*t0;
+  const double t31 = t30 + P.l2*t6;
+  const double t32 = P.l2*t22;
+  const double t33 = t32 + P.l1*t16;
+  Mr[1] = -(t31*t12/(P.l1*P.l2*t7) + t6*t15/(P.l1*t7) - t33*t29/(P.l1*P.l2*t23) + t22*t27/(P.l1*t23));
+  const double t34 = -t33*t11/(P.l1*P.l2*t23) + t22*t26/(P.l1*t23);
+  const double t35 = t22*t21/(P.l1*t23) - t33*t26/(P.l1*P.l2*t23);
+  const double t36 = t6*t5/(P.l1*t7) - t31*t11/(P.l1*P.l2*t7);
+  const double t37 = -t6*t14/(P.l1*t7) + t31*t5/(P.l1*P.l2*t7);
+  Mr[2] = -(t34*t25/(P.l1*P.l2*t23) + t20*t35/(P.l1*t23) + t36*t9/(P.l1*P.l2*t7) + t37*t4/(P.l1*t7));
+  Mr[3] = -(t33*t34/(P.l1*P.l2*t23) + t31*t36/(P.l1*P.l2*t7) + t28 - t22*t35/(P.l1*t23) + t6*t37/(P.l1*t7));
+  const double t38 = t4*t4 + t6*t6;
+  const double t39 = P.l2*t9*t4 + t31*P.l2*t6;
+  const double t40 = qd[5]*qd[5];
+  const double t41 = ((t38*P.l2*P.l2 + P.l1*t0*(t30 + 2.0*P.l2*t6) + P.l1*(2.0*P.l2*t4 + t8)*t2)*qd[4] + 2.0*qd[5]*t39)*qd[4] + t40*t39;
+  const double t42 = P.l2*t38*t40 + ((t9*t4 + t31*t6)*qd[4] + 2.0*P.l2*qd[5]*t38)*qd[4];
+  const double t43 = -t5*t41/(P.l1*P.l2*t7) + t42*t14/(P.l1*t7) - P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t1;
+  const double t44 = t11*t41/(P.l1*P.l2*t7) - t42*t5/(P.l1*t7) - P.l1*P.m2*qd[4]*qd[4]*P.lg2*t1;
+  const double t45 = -t33*P.l2*t22 + t20*P.l2*t25;
+  const double t46 = qd[3]*qd[3];
+  const double t47 = -t45*t46 + qd[2]*((-t20*P.l2*(2.0*P.l1*t19 + t24) + P.l2*(t32 + 2.0*P.l1*t16)*t22 + (t16*t16 + t19*t19)*P.l1*P.l1)*qd[2] - 2.0*t45*qd[3]);
+  const double t48 = t20*t20 + t22*t22;
+  const double t49 = qd[2]*(-(t20*t25 - t33*t22)*qd[2] + 2.0*t48*P.l2*qd[3]) + t48*P.l2*t46;
+  const double t50 = -t47*t11/(P.l1*P.l2*t23) + t49*t26/(P.l1*t23) + P.l1*P.m2*qd[2]*qd[2]*P.lg2*t17;
+  const double t51 = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t17*qd[3] + t49*t21/(P.l1*t23) - t47*t26/(P.l1*P.l2*t23);
+  vr[0] = t43*t4/(P.l1*t7) + t9*t44/(P.l1*P.l2*t7) - t50*t25/(P.l1*P.l2*t23) - t20*t51/(P.l1*t23);
+  vr[1] = t22*t51/(P.l1*t23) + t6*t43/(P.l1*t7) + t31*t44/(P.l1*P.l2*t7) - t33*t50/(P.l1*P.l2*t23);
+  const double t52 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t53 = P.g*P.m2*P.lg2*t4 + P.g*t52*t2;
+  const double t54 = P.g*t52*t19 - P.g*t20*P.m2*P.lg2;
+  gr[0] = -((P.g*P.m2*t9*P.lg2/(P.l1*P.l2*t7) - t53/(P.l1*t7))*t4 - t20*(P.g*P.m2*t25*P.lg2/(P.l1*P.l2*t23) - t54/(P.l1*t23)));
+  gr[1] = -P.g*(t28 + P.m2*P.lg2*(t31*t4/(P.l1*P.l2*t7) - t20*t33/(P.l1*P.l2*t23))) + t6*t53/(P.l1*t7) + t54*t22/(P.l1*t23);
+  const double t55 = -t20/(P.l1*t23);
+  Q[0] = t55;
+  const double t56 = t4/(P.l1*t7);
+  Q[1] = t56;
+  const double t57 = t22/(P.l1*t23);
+  Q[2] = t57;
+  const double t58 = t6/(P.l1*t7);
+  Q[3] = t58;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  C[4] = t55;
+  C[5] = t57;
+  C[6] = -t25/(P.l1*P.l2*t23);
+  C[7] = -t33/(P.l1*P.l2*t23);
+  C[8] = t56;
+  C[9] = t58;
+  C[10] = -t9/(P.l1*P.l2*t7);
+  C[11] = -t31/(P.l1*P.l2*t7);
+  D[0] = 0.0;
+  D[1] = 0.0;
+  D[2] = t49/(P.l1*t23);
+  D[3] = -t47/(P.l1*P.l2*t23);
+  D[4] = t42/(P.l1*t7);
+  D[5] = -t41/(P.l1*P.l2*t7);
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 10 add, 17 mul, 0 div, 8 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   r[0] = q[0];
   r[1] = q[1];
   const double t0 = 0.5*P.d;
@@ -578,7 +672,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -631,7 +725,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
   const double t0 = std::sin(q[2]);

@@ -71,7 +71,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 33 add, 40 mul, 5 div, 2 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -128,7 +128,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 2 add, 32 mul, 0 div, 2 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
   const double t0 = std::sin(q[3]);
@@ -141,7 +141,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 12 add, 32 mul, 0 div, 8 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
   const double t0 = std::sin(q[2]);
@@ -163,7 +163,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 41 add, 100 mul, 5 div, 8 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -244,7 +244,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 14 add, 17 mul, 0 div, 8 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = 0.5*P.d;
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[3]);
@@ -262,7 +262,7 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   A[0] = 1.0;
   A[1] = 0.0;
   const double t0 = std::cos(q[3]);
@@ -303,7 +303,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -326,7 +326,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -357,7 +357,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = std::sin(q[2]);
@@ -396,7 +396,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 6 add, 16 mul, 4 div, 8 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -419,7 +419,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 65 add, 158 mul, 36 div, 8 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = 4.0*P.Jz2;
   const double t1 = 4.0*P.m2*P.lg2*P.lg2;
   const double t2 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
@@ -473,7 +473,7 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 82 add, 205 mul, 20 div, 8 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::cos(q[2]);
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[3]);
@@ -531,14 +531,14 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 
 // g# = C^T g, n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   gr[0] = 0.0;
   gr[1] = 0.0;
 }
 
 // M#, v# and g# together
 // operations: 104 add, 301 mul, 52 div, 8 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = 4.0*P.Jz2;
   const double t1 = 4.0*P.m2*P.lg2*P.lg2;
   const double t2 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
@@ -612,9 +612,111 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = 0.0;
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 104 add, 319 mul, 64 div, 8 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = 4.0*P.Jz2;
+  const double t1 = 4.0*P.m2*P.lg2*P.lg2;
+  const double t2 = 2.0*P.m2*P.lg2 + P.l2*P.mP;
+  const double t3 = t2*t2;
+  const double t4 = t3/P.M22;
+  const double t5 = t0 + t1 + t4;
+  const double t6 = std::sin(q[4]);
+  const double t7 = std::sin(q[5]);
+  const double t8 = std::cos(q[4]);
+  const double t9 = std::cos(q[5]);
+  const double t10 = -t6*t7 + t8*t9;
+  const double t11 = P.l1*t8;
+  const double t12 = P.l2*t10 + t11;
+  const double t13 = t6*t9 + t8*t7;
+  const double t14 = t13*t8 - t6*t10;
+  const double t15 = t0 - 2.0*P.l1*P.l2*t9*P.mP + t1 + t4;
+  const double t16 = -t5*t12/(P.l1*P.l2*t14) + t15*t10/(P.l1*t14);
+  const double t17 = std::cos(q[2]);
+  const double t18 = std::sin(q[2]);
+  const double t19 = std::sin(q[3]);
+  const double t20 = std::cos(q[3]);
+  const double t21 = t18*t19 - t20*t17;
+  const double t22 = -t21*P.l2;
+  const double t23 = P.l1*t17 + t22;
+  const double t24 = t3/P.M12;
+  const double t25 = t0 - 2.0*t20*P.l1*P.l2*P.mP + t1 + t24;
+  const double t26 = t20*t18 + t17*t19;
+  const double t27 = t21*t18 + t17*t26;
+  const double t28 = t0 + t1 + t24;
+  const double t29 = t21*t25/(P.l1*t27) + t23*t28/(P.l1*P.l2*t27);
+  const double t30 = P.l1*P.l1;
+  const double t31 = 4.0*P.Jz1;
+  const double t32 = 4.0*P.lg1*P.lg1*P.m1;
+  const double t33 = 2.0*P.lg1*P.m1;
+  const double t34 = 2.0*P.m2;
+  const double t35 = t33 + P.l1*(t34 + 2.0*P.M22 + P.mP);
+  const double t36 = t0 + 4.0*t30*(P.m2 + P.M22) + t31 + t1 + t4 - 4.0*P.l1*P.l2*t9*P.mP + t32 + t35*t35/P.M21;
+  const double t37 = -t15*t12/(P.l1*P.l2*t14) + t36*t10/(P.l1*t14);
+  const double t38 = t33 + P.l1*(t34 + 2.0*P.M12 + P.mP);
+  const double t39 = t0 + t31 + 4.0*(P.m2 + P.M12)*t30 + t1 + t24 + t38*t38/P.M11 + t32 - 4.0*t20*P.l1*P.l2*P.mP;
+  const double t40 = t21*t39/(P.l1*t27) + t23*t25/(P.l1*P.l2*t27);
+  Mr[0] = -(0.25*t16*t12/(P.l1*P.l2*t14) - P.mP - 0.25*t23*t29/(P.l1*P.l2*t27) - 0.25*t37*t10/(P.l1*t14) - 0.25*t21*t40/(P.l1*t27));
+  const double t41 = P.l2*t26;
+  const double t42 = t41 + P.l1*t18;
+  const double t43 = P.l1*t6;
+  const double t44 = t43 + P.l2*t13;
+  Mr[1] = 0.25*t42*t29/(P.l1*P.l2*t27) - 0.25*t40*t26/(P.l1*t27) + 0.25*t13*t37/(P.l1*t14) - 0.25*t44*t16/(P.l1*P.l2*t14);
+  const double t45 = t15*t13/(P.l1*t14) - t44*t5/(P.l1*P.l2*t14);
+  const double t46 = -t15*t44/(P.l1*P.l2*t14) + t36*t13/(P.l1*t14);
+  const double t47 = t42*t28/(P.l1*P.l2*t27) - t25*t26/(P.l1*t27);
+  const double t48 = t42*t25/(P.l1*P.l2*t27) - t39*t26/(P.l1*t27);
+  Mr[2] = -(0.25*t12*t45/(P.l1*P.l2*t14) - 0.25*t46*t10/(P.l1*t14) - 0.25*t23*t47/(P.l1*P.l2*t27) - 0.25*t21*t48/(P.l1*t27));
+  Mr[3] = 0.25*t42*t47/(P.l1*P.l2*t27) - 0.25*t26*t48/(P.l1*t27) + 0.25*t46*t13/(P.l1*t14) - 0.25*t44*t45/(P.l1*P.l2*t14) + P.mP;
+  const double t49 = t21*t21 + t26*t26;
+  const double t50 = qd[3]*qd[3];
+  const double t51 = qd[2]*(-(t21*t23 - t42*t26)*qd[2] + 2.0*t49*P.l2*qd[3]) + t49*P.l2*t50;
+  const double t52 = -t42*P.l2*t26 + t21*P.l2*t23;
+  const double t53 = -t52*t50 + qd[2]*((-t21*P.l2*(2.0*P.l1*t17 + t22) + P.l2*(t41 + 2.0*P.l1*t18)*t26 + (t18*t18 + t17*t17)*t30)*qd[2] - 2.0*t52*qd[3]);
+  const double t54 = -t25*t51/(P.l1*t27) + t28*t53/(P.l1*P.l2*t27) + 2.0*P.l1*P.l2*qd[2]*qd[2]*t19*P.mP;
+  const double t55 = t10*t10 + t13*t13;
+  const double t56 = qd[5]*qd[5];
+  const double t57 = P.l2*t55*t56 + ((t12*t10 + t44*t13)*qd[4] + 2.0*P.l2*qd[5]*t55)*qd[4];
+  const double t58 = P.l2*t12*t10 + t44*P.l2*t13;
+  const double t59 = ((t55*P.l2*P.l2 + P.l1*t6*(t43 + 2.0*P.l2*t13) + P.l1*(2.0*P.l2*t10 + t11)*t8)*qd[4] + 2.0*qd[5]*t58)*qd[4] + t56*t58;
+  const double t60 = t36*t57/(P.l1*t14) + 2.0*(2.0*P.l1*P.l2*qd[4]*P.mP + P.l1*P.l2*qd[5]*P.mP)*qd[5]*t7 - t15*t59/(P.l1*P.l2*t14);
+  const double t61 = t39*t51/(P.l1*t27) - t25*t53/(P.l1*P.l2*t27) + 2.0*(2.0*P.l1*P.l2*qd[2]*P.mP + P.l1*P.l2*qd[3]*P.mP)*t19*qd[3];
+  const double t62 = -t5*t59/(P.l1*P.l2*t14) + t15*t57/(P.l1*t14) - 2.0*P.l1*P.l2*qd[4]*qd[4]*t7*P.mP;
+  vr[0] = 0.25*t23*t54/(P.l1*P.l2*t27) + 0.25*t10*t60/(P.l1*t14) - 0.25*t21*t61/(P.l1*t27) - 0.25*t62*t12/(P.l1*P.l2*t14);
+  vr[1] = 0.25*t13*t60/(P.l1*t14) + 0.25*t61*t26/(P.l1*t27) - 0.25*t44*t62/(P.l1*P.l2*t14) + 0.25*t42*t54/(P.l1*P.l2*t27);
+  gr[0] = 0.0;
+  gr[1] = 0.0;
+  const double t63 = -t21/(P.l1*t27);
+  Q[0] = t63;
+  const double t64 = t10/(P.l1*t14);
+  Q[1] = t64;
+  const double t65 = t26/(P.l1*t27);
+  Q[2] = t65;
+  const double t66 = t13/(P.l1*t14);
+  Q[3] = t66;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  C[4] = t63;
+  C[5] = t65;
+  C[6] = -t23/(P.l1*P.l2*t27);
+  C[7] = -t42/(P.l1*P.l2*t27);
+  C[8] = t64;
+  C[9] = t66;
+  C[10] = -t12/(P.l1*P.l2*t14);
+  C[11] = -t44/(P.l1*P.l2*t14);
+  D[0] = 0.0;
+  D[1] = 0.0;
+  D[2] = t51/(P.l1*t27);
+  D[3] = -t53/(P.l1*P.l2*t27);
+  D[4] = t57/(P.l1*t14);
+  D[5] = -t59/(P.l1*P.l2*t14);
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 10 add, 17 mul, 0 div, 8 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   r[0] = q[0];
   r[1] = q[1];
   const double t0 = 0.5*P.d;
@@ -634,7 +736,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -687,7 +789,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
   const double t0 = std::sin(q[2]);

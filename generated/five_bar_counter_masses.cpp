@@ -64,7 +64,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 27 add, 29 mul, 0 div, 2 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -121,7 +121,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 4 add, 25 mul, 0 div, 2 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
   const double t0 = P.m2*P.lg2;
@@ -137,7 +137,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 12 add, 21 mul, 0 div, 8 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
   const double t0 = std::cos(q[2]);
@@ -160,7 +160,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 39 add, 69 mul, 0 div, 8 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -238,7 +238,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 14 add, 17 mul, 0 div, 8 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = 0.5*P.d;
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[3]);
@@ -256,7 +256,7 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   A[0] = 1.0;
   A[1] = 0.0;
   const double t0 = std::cos(q[3]);
@@ -297,7 +297,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 16 add, 46 mul, 0 div, 8 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -320,7 +320,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -351,7 +351,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 33 add, 90 mul, 4 div, 8 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = std::sin(q[2]);
@@ -390,7 +390,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 6 add, 16 mul, 4 div, 8 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -413,7 +413,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 59 add, 129 mul, 32 div, 8 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[5]);
   const double t1 = P.m2*P.lg2;
   const double t2 = t1 + P.M22*P.L22;
@@ -466,7 +466,7 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 76 add, 174 mul, 16 div, 8 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -523,7 +523,7 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 
 // g# = C^T g, n_independent
 // operations: 27 add, 65 mul, 8 div, 8 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -550,7 +550,7 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // M#, v# and g# together
 // operations: 113 add, 296 mul, 56 div, 8 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[5]);
   const double t1 = P.m2*P.lg2;
   const double t2 = t1 + P.M22*P.L22;
@@ -626,9 +626,113 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = P.g*t25*t41*t28/(P.l1*P.l2*t33) + P.g*P.mP + t64*t32/(P.l1*t33) - P.g*t43*t11*t2/(P.l1*P.l2*t15) + t63*t14/(P.l1*t15);
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 113 add, 314 mul, 68 div, 8 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = std::cos(q[5]);
+  const double t1 = P.m2*P.lg2;
+  const double t2 = t1 + P.M22*P.L22;
+  const double t3 = P.L22*P.L22;
+  const double t4 = P.M22*t3;
+  const double t5 = P.lg2*P.lg2;
+  const double t6 = P.m2*t5;
+  const double t7 = P.l1*t0*t2 + t4 + t6 + P.Jz2;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = -t8*t9 + t10*t0;
+  const double t12 = P.l1*t10;
+  const double t13 = P.l2*t11 + t12;
+  const double t14 = t8*t0 + t10*t9;
+  const double t15 = t14*t10 - t8*t11;
+  const double t16 = P.lg1*P.lg1*P.m1;
+  const double t17 = P.l1*P.l1;
+  const double t18 = P.m2*(t17 + t5);
+  const double t19 = t16 + P.M22*(t17 + t3) + 2.0*P.l1*t0*t2 + t18 + P.Jz1 + P.M21*P.L21*P.L21 + P.Jz2;
+  const double t20 = -t7*t13/(P.l1*P.l2*t15) + t11*t19/(P.l1*t15);
+  const double t21 = std::sin(q[2]);
+  const double t22 = std::sin(q[3]);
+  const double t23 = std::cos(q[3]);
+  const double t24 = std::cos(q[2]);
+  const double t25 = t21*t22 - t23*t24;
+  const double t26 = -t25*P.l2;
+  const double t27 = P.l1*t24 + t26;
+  const double t28 = t1 + P.L12*P.M12;
+  const double t29 = P.L12*P.L12;
+  const double t30 = t29*P.M12;
+  const double t31 = t23*P.l1*t28 + t30 + t6 + P.Jz2;
+  const double t32 = t23*t21 + t24*t22;
+  const double t33 = t25*t21 + t24*t32;
+  const double t34 = P.M11*P.L11*P.L11 + t16 + t18 + P.Jz1 + 2.0*t23*P.l1*t28 + P.Jz2 + (t29 + t17)*P.M12;
+  const double t35 = t27*t31/(P.l1*P.l2*t33) + t25*t34/(P.l1*t33);
+  const double t36 = t4 + t6 + P.Jz2;
+  const double t37 = -t36*t13/(P.l1*P.l2*t15) + t7*t11/(P.l1*t15);
+  const double t38 = t30 + t6 + P.Jz2;
+  const double t39 = t38*t27/(P.l1*P.l2*t33) + t25*t31/(P.l1*t33);
+  Mr[0] = t20*t11/(P.l1*t15) + t25*t35/(P.l1*t33) - t37*t13/(P.l1*P.l2*t15) + t27*t39/(P.l1*P.l2*t33) + P.mP;
+  const double t40 = P.l2*t32;
+  const double t41 = t40 + P.l1*t21;
+  const double t42 = P.l1*t8;
+  const double t43 = t42 + P.l2*t14;
+  Mr[1] = t41*t39/(P.l1*P.l2*t33) - t43*t37/(P.l1*P.l2*t15) + t14*t20/(P.l1*t15) - t32*t35/(P.l1*t33);
+  const double t44 = t36*t43/(P.l1*P.l2*t15) - t14*t7/(P.l1*t15);
+  const double t45 = -t43*t7/(P.l1*P.l2*t15) + t14*t19/(P.l1*t15);
+  const double t46 = -t41*t31/(P.l1*P.l2*t33) + t32*t34/(P.l1*t33);
+  const double t47 = t38*t41/(P.l1*P.l2*t33) - t31*t32/(P.l1*t33);
+  Mr[2] = t13*t44/(P.l1*P.l2*t15) + t45*t11/(P.l1*t15) - t25*t46/(P.l1*t33) + t47*t27/(P.l1*P.l2*t33);
+  Mr[3] = t32*t46/(P.l1*t33) + t14*t45/(P.l1*t15) + t43*t44/(P.l1*P.l2*t15) + t41*t47/(P.l1*P.l2*t33) + P.mP;
+  const double t48 = t25*t25 + t32*t32;
+  const double t49 = qd[3]*qd[3];
+  const double t50 = qd[2]*(-(t25*t27 - t41*t32)*qd[2] + 2.0*t48*P.l2*qd[3]) + t48*P.l2*t49;
+  const double t51 = -t41*P.l2*t32 + t25*P.l2*t27;
+  const double t52 = -t51*t49 + qd[2]*((-t25*P.l2*(2.0*P.l1*t24 + t26) + P.l2*(t40 + 2.0*P.l1*t21)*t32 + (t21*t21 + t24*t24)*t17)*qd[2] - 2.0*t51*qd[3]);
+  const double t53 = -(P.l1*t28*qd[3] + 2.0*P.l1*qd[2]*t28)*t22*qd[3] + t50*t34/(P.l1*t33) - t31*t52/(P.l1*P.l2*t33);
+  const double t54 = t11*t11 + t14*t14;
+  const double t55 = P.l2*t13*t11 + t43*P.l2*t14;
+  const double t56 = qd[5]*qd[5];
+  const double t57 = ((t54*P.l2*P.l2 + P.l1*t8*(t42 + 2.0*P.l2*t14) + P.l1*(2.0*P.l2*t11 + t12)*t10)*qd[4] + 2.0*qd[5]*t55)*qd[4] + t56*t55;
+  const double t58 = P.l2*t54*t56 + ((t13*t11 + t43*t14)*qd[4] + 2.0*P.l2*qd[5]*t54)*qd[4];
+  const double t59 = (2.0*P.l1*qd[4]*t2 + P.l1*qd[5]*t2)*qd[5]*t9 + t7*t57/(P.l1*P.l2*t15) - t58*t19/(P.l1*t15);
+  const double t60 = t38*t52/(P.l1*P.l2*t33) - P.l1*qd[2]*qd[2]*t22*t28 - t31*t50/(P.l1*t33);
+  const double t61 = t36*t57/(P.l1*P.l2*t15) - t58*t7/(P.l1*t15) - P.l1*qd[4]*qd[4]*t9*t2;
+  vr[0] = -(t25*t53/(P.l1*t33) + t59*t11/(P.l1*t15) - t27*t60/(P.l1*P.l2*t33) - t61*t13/(P.l1*P.l2*t15));
+  vr[1] = -(t14*t59/(P.l1*t15) - t41*t60/(P.l1*P.l2*t33) - t53*t32/(P.l1*t33) - t61*t43/(P.l1*P.l2*t15));
+  const double t62 = P.lg1*P.m1;
+  const double t63 = P.g*t11*t2 + P.g*t10*(P.M21*P.L21 + P.l1*(P.m2 + P.M22) + t62);
+  const double t64 = P.g*t24*((P.m2 + P.M12)*P.l1 + P.M11*P.L11 + t62) - P.g*t25*t28;
+  gr[0] = P.g*t25*t27*t28/(P.l1*P.l2*t33) + t63*t11/(P.l1*t15) - P.g*t13*t11*t2/(P.l1*P.l2*t15) - t64*t25/(P.l1*t33);
+  gr[1] = P.g*t25*t41*t28/(P.l1*P.l2*t33) + P.g*P.mP + t64*t32/(P.l1*t33) - P.g*t43*t11*t2/(P.l1*P.l2*t15) + t63*t14/(P.l1*t15);
+  const double t65 = -t25/(P.l1*t33);
+  Q[0] = t65;
+  const double t66 = t11/(P.l1*t15);
+  Q[1] = t66;
+  const double t67 = t32/(P.l1*t33);
+  Q[2] = t67;
+  const double t68 = t14/(P.l1*t15);
+  Q[3] = t68;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  C[4] = t65;
+  C[5] = t67;
+  C[6] = -t27/(P.l1*P.l2*t33);
+  C[7] = -t41/(P.l1*P.l2*t33);
+  C[8] = t66;
+  C[9] = t68;
+  C[10] = -t13/(P.l1*P.l2*t15);
+  C[11] = -t43/(P.l1*P.l2*t15);
+  D[0] = 0.0;
+  D[1] = 0.0;
+  D[2] = t50/(P.l1*t33);
+  D[3] = -t52/(P.l1*P.l2*t33);
+  D[4] = t58/(P.l1*t15);
+  D[5] = -t57/(P.l1*P.l2*t15);
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 10 add, 17 mul, 0 div, 8 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   r[0] = q[0];
   r[1] = q[1];
   const double t0 = 0.5*P.d;
@@ -648,7 +752,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
   J[1] = 0.0;
   J[2] = 0.0;
@@ -701,7 +805,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   c[0] = 0.0;
   c[1] = 0.0;
   const double t0 = std::sin(q[2]);

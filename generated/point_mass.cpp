@@ -30,7 +30,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.m;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -39,21 +39,21 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
 }
 
 // g(q), n_coordinates
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.m;
 }
 
 // M, v and g together
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.m;
   M[1] = 0.0;
   M[2] = 0.0;
@@ -66,25 +66,25 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
 
 }
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
 
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
 
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -93,14 +93,14 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;
@@ -109,7 +109,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   Mr[0] = P.m;
   Mr[1] = 0.0;
   Mr[2] = 0.0;
@@ -118,21 +118,21 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   vr[0] = 0.0;
   vr[1] = 0.0;
 }
 
 // g# = C^T g, n_independent
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   gr[0] = 0.0;
   gr[1] = P.g*P.m;
 }
 
 // M#, v# and g# together
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   Mr[0] = P.m;
   Mr[1] = 0.0;
   Mr[2] = 0.0;
@@ -143,21 +143,44 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = P.g*P.m;
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  Mr[0] = P.m;
+  Mr[1] = 0.0;
+  Mr[2] = 0.0;
+  Mr[3] = P.m;
+  vr[0] = 0.0;
+  vr[1] = 0.0;
+  gr[0] = 0.0;
+  gr[1] = P.g*P.m;
+  Q[0] = 1.0;
+  Q[1] = 0.0;
+  Q[2] = 0.0;
+  Q[3] = 1.0;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  D[0] = 0.0;
+  D[1] = 0.0;
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
 
 }
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
 
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
 
 }
 

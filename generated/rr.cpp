@@ -44,7 +44,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -56,7 +56,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   const double t0 = std::sin(q[1]);
   v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
@@ -64,7 +64,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
@@ -76,7 +76,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -96,25 +96,25 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
 
 }
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
 
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
 
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -123,14 +123,14 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;
@@ -139,7 +139,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -151,7 +151,7 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::sin(q[1]);
   vr[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   vr[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
@@ -159,7 +159,7 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 
 // g# = C^T g, n_independent
 // operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
@@ -171,7 +171,7 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // M#, v# and g# together
 // operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -189,9 +189,39 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = t6;
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  Mr[1] = t2;
+  Mr[2] = t2;
+  Mr[3] = P.m2*t1 + P.Jz2;
+  const double t3 = std::sin(q[1]);
+  vr[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  vr[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  gr[1] = t6;
+  Q[0] = 1.0;
+  Q[1] = 0.0;
+  Q[2] = 0.0;
+  Q[3] = 1.0;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  D[0] = 0.0;
+  D[1] = 0.0;
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 4 add, 8 mul, 0 div, 4 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
@@ -202,7 +232,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 4 add, 10 mul, 0 div, 4 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
   const double t2 = std::sin(q[1]);
@@ -217,7 +247,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 9 add, 22 mul, 0 div, 4 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);

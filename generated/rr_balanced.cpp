@@ -53,7 +53,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -97,7 +97,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   const double t0 = std::sin(q[1]);
   v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
@@ -109,7 +109,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
@@ -125,7 +125,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -185,7 +185,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 10 add, 14 mul, 4 div, 4 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   phi[0] = -(q[2] + t0*t1/P.M1);
@@ -199,7 +199,7 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   const double t0 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   const double t1 = std::sin(q[0]);
   A[0] = t0*t1/P.M1;
@@ -235,7 +235,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
   const double t2 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
@@ -253,7 +253,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -277,7 +277,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = qd[0]*qd[0];
@@ -297,7 +297,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;
@@ -306,7 +306,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = P.lg1*P.lg1;
   const double t1 = P.lg2*P.lg2;
   const double t2 = P.m2*t1;
@@ -320,21 +320,21 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   vr[0] = 0.0;
   vr[1] = 0.0;
 }
 
 // g# = C^T g, n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   gr[0] = 0.0;
   gr[1] = 0.0;
 }
 
 // M#, v# and g# together
 // operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = P.lg1*P.lg1;
   const double t1 = P.lg2*P.lg2;
   const double t2 = P.m2*t1;
@@ -350,9 +350,63 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = 0.0;
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 23 add, 60 mul, 12 div, 4 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = P.lg1*P.lg1;
+  const double t1 = P.m2 + P.M2;
+  const double t2 = P.lg2*P.lg2;
+  const double t3 = P.m2*t2;
+  const double t4 = P.m2*P.m2;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*t1) + P.M1*(t0*P.m1 + P.Jz1 + t3 + P.Jz2)) + P.M1*t2*t4)/(P.M2*P.M1);
+  const double t5 = (P.M2*(t3 + P.Jz2) + t2*t4)/P.M2;
+  Mr[1] = t5;
+  Mr[2] = t5;
+  Mr[3] = t5;
+  vr[0] = 0.0;
+  vr[1] = 0.0;
+  gr[0] = 0.0;
+  gr[1] = 0.0;
+  Q[0] = 1.0;
+  Q[1] = 0.0;
+  Q[2] = 0.0;
+  Q[3] = 1.0;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  const double t6 = P.l1*t1 + P.lg1*P.m1;
+  const double t7 = std::sin(q[0]);
+  C[4] = t6*t7/P.M1;
+  C[5] = 0.0;
+  const double t8 = std::cos(q[0]);
+  C[6] = -t8*t6/P.M1;
+  C[7] = 0.0;
+  const double t9 = std::cos(q[1]);
+  const double t10 = std::sin(q[1]);
+  const double t11 = t9*t7 + t10*t8;
+  const double t12 = P.m2*P.lg2*t11/P.M2;
+  const double t13 = t12 - P.l1*t7;
+  C[8] = t13;
+  C[9] = t12;
+  const double t14 = -t9*t8 + t10*t7;
+  const double t15 = P.m2*t14*P.lg2/P.M2;
+  const double t16 = t15 + P.l1*t8;
+  C[10] = t16;
+  C[11] = t15;
+  D[0] = 0.0;
+  D[1] = 0.0;
+  const double t17 = qd[0]*qd[0];
+  D[2] = t17*t8*t6/P.M1;
+  D[3] = t17*t6*t7/P.M1;
+  const double t18 = qd[1]*qd[1];
+  D[4] = -(t18*P.m2*t14*P.lg2/P.M2 + qd[0]*(qd[0]*t16 + 2.0*qd[1]*P.m2*t14*P.lg2/P.M2));
+  D[5] = t18*P.m2*P.lg2*t11/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t11/P.M2 + qd[0]*t13);
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 8 add, 18 mul, 4 div, 4 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
@@ -374,7 +428,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 8 add, 20 mul, 4 div, 4 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
   const double t2 = std::sin(q[1]);
@@ -448,7 +502,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 17 add, 53 mul, 8 div, 4 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);

@@ -52,7 +52,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 
 // M(q), n_coordinates x n_coordinates
 // operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
-void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* M) noexcept {
+void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -96,7 +96,7 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // v(q, q'), n_coordinates
 // operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
-void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* v) noexcept {
+void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   const double t0 = std::sin(q[1]);
   v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
@@ -108,7 +108,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // g(q), n_coordinates
 // operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
-void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* g) noexcept {
+void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
@@ -124,7 +124,7 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 
 // M, v and g together
 // operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
-void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* M, [[maybe_unused]] double* v, [[maybe_unused]] double* g) noexcept {
+void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
@@ -184,7 +184,7 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 
 // phi(q), n_constraints
 // operations: 8 add, 10 mul, 0 div, 4 trig, 0 other calls
-void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* phi) noexcept {
+void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = std::cos(q[0]);
   phi[0] = -(-t0*P.L1 + q[2]);
   const double t1 = std::sin(q[0]);
@@ -197,7 +197,7 @@ void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
 // operations: 4 add, 12 mul, 0 div, 4 trig, 0 other calls
-void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* A) noexcept {
+void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   const double t0 = std::sin(q[0]);
   A[0] = -P.L1*t0;
   A[1] = 0.0;
@@ -232,7 +232,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
-void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* b) noexcept {
+void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
   b[0] = -t0*t1*P.L1;
@@ -249,7 +249,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
 // operations: 4 add, 12 mul, 0 div, 4 trig, 0 other calls
-void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* C) noexcept {
+void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
@@ -272,7 +272,7 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
-void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* D) noexcept {
+void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = qd[0]*qd[0];
@@ -291,7 +291,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // Q(q) = C^T E, n_independent x n_actuators
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
-void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Q) noexcept {
+void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;
@@ -300,7 +300,7 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 
 // M# = C^T M C, n_independent x n_independent
 // operations: 20 add, 36 mul, 0 div, 4 trig, 0 other calls
-void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* Mr) noexcept {
+void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   const double t2 = std::sin(q[0]);
@@ -319,7 +319,7 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 // v# = C^T (M D + v), n_independent
 // operations: 13 add, 41 mul, 0 div, 4 trig, 0 other calls
-void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* vr) noexcept {
+void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
   const double t2 = std::sin(q[1]);
@@ -337,7 +337,7 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 
 // g# = C^T g, n_independent
 // operations: 7 add, 17 mul, 0 div, 4 trig, 0 other calls
-void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* gr) noexcept {
+void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
@@ -349,7 +349,7 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // M#, v# and g# together
 // operations: 34 add, 82 mul, 0 div, 4 trig, 0 other calls
-void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* Mr, [[maybe_unused]] double* vr, [[maybe_unused]] double* gr) noexcept {
+void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = P.lg2*P.lg2;
   const double t2 = std::sin(q[0]);
@@ -373,9 +373,58 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
 }
 
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+// operations: 34 add, 90 mul, 0 div, 4 trig, 0 other calls
+void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
+  const double t0 = std::cos(q[1]);
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = std::sin(q[0]);
+  const double t3 = std::sin(q[1]);
+  const double t4 = std::cos(q[0]);
+  const double t5 = t0*t2 + t3*t4;
+  const double t6 = P.L2*t5 + P.l1*t2;
+  const double t7 = -t0*t4 + t3*t2;
+  const double t8 = t7*P.L2 - P.l1*t4;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  Mr[1] = t9;
+  Mr[2] = t9;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
+  const double t10 = qd[1]*qd[1];
+  const double t11 = t10*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
+  const double t12 = t10*P.L2*t5 + qd[0]*(qd[0]*t6 + 2.0*qd[1]*P.L2*t5);
+  vr[0] = -(P.M2*(t6*t11 - t8*t12) + qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]));
+  const double t13 = qd[0]*qd[0];
+  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*t13*P.lg2;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t4 - P.g*(t8*P.M2 + P.m2*t7*P.lg2);
+  gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
+  Q[0] = 1.0;
+  Q[1] = 0.0;
+  Q[2] = 0.0;
+  Q[3] = 1.0;
+  C[0] = 1.0;
+  C[1] = 0.0;
+  C[2] = 0.0;
+  C[3] = 1.0;
+  C[4] = -P.L1*t2;
+  C[5] = 0.0;
+  C[6] = t4*P.L1;
+  C[7] = 0.0;
+  C[8] = -t6;
+  C[9] = -P.L2*t5;
+  C[10] = -t8;
+  C[11] = -t7*P.L2;
+  D[0] = 0.0;
+  D[1] = 0.0;
+  D[2] = -t13*t4*P.L1;
+  D[3] = -t13*P.L1*t2;
+  D[4] = t11;
+  D[5] = -t12;
+}
+
 // named points in ground coordinates, n_points x n_dimensions
 // operations: 6 add, 12 mul, 0 div, 4 trig, 0 other calls
-void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* r) noexcept {
+void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
@@ -398,7 +447,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
 // operations: 6 add, 16 mul, 0 div, 4 trig, 0 other calls
-void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* J) noexcept {
+void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
   const double t2 = std::sin(q[1]);
@@ -471,7 +520,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 15 add, 43 mul, 0 div, 4 trig, 0 other calls
-void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* c) noexcept {
+void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);

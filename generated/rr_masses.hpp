@@ -8,6 +8,7 @@
 //   q' = C(q) q#',  q'' = C(q) q#'' + D(q, q')      C spans the null space of A
 //   M#(q) q#'' + v#(q, q') + g#(q) = Q(q) u         reduced model, M# = C^T M C, Q = C^T E
 // Matrices are row-major. Every function is straight-line code: no loops, no allocation.
+// Output arrays must not overlap the inputs or each other (they are __restrict).
 #pragma once
 
 #include <array>
@@ -65,6 +66,9 @@ inline constexpr std::array<std::string_view, n_balance_unknowns> balance_closed
 inline constexpr std::array<std::string_view, 0> balance_fixed_by{  };
 // After balancing: 1 yes, 0 no, -1 not decided symbolically (or not balanced).
 inline constexpr int mass_matrix_constant = -1;
+// Generated with --fold-parameters: the kernels compute with the description's values and
+// ignore Params.
+inline constexpr bool parameters_folded = false;
 inline constexpr int velocity_terms_vanish = -1;
 void balance(Params& P) noexcept;
 
@@ -100,6 +104,8 @@ void reduced_velocity_terms(const Params& P, const double* q, const double* qd, 
 void reduced_gravity(const Params& P, const double* q, double* gr) noexcept;
 // M#, v# and g# together
 void reduced_model(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr) noexcept;
+// M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
+void reduced_dynamics(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr, double* Q, double* C, double* D) noexcept;
 // named points in ground coordinates, n_points x n_dimensions
 void point_positions(const Params& P, const double* q, double* r) noexcept;
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
@@ -131,6 +137,7 @@ struct Kernels {
   static constexpr const auto& balance_closed_forms = rr_masses::balance_closed_forms;
   static constexpr const auto& balance_fixed_by = rr_masses::balance_fixed_by;
   static constexpr int mass_matrix_constant = rr_masses::mass_matrix_constant;
+  static constexpr bool parameters_folded = rr_masses::parameters_folded;
   static constexpr int velocity_terms_vanish = rr_masses::velocity_terms_vanish;
   static void balance(Params& P) noexcept { rr_masses::balance(P); }
   static double get_parameter(const Params& P, int index) noexcept { return rr_masses::get_parameter(P, index); }
@@ -149,6 +156,7 @@ struct Kernels {
   static void reduced_velocity_terms(const Params& P, const double* q, const double* qd, double* vr) noexcept { rr_masses::reduced_velocity_terms(P, q, qd, vr); }
   static void reduced_gravity(const Params& P, const double* q, double* gr) noexcept { rr_masses::reduced_gravity(P, q, gr); }
   static void reduced_model(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr) noexcept { rr_masses::reduced_model(P, q, qd, Mr, vr, gr); }
+  static void reduced_dynamics(const Params& P, const double* q, const double* qd, double* Mr, double* vr, double* gr, double* Q, double* C, double* D) noexcept { rr_masses::reduced_dynamics(P, q, qd, Mr, vr, gr, Q, C, D); }
   static void point_positions(const Params& P, const double* q, double* r) noexcept { rr_masses::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { rr_masses::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { rr_masses::point_bias(P, q, qd, c); }

@@ -9,6 +9,7 @@ add_library(mechgen_core STATIC
   trig.cpp
   cse.cpp
   nesting.cpp
+  fold_parameters.cpp
   emit.cpp
   write_files.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -76,6 +76,8 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
       {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", &m.vr}}},
       {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.gr}}},
       {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}}},
+      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
+       true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
       {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
       {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
       {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
@@ -174,7 +176,9 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
     std::vector<std::pair<std::string, int>> targets;
     for (const auto& [array, mat] : s.outputs) {
       signature += ", double* " + array;
-      definition += ", [[maybe_unused]] double* " + array;
+      // Outputs never overlap the inputs or each other: with __restrict the compiler keeps q and
+      // P in registers across the stores (and can fuse sin and cos of one angle into sincos).
+      definition += ", [[maybe_unused]] double* __restrict " + array;
       arguments += ", " + array;
       const std::vector<int>& ids = nodes.at(mat);
       for (std::size_t k = 0; k < ids.size(); ++k)
@@ -206,6 +210,7 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   data balance_body{data::type::list};
   std::string balance_operations = "none";
   auto tristate = [](const std::optional<bool>& b) { return std::string(!b ? "-1" : *b ? "1" : "0"); };
+  ctx.set("parameters_folded", options.parameters_folded ? "true" : "false");
   ctx.set("mass_matrix_constant", balance ? tristate(balance->mass_matrix_constant) : "-1");
   ctx.set("velocity_terms_vanish", balance ? tristate(balance->velocity_terms_vanish) : "-1");
   if (balance) {

@@ -14,6 +14,7 @@ namespace mechgen {
 struct EmitOptions {
   std::string template_dir;
   std::string source_name;  // how the header names its description (no machine-specific path)
+  bool parameters_folded = false;  // the model's parameters were replaced by their values
 };
 
 struct FunctionStats {

@@ -1,8 +1,9 @@
 // mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
-//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats] [--no-balance] [--name NAME]
+//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats] [--no-balance] [--fold-parameters] [--name NAME]
 #include "diagnostic.hpp"
 #include "balancing.hpp"
 #include "emit.hpp"
+#include "fold_parameters.hpp"
 #include "load_description.hpp"
 #include "mechanism_model.hpp"
 #include "write_files.hpp"
@@ -17,7 +18,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
   std::string description_path, out_dir = ".", template_dir = MECHGEN_TEMPLATE_DIR;
-  bool check = false, stats = false, no_balance = false;
+  bool check = false, stats = false, no_balance = false, fold = false;
   std::string name_override;
   app.add_option("description", description_path, "mechanism description (YAML)")->required();
   app.add_option("-o,--output", out_dir, "folder for <name>.hpp and <name>.cpp");
@@ -27,6 +28,9 @@ int main(int argc, char** argv) {
   app.add_flag("--no-balance", no_balance,
                "ignore the balance: section: the unknowns stay free parameters (a plant whose "
                "counter-masses do not follow it)");
+  app.add_flag("--fold-parameters", fold,
+               "compute with the description's parameter values, folded at generation time (kernels "
+               "that ignore Params, for a controller whose mechanism is known)");
   app.add_option("--name", name_override, "mechanism name (namespace and file names) instead of the description's");
   CLI11_PARSE(app, argc, argv);
 
@@ -47,9 +51,10 @@ int main(int argc, char** argv) {
       balance = mechgen::solve_balance(d, model);
       model = mechgen::balanced_model(model, *balance);
     }
+    if (fold) mechgen::fold_parameters(model, d);
     const auto t2 = clock::now();
     mechgen::EmitOptions options{template_dir,
-                                 std::filesystem::path(description_path).filename().string()};
+                                 std::filesystem::path(description_path).filename().string(), fold};
     const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options, balance ? &*balance : nullptr);
     const auto t3 = clock::now();
     const std::vector<mechgen::OutputFile> files = {

@@ -110,9 +110,8 @@ bool forward_dynamics(const Model& model, Workspace& ws, const Eigen::Ref<const 
   check_size(function, "u", u.size(), model.n_actuators());
   check_size(function, "qdd", qdd.size(), model.n_coordinates());
 
-  evaluate_reduced_model(model, ws, q.data(), qd.data());
-  model.complement(q.data(), ws.C.data());
-  model.complement_bias(q.data(), qd.data(), ws.D.data());
+  model.reduced_dynamics(q.data(), qd.data(), ws.Mr.data(), ws.vr.data(), ws.gr.data(), ws.Q.data(), ws.C.data(),
+                         ws.D.data());
 
   ws.effort.noalias() = ws.Q * u;
   ws.effort -= ws.vr;

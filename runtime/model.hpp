@@ -50,7 +50,9 @@ class Model {
   // Sets the unknowns from the other parameters (after those changed: adaptive re-balancing).
   virtual void balance() noexcept = 0;
 
-  // Parameters by index in parameter_names(); std::out_of_range on a bad index.
+  // Parameters by index in parameter_names(); std::out_of_range on a bad index. set_parameter
+  // throws std::logic_error on kernels generated with --fold-parameters (they ignore Params), unless
+  // the value is the one folded in.
   virtual double parameter(int index) const = 0;
   virtual double default_parameter(int index) const = 0;
   virtual void set_parameter(int index, double value) = 0;
@@ -71,6 +73,9 @@ class Model {
   virtual void reduced_gravity(const double* q, double* gr) const noexcept = 0;
   virtual void reduced_model(const double* q, const double* qd, double* Mr, double* vr,
                              double* gr) const noexcept = 0;
+  // M#, v#, g#, Q, C and D in one call (one evaluation of the sines and cosines).
+  virtual void reduced_dynamics(const double* q, const double* qd, double* Mr, double* vr, double* gr,
+                                double* Q, double* C, double* D) const noexcept = 0;
   virtual void point_positions(const double* q, double* r) const noexcept = 0;
   virtual void point_jacobian(const double* q, double* J) const noexcept = 0;
   virtual void point_bias(const double* q, const double* qd, double* c) const noexcept = 0;
@@ -162,8 +167,19 @@ class GeneratedModel final : public Model {
     check_parameter_index(index);
     return K::get_parameter(Params{}, index);
   }
+  // Hand-written kernel sets (tests) may lack what later generators added.
+  static constexpr bool folded = [] {
+    if constexpr (requires { K::parameters_folded; }) return K::parameters_folded;
+    return false;
+  }();
+
   void set_parameter(int index, double value) override {
     check_parameter_index(index);
+    if constexpr (folded) {
+      if (value != K::get_parameter(Params{}, index))
+        throw std::logic_error(std::string(K::mechanism_name) + " was generated with --fold-parameters: its kernels ignore " +
+                               std::string(K::parameter_names[static_cast<std::size_t>(index)]));
+    }
     K::set_parameter(params_, index, value);
   }
 
@@ -208,6 +224,17 @@ class GeneratedModel final : public Model {
   void reduced_model(const double* q, const double* qd, double* Mr, double* vr,
                      double* gr) const noexcept override {
     K::reduced_model(params_, q, qd, Mr, vr, gr);
+  }
+  void reduced_dynamics(const double* q, const double* qd, double* Mr, double* vr, double* gr, double* Q,
+                        double* C, double* D) const noexcept override {
+    if constexpr (requires { &K::reduced_dynamics; }) {
+      K::reduced_dynamics(params_, q, qd, Mr, vr, gr, Q, C, D);
+    } else {
+      K::reduced_model(params_, q, qd, Mr, vr, gr);
+      K::actuation(params_, q, Q);
+      K::complement(params_, q, C);
+      K::complement_bias(params_, q, qd, D);
+    }
   }
   void point_positions(const double* q, double* r) const noexcept override {
     K::point_positions(params_, q, r);

@@ -16,8 +16,6 @@ gtest_discover_tests(runtime_dynamics_test)
 
 # MuJoCo as an independent engine. Its Debian CMake config is broken (it lists a missing
 # libqhull_r include folder): find the header and the library directly.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 add_executable(mujoco_rr_test mujoco_rr_test.cpp)
 target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_rr_test PRIVATE mechgen_runtime ${MUJOCO_LIBRARY} GTest::gtest_main)

@@ -19,8 +19,9 @@
 
 #include "check_support.hpp"
 
+#include "mujoco_models.hpp"
+
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <array>
@@ -44,69 +45,11 @@ using mechgen::check::parameter;
 const auto inverse_kinematics = mechgen::check::five_bar_inverse_kinematics;
 
 
-// The two legs in MJCF, in the pose q (coordinates x, y, th11, th12, th21, th22). Inertia as in
-// mujoco_rr_test: diaginertia = (1e-6, Jz, Jz), x along the link, z the hinge axis; only Izz = Jz
-// enters planar motion about z.
-std::string five_bar_mjcf(const Model& m, const VectorXd& q, double timestep) {
-  std::ostringstream xml;
-  xml.precision(17);
-  const auto hinge = [&](const char* name, double ref) {
-    xml << "<joint name=\"" << name << "\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" ref=\"" << ref
-        << "\" damping=\"0\" armature=\"0\" limited=\"false\"/>\n";
-  };
-  const auto inertial = [&](double lg, double mass, double Jz) {
-    xml << "<inertial pos=\"" << lg << " 0 0\" mass=\"" << mass << "\" diaginertia=\"1e-6 " << Jz << " " << Jz
-        << "\"/>\n";
-  };
-  xml << "<mujoco model=\"five_bar\">\n"
-      << "<compiler angle=\"radian\"/>\n"
-      << "<option gravity=\"0 " << -parameter(m, "g") << " 0\" timestep=\"" << timestep
-      << "\" integrator=\"RK4\">\n"
-      << "<flag contact=\"disable\"/>\n"
-      << "</option>\n"
-      << "<worldbody>\n";
-  const double base_x[2] = {-parameter(m, "d") / 2, parameter(m, "d") / 2};
-  for (int i = 0; i < 2; ++i) {
-    const std::string leg = "leg" + std::to_string(i + 1);
-    const double th1 = q(2 + 2 * i), th2 = q(3 + 2 * i);
-    xml << "<body name=\"" << leg << "_link1\" pos=\"" << base_x[i] << " 0 0\" axisangle=\"0 0 1 " << th1 << "\">\n";
-    hinge((leg + "_th1").c_str(), th1);
-    inertial(parameter(m, "lg1"), parameter(m, "m1"), parameter(m, "Jz1"));
-    xml << "<body name=\"" << leg << "_link2\" pos=\"" << parameter(m, "l1") << " 0 0\" axisangle=\"0 0 1 " << th2
-        << "\">\n";
-    hinge((leg + "_th2").c_str(), th2);
-    inertial(parameter(m, "lg2"), parameter(m, "m2"), parameter(m, "Jz2"));
-    xml << "</body>\n</body>\n";
-  }
-  xml << "</worldbody>\n"
-      << "<equality>\n"
-      << "<connect body1=\"leg1_link2\" body2=\"leg2_link2\" anchor=\"" << parameter(m, "l2")
-      << " 0 0\" solref=\"" << 2 * timestep << " 1\"/>\n"
-      << "</equality>\n"
-      << "</mujoco>\n";
-  return xml.str();
-}
+using mechgen::mujoco::five_bar_mjcf;
 
 class MujocoFiveBar {
  public:
-  explicit MujocoFiveBar(const std::string& mjcf) {
-    char path[] = "/tmp/mechgen_five_bar_XXXXXX.xml";
-    const int fd = mkstemps(path, 4);
-    if (fd < 0) throw std::runtime_error("cannot create a temporary MJCF file");
-    close(fd);
-    std::ofstream(path) << mjcf;
-    std::array<char, 1000> error{};
-    model_ = mj_loadXML(path, nullptr, error.data(), static_cast<int>(error.size()));
-    std::remove(path);
-    if (!model_) throw std::runtime_error("MuJoCo rejected the MJCF: " + std::string(error.data()));
-    data_ = mj_makeData(model_);
-  }
-  ~MujocoFiveBar() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  MujocoFiveBar(const MujocoFiveBar&) = delete;
-  MujocoFiveBar& operator=(const MujocoFiveBar&) = delete;
+  explicit MujocoFiveBar(const std::string& mjcf) : instance_(mjcf), model_(instance_.model()), data_(instance_.data()) {}
 
   const mjModel& model() const { return *model_; }
   void step() { mj_step(model_, data_); }
@@ -131,8 +74,9 @@ class MujocoFiveBar {
   }
 
  private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
+  mechgen::mujoco::Instance instance_;
+  mjModel* model_;
+  mjData* data_;
 };
 
 // Our five_bar as an ODE in (x, y, x', y'): legs by assembly from (x, y) (Newton from the last

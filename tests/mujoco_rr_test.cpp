@@ -8,8 +8,9 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
+#include "mujoco_models.hpp"
+
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include <array>
 #include <cstdio>
@@ -28,62 +29,13 @@ using mechgen::runtime::Model;
 using mechgen::runtime::RowMatrix;
 using Eigen::VectorXd;
 
-double parameter(const Model& model, std::string_view name) {
-  const int i = mechgen::runtime::index_of(model.parameter_names(), name);
-  if (i < 0) throw std::runtime_error("rr has no parameter " + std::string(name));
-  return model.parameter(i);
-}
 
-// Each link's inertia is diaginertia = (Ixx, Iyy, Izz) in its body frame, x along the link and z
-// the hinge axis: Izz = Jz exactly. With every hinge about z, each body's angular velocity is
-// w z, along a principal axis, so its rotational energy is Izz w^2 / 2 and its gyroscopic torque
-// w x (I w) = w^2 z x (Izz z) = 0: Ixx and Iyy never enter M, the bias forces or the
-// accelerations. They only have to be valid for MuJoCo (positive, triangle inequality
-// Ixx + Iyy >= Izz): Ixx = 1e-6 (a slender link), Iyy = Jz.
-std::string rr_mjcf(const Model& rr) {
-  std::ostringstream xml;
-  xml.precision(17);
-  const auto link = [&](const char* joint, double lg, double m, double Jz) {
-    xml << "<joint name=\"" << joint << "\" type=\"hinge\" axis=\"0 0 1\" pos=\"0 0 0\" damping=\"0\" "
-        << "armature=\"0\"/>\n"
-        << "<inertial pos=\"" << lg << " 0 0\" mass=\"" << m << "\" diaginertia=\"1e-6 " << Jz << " "
-        << Jz << "\"/>\n";
-  };
-  xml << "<mujoco model=\"rr\">\n"
-      << "<compiler angle=\"radian\"/>\n"
-      << "<option gravity=\"0 " << -parameter(rr, "g") << " 0\">\n"
-      << "<flag contact=\"disable\"/>\n"
-      << "</option>\n"
-      << "<worldbody>\n"
-      << "<body name=\"link1\" pos=\"0 0 0\">\n";
-  link("th1", parameter(rr, "lg1"), parameter(rr, "m1"), parameter(rr, "Jz1"));
-  xml << "<body name=\"link2\" pos=\"" << parameter(rr, "l1") << " 0 0\">\n";
-  link("th2", parameter(rr, "lg2"), parameter(rr, "m2"), parameter(rr, "Jz2"));
-  xml << "</body>\n</body>\n</worldbody>\n</mujoco>\n";
-  return xml.str();
-}
+// MuJoCo model and data of the MJCF arm (tests/mujoco_models.hpp).
+using mechgen::mujoco::rr_mjcf;
 
-// MuJoCo model and data for an MJCF text (mj_loadXML reads files only: through a temp file).
 class MujocoArm {
  public:
-  explicit MujocoArm(const std::string& mjcf) {
-    char path[] = "/tmp/mechgen_rr_XXXXXX.xml";
-    const int fd = mkstemps(path, 4);
-    if (fd < 0) throw std::runtime_error("cannot create a temporary MJCF file");
-    close(fd);
-    std::ofstream(path) << mjcf;
-    std::array<char, 1000> error{};
-    model_ = mj_loadXML(path, nullptr, error.data(), static_cast<int>(error.size()));
-    std::remove(path);
-    if (!model_) throw std::runtime_error("MuJoCo rejected the MJCF: " + std::string(error.data()));
-    data_ = mj_makeData(model_);
-  }
-  ~MujocoArm() {
-    mj_deleteData(data_);
-    mj_deleteModel(model_);
-  }
-  MujocoArm(const MujocoArm&) = delete;
-  MujocoArm& operator=(const MujocoArm&) = delete;
+  explicit MujocoArm(const std::string& mjcf) : instance_(mjcf), model_(instance_.model()), data_(instance_.data()) {}
 
   int nv() const { return model_->nv; }
 
@@ -109,8 +61,9 @@ class MujocoArm {
   }
 
  private:
-  mjModel* model_ = nullptr;
-  mjData* data_ = nullptr;
+  mechgen::mujoco::Instance instance_;
+  mjModel* model_;
+  mjData* data_;
 };
 
 // |actual - expected| <= rel * max|expected|, entry by entry.

@@ -80,6 +80,14 @@ struct AcrobotKernels : mechgen::rr::Kernels {
   static constexpr std::array<std::string_view, 1> actuator_names{"tau2"};
   static constexpr std::array<int, 1> actuator_coordinates{1};
   static void actuation(const Params&, const double*, double* Q) noexcept { Q[0] = 0; Q[1] = 1; }
+  // The rr kernel set's own would write rr's Q.
+  static void reduced_dynamics(const Params& P, const double* q, const double* qd, double* Mr, double* vr,
+                               double* gr, double* Q, double* C, double* D) noexcept {
+    reduced_model(P, q, qd, Mr, vr, gr);
+    actuation(P, q, Q);
+    complement(P, q, C);
+    complement_bias(P, q, qd, D);
+  }
 };
 
 // The RR arm with two motors on the elbow: Q is 2 x 3, inverse dynamics gives minimum-norm efforts.
@@ -91,6 +99,14 @@ struct RedundantRRKernels : mechgen::rr::Kernels {
   static void actuation(const Params&, const double*, double* Q) noexcept {
     Q[0] = 1; Q[1] = 0; Q[2] = 0;
     Q[3] = 0; Q[4] = 1; Q[5] = 1;
+  }
+  // The rr kernel set's own would write rr's Q.
+  static void reduced_dynamics(const Params& P, const double* q, const double* qd, double* Mr, double* vr,
+                               double* gr, double* Q, double* C, double* D) noexcept {
+    reduced_model(P, q, qd, Mr, vr, gr);
+    actuation(P, q, Q);
+    complement(P, q, C);
+    complement_bias(P, q, qd, D);
   }
 };
 

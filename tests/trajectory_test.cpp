@@ -96,6 +96,10 @@ class StubModel final : public Model {
   void reduced_model(const double*, const double*, double* Mr, double* vr, double* gr) const noexcept override {
     Mr[0] = 1, vr[0] = 0, gr[0] = 0;
   }
+  void reduced_dynamics(const double*, const double*, double* Mr, double* vr, double* gr, double* Q, double* C,
+                        double* D) const noexcept override {
+    Mr[0] = 1, vr[0] = 0, gr[0] = 0, Q[0] = 1, C[0] = 1, D[0] = 0;
+  }
   void point_positions(const double* q, double* r) const noexcept override { r[0] = q[0], r[1] = 0; }
   void point_jacobian(const double*, double* J) const noexcept override { J[0] = 1, J[1] = 0; }
   void point_bias(const double*, const double*, double* c) const noexcept override { c[0] = c[1] = 0; }
