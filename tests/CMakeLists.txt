@@ -191,3 +191,8 @@ add_executable(trajectory_test trajectory_test.cpp)
 target_link_libraries(trajectory_test PRIVATE mechgen_runtime GTest::gtest_main)
 target_compile_options(trajectory_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(trajectory_test)
+
+add_executable(fixed_dynamics_test fixed_dynamics_test.cpp)
+target_link_libraries(fixed_dynamics_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(fixed_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(fixed_dynamics_test)
