@@ -22,9 +22,9 @@ void check_workspace(const char* function, const Model& model, const Workspace& 
 }
 
 // Fills ws.Mr, ws.vr, ws.gr and ws.Q at (q, q').
+// M#, v#, g#, Q (and C, D) in one kernel call: one evaluation of the sines and cosines.
 void evaluate_reduced_model(const Model& model, Workspace& ws, const double* q, const double* qd) {
-  model.reduced_model(q, qd, ws.Mr.data(), ws.vr.data(), ws.gr.data());
-  model.actuation(q, ws.Q.data());
+  model.reduced_dynamics(q, qd, ws.Mr.data(), ws.vr.data(), ws.gr.data(), ws.Q.data(), ws.C.data(), ws.D.data());
 }
 
 // Exact singularity test on the LU pivots (U's diagonal), relative to the largest one.
@@ -110,8 +110,7 @@ bool forward_dynamics(const Model& model, Workspace& ws, const Eigen::Ref<const 
   check_size(function, "u", u.size(), model.n_actuators());
   check_size(function, "qdd", qdd.size(), model.n_coordinates());
 
-  model.reduced_dynamics(q.data(), qd.data(), ws.Mr.data(), ws.vr.data(), ws.gr.data(), ws.Q.data(), ws.C.data(),
-                         ws.D.data());
+  evaluate_reduced_model(model, ws, q.data(), qd.data());
 
   ws.effort.noalias() = ws.Q * u;
   ws.effort -= ws.vr;

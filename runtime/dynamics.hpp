@@ -45,8 +45,8 @@ struct Workspace {
   Eigen::VectorXd vr;             // v#  (n_independent)
   Eigen::VectorXd gr;             // g#  (n_independent)
   RowMatrix Q;                    // Q   (n_independent x n_actuators)
-  RowMatrix C;                    // C   (n_coordinates x n_independent); forward only
-  Eigen::VectorXd D;              // D   (n_coordinates); forward only
+  RowMatrix C;                    // C   (n_coordinates x n_independent)
+  Eigen::VectorXd D;              // D   (n_coordinates)
   Eigen::VectorXd qdd_independent;  // q#'' (n_independent); forward only
   Eigen::VectorXd effort;         // right-hand side: Q u - v# - g# (forward), M# q#'' + v# + g# (inverse)
 
