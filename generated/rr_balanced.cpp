@@ -52,19 +52,19 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 6 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
-  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
+  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = P.m2*t1 + P.Jz2;
+  M[7] = t1;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -96,11 +96,13 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 2 add, 13 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  const double t0 = std::sin(q[1]);
-  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
-  v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
+  const double t0 = qd[0] + qd[1];
+  const double t1 = std::sin(q[1]);
+  const double t2 = qd[0]*qd[0];
+  v[0] = -(t0*t0*P.m2*t1*P.lg2 - P.m2*t1*t2*P.lg2)*P.l1;
+  v[1] = P.l1*P.m2*t1*t2*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
@@ -108,15 +110,15 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // g(q), n_coordinates
-// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
+// operations: 5 add, 21 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  const double t0 = std::cos(q[0]);
-  const double t1 = std::cos(q[1]);
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
-  g[1] = t4;
+  const double t4 = -t0*t1 + t2*t3;
+  g[0] = -(P.g*P.m2*t4*P.lg2 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1);
+  g[1] = -P.g*P.m2*t4*P.lg2;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -124,19 +126,19 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 }
 
 // M, v and g together
-// operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
+// operations: 13 add, 45 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.lg2*P.lg2;
-  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
-  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
+  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
+  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = P.m2*t1 + P.Jz2;
+  M[7] = t1;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -165,18 +167,20 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[33] = 0.0;
   M[34] = 0.0;
   M[35] = P.M2;
-  const double t3 = std::sin(q[1]);
-  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
-  v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  const double t3 = qd[0] + qd[1];
+  const double t4 = std::sin(q[1]);
+  const double t5 = qd[0]*qd[0];
+  v[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
+  v[1] = P.l1*P.m2*t4*t5*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
   v[5] = 0.0;
-  const double t4 = std::cos(q[0]);
-  const double t5 = std::sin(q[0]);
-  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
-  g[1] = t6;
+  const double t6 = std::cos(q[0]);
+  const double t7 = std::sin(q[0]);
+  const double t8 = -t0*t6 + t4*t7;
+  g[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
+  g[1] = -P.g*P.m2*t8*P.lg2;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -305,17 +309,16 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
+// operations: 13 add, 23 mul, 2 div, 0 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = P.lg1*P.lg1;
-  const double t1 = P.lg2*P.lg2;
-  const double t2 = P.m2*t1;
-  const double t3 = P.m2*P.m2;
-  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*(P.m2 + P.M2)) + P.M1*(t0*P.m1 + P.Jz1 + t2 + P.Jz2)) + P.M1*t1*t3)/(P.M2*P.M1);
-  const double t4 = (P.M2*(t2 + P.Jz2) + t1*t3)/P.M2;
-  Mr[1] = t4;
-  Mr[2] = t4;
-  Mr[3] = t4;
+  const double t1 = P.m2 + P.M2;
+  const double t2 = P.lg2*P.lg2;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(2.0*P.lg1*P.m1*t1 + P.l1*(P.m2*(2.0*P.M2 + P.m2 + P.M1) + P.M2*(P.M2 + P.M1))) + P.M1*(t0*P.m1 + P.Jz1 + P.m2*t2 + P.Jz2)) + P.M1*t2*P.m2*P.m2)/(P.M2*P.M1);
+  const double t3 = (P.m2*t2*t1 + P.M2*P.Jz2)/P.M2;
+  Mr[1] = t3;
+  Mr[2] = t3;
+  Mr[3] = t3;
 }
 
 // v# = C^T (M D + v), n_independent
@@ -333,17 +336,16 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // M#, v# and g# together
-// operations: 14 add, 22 mul, 2 div, 0 trig, 0 other calls
+// operations: 13 add, 23 mul, 2 div, 0 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = P.lg1*P.lg1;
-  const double t1 = P.lg2*P.lg2;
-  const double t2 = P.m2*t1;
-  const double t3 = P.m2*P.m2;
-  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*(P.m2 + P.M2)) + P.M1*(t0*P.m1 + P.Jz1 + t2 + P.Jz2)) + P.M1*t1*t3)/(P.M2*P.M1);
-  const double t4 = (P.M2*(t2 + P.Jz2) + t1*t3)/P.M2;
-  Mr[1] = t4;
-  Mr[2] = t4;
-  Mr[3] = t4;
+  const double t1 = P.m2 + P.M2;
+  const double t2 = P.lg2*P.lg2;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(2.0*P.lg1*P.m1*t1 + P.l1*(P.m2*(2.0*P.M2 + P.m2 + P.M1) + P.M2*(P.M2 + P.M1))) + P.M1*(t0*P.m1 + P.Jz1 + P.m2*t2 + P.Jz2)) + P.M1*t2*P.m2*P.m2)/(P.M2*P.M1);
+  const double t3 = (P.m2*t2*t1 + P.M2*P.Jz2)/P.M2;
+  Mr[1] = t3;
+  Mr[2] = t3;
+  Mr[3] = t3;
   vr[0] = 0.0;
   vr[1] = 0.0;
   gr[0] = 0.0;
@@ -351,18 +353,16 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 23 add, 60 mul, 12 div, 4 trig, 0 other calls
+// operations: 22 add, 61 mul, 12 div, 4 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = P.lg1*P.lg1;
   const double t1 = P.m2 + P.M2;
   const double t2 = P.lg2*P.lg2;
-  const double t3 = P.m2*t2;
-  const double t4 = P.m2*P.m2;
-  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(P.l1*(P.M2*(P.M2 + 2.0*P.m2 + P.M1) + P.m2*(P.m2 + P.M1)) + 2.0*P.lg1*P.m1*t1) + P.M1*(t0*P.m1 + P.Jz1 + t3 + P.Jz2)) + P.M1*t2*t4)/(P.M2*P.M1);
-  const double t5 = (P.M2*(t3 + P.Jz2) + t2*t4)/P.M2;
-  Mr[1] = t5;
-  Mr[2] = t5;
-  Mr[3] = t5;
+  Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(2.0*P.lg1*P.m1*t1 + P.l1*(P.m2*(2.0*P.M2 + P.m2 + P.M1) + P.M2*(P.M2 + P.M1))) + P.M1*(t0*P.m1 + P.Jz1 + P.m2*t2 + P.Jz2)) + P.M1*t2*P.m2*P.m2)/(P.M2*P.M1);
+  const double t3 = (P.m2*t2*t1 + P.M2*P.Jz2)/P.M2;
+  Mr[1] = t3;
+  Mr[2] = t3;
+  Mr[3] = t3;
   vr[0] = 0.0;
   vr[1] = 0.0;
   gr[0] = 0.0;
@@ -375,33 +375,33 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[1] = 0.0;
   C[2] = 0.0;
   C[3] = 1.0;
-  const double t6 = P.l1*t1 + P.lg1*P.m1;
-  const double t7 = std::sin(q[0]);
-  C[4] = t6*t7/P.M1;
+  const double t4 = P.l1*t1 + P.lg1*P.m1;
+  const double t5 = std::sin(q[0]);
+  C[4] = t4*t5/P.M1;
   C[5] = 0.0;
-  const double t8 = std::cos(q[0]);
-  C[6] = -t8*t6/P.M1;
+  const double t6 = std::cos(q[0]);
+  C[6] = -t6*t4/P.M1;
   C[7] = 0.0;
-  const double t9 = std::cos(q[1]);
-  const double t10 = std::sin(q[1]);
-  const double t11 = t9*t7 + t10*t8;
-  const double t12 = P.m2*P.lg2*t11/P.M2;
-  const double t13 = t12 - P.l1*t7;
-  C[8] = t13;
-  C[9] = t12;
-  const double t14 = -t9*t8 + t10*t7;
-  const double t15 = P.m2*t14*P.lg2/P.M2;
-  const double t16 = t15 + P.l1*t8;
-  C[10] = t16;
-  C[11] = t15;
+  const double t7 = std::cos(q[1]);
+  const double t8 = std::sin(q[1]);
+  const double t9 = t7*t5 + t8*t6;
+  const double t10 = P.m2*P.lg2*t9/P.M2;
+  const double t11 = t10 - P.l1*t5;
+  C[8] = t11;
+  C[9] = t10;
+  const double t12 = -t7*t6 + t8*t5;
+  const double t13 = P.m2*t12*P.lg2/P.M2;
+  const double t14 = t13 + P.l1*t6;
+  C[10] = t14;
+  C[11] = t13;
   D[0] = 0.0;
   D[1] = 0.0;
-  const double t17 = qd[0]*qd[0];
-  D[2] = t17*t8*t6/P.M1;
-  D[3] = t17*t6*t7/P.M1;
-  const double t18 = qd[1]*qd[1];
-  D[4] = -(t18*P.m2*t14*P.lg2/P.M2 + qd[0]*(qd[0]*t16 + 2.0*qd[1]*P.m2*t14*P.lg2/P.M2));
-  D[5] = t18*P.m2*P.lg2*t11/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t11/P.M2 + qd[0]*t13);
+  const double t15 = qd[0]*qd[0];
+  D[2] = t15*t6*t4/P.M1;
+  D[3] = t15*t4*t5/P.M1;
+  const double t16 = qd[1]*qd[1];
+  D[4] = -(t16*P.m2*t12*P.lg2/P.M2 + qd[0]*(qd[0]*t14 + 2.0*qd[1]*P.m2*t12*P.lg2/P.M2));
+  D[5] = t16*P.m2*P.lg2*t9/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t9/P.M2 + qd[0]*t11);
 }
 
 // named points in ground coordinates, n_points x n_dimensions

@@ -10,6 +10,8 @@ add_library(mechgen_core STATIC
   cse.cpp
   nesting.cpp
   fold_parameters.cpp
+  recursive_dynamics.cpp
+  shared_expressions.cpp
   emit.cpp
   write_files.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 #include "balancing.hpp"
 
+#include "shared_expressions.hpp"
+
 #include "cse.hpp"
 #include "diagnostic.hpp"
 #include "trig.hpp"
@@ -368,6 +370,22 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
   // Ep - lambda^T phi is constant, so g = dEp/dq = A^T lambda and g# = C^T g = (A C)^T lambda = 0:
   // exactly zero by construction, serial or closed.
   b.gr = matrix(m.gr.rows(), m.gr.cols());
+  // The evaluation forms: an entry the reduction made free of the coordinates is taken as it is
+  // (exact zeros and constants); the others get the closed forms put in.
+  auto evaluation = [&](const matrix& nested, const matrix& exact) {
+    matrix r(nested.rows(), nested.cols());
+    for (unsigned i = 0; i < r.rows(); ++i)
+      for (unsigned j = 0; j < r.cols(); ++j)
+        r(i, j) = depends_on_any(exact(i, j), f.all) ? substitute_shared(nested(i, j), put_in) : exact(i, j);
+    return r;
+  };
+  MechanismModel::Evaluation& e = b.evaluation;
+  e.M = evaluation(m.evaluation.M, b.M);
+  e.v = evaluation(m.evaluation.v, b.v);
+  e.g = evaluation(m.evaluation.g, b.g);
+  e.Mr = evaluation(m.evaluation.Mr, b.Mr);
+  e.vr = evaluation(m.evaluation.vr, b.vr);
+  e.gr = b.gr;
   return b;
 }
 

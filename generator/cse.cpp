@@ -1,5 +1,7 @@
 #include "cse.hpp"
 
+#include "shared_expressions.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -254,6 +256,8 @@ int ExpressionGraph::convert(const ex& e) {
       n.args = {convert(base), convert(exponent)};
       id = intern(n);
     }
+  } else if (is_shared(e)) {
+    id = convert(e.op(0));  // only a wrapper (shared_expressions.hpp)
   } else if (is_a<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
     Node n;

@@ -7,6 +7,7 @@
 #include <kainjow/mustache.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <set>
@@ -62,22 +63,22 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   const Description& d = *m.description;
 
   const std::vector<KernelSpec> specs = {
-      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", &m.M}}},
-      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", &m.v}}},
-      {"gravity", "g(q), n_coordinates", false, {{"g", &m.g}}},
-      {"model", "M, v and g together", true, {{"M", &m.M}, {"v", &m.v}, {"g", &m.g}}},
+      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", &m.evaluation.M}}},
+      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", &m.evaluation.v}}},
+      {"gravity", "g(q), n_coordinates", false, {{"g", &m.evaluation.g}}},
+      {"model", "M, v and g together", true, {{"M", &m.evaluation.M}, {"v", &m.evaluation.v}, {"g", &m.evaluation.g}}},
       {"constraints", "phi(q), n_constraints", false, {{"phi", &m.phi}}},
       {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {{"A", &m.A}}},
       {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {{"b", &m.b}}},
       {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {{"C", &m.C}}},
       {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {{"D", &m.D}}},
       {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {{"Q", &m.Q}}},
-      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", &m.Mr}}},
-      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", &m.vr}}},
-      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.gr}}},
-      {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}}},
+      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", &m.evaluation.Mr}}},
+      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", &m.evaluation.vr}}},
+      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.evaluation.gr}}},
+      {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.evaluation.Mr}, {"vr", &m.evaluation.vr}, {"gr", &m.evaluation.gr}}},
       {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
-       true, {{"Mr", &m.Mr}, {"vr", &m.vr}, {"gr", &m.gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
+       true, {{"Mr", &m.evaluation.Mr}, {"vr", &m.evaluation.vr}, {"gr", &m.evaluation.gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
       {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
       {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
       {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
@@ -102,12 +103,16 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
     for (unsigned i = 0; i < mat->rows(); ++i)
       for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
   {
-    ExpressionGraph keys = graph;  // same spellings; its text orders factors deterministically
+    ExpressionGraph keys = graph;  // same spellings; its structural hashes order factors deterministically
     std::set<std::string> parameter_names;
     for (const Parameter& p : d.parameters) parameter_names.insert(p.name);
     const NestingRules rules{
         [&](const GiNaC::symbol& s) { return parameter_names.count(s.get_name()) > 0; },
-        [&](const ex& atom) { return keys.inline_text(keys.add(atom)); }};
+        [&](const ex& atom) {
+          char key[17];
+          std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys.node(keys.add(atom)).hash));
+          return std::string(key);
+        }};
     for (ex& e : entries) e = nest(e, rules);
   }
   entries = share_angle_sums(entries, angles);

@@ -1,9 +1,11 @@
 #include "mechanism_model.hpp"
 
 #include "diagnostic.hpp"
+#include "recursive_dynamics.hpp"
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace mechgen {
 
@@ -26,13 +28,24 @@ MechanismModel derive_mechanism(const Description& d) {
   m.M = matrix(nq, nq);
   m.v = matrix(nq, 1);
   m.g = matrix(nq, 1);
+  MechanismModel::Evaluation& e = m.evaluation;
+  e.M = matrix(nq, nq);
+  e.v = matrix(nq, 1);
+  e.g = matrix(nq, 1);
   unsigned offset = 0;
-  for (const SubsystemModel& s : m.subsystems) {
+  for (std::size_t si = 0; si < m.subsystems.size(); ++si) {
+    const SubsystemModel& s = m.subsystems[si];
+    const std::optional<RecursiveDynamics> r = recursive_dynamics(d.subsystems[si], d.gravity);
     const unsigned n = s.Mr.rows();
     for (unsigned i = 0; i < n; ++i) {
       m.v(offset + i, 0) = s.vr(i, 0);
       m.g(offset + i, 0) = s.gr(i, 0);
-      for (unsigned j = 0; j < n; ++j) m.M(offset + i, offset + j) = s.Mr(i, j);
+      e.v(offset + i, 0) = r ? r->v(i, 0) : s.vr(i, 0);
+      e.g(offset + i, 0) = r ? r->g(i, 0) : s.gr(i, 0);
+      for (unsigned j = 0; j < n; ++j) {
+        m.M(offset + i, offset + j) = s.Mr(i, j);
+        e.M(offset + i, offset + j) = r ? r->M(i, j) : s.Mr(i, j);
+      }
     }
     offset += n;
   }
@@ -160,6 +173,9 @@ MechanismModel derive_mechanism(const Description& d) {
   m.Mr = CT.mul(m.M).mul(m.C);
   m.vr = CT.mul(m.M.mul(m.D).add(m.v));
   m.gr = CT.mul(m.g);
+  e.Mr = CT.mul(e.M).mul(m.C);
+  e.vr = CT.mul(e.M.mul(m.D).add(e.v));
+  e.gr = CT.mul(e.g);
 
   // Named points; qualified by subsystem when a name repeats.
   std::map<std::string, int> name_count;

@@ -34,6 +34,13 @@ struct MechanismModel {
   GiNaC::matrix point_jacobian;   // (n_points n_dimensions) x n_coordinates
   GiNaC::matrix point_bias;       // (n_points n_dimensions) x 1, c = J' q' 
   unsigned dimensions = 2;
+
+  // The same M, v, g and reduced model as nested expressions, for the emitted kernels: a serial
+  // subsystem's by recursion over its frames (recursive_dynamics.hpp), far fewer operations than
+  // the expanded entries above for chains; equal to them (the tests check it).
+  struct Evaluation {
+    GiNaC::matrix M, v, g, Mr, vr, gr;
+  } evaluation;
 };
 
 MechanismModel derive_mechanism(const Description& description);

@@ -1,5 +1,7 @@
 #include "nesting.hpp"
 
+#include "shared_expressions.hpp"
+
 #include <map>
 #include <vector>
 
@@ -24,6 +26,15 @@ class Nester {
   explicit Nester(const NestingRules& rules) : rules_(rules) {}
 
   ex nest(const ex& e) {
+    if (e.nops() == 0) return e;
+    if (auto it = memo_.find(e); it != memo_.end()) return it->second;  // shared subexpressions
+    const ex r = nest_new(e);
+    memo_.emplace(e, r);
+    return r;
+  }
+
+ private:
+  ex nest_new(const ex& e) {
     if (is_a<GiNaC::add>(e)) {
       std::vector<Monomial> terms;
       for (std::size_t i = 0; i < e.nops(); ++i) terms.push_back(monomial(e.op(i)));
@@ -35,10 +46,10 @@ class Nester {
       return r;
     }
     if (is_a<GiNaC::power>(e)) return GiNaC::pow(nest(e.op(0)), e.op(1));
+    if (is_shared(e)) return shared(nest(e.op(0)));
     return e;
   }
 
- private:
   Monomial monomial(const ex& term) {
     Monomial m;
     auto take = [&](const ex& f) {
@@ -52,7 +63,7 @@ class Nester {
         base = f.op(0);
         power = ex_to<numeric>(f.op(1)).to_int();
       }
-      if (!is_a<GiNaC::symbol>(base) && !is_a<GiNaC::function>(base)) base = nest(base);
+      if ((!is_a<GiNaC::symbol>(base) && !is_a<GiNaC::function>(base)) || is_shared(base)) base = nest(base);
       auto& slot = m.atoms[rules_.key(base)];
       slot.first = base;
       slot.second += power;
@@ -130,6 +141,7 @@ class Nester {
   }
 
   const NestingRules& rules_;
+  std::map<ex, ex, GiNaC::ex_is_less> memo_;
 };
 
 }  // namespace

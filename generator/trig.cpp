@@ -1,5 +1,7 @@
 #include "trig.hpp"
 
+#include "shared_expressions.hpp"
+
 #include <algorithm>
 #include <map>
 #include <optional>
@@ -45,12 +47,18 @@ int weight(const Combination& k) {
   return w;
 }
 
-void collect_trig(const ex& e, std::set<ex, GiNaC::ex_is_less>& args) {
+void collect_trig(const ex& e, std::set<ex, GiNaC::ex_is_less>& args, std::set<ex, GiNaC::ex_is_less>& seen) {
+  if (e.nops() == 0 || !seen.insert(e).second) return;  // each shared subexpression once
   if (is_a<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
     if (name == "sin" || name == "cos") args.insert(e.op(0));
   }
-  for (std::size_t i = 0; i < e.nops(); ++i) collect_trig(e.op(i), args);
+  for (std::size_t i = 0; i < e.nops(); ++i) collect_trig(e.op(i), args, seen);
+}
+
+void collect_trig(const ex& e, std::set<ex, GiNaC::ex_is_less>& args) {
+  std::set<ex, GiNaC::ex_is_less> seen;
+  collect_trig(e, args, seen);
 }
 
 }  // namespace
@@ -234,8 +242,8 @@ bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {
 }
 
 std::vector<ex> share_angle_sums(const std::vector<ex>& exprs, const std::vector<symbol>& angles) {
-  std::set<ex, GiNaC::ex_is_less> args;
-  for (const ex& e : exprs) collect_trig(e, args);
+  std::set<ex, GiNaC::ex_is_less> args, seen;
+  for (const ex& e : exprs) collect_trig(e, args, seen);
 
   // Angles to emit: integer combinations, processed by weight, then lexicographically (a
   // deterministic order that does not depend on GiNaC's).
@@ -268,11 +276,13 @@ std::vector<ex> share_angle_sums(const std::vector<ex>& exprs, const std::vector
       }
     }
     available[k] = sc;
-    rewrite[GiNaC::sin(angle)] = sc.first;
-    rewrite[GiNaC::cos(angle)] = sc.second;
+    if (weight(k) > 1 && !sc.first.is_equal(GiNaC::sin(angle))) {
+      rewrite[GiNaC::sin(angle)] = sc.first;
+      rewrite[GiNaC::cos(angle)] = sc.second;
+    }
   }
   std::vector<ex> out;
-  for (const ex& e : exprs) out.push_back(e.subs(rewrite, GiNaC::subs_options::no_pattern));
+  for (const ex& e : exprs) out.push_back(substitute_shared(e, rewrite));
   return out;
 }
 
