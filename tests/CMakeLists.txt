@@ -48,6 +48,7 @@ mechgen_generator_test(exam_seed_rr)
 mechgen_generator_test(exam_seed_rr_masses)
 mechgen_generator_test(exam_seed_five_bar)
 mechgen_generator_test(exam_seed_balancing)
+mechgen_generator_test(recursive_dynamics_test)
 
 # Every committed kernel equals a fresh generation (generated/ is never stale), and two
 # generations in separate processes are byte-identical.
