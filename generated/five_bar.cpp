@@ -47,7 +47,7 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 11 add, 18 mul, 0 div, 2 trig, 0 other calls
+// operations: 15 add, 18 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -63,78 +63,74 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = std::cos(q[3]);
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[14] = (P.l1 + 2.0*t0*P.lg2)*P.l1*P.m2 + t1 + P.Jz1 + t2;
-  const double t3 = t0*P.l1*P.m2*P.lg2 + t2;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = std::cos(q[3]);
+  M[14] = t0 + P.m2*(t1 + (P.l1 + 2.0*t2*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t3 = P.Jz2 + P.m2*P.lg2*(t2*P.l1 + P.lg2);
   M[15] = t3;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
   M[20] = t3;
-  M[21] = t2;
+  const double t4 = P.m2*t1 + P.Jz2;
+  M[21] = t4;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t4 = std::cos(q[5]);
-  M[28] = t1 + P.Jz1 + t2 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t4);
-  const double t5 = P.l1*P.m2*P.lg2*t4 + t2;
-  M[29] = t5;
+  const double t5 = std::cos(q[5]);
+  M[28] = t0 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t5) + t1)*P.m2 + P.Jz2;
+  const double t6 = P.m2*(P.l1*t5 + P.lg2)*P.lg2 + P.Jz2;
+  M[29] = t6;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t5;
-  M[35] = t2;
+  M[34] = t6;
+  M[35] = t4;
 }
 
 // v(q, q'), n_coordinates
-// operations: 4 add, 26 mul, 0 div, 2 trig, 0 other calls
+// operations: 2 add, 22 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t0 = qd[2] + qd[3];
-  const double t1 = std::sin(q[3]);
-  const double t2 = qd[2]*qd[2];
-  v[2] = P.l1*(-P.m2*t0*t0*P.lg2*t1 + P.m2*t2*P.lg2*t1);
-  v[3] = P.l1*P.m2*t2*P.lg2*t1;
-  const double t3 = qd[5] + qd[4];
-  const double t4 = std::sin(q[5]);
-  const double t5 = qd[4]*qd[4];
-  v[4] = -P.l1*(t3*t3*P.m2*P.lg2*t4 - P.m2*t5*P.lg2*t4);
-  v[5] = P.l1*P.m2*t5*P.lg2*t4;
+  const double t0 = std::sin(q[3]);
+  v[2] = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t0*qd[3];
+  v[3] = P.l1*P.m2*qd[2]*qd[2]*P.lg2*t0;
+  const double t1 = std::sin(q[5]);
+  v[4] = -P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t1;
+  v[5] = P.l1*P.m2*qd[4]*qd[4]*P.lg2*t1;
 }
 
 // g(q), n_coordinates
-// operations: 10 add, 33 mul, 0 div, 8 trig, 0 other calls
+// operations: 5 add, 17 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = P.g*P.mP;
-  const double t0 = std::cos(q[3]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[3]);
-  const double t3 = std::cos(q[2]);
-  const double t4 = t1*t2 - t0*t3;
-  const double t5 = -P.g*t4*P.m2*P.lg2;
-  g[2] = P.l1*P.m2*(-t0*P.g*t4 + P.g*(t0*t1 + t3*t2)*t2) + t5 + P.g*t3*P.lg1*P.m1;
+  const double t0 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t1 = std::cos(q[2]);
+  const double t2 = std::sin(q[2]);
+  const double t3 = std::sin(q[3]);
+  const double t4 = std::cos(q[3]);
+  const double t5 = -P.g*(t2*t3 - t4*t1)*P.m2*P.lg2;
+  g[2] = P.g*t0*t1 + t5;
   g[3] = t5;
   const double t6 = std::sin(q[4]);
   const double t7 = std::sin(q[5]);
   const double t8 = std::cos(q[4]);
   const double t9 = std::cos(q[5]);
-  const double t10 = -t6*t7 + t8*t9;
-  const double t11 = P.g*P.m2*P.lg2*t10;
-  g[4] = t11 + P.l1*P.m2*(P.g*(t6*t9 + t8*t7)*t7 + P.g*t10*t9) + P.g*t8*P.lg1*P.m1;
-  g[5] = t11;
+  const double t10 = P.g*P.m2*P.lg2*(-t6*t7 + t8*t9);
+  g[4] = t10 + P.g*t0*t8;
+  g[5] = t10;
 }
 
 // M, v and g together
-// operations: 25 add, 77 mul, 0 div, 8 trig, 0 other calls
+// operations: 22 add, 57 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.mP;
   M[1] = 0.0;
@@ -150,60 +146,56 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[11] = 0.0;
   M[12] = 0.0;
   M[13] = 0.0;
-  const double t0 = std::cos(q[3]);
-  const double t1 = P.lg1*P.lg1*P.m1;
-  const double t2 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[14] = (P.l1 + 2.0*t0*P.lg2)*P.l1*P.m2 + t1 + P.Jz1 + t2;
-  const double t3 = t0*P.l1*P.m2*P.lg2 + t2;
+  const double t0 = P.lg1*P.lg1*P.m1;
+  const double t1 = P.lg2*P.lg2;
+  const double t2 = std::cos(q[3]);
+  M[14] = t0 + P.m2*(t1 + (P.l1 + 2.0*t2*P.lg2)*P.l1) + P.Jz1 + P.Jz2;
+  const double t3 = P.Jz2 + P.m2*P.lg2*(t2*P.l1 + P.lg2);
   M[15] = t3;
   M[16] = 0.0;
   M[17] = 0.0;
   M[18] = 0.0;
   M[19] = 0.0;
   M[20] = t3;
-  M[21] = t2;
+  const double t4 = P.m2*t1 + P.Jz2;
+  M[21] = t4;
   M[22] = 0.0;
   M[23] = 0.0;
   M[24] = 0.0;
   M[25] = 0.0;
   M[26] = 0.0;
   M[27] = 0.0;
-  const double t4 = std::cos(q[5]);
-  M[28] = t1 + P.Jz1 + t2 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t4);
-  const double t5 = P.l1*P.m2*P.lg2*t4 + t2;
-  M[29] = t5;
+  const double t5 = std::cos(q[5]);
+  M[28] = t0 + P.Jz1 + (P.l1*(P.l1 + 2.0*P.lg2*t5) + t1)*P.m2 + P.Jz2;
+  const double t6 = P.m2*(P.l1*t5 + P.lg2)*P.lg2 + P.Jz2;
+  M[29] = t6;
   M[30] = 0.0;
   M[31] = 0.0;
   M[32] = 0.0;
   M[33] = 0.0;
-  M[34] = t5;
-  M[35] = t2;
+  M[34] = t6;
+  M[35] = t4;
   v[0] = 0.0;
   v[1] = 0.0;
-  const double t6 = qd[2] + qd[3];
   const double t7 = std::sin(q[3]);
-  const double t8 = qd[2]*qd[2];
-  v[2] = P.l1*(-P.m2*t6*t6*P.lg2*t7 + P.m2*t8*P.lg2*t7);
-  v[3] = P.l1*P.m2*t8*P.lg2*t7;
-  const double t9 = qd[5] + qd[4];
-  const double t10 = std::sin(q[5]);
-  const double t11 = qd[4]*qd[4];
-  v[4] = -P.l1*(t9*t9*P.m2*P.lg2*t10 - P.m2*t11*P.lg2*t10);
-  v[5] = P.l1*P.m2*t11*P.lg2*t10;
+  v[2] = -(2.0*qd[2] + qd[3])*P.l1*P.m2*P.lg2*t7*qd[3];
+  v[3] = P.l1*P.m2*qd[2]*qd[2]*P.lg2*t7;
+  const double t8 = std::sin(q[5]);
+  v[4] = -P.l1*P.m2*qd[5]*P.lg2*(2.0*qd[4] + qd[5])*t8;
+  v[5] = P.l1*P.m2*qd[4]*qd[4]*P.lg2*t8;
   g[0] = 0.0;
   g[1] = P.g*P.mP;
-  const double t12 = std::sin(q[2]);
-  const double t13 = std::cos(q[2]);
-  const double t14 = t12*t7 - t0*t13;
-  const double t15 = -P.g*t14*P.m2*P.lg2;
-  g[2] = P.l1*P.m2*(-t0*P.g*t14 + P.g*(t0*t12 + t13*t7)*t7) + t15 + P.g*t13*P.lg1*P.m1;
-  g[3] = t15;
-  const double t16 = std::sin(q[4]);
-  const double t17 = std::cos(q[4]);
-  const double t18 = -t16*t10 + t17*t4;
-  const double t19 = P.g*P.m2*P.lg2*t18;
-  g[4] = t19 + P.l1*P.m2*(P.g*(t16*t4 + t17*t10)*t10 + P.g*t18*t4) + P.g*t17*P.lg1*P.m1;
-  g[5] = t19;
+  const double t9 = P.lg1*P.m1 + P.l1*P.m2;
+  const double t10 = std::cos(q[2]);
+  const double t11 = std::sin(q[2]);
+  const double t12 = -P.g*(t11*t7 - t2*t10)*P.m2*P.lg2;
+  g[2] = P.g*t9*t10 + t12;
+  g[3] = t12;
+  const double t13 = std::sin(q[4]);
+  const double t14 = std::cos(q[4]);
+  const double t15 = P.g*P.m2*P.lg2*(-t13*t8 + t14*t5);
+  g[4] = t15 + P.g*t9*t14;
+  g[5] = t15;
 }
 
 // phi(q), n_constraints
@@ -287,7 +279,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 10 add, 32 mul, 8 div, 8 trig, 0 other calls
+// operations: 10 add, 34 mul, 4 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -300,21 +292,25 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
   const double t6 = t4*t0 + t3*t5;
-  C[4] = -t4/(P.l1*t6);
-  C[5] = t5/(P.l1*t6);
-  C[6] = -(P.l1*t3 - t4*P.l2)/(P.l1*P.l2*t6);
-  C[7] = -(P.l2*t5 + P.l1*t0)/(P.l1*P.l2*t6);
-  const double t7 = std::sin(q[4]);
-  const double t8 = std::sin(q[5]);
-  const double t9 = std::cos(q[4]);
-  const double t10 = std::cos(q[5]);
-  const double t11 = -t7*t8 + t9*t10;
-  const double t12 = t7*t10 + t9*t8;
-  const double t13 = t12*t9 - t7*t11;
-  C[8] = t11/(P.l1*t13);
-  C[9] = t12/(P.l1*t13);
-  C[10] = -(P.l2*t11 + P.l1*t9)/(P.l1*P.l2*t13);
-  C[11] = -(P.l1*t7 + P.l2*t12)/(P.l1*P.l2*t13);
+  const double t7 = 1.0/(P.l1*t6);
+  C[4] = -t4*t7;
+  C[5] = t5*t7;
+  const double t8 = 1.0/(P.l1*P.l2*t6);
+  C[6] = -(P.l1*t3 - t4*P.l2)*t8;
+  C[7] = -(P.l2*t5 + P.l1*t0)*t8;
+  const double t9 = std::sin(q[4]);
+  const double t10 = std::sin(q[5]);
+  const double t11 = std::cos(q[4]);
+  const double t12 = std::cos(q[5]);
+  const double t13 = -t9*t10 + t11*t12;
+  const double t14 = t9*t12 + t11*t10;
+  const double t15 = t14*t11 - t9*t13;
+  const double t16 = 1.0/(P.l1*t15);
+  C[8] = t13*t16;
+  C[9] = t14*t16;
+  const double t17 = 1.0/(P.l1*P.l2*t15);
+  C[10] = -(P.l2*t13 + P.l1*t11)*t17;
+  C[11] = -(P.l1*t9 + P.l2*t14)*t17;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
@@ -359,7 +355,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 6 add, 16 mul, 4 div, 8 trig, 0 other calls
+// operations: 6 add, 18 mul, 2 div, 8 trig, 0 other calls
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -368,21 +364,23 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
   const double t6 = t4*t0 + t3*t5;
-  Q[0] = -t4/(P.l1*t6);
-  const double t7 = std::sin(q[4]);
-  const double t8 = std::sin(q[5]);
-  const double t9 = std::cos(q[4]);
-  const double t10 = std::cos(q[5]);
-  const double t11 = -t7*t8 + t9*t10;
-  const double t12 = t7*t10 + t9*t8;
-  const double t13 = t12*t9 - t7*t11;
-  Q[1] = t11/(P.l1*t13);
-  Q[2] = t5/(P.l1*t6);
-  Q[3] = t12/(P.l1*t13);
+  const double t7 = 1.0/(P.l1*t6);
+  Q[0] = -t4*t7;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  const double t13 = t8*t11 + t10*t9;
+  const double t14 = t13*t10 - t8*t12;
+  const double t15 = 1.0/(P.l1*t14);
+  Q[1] = t12*t15;
+  Q[2] = t5*t7;
+  Q[3] = t13*t15;
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 43 add, 118 mul, 32 div, 8 trig, 0 other calls
+// operations: 43 add, 108 mul, 4 div, 8 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[2]);
   const double t1 = std::sin(q[2]);
@@ -393,37 +391,41 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t6 = P.m2*P.lg2*P.lg2 + P.Jz2;
   const double t7 = t3*t1 + t0*t2;
   const double t8 = t4*t1 + t0*t7;
-  const double t9 = t3*P.l1*P.m2*P.lg2 + t6;
-  const double t10 = t5*t6/(P.l1*P.l2*t8) + t4*t9/(P.l1*t8);
-  const double t11 = P.lg1*P.lg1*P.m1;
-  const double t12 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t11 + P.Jz1 + t6;
-  const double t13 = t5*t9/(P.l1*P.l2*t8) + t4*t12/(P.l1*t8);
-  const double t14 = std::sin(q[4]);
-  const double t15 = std::sin(q[5]);
-  const double t16 = std::cos(q[4]);
-  const double t17 = std::cos(q[5]);
-  const double t18 = -t14*t15 + t16*t17;
-  const double t19 = P.l2*t18 + P.l1*t16;
-  const double t20 = t14*t17 + t16*t15;
-  const double t21 = t20*t16 - t14*t18;
-  const double t22 = P.l1*P.m2*P.lg2*t17 + t6;
-  const double t23 = t19*t6/(P.l1*P.l2*t21) - t22*t18/(P.l1*t21);
-  const double t24 = t11 + P.Jz1 + t6 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t17);
-  const double t25 = t22*t19/(P.l1*P.l2*t21) - t24*t18/(P.l1*t21);
-  Mr[0] = t10*t5/(P.l1*P.l2*t8) + t4*t13/(P.l1*t8) + t23*t19/(P.l1*P.l2*t21) - t25*t18/(P.l1*t21) + P.mP;
-  const double t26 = P.l1*t14 + P.l2*t20;
-  const double t27 = P.l2*t7 + P.l1*t1;
-  Mr[1] = -(t13*t7/(P.l1*t8) - t26*t23/(P.l1*P.l2*t21) - t27*t10/(P.l1*P.l2*t8) + t20*t25/(P.l1*t21));
-  const double t28 = t20*t22/(P.l1*t21) - t26*t6/(P.l1*P.l2*t21);
-  const double t29 = t7*t9/(P.l1*t8) - t27*t6/(P.l1*P.l2*t8);
-  const double t30 = -t12*t7/(P.l1*t8) + t27*t9/(P.l1*P.l2*t8);
-  const double t31 = -t26*t22/(P.l1*P.l2*t21) + t20*t24/(P.l1*t21);
-  Mr[2] = -(t28*t19/(P.l1*P.l2*t21) + t29*t5/(P.l1*P.l2*t8) - t4*t30/(P.l1*t8) - t31*t18/(P.l1*t21));
-  Mr[3] = -(-P.mP + t26*t28/(P.l1*P.l2*t21) + t27*t29/(P.l1*P.l2*t8) + t7*t30/(P.l1*t8) - t20*t31/(P.l1*t21));
+  const double t9 = 1.0/(P.l1*P.l2*t8);
+  const double t10 = t3*P.l1*P.m2*P.lg2 + t6;
+  const double t11 = 1.0/(P.l1*t8);
+  const double t12 = t5*t6*t9 + t4*t10*t11;
+  const double t13 = P.lg1*P.lg1*P.m1;
+  const double t14 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t13 + P.Jz1 + t6;
+  const double t15 = t5*t10*t9 + t4*t14*t11;
+  const double t16 = std::sin(q[4]);
+  const double t17 = std::sin(q[5]);
+  const double t18 = std::cos(q[4]);
+  const double t19 = std::cos(q[5]);
+  const double t20 = -t16*t17 + t18*t19;
+  const double t21 = P.l2*t20 + P.l1*t18;
+  const double t22 = t16*t19 + t18*t17;
+  const double t23 = t22*t18 - t16*t20;
+  const double t24 = 1.0/(P.l1*P.l2*t23);
+  const double t25 = P.l1*P.m2*P.lg2*t19 + t6;
+  const double t26 = 1.0/(P.l1*t23);
+  const double t27 = t21*t6*t24 - t25*t20*t26;
+  const double t28 = t13 + P.Jz1 + t6 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t19);
+  const double t29 = t25*t21*t24 - t28*t20*t26;
+  Mr[0] = t12*t5*t9 + t4*t15*t11 + t27*t21*t24 - t29*t20*t26 + P.mP;
+  const double t30 = P.l1*t16 + P.l2*t22;
+  const double t31 = P.l2*t7 + P.l1*t1;
+  Mr[1] = -(t15*t7*t11 - t30*t27*t24 - t31*t12*t9 + t22*t29*t26);
+  const double t32 = t22*t25*t26 - t30*t6*t24;
+  const double t33 = t7*t10*t11 - t31*t6*t9;
+  const double t34 = -t14*t7*t11 + t31*t10*t9;
+  const double t35 = -t30*t25*t24 + t22*t28*t26;
+  Mr[2] = -(t32*t21*t24 + t33*t5*t9 - t4*t34*t11 - t35*t20*t26);
+  Mr[3] = -(-P.mP + t30*t32*t24 + t31*t33*t9 + t7*t34*t11 - t22*t35*t26);
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 63 add, 170 mul, 16 div, 8 trig, 0 other calls
+// operations: 63 add, 168 mul, 4 div, 8 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::cos(q[4]);
   const double t1 = std::sin(q[4]);
@@ -441,42 +443,46 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
   const double t13 = (qd[4]*((2.0*P.l1*t0 + t5)*P.l2*t4 + t6*(t1*t1 + t0*t0) + P.l2*t7*(2.0*P.l1*t1 + t8)) + 2.0*qd[5]*t11)*qd[4] + t12*t11;
   const double t14 = P.m2*P.lg2*P.lg2 + P.Jz2;
   const double t15 = t7*t0 - t1*t4;
-  const double t16 = t4*t4 + t7*t7;
-  const double t17 = P.l2*t16*t12 + ((t9*t4 + t10*t7)*qd[4] + 2.0*P.l2*qd[5]*t16)*qd[4];
-  const double t18 = P.l1*P.m2*P.lg2*t3 + t14;
-  const double t19 = qd[4]*qd[4];
-  const double t20 = t13*t14/(P.l1*P.l2*t15) - t17*t18/(P.l1*t15) - P.l1*P.m2*t19*P.lg2*t2;
-  const double t21 = std::sin(q[2]);
-  const double t22 = std::sin(q[3]);
-  const double t23 = std::cos(q[3]);
-  const double t24 = std::cos(q[2]);
-  const double t25 = t21*t22 - t23*t24;
-  const double t26 = t23*P.l1*P.m2*P.lg2 + t14;
-  const double t27 = t23*t21 + t24*t22;
-  const double t28 = P.l1*t21;
-  const double t29 = t27*t27;
-  const double t30 = -t25*P.l2;
-  const double t31 = P.l2*t27 + t28;
-  const double t32 = P.l1*t24 + t30;
-  const double t33 = -t31*P.l2*t27 + t25*P.l2*t32;
-  const double t34 = qd[3]*qd[3];
-  const double t35 = (-(t24*t24*t6 + P.l1*t21*(2.0*P.l2*t27 + t28) + P.l2*P.l2*t29 - t25*P.l2*(2.0*P.l1*t24 + t30))*qd[2] + 2.0*t33*qd[3])*qd[2] + t33*t34;
-  const double t36 = t25*t21 + t24*t27;
-  const double t37 = qd[2] + qd[3];
-  const double t38 = qd[2]*qd[2];
-  const double t39 = P.lg1*P.lg1*P.m1;
-  const double t40 = t25*t25 + t29;
-  const double t41 = qd[2]*(-(t25*t32 - t31*t27)*qd[2] + 2.0*t40*P.l2*qd[3]) + t40*P.l2*t34;
-  const double t42 = t26*t35/(P.l1*P.l2*t36) + P.l1*(-P.m2*t37*t37*P.lg2*t22 + P.m2*t38*P.lg2*t22) + ((P.l1 + 2.0*t23*P.lg2)*P.l1*P.m2 + t39 + P.Jz1 + t14)*t41/(P.l1*t36);
-  const double t43 = qd[5] + qd[4];
-  const double t44 = t17*(t39 + P.Jz1 + t14 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t3))/(P.l1*t15) - t13*t18/(P.l1*P.l2*t15) - P.l1*(t43*t43*P.m2*P.lg2*t2 - P.m2*t19*P.lg2*t2);
-  const double t45 = t26*t41/(P.l1*t36) + P.l1*P.m2*t38*P.lg2*t22 + t35*t14/(P.l1*P.l2*t36);
-  vr[0] = t20*t9/(P.l1*P.l2*t15) - t25*t42/(P.l1*t36) + t44*t4/(P.l1*t15) - t32*t45/(P.l1*P.l2*t36);
-  vr[1] = t7*t44/(P.l1*t15) - t31*t45/(P.l1*P.l2*t36) + t10*t20/(P.l1*P.l2*t15) + t42*t27/(P.l1*t36);
+  const double t16 = 1.0/(P.l1*P.l2*t15);
+  const double t17 = t4*t4 + t7*t7;
+  const double t18 = P.l2*t17*t12 + ((t9*t4 + t10*t7)*qd[4] + 2.0*P.l2*qd[5]*t17)*qd[4];
+  const double t19 = P.l1*P.m2*P.lg2*t3 + t14;
+  const double t20 = 1.0/(P.l1*t15);
+  const double t21 = qd[4]*qd[4];
+  const double t22 = t13*t14*t16 - t18*t19*t20 - P.l1*P.m2*t21*P.lg2*t2;
+  const double t23 = std::sin(q[2]);
+  const double t24 = std::sin(q[3]);
+  const double t25 = std::cos(q[3]);
+  const double t26 = std::cos(q[2]);
+  const double t27 = t23*t24 - t25*t26;
+  const double t28 = t25*P.l1*P.m2*P.lg2 + t14;
+  const double t29 = t25*t23 + t26*t24;
+  const double t30 = P.l1*t23;
+  const double t31 = t29*t29;
+  const double t32 = -t27*P.l2;
+  const double t33 = P.l2*t29 + t30;
+  const double t34 = P.l1*t26 + t32;
+  const double t35 = -t33*P.l2*t29 + t27*P.l2*t34;
+  const double t36 = qd[3]*qd[3];
+  const double t37 = (-(t26*t26*t6 + P.l1*t23*(2.0*P.l2*t29 + t30) + P.l2*P.l2*t31 - t27*P.l2*(2.0*P.l1*t26 + t32))*qd[2] + 2.0*t35*qd[3])*qd[2] + t35*t36;
+  const double t38 = t27*t23 + t26*t29;
+  const double t39 = 1.0/(P.l1*P.l2*t38);
+  const double t40 = qd[2] + qd[3];
+  const double t41 = qd[2]*qd[2];
+  const double t42 = P.lg1*P.lg1*P.m1;
+  const double t43 = t27*t27 + t31;
+  const double t44 = qd[2]*(-(t27*t34 - t33*t29)*qd[2] + 2.0*t43*P.l2*qd[3]) + t43*P.l2*t36;
+  const double t45 = 1.0/(P.l1*t38);
+  const double t46 = t28*t37*t39 + P.l1*(-P.m2*t40*t40*P.lg2*t24 + P.m2*t41*P.lg2*t24) + ((P.l1 + 2.0*t25*P.lg2)*P.l1*P.m2 + t42 + P.Jz1 + t14)*t44*t45;
+  const double t47 = qd[5] + qd[4];
+  const double t48 = t18*(t42 + P.Jz1 + t14 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t3))*t20 - t13*t19*t16 - P.l1*(t47*t47*P.m2*P.lg2*t2 - P.m2*t21*P.lg2*t2);
+  const double t49 = t28*t44*t45 + P.l1*P.m2*t41*P.lg2*t24 + t37*t14*t39;
+  vr[0] = t22*t9*t16 - t27*t46*t45 + t48*t4*t20 - t34*t49*t39;
+  vr[1] = t7*t48*t20 - t33*t49*t39 + t10*t22*t16 + t46*t29*t45;
 }
 
 // g# = C^T g, n_independent
-// operations: 23 add, 73 mul, 8 div, 8 trig, 0 other calls
+// operations: 23 add, 75 mul, 4 div, 8 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -486,20 +492,24 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t5 = t2*t0 + t3*t1;
   const double t6 = P.l1*P.m2*(-t2*P.g*t4 + P.g*t5*t1) - P.g*t4*P.m2*P.lg2 + P.g*t3*P.lg1*P.m1;
   const double t7 = t4*t0 + t3*t5;
-  const double t8 = std::sin(q[4]);
-  const double t9 = std::sin(q[5]);
-  const double t10 = std::cos(q[4]);
-  const double t11 = std::cos(q[5]);
-  const double t12 = -t8*t9 + t10*t11;
-  const double t13 = t8*t11 + t10*t9;
-  const double t14 = P.g*P.m2*P.lg2*t12 + P.l1*P.m2*(P.g*t13*t9 + P.g*t12*t11) + P.g*t10*P.lg1*P.m1;
-  const double t15 = t13*t10 - t8*t12;
-  gr[0] = -(t4*t6/(P.l1*t7) - t14*t12/(P.l1*t15) + P.m2*P.lg2*(-P.g*t4*(P.l1*t3 - t4*P.l2)/(P.l1*P.l2*t7) + P.g*(P.l2*t12 + P.l1*t10)*t12/(P.l1*P.l2*t15)));
-  gr[1] = -(P.m2*(-P.g*t4*(P.l2*t5 + P.l1*t0)/(P.l1*P.l2*t7) + P.g*(P.l1*t8 + P.l2*t13)*t12/(P.l1*P.l2*t15))*P.lg2 - t6*t5/(P.l1*t7) - P.g*P.mP - t14*t13/(P.l1*t15));
+  const double t8 = 1.0/(P.l1*t7);
+  const double t9 = std::sin(q[4]);
+  const double t10 = std::sin(q[5]);
+  const double t11 = std::cos(q[4]);
+  const double t12 = std::cos(q[5]);
+  const double t13 = -t9*t10 + t11*t12;
+  const double t14 = t9*t12 + t11*t10;
+  const double t15 = P.g*P.m2*P.lg2*t13 + P.l1*P.m2*(P.g*t14*t10 + P.g*t13*t12) + P.g*t11*P.lg1*P.m1;
+  const double t16 = t14*t11 - t9*t13;
+  const double t17 = 1.0/(P.l1*t16);
+  const double t18 = 1.0/(P.l1*P.l2*t7);
+  const double t19 = 1.0/(P.l1*P.l2*t16);
+  gr[0] = -(t4*t6*t8 - t15*t13*t17 + P.m2*P.lg2*(-P.g*t4*(P.l1*t3 - t4*P.l2)*t18 + P.g*(P.l2*t13 + P.l1*t11)*t13*t19));
+  gr[1] = -(P.m2*(-P.g*t4*(P.l2*t5 + P.l1*t0)*t18 + P.g*(P.l1*t9 + P.l2*t14)*t13*t19)*P.lg2 - t6*t5*t8 - P.g*P.mP - t15*t14*t17);
 }
 
 // M#, v# and g# together
-// operations: 98 add, 303 mul, 56 div, 8 trig, 0 other calls
+// operations: 98 add, 281 mul, 4 div, 8 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[2]);
   const double t1 = std::sin(q[2]);
@@ -511,66 +521,70 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   const double t7 = P.m2*P.lg2*P.lg2 + P.Jz2;
   const double t8 = t3*t1 + t0*t2;
   const double t9 = t4*t1 + t0*t8;
-  const double t10 = t3*P.l1*P.m2*P.lg2 + t7;
-  const double t11 = t6*t7/(P.l1*P.l2*t9) + t4*t10/(P.l1*t9);
-  const double t12 = P.lg1*P.lg1*P.m1;
-  const double t13 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t12 + P.Jz1 + t7;
-  const double t14 = t6*t10/(P.l1*P.l2*t9) + t4*t13/(P.l1*t9);
-  const double t15 = std::sin(q[4]);
-  const double t16 = std::sin(q[5]);
-  const double t17 = std::cos(q[4]);
-  const double t18 = std::cos(q[5]);
-  const double t19 = -t15*t16 + t17*t18;
-  const double t20 = P.l2*t19;
-  const double t21 = t20 + P.l1*t17;
-  const double t22 = t15*t18 + t17*t16;
-  const double t23 = t22*t17 - t15*t19;
-  const double t24 = P.l1*P.m2*P.lg2*t18 + t7;
-  const double t25 = t21*t7/(P.l1*P.l2*t23) - t24*t19/(P.l1*t23);
-  const double t26 = t12 + P.Jz1 + t7 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t18);
-  const double t27 = t24*t21/(P.l1*P.l2*t23) - t26*t19/(P.l1*t23);
-  Mr[0] = t11*t6/(P.l1*P.l2*t9) + t4*t14/(P.l1*t9) + t25*t21/(P.l1*P.l2*t23) - t27*t19/(P.l1*t23) + P.mP;
-  const double t28 = P.l2*t22;
-  const double t29 = P.l1*t15 + t28;
-  const double t30 = P.l1*t1;
-  const double t31 = P.l2*t8 + t30;
-  Mr[1] = -(t14*t8/(P.l1*t9) - t29*t25/(P.l1*P.l2*t23) - t31*t11/(P.l1*P.l2*t9) + t22*t27/(P.l1*t23));
-  const double t32 = t22*t24/(P.l1*t23) - t29*t7/(P.l1*P.l2*t23);
-  const double t33 = t8*t10/(P.l1*t9) - t31*t7/(P.l1*P.l2*t9);
-  const double t34 = -t13*t8/(P.l1*t9) + t31*t10/(P.l1*P.l2*t9);
-  const double t35 = -t29*t24/(P.l1*P.l2*t23) + t22*t26/(P.l1*t23);
-  Mr[2] = -(t32*t21/(P.l1*P.l2*t23) + t33*t6/(P.l1*P.l2*t9) - t4*t34/(P.l1*t9) - t35*t19/(P.l1*t23));
-  Mr[3] = -(-P.mP + t29*t32/(P.l1*P.l2*t23) + t31*t33/(P.l1*P.l2*t9) + t8*t34/(P.l1*t9) - t22*t35/(P.l1*t23));
-  const double t36 = P.l1*P.l1;
-  const double t37 = P.l2*t21*t19 + t29*P.l2*t22;
-  const double t38 = qd[5]*qd[5];
-  const double t39 = (qd[4]*((2.0*P.l1*t17 + t20)*P.l2*t19 + t36*(t15*t15 + t17*t17) + P.l2*t22*(2.0*P.l1*t15 + t28)) + 2.0*qd[5]*t37)*qd[4] + t38*t37;
-  const double t40 = t19*t19 + t22*t22;
-  const double t41 = P.l2*t40*t38 + ((t21*t19 + t29*t22)*qd[4] + 2.0*P.l2*qd[5]*t40)*qd[4];
-  const double t42 = qd[4]*qd[4];
-  const double t43 = t39*t7/(P.l1*P.l2*t23) - t41*t24/(P.l1*t23) - P.l1*P.m2*t42*P.lg2*t16;
-  const double t44 = t8*t8;
-  const double t45 = -t31*P.l2*t8 + t4*P.l2*t6;
-  const double t46 = qd[3]*qd[3];
-  const double t47 = (-(t0*t0*t36 + P.l1*t1*(2.0*P.l2*t8 + t30) + P.l2*P.l2*t44 - t4*P.l2*(2.0*P.l1*t0 + t5))*qd[2] + 2.0*t45*qd[3])*qd[2] + t45*t46;
-  const double t48 = qd[2] + qd[3];
-  const double t49 = qd[2]*qd[2];
-  const double t50 = t4*t4 + t44;
-  const double t51 = qd[2]*(-(t4*t6 - t31*t8)*qd[2] + 2.0*t50*P.l2*qd[3]) + t50*P.l2*t46;
-  const double t52 = t10*t47/(P.l1*P.l2*t9) + P.l1*(-P.m2*t48*t48*P.lg2*t2 + P.m2*t49*P.lg2*t2) + t13*t51/(P.l1*t9);
-  const double t53 = qd[5] + qd[4];
-  const double t54 = t41*t26/(P.l1*t23) - t39*t24/(P.l1*P.l2*t23) - P.l1*(t53*t53*P.m2*P.lg2*t16 - P.m2*t42*P.lg2*t16);
-  const double t55 = t10*t51/(P.l1*t9) + P.l1*P.m2*t49*P.lg2*t2 + t47*t7/(P.l1*P.l2*t9);
-  vr[0] = t43*t21/(P.l1*P.l2*t23) - t4*t52/(P.l1*t9) + t54*t19/(P.l1*t23) - t6*t55/(P.l1*P.l2*t9);
-  vr[1] = t22*t54/(P.l1*t23) - t31*t55/(P.l1*P.l2*t9) + t29*t43/(P.l1*P.l2*t23) + t52*t8/(P.l1*t9);
-  const double t56 = P.l1*P.m2*(-t3*P.g*t4 + P.g*t8*t2) - P.g*t4*P.m2*P.lg2 + P.g*t0*P.lg1*P.m1;
-  const double t57 = P.g*P.m2*P.lg2*t19 + P.l1*P.m2*(P.g*t22*t16 + P.g*t19*t18) + P.g*t17*P.lg1*P.m1;
-  gr[0] = -(t4*t56/(P.l1*t9) - t57*t19/(P.l1*t23) + P.m2*P.lg2*(-P.g*t4*t6/(P.l1*P.l2*t9) + P.g*t21*t19/(P.l1*P.l2*t23)));
-  gr[1] = -(P.m2*(-P.g*t4*t31/(P.l1*P.l2*t9) + P.g*t29*t19/(P.l1*P.l2*t23))*P.lg2 - t56*t8/(P.l1*t9) - P.g*P.mP - t57*t22/(P.l1*t23));
+  const double t10 = 1.0/(P.l1*P.l2*t9);
+  const double t11 = t3*P.l1*P.m2*P.lg2 + t7;
+  const double t12 = 1.0/(P.l1*t9);
+  const double t13 = t6*t7*t10 + t4*t11*t12;
+  const double t14 = P.lg1*P.lg1*P.m1;
+  const double t15 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t14 + P.Jz1 + t7;
+  const double t16 = t6*t11*t10 + t4*t15*t12;
+  const double t17 = std::sin(q[4]);
+  const double t18 = std::sin(q[5]);
+  const double t19 = std::cos(q[4]);
+  const double t20 = std::cos(q[5]);
+  const double t21 = -t17*t18 + t19*t20;
+  const double t22 = P.l2*t21;
+  const double t23 = t22 + P.l1*t19;
+  const double t24 = t17*t20 + t19*t18;
+  const double t25 = t24*t19 - t17*t21;
+  const double t26 = 1.0/(P.l1*P.l2*t25);
+  const double t27 = P.l1*P.m2*P.lg2*t20 + t7;
+  const double t28 = 1.0/(P.l1*t25);
+  const double t29 = t23*t7*t26 - t27*t21*t28;
+  const double t30 = t14 + P.Jz1 + t7 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t20);
+  const double t31 = t27*t23*t26 - t30*t21*t28;
+  Mr[0] = t13*t6*t10 + t4*t16*t12 + t29*t23*t26 - t31*t21*t28 + P.mP;
+  const double t32 = P.l2*t24;
+  const double t33 = P.l1*t17 + t32;
+  const double t34 = P.l1*t1;
+  const double t35 = P.l2*t8 + t34;
+  Mr[1] = -(t16*t8*t12 - t33*t29*t26 - t35*t13*t10 + t24*t31*t28);
+  const double t36 = t24*t27*t28 - t33*t7*t26;
+  const double t37 = t8*t11*t12 - t35*t7*t10;
+  const double t38 = -t15*t8*t12 + t35*t11*t10;
+  const double t39 = -t33*t27*t26 + t24*t30*t28;
+  Mr[2] = -(t36*t23*t26 + t37*t6*t10 - t4*t38*t12 - t39*t21*t28);
+  Mr[3] = -(-P.mP + t33*t36*t26 + t35*t37*t10 + t8*t38*t12 - t24*t39*t28);
+  const double t40 = P.l1*P.l1;
+  const double t41 = P.l2*t23*t21 + t33*P.l2*t24;
+  const double t42 = qd[5]*qd[5];
+  const double t43 = (qd[4]*((2.0*P.l1*t19 + t22)*P.l2*t21 + t40*(t17*t17 + t19*t19) + P.l2*t24*(2.0*P.l1*t17 + t32)) + 2.0*qd[5]*t41)*qd[4] + t42*t41;
+  const double t44 = t21*t21 + t24*t24;
+  const double t45 = P.l2*t44*t42 + ((t23*t21 + t33*t24)*qd[4] + 2.0*P.l2*qd[5]*t44)*qd[4];
+  const double t46 = qd[4]*qd[4];
+  const double t47 = t43*t7*t26 - t45*t27*t28 - P.l1*P.m2*t46*P.lg2*t18;
+  const double t48 = t8*t8;
+  const double t49 = -t35*P.l2*t8 + t4*P.l2*t6;
+  const double t50 = qd[3]*qd[3];
+  const double t51 = (-(t0*t0*t40 + P.l1*t1*(2.0*P.l2*t8 + t34) + P.l2*P.l2*t48 - t4*P.l2*(2.0*P.l1*t0 + t5))*qd[2] + 2.0*t49*qd[3])*qd[2] + t49*t50;
+  const double t52 = qd[2] + qd[3];
+  const double t53 = qd[2]*qd[2];
+  const double t54 = t4*t4 + t48;
+  const double t55 = qd[2]*(-(t4*t6 - t35*t8)*qd[2] + 2.0*t54*P.l2*qd[3]) + t54*P.l2*t50;
+  const double t56 = t11*t51*t10 + P.l1*(-P.m2*t52*t52*P.lg2*t2 + P.m2*t53*P.lg2*t2) + t15*t55*t12;
+  const double t57 = qd[5] + qd[4];
+  const double t58 = t45*t30*t28 - t43*t27*t26 - P.l1*(t57*t57*P.m2*P.lg2*t18 - P.m2*t46*P.lg2*t18);
+  const double t59 = t11*t55*t12 + P.l1*P.m2*t53*P.lg2*t2 + t51*t7*t10;
+  vr[0] = t47*t23*t26 - t4*t56*t12 + t58*t21*t28 - t6*t59*t10;
+  vr[1] = t24*t58*t28 - t35*t59*t10 + t33*t47*t26 + t56*t8*t12;
+  const double t60 = P.l1*P.m2*(-t3*P.g*t4 + P.g*t8*t2) - P.g*t4*P.m2*P.lg2 + P.g*t0*P.lg1*P.m1;
+  const double t61 = P.g*P.m2*P.lg2*t21 + P.l1*P.m2*(P.g*t24*t18 + P.g*t21*t20) + P.g*t19*P.lg1*P.m1;
+  gr[0] = -(t4*t60*t12 - t61*t21*t28 + P.m2*P.lg2*(-P.g*t4*t6*t10 + P.g*t23*t21*t26));
+  gr[1] = -(P.m2*(-P.g*t4*t35*t10 + P.g*t33*t21*t26)*P.lg2 - t60*t8*t12 - P.g*P.mP - t61*t24*t28);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 98 add, 321 mul, 68 div, 8 trig, 0 other calls
+// operations: 98 add, 293 mul, 4 div, 8 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = std::cos(q[2]);
   const double t1 = std::sin(q[2]);
@@ -582,88 +596,92 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t7 = P.m2*P.lg2*P.lg2 + P.Jz2;
   const double t8 = t3*t1 + t0*t2;
   const double t9 = t4*t1 + t0*t8;
-  const double t10 = t3*P.l1*P.m2*P.lg2 + t7;
-  const double t11 = t6*t7/(P.l1*P.l2*t9) + t4*t10/(P.l1*t9);
-  const double t12 = P.lg1*P.lg1*P.m1;
-  const double t13 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t12 + P.Jz1 + t7;
-  const double t14 = t6*t10/(P.l1*P.l2*t9) + t4*t13/(P.l1*t9);
-  const double t15 = std::sin(q[4]);
-  const double t16 = std::sin(q[5]);
-  const double t17 = std::cos(q[4]);
-  const double t18 = std::cos(q[5]);
-  const double t19 = -t15*t16 + t17*t18;
-  const double t20 = P.l2*t19;
-  const double t21 = t20 + P.l1*t17;
-  const double t22 = t15*t18 + t17*t16;
-  const double t23 = t22*t17 - t15*t19;
-  const double t24 = P.l1*P.m2*P.lg2*t18 + t7;
-  const double t25 = t21*t7/(P.l1*P.l2*t23) - t24*t19/(P.l1*t23);
-  const double t26 = t12 + P.Jz1 + t7 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t18);
-  const double t27 = t24*t21/(P.l1*P.l2*t23) - t26*t19/(P.l1*t23);
-  Mr[0] = t11*t6/(P.l1*P.l2*t9) + t4*t14/(P.l1*t9) + t25*t21/(P.l1*P.l2*t23) - t27*t19/(P.l1*t23) + P.mP;
-  const double t28 = P.l2*t22;
-  const double t29 = P.l1*t15 + t28;
-  const double t30 = P.l1*t1;
-  const double t31 = P.l2*t8 + t30;
-  Mr[1] = -(t14*t8/(P.l1*t9) - t29*t25/(P.l1*P.l2*t23) - t31*t11/(P.l1*P.l2*t9) + t22*t27/(P.l1*t23));
-  const double t32 = t22*t24/(P.l1*t23) - t29*t7/(P.l1*P.l2*t23);
-  const double t33 = t8*t10/(P.l1*t9) - t31*t7/(P.l1*P.l2*t9);
-  const double t34 = -t13*t8/(P.l1*t9) + t31*t10/(P.l1*P.l2*t9);
-  const double t35 = -t29*t24/(P.l1*P.l2*t23) + t22*t26/(P.l1*t23);
-  Mr[2] = -(t32*t21/(P.l1*P.l2*t23) + t33*t6/(P.l1*P.l2*t9) - t4*t34/(P.l1*t9) - t35*t19/(P.l1*t23));
-  Mr[3] = -(-P.mP + t29*t32/(P.l1*P.l2*t23) + t31*t33/(P.l1*P.l2*t9) + t8*t34/(P.l1*t9) - t22*t35/(P.l1*t23));
-  const double t36 = P.l1*P.l1;
-  const double t37 = P.l2*t21*t19 + t29*P.l2*t22;
-  const double t38 = qd[5]*qd[5];
-  const double t39 = (qd[4]*((2.0*P.l1*t17 + t20)*P.l2*t19 + t36*(t15*t15 + t17*t17) + P.l2*t22*(2.0*P.l1*t15 + t28)) + 2.0*qd[5]*t37)*qd[4] + t38*t37;
-  const double t40 = t19*t19 + t22*t22;
-  const double t41 = P.l2*t40*t38 + ((t21*t19 + t29*t22)*qd[4] + 2.0*P.l2*qd[5]*t40)*qd[4];
-  const double t42 = qd[4]*qd[4];
-  const double t43 = t39*t7/(P.l1*P.l2*t23) - t41*t24/(P.l1*t23) - P.l1*P.m2*t42*P.lg2*t16;
-  const double t44 = t8*t8;
-  const double t45 = -t31*P.l2*t8 + t4*P.l2*t6;
-  const double t46 = qd[3]*qd[3];
-  const double t47 = (-(t0*t0*t36 + P.l1*t1*(2.0*P.l2*t8 + t30) + P.l2*P.l2*t44 - t4*P.l2*(2.0*P.l1*t0 + t5))*qd[2] + 2.0*t45*qd[3])*qd[2] + t45*t46;
-  const double t48 = qd[2] + qd[3];
-  const double t49 = qd[2]*qd[2];
-  const double t50 = t4*t4 + t44;
-  const double t51 = qd[2]*(-(t4*t6 - t31*t8)*qd[2] + 2.0*t50*P.l2*qd[3]) + t50*P.l2*t46;
-  const double t52 = t10*t47/(P.l1*P.l2*t9) + P.l1*(-P.m2*t48*t48*P.lg2*t2 + P.m2*t49*P.lg2*t2) + t13*t51/(P.l1*t9);
-  const double t53 = qd[5] + qd[4];
-  const double t54 = t41*t26/(P.l1*t23) - t39*t24/(P.l1*P.l2*t23) - P.l1*(t53*t53*P.m2*P.lg2*t16 - P.m2*t42*P.lg2*t16);
-  const double t55 = t10*t51/(P.l1*t9) + P.l1*P.m2*t49*P.lg2*t2 + t47*t7/(P.l1*P.l2*t9);
-  vr[0] = t43*t21/(P.l1*P.l2*t23) - t4*t52/(P.l1*t9) + t54*t19/(P.l1*t23) - t6*t55/(P.l1*P.l2*t9);
-  vr[1] = t22*t54/(P.l1*t23) - t31*t55/(P.l1*P.l2*t9) + t29*t43/(P.l1*P.l2*t23) + t52*t8/(P.l1*t9);
-  const double t56 = P.l1*P.m2*(-t3*P.g*t4 + P.g*t8*t2) - P.g*t4*P.m2*P.lg2 + P.g*t0*P.lg1*P.m1;
-  const double t57 = P.g*P.m2*P.lg2*t19 + P.l1*P.m2*(P.g*t22*t16 + P.g*t19*t18) + P.g*t17*P.lg1*P.m1;
-  gr[0] = -(t4*t56/(P.l1*t9) - t57*t19/(P.l1*t23) + P.m2*P.lg2*(-P.g*t4*t6/(P.l1*P.l2*t9) + P.g*t21*t19/(P.l1*P.l2*t23)));
-  gr[1] = -(P.m2*(-P.g*t4*t31/(P.l1*P.l2*t9) + P.g*t29*t19/(P.l1*P.l2*t23))*P.lg2 - t56*t8/(P.l1*t9) - P.g*P.mP - t57*t22/(P.l1*t23));
-  const double t58 = -t4/(P.l1*t9);
-  Q[0] = t58;
-  const double t59 = t19/(P.l1*t23);
-  Q[1] = t59;
-  const double t60 = t8/(P.l1*t9);
-  Q[2] = t60;
-  const double t61 = t22/(P.l1*t23);
-  Q[3] = t61;
+  const double t10 = 1.0/(P.l1*P.l2*t9);
+  const double t11 = t3*P.l1*P.m2*P.lg2 + t7;
+  const double t12 = 1.0/(P.l1*t9);
+  const double t13 = t6*t7*t10 + t4*t11*t12;
+  const double t14 = P.lg1*P.lg1*P.m1;
+  const double t15 = (P.l1 + 2.0*t3*P.lg2)*P.l1*P.m2 + t14 + P.Jz1 + t7;
+  const double t16 = t6*t11*t10 + t4*t15*t12;
+  const double t17 = std::sin(q[4]);
+  const double t18 = std::sin(q[5]);
+  const double t19 = std::cos(q[4]);
+  const double t20 = std::cos(q[5]);
+  const double t21 = -t17*t18 + t19*t20;
+  const double t22 = P.l2*t21;
+  const double t23 = t22 + P.l1*t19;
+  const double t24 = t17*t20 + t19*t18;
+  const double t25 = t24*t19 - t17*t21;
+  const double t26 = 1.0/(P.l1*P.l2*t25);
+  const double t27 = P.l1*P.m2*P.lg2*t20 + t7;
+  const double t28 = 1.0/(P.l1*t25);
+  const double t29 = t23*t7*t26 - t27*t21*t28;
+  const double t30 = t14 + P.Jz1 + t7 + P.l1*P.m2*(P.l1 + 2.0*P.lg2*t20);
+  const double t31 = t27*t23*t26 - t30*t21*t28;
+  Mr[0] = t13*t6*t10 + t4*t16*t12 + t29*t23*t26 - t31*t21*t28 + P.mP;
+  const double t32 = P.l2*t24;
+  const double t33 = P.l1*t17 + t32;
+  const double t34 = P.l1*t1;
+  const double t35 = P.l2*t8 + t34;
+  Mr[1] = -(t16*t8*t12 - t33*t29*t26 - t35*t13*t10 + t24*t31*t28);
+  const double t36 = t24*t27*t28 - t33*t7*t26;
+  const double t37 = t8*t11*t12 - t35*t7*t10;
+  const double t38 = -t15*t8*t12 + t35*t11*t10;
+  const double t39 = -t33*t27*t26 + t24*t30*t28;
+  Mr[2] = -(t36*t23*t26 + t37*t6*t10 - t4*t38*t12 - t39*t21*t28);
+  Mr[3] = -(-P.mP + t33*t36*t26 + t35*t37*t10 + t8*t38*t12 - t24*t39*t28);
+  const double t40 = P.l1*P.l1;
+  const double t41 = P.l2*t23*t21 + t33*P.l2*t24;
+  const double t42 = qd[5]*qd[5];
+  const double t43 = (qd[4]*((2.0*P.l1*t19 + t22)*P.l2*t21 + t40*(t17*t17 + t19*t19) + P.l2*t24*(2.0*P.l1*t17 + t32)) + 2.0*qd[5]*t41)*qd[4] + t42*t41;
+  const double t44 = t21*t21 + t24*t24;
+  const double t45 = P.l2*t44*t42 + ((t23*t21 + t33*t24)*qd[4] + 2.0*P.l2*qd[5]*t44)*qd[4];
+  const double t46 = qd[4]*qd[4];
+  const double t47 = t43*t7*t26 - t45*t27*t28 - P.l1*P.m2*t46*P.lg2*t18;
+  const double t48 = t8*t8;
+  const double t49 = -t35*P.l2*t8 + t4*P.l2*t6;
+  const double t50 = qd[3]*qd[3];
+  const double t51 = (-(t0*t0*t40 + P.l1*t1*(2.0*P.l2*t8 + t34) + P.l2*P.l2*t48 - t4*P.l2*(2.0*P.l1*t0 + t5))*qd[2] + 2.0*t49*qd[3])*qd[2] + t49*t50;
+  const double t52 = qd[2] + qd[3];
+  const double t53 = qd[2]*qd[2];
+  const double t54 = t4*t4 + t48;
+  const double t55 = qd[2]*(-(t4*t6 - t35*t8)*qd[2] + 2.0*t54*P.l2*qd[3]) + t54*P.l2*t50;
+  const double t56 = t11*t51*t10 + P.l1*(-P.m2*t52*t52*P.lg2*t2 + P.m2*t53*P.lg2*t2) + t15*t55*t12;
+  const double t57 = qd[5] + qd[4];
+  const double t58 = t45*t30*t28 - t43*t27*t26 - P.l1*(t57*t57*P.m2*P.lg2*t18 - P.m2*t46*P.lg2*t18);
+  const double t59 = t11*t55*t12 + P.l1*P.m2*t53*P.lg2*t2 + t51*t7*t10;
+  vr[0] = t47*t23*t26 - t4*t56*t12 + t58*t21*t28 - t6*t59*t10;
+  vr[1] = t24*t58*t28 - t35*t59*t10 + t33*t47*t26 + t56*t8*t12;
+  const double t60 = P.l1*P.m2*(-t3*P.g*t4 + P.g*t8*t2) - P.g*t4*P.m2*P.lg2 + P.g*t0*P.lg1*P.m1;
+  const double t61 = P.g*P.m2*P.lg2*t21 + P.l1*P.m2*(P.g*t24*t18 + P.g*t21*t20) + P.g*t19*P.lg1*P.m1;
+  gr[0] = -(t4*t60*t12 - t61*t21*t28 + P.m2*P.lg2*(-P.g*t4*t6*t10 + P.g*t23*t21*t26));
+  gr[1] = -(P.m2*(-P.g*t4*t35*t10 + P.g*t33*t21*t26)*P.lg2 - t60*t8*t12 - P.g*P.mP - t61*t24*t28);
+  const double t62 = -t4*t12;
+  Q[0] = t62;
+  const double t63 = t21*t28;
+  Q[1] = t63;
+  const double t64 = t8*t12;
+  Q[2] = t64;
+  const double t65 = t24*t28;
+  Q[3] = t65;
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
   C[3] = 1.0;
-  C[4] = t58;
-  C[5] = t60;
-  C[6] = -t6/(P.l1*P.l2*t9);
-  C[7] = -t31/(P.l1*P.l2*t9);
-  C[8] = t59;
-  C[9] = t61;
-  C[10] = -t21/(P.l1*P.l2*t23);
-  C[11] = -t29/(P.l1*P.l2*t23);
+  C[4] = t62;
+  C[5] = t64;
+  C[6] = -t6*t10;
+  C[7] = -t35*t10;
+  C[8] = t63;
+  C[9] = t65;
+  C[10] = -t23*t26;
+  C[11] = -t33*t26;
   D[0] = 0.0;
   D[1] = 0.0;
-  D[2] = t51/(P.l1*t9);
-  D[3] = t47/(P.l1*P.l2*t9);
-  D[4] = t41/(P.l1*t23);
-  D[5] = -t39/(P.l1*P.l2*t23);
+  D[2] = t55*t12;
+  D[3] = t51*t10;
+  D[4] = t45*t28;
+  D[5] = -t43*t26;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

@@ -92,47 +92,41 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 4 add, 12 mul, 0 div, 2 trig, 0 other calls
+// operations: 2 add, 14 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   v[0] = 0.0;
   v[1] = 0.0;
   const double t0 = std::sin(q[3]);
-  const double t1 = 0.024*qd[2]*qd[2]*t0;
-  const double t2 = qd[2] + qd[3];
-  v[2] = t1 - 0.024*t2*t2*t0;
-  v[3] = t1;
-  const double t3 = std::sin(q[5]);
-  const double t4 = 0.024*qd[4]*qd[4]*t3;
-  const double t5 = qd[5] + qd[4];
-  v[4] = t4 - 0.024*t5*t5*t3;
-  v[5] = t4;
+  v[2] = -0.024*(2.0*qd[2] + qd[3])*t0*qd[3];
+  v[3] = 0.024*qd[2]*qd[2]*t0;
+  const double t1 = std::sin(q[5]);
+  v[4] = -0.024*qd[5]*(2.0*qd[4] + qd[5])*t1;
+  v[5] = 0.024*qd[4]*qd[4]*t1;
 }
 
 // g(q), n_coordinates
-// operations: 10 add, 30 mul, 0 div, 8 trig, 0 other calls
+// operations: 6 add, 14 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
   g[0] = 0.0;
   g[1] = 0.0;
-  const double t0 = std::cos(q[2]);
-  const double t1 = std::cos(q[3]);
-  const double t2 = std::sin(q[2]);
-  const double t3 = std::sin(q[3]);
-  const double t4 = 9.81*t2*t3 - 9.81*t1*t0;
-  const double t5 = -0.096*t4;
-  g[2] = 0.981*t0 + 0.25*(-0.8*t1*t4 + 0.8*(9.81*t1*t2 + 9.81*t0*t3)*t3) + t5;
-  g[3] = t5;
-  const double t6 = std::cos(q[4]);
-  const double t7 = std::sin(q[4]);
-  const double t8 = std::sin(q[5]);
-  const double t9 = std::cos(q[5]);
-  const double t10 = 9.81*t7*t8 - 9.81*t6*t9;
-  const double t11 = -0.096*t10;
-  g[4] = 0.981*t6 + t11 - 0.25*(-0.8*(9.81*t7*t9 + 9.81*t6*t8)*t8 + 0.8*t10*t9);
-  g[5] = t11;
+  const double t0 = std::sin(q[2]);
+  const double t1 = std::sin(q[3]);
+  const double t2 = std::cos(q[2]);
+  const double t3 = std::cos(q[3]);
+  g[2] = -0.94176*t0*t1 + 2.943*t2 + 0.94176*t3*t2;
+  g[3] = -(0.94176*t0*t1 - 0.94176*t3*t2);
+  const double t4 = std::sin(q[4]);
+  const double t5 = std::sin(q[5]);
+  const double t6 = 0.94176*t4*t5;
+  const double t7 = std::cos(q[4]);
+  const double t8 = std::cos(q[5]);
+  const double t9 = -0.94176*t7*t8;
+  g[4] = -(t6 + t9 - 2.943*t7);
+  g[5] = -(t6 + t9);
 }
 
 // M, v and g together
-// operations: 18 add, 46 mul, 0 div, 8 trig, 0 other calls
+// operations: 12 add, 32 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = 0.0;
   M[1] = 0.0;
@@ -177,29 +171,23 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   v[0] = 0.0;
   v[1] = 0.0;
   const double t4 = std::sin(q[3]);
-  const double t5 = 0.024*qd[2]*qd[2]*t4;
-  const double t6 = qd[2] + qd[3];
-  v[2] = t5 - 0.024*t6*t6*t4;
-  v[3] = t5;
-  const double t7 = std::sin(q[5]);
-  const double t8 = 0.024*qd[4]*qd[4]*t7;
-  const double t9 = qd[5] + qd[4];
-  v[4] = t8 - 0.024*t9*t9*t7;
-  v[5] = t8;
+  v[2] = -0.024*(2.0*qd[2] + qd[3])*t4*qd[3];
+  v[3] = 0.024*qd[2]*qd[2]*t4;
+  const double t5 = std::sin(q[5]);
+  v[4] = -0.024*qd[5]*(2.0*qd[4] + qd[5])*t5;
+  v[5] = 0.024*qd[4]*qd[4]*t5;
   g[0] = 0.0;
   g[1] = 0.0;
-  const double t10 = std::cos(q[2]);
-  const double t11 = std::sin(q[2]);
-  const double t12 = 9.81*t11*t4 - 9.81*t0*t10;
-  const double t13 = -0.096*t12;
-  g[2] = 0.981*t10 + 0.25*(-0.8*t0*t12 + 0.8*(9.81*t0*t11 + 9.81*t10*t4)*t4) + t13;
-  g[3] = t13;
-  const double t14 = std::cos(q[4]);
-  const double t15 = std::sin(q[4]);
-  const double t16 = 9.81*t15*t7 - 9.81*t14*t2;
-  const double t17 = -0.096*t16;
-  g[4] = 0.981*t14 + t17 - 0.25*(-0.8*(9.81*t15*t2 + 9.81*t14*t7)*t7 + 0.8*t16*t2);
-  g[5] = t17;
+  const double t6 = std::sin(q[2]);
+  const double t7 = std::cos(q[2]);
+  g[2] = -0.94176*t6*t4 + 2.943*t7 + 0.94176*t0*t7;
+  g[3] = -(0.94176*t6*t4 - 0.94176*t0*t7);
+  const double t8 = std::sin(q[4]);
+  const double t9 = 0.94176*t8*t5;
+  const double t10 = std::cos(q[4]);
+  const double t11 = -0.94176*t10*t2;
+  g[4] = -(t9 + t11 - 2.943*t10);
+  g[5] = -(t9 + t11);
 }
 
 // phi(q), n_constraints
@@ -286,7 +274,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 14 add, 20 mul, 8 div, 8 trig, 0 other calls
+// operations: 14 add, 28 mul, 2 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -303,29 +291,31 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t8 = t4*t1;
   const double t9 = t7 + t8;
   const double t10 = t6*t0 + t4*t9;
-  C[4] = -4.0*t6/t10;
-  C[5] = 4.0*t9/t10;
-  C[6] = 4.0*(t2 - t4 + t5)/t10;
-  C[7] = -4.0*(t0 + t7 + t8)/t10;
-  const double t11 = std::sin(q[4]);
-  const double t12 = std::sin(q[5]);
-  const double t13 = -t11*t12;
-  const double t14 = std::cos(q[4]);
-  const double t15 = std::cos(q[5]);
-  const double t16 = t14*t15;
-  const double t17 = t13 + t16;
-  const double t18 = t11*t15;
-  const double t19 = t14*t12;
-  const double t20 = t18 + t19;
-  const double t21 = t20*t14 - t11*t17;
-  C[8] = 4.0*t17/t21;
-  C[9] = 4.0*t20/t21;
-  C[10] = -4.0*(t13 + t14 + t16)/t21;
-  C[11] = -4.0*(t18 + t11 + t19)/t21;
+  const double t11 = 1.0/t10;
+  C[4] = -4.0*t6*t11;
+  C[5] = 4.0*t9*t11;
+  C[6] = 4.0*(t2 - t4 + t5)*t11;
+  C[7] = -4.0*(t0 + t7 + t8)*t11;
+  const double t12 = std::sin(q[4]);
+  const double t13 = std::sin(q[5]);
+  const double t14 = -t12*t13;
+  const double t15 = std::cos(q[4]);
+  const double t16 = std::cos(q[5]);
+  const double t17 = t15*t16;
+  const double t18 = t14 + t17;
+  const double t19 = t12*t16;
+  const double t20 = t15*t13;
+  const double t21 = t19 + t20;
+  const double t22 = t21*t15 - t12*t18;
+  const double t23 = 1.0/t22;
+  C[8] = 4.0*t18*t23;
+  C[9] = 4.0*t21*t23;
+  C[10] = -4.0*(t14 + t15 + t17)*t23;
+  C[11] = -4.0*(t19 + t12 + t20)*t23;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 40 add, 58 mul, 4 div, 8 trig, 0 other calls
+// operations: 40 add, 62 mul, 2 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
@@ -344,28 +334,30 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t12 = (t0 + t7 + t8)*t9 + t6*(t2 - t4 + t5);
   const double t13 = qd[3]*qd[3];
   const double t14 = t6*t0 + t4*t9;
-  D[2] = ((2.0*t11*qd[3] + qd[2]*t12)*qd[2] + t11*t13)/t14;
-  D[3] = (((t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t10)*qd[2] - 2.0*t12*qd[3])*qd[2] - t13*t12)/t14;
-  const double t15 = std::sin(q[4]);
-  const double t16 = std::sin(q[5]);
-  const double t17 = -t15*t16;
-  const double t18 = std::cos(q[4]);
-  const double t19 = std::cos(q[5]);
-  const double t20 = t18*t19;
-  const double t21 = t17 + t20;
-  const double t22 = t15*t19;
-  const double t23 = t18*t16;
-  const double t24 = t22 + t23;
-  const double t25 = t21*t21 + t24*t24;
-  const double t26 = t21*(t17 + t18 + t20) + (t22 + t15 + t23)*t24;
-  const double t27 = qd[5]*qd[5];
-  const double t28 = t24*t18 - t15*t21;
-  D[4] = ((2.0*qd[5]*t25 + t26*qd[4])*qd[4] + t25*t27)/t28;
-  D[5] = -(t26*t27 + (2.0*qd[5]*t26 + qd[4]*(t15*t15 + t18*t18 + t24*(t22 + 2.0*t15 + t23) + (t17 + 2.0*t18 + t20)*t21))*qd[4])/t28;
+  const double t15 = 1.0/t14;
+  D[2] = ((2.0*t11*qd[3] + qd[2]*t12)*qd[2] + t11*t13)*t15;
+  D[3] = (((t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t10)*qd[2] - 2.0*t12*qd[3])*qd[2] - t13*t12)*t15;
+  const double t16 = std::sin(q[4]);
+  const double t17 = std::sin(q[5]);
+  const double t18 = -t16*t17;
+  const double t19 = std::cos(q[4]);
+  const double t20 = std::cos(q[5]);
+  const double t21 = t19*t20;
+  const double t22 = t18 + t21;
+  const double t23 = t16*t20;
+  const double t24 = t19*t17;
+  const double t25 = t23 + t24;
+  const double t26 = t22*t22 + t25*t25;
+  const double t27 = t22*(t18 + t19 + t21) + (t23 + t16 + t24)*t25;
+  const double t28 = qd[5]*qd[5];
+  const double t29 = t25*t19 - t16*t22;
+  const double t30 = 1.0/t29;
+  D[4] = ((2.0*qd[5]*t26 + t27*qd[4])*qd[4] + t26*t28)*t30;
+  D[5] = -(t27*t28 + (2.0*qd[5]*t27 + qd[4]*(t16*t16 + t19*t19 + t25*(t23 + 2.0*t16 + t24) + (t18 + 2.0*t19 + t21)*t22))*qd[4])*t30;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 6 add, 16 mul, 4 div, 8 trig, 0 other calls
+// operations: 6 add, 20 mul, 2 div, 8 trig, 0 other calls
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -374,21 +366,23 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
   const double t4 = t0*t1 - t2*t3;
   const double t5 = t2*t0 + t3*t1;
   const double t6 = t4*t0 + t3*t5;
-  Q[0] = -4.0*t4/t6;
-  const double t7 = std::sin(q[4]);
-  const double t8 = std::sin(q[5]);
-  const double t9 = std::cos(q[4]);
-  const double t10 = std::cos(q[5]);
-  const double t11 = -t7*t8 + t9*t10;
-  const double t12 = t7*t10 + t9*t8;
-  const double t13 = t12*t9 - t7*t11;
-  Q[1] = 4.0*t11/t13;
-  Q[2] = 4.0*t5/t6;
-  Q[3] = 4.0*t12/t13;
+  const double t7 = 1.0/t6;
+  Q[0] = -4.0*t4*t7;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  const double t13 = t8*t11 + t10*t9;
+  const double t14 = t13*t10 - t8*t12;
+  const double t15 = 1.0/t14;
+  Q[1] = 4.0*t12*t15;
+  Q[2] = 4.0*t5*t7;
+  Q[3] = 4.0*t13*t15;
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 46 add, 84 mul, 24 div, 8 trig, 0 other calls
+// operations: 46 add, 108 mul, 2 div, 8 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -405,37 +399,39 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t12 = t4*t1;
   const double t13 = t11 + t12;
   const double t14 = t6*t0 + t4*t13;
-  const double t15 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
-  const double t16 = std::cos(q[5]);
-  const double t17 = 0.08252 + 0.048*t16;
-  const double t18 = std::sin(q[4]);
-  const double t19 = std::sin(q[5]);
-  const double t20 = -t18*t19;
-  const double t21 = std::cos(q[4]);
-  const double t22 = t21*t16;
-  const double t23 = t20 + t22;
-  const double t24 = 0.024*t16 + 0.01652;
-  const double t25 = t20 + t21 + t22;
-  const double t26 = t17*t23 - t24*t25;
-  const double t27 = t18*t16;
-  const double t28 = t21*t19;
-  const double t29 = t27 + t28;
-  const double t30 = t29*t21 - t18*t23;
-  const double t31 = 413.0*t21 - 25000.0*t23*t24 - 413.0*t18*t19 + 413.0*t21*t16;
-  Mr[0] = 0.00064*(25000.0*t6*t10/t14 + t15*t9/t14)/t14 + 0.00064*(25000.0*t26*t23/t30 + t25*t31/t30)/t30;
-  const double t32 = t27 + t18 + t28;
-  const double t33 = t0 + t11 + t12;
-  Mr[1] = -(-0.00064*(t32*t31/t30 + 25000.0*t26*t29/t30)/t30 + 0.00064*(25000.0*t13*t10/t14 + t33*t15/t14)/t14);
-  const double t34 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
-  const double t35 = t8*t33 - t7*t13;
-  const double t36 = t32*t24 - t29*t17;
-  const double t37 = -25000.0*t29*t24 + 413.0*t18*t16 + 413.0*t21*t19 + 413.0*t18;
-  Mr[2] = -(0.00064*(t34*t9/t14 - 25000.0*t35*t6/t14)/t14 - 0.00064*(-25000.0*t36*t23/t30 + t37*t25/t30)/t30);
-  Mr[3] = -(0.00064*(25000.0*t35*t13/t14 - t34*t33/t14)/t14 - 0.00064*(-25000.0*t36*t29/t30 + t32*t37/t30)/t30);
+  const double t15 = 1.0/t14;
+  const double t16 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
+  const double t17 = std::cos(q[5]);
+  const double t18 = 0.08252 + 0.048*t17;
+  const double t19 = std::sin(q[4]);
+  const double t20 = std::sin(q[5]);
+  const double t21 = -t19*t20;
+  const double t22 = std::cos(q[4]);
+  const double t23 = t22*t17;
+  const double t24 = t21 + t23;
+  const double t25 = 0.024*t17 + 0.01652;
+  const double t26 = t21 + t22 + t23;
+  const double t27 = t18*t24 - t25*t26;
+  const double t28 = t19*t17;
+  const double t29 = t22*t20;
+  const double t30 = t28 + t29;
+  const double t31 = t30*t22 - t19*t24;
+  const double t32 = 1.0/t31;
+  const double t33 = 413.0*t22 - 25000.0*t24*t25 - 413.0*t19*t20 + 413.0*t22*t17;
+  Mr[0] = 0.00064*(25000.0*t6*t10*t15 + t16*t9*t15)*t15 + 0.00064*(25000.0*t27*t24*t32 + t26*t33*t32)*t32;
+  const double t34 = t28 + t19 + t29;
+  const double t35 = t0 + t11 + t12;
+  Mr[1] = -(-0.00064*(t34*t33*t32 + 25000.0*t27*t30*t32)*t32 + 0.00064*(25000.0*t13*t10*t15 + t35*t16*t15)*t15);
+  const double t36 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
+  const double t37 = t8*t35 - t7*t13;
+  const double t38 = t34*t25 - t30*t18;
+  const double t39 = -25000.0*t30*t25 + 413.0*t19*t17 + 413.0*t22*t20 + 413.0*t19;
+  Mr[2] = -(0.00064*(t36*t9*t15 - 25000.0*t37*t6*t15)*t15 - 0.00064*(-25000.0*t38*t24*t32 + t39*t26*t32)*t32);
+  Mr[3] = -(0.00064*(25000.0*t37*t13*t15 - t36*t35*t15)*t15 - 0.00064*(-25000.0*t38*t30*t32 + t34*t39*t32)*t32);
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 64 add, 110 mul, 8 div, 8 trig, 0 other calls
+// operations: 64 add, 118 mul, 2 div, 8 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::sin(q[4]);
   const double t1 = std::sin(q[5]);
@@ -456,40 +452,42 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
   const double t16 = t6*t6 + t11*t11;
   const double t17 = (2.0*qd[5]*t16 + t12*qd[4])*qd[4] + t16*t13;
   const double t18 = t11*t3 - t0*t6;
-  const double t19 = qd[4]*qd[4];
-  const double t20 = qd[5] + qd[4];
-  const double t21 = ((t12*t13 + t14*qd[4])*t15 - t17*(0.08252 + 0.048*t4))/t18 - (0.024*t19*t1 - 0.024*t20*t20*t1);
-  const double t22 = 600.0*t19*t1 - (413.0*t12*t13 - 25000.0*t17*t15 + 413.0*t14*qd[4])/t18;
-  const double t23 = std::sin(q[2]);
-  const double t24 = std::sin(q[3]);
-  const double t25 = t23*t24;
-  const double t26 = std::cos(q[3]);
-  const double t27 = std::cos(q[2]);
-  const double t28 = -t26*t27;
-  const double t29 = t25 + t28;
-  const double t30 = qd[2]*qd[2];
-  const double t31 = qd[2] + qd[3];
-  const double t32 = 0.024*t26 + 0.01652;
-  const double t33 = t26*t23;
+  const double t19 = 1.0/t18;
+  const double t20 = qd[4]*qd[4];
+  const double t21 = qd[5] + qd[4];
+  const double t22 = ((t12*t13 + t14*qd[4])*t15 - t17*(0.08252 + 0.048*t4))*t19 - (0.024*t20*t1 - 0.024*t21*t21*t1);
+  const double t23 = 600.0*t20*t1 - (413.0*t12*t13 - 25000.0*t17*t15 + 413.0*t14*qd[4])*t19;
+  const double t24 = std::sin(q[2]);
+  const double t25 = std::sin(q[3]);
+  const double t26 = t24*t25;
+  const double t27 = std::cos(q[3]);
+  const double t28 = std::cos(q[2]);
+  const double t29 = -t27*t28;
+  const double t30 = t26 + t29;
+  const double t31 = qd[2]*qd[2];
+  const double t32 = qd[2] + qd[3];
+  const double t33 = 0.024*t27 + 0.01652;
   const double t34 = t27*t24;
-  const double t35 = t33 + t34;
-  const double t36 = t35*t35;
-  const double t37 = t23 + t33 + t34;
-  const double t38 = t25 - t27 + t28;
-  const double t39 = t37*t35 + t29*t38;
-  const double t40 = (t29*(2.0*t27 - t23*t24 + t26*t27) - t27*t27 - t23*(t23 + 2.0*t27*t24 + 2.0*t26*t23) - t36)*qd[2] - 2.0*t39*qd[3];
-  const double t41 = qd[3]*qd[3];
-  const double t42 = t29*t29 + t36;
-  const double t43 = (2.0*t42*qd[3] + qd[2]*t39)*qd[2] + t42*t41;
-  const double t44 = t29*t23 + t27*t35;
-  const double t45 = 0.024*t30*t24 - 0.024*t31*t31*t24 + (t32*(t40*qd[2] - t41*t39) + (0.08252 + 0.048*t26)*t43)/t44;
-  const double t46 = 600.0*t30*t24 + (25000.0*t32*t43 - 413.0*t41*t39 + 413.0*t40*qd[2])/t44;
-  vr[0] = -(0.00016*(25000.0*t21*t6 + t22*t7)/t18 + 0.00016*(25000.0*t29*t45 - t38*t46)/t44);
-  vr[1] = -(-0.00016*(-t37*t46 + 25000.0*t35*t45)/t44 + 0.00016*(25000.0*t11*t21 + t22*t10)/t18);
+  const double t35 = t28*t25;
+  const double t36 = t34 + t35;
+  const double t37 = t36*t36;
+  const double t38 = t24 + t34 + t35;
+  const double t39 = t26 - t28 + t29;
+  const double t40 = t38*t36 + t30*t39;
+  const double t41 = (t30*(2.0*t28 - t24*t25 + t27*t28) - t28*t28 - t24*(t24 + 2.0*t28*t25 + 2.0*t27*t24) - t37)*qd[2] - 2.0*t40*qd[3];
+  const double t42 = qd[3]*qd[3];
+  const double t43 = t30*t30 + t37;
+  const double t44 = (2.0*t43*qd[3] + qd[2]*t40)*qd[2] + t43*t42;
+  const double t45 = t30*t24 + t28*t36;
+  const double t46 = 1.0/t45;
+  const double t47 = 0.024*t31*t25 - 0.024*t32*t32*t25 + (t33*(t41*qd[2] - t42*t40) + (0.08252 + 0.048*t27)*t44)*t46;
+  const double t48 = 600.0*t31*t25 + (25000.0*t33*t44 - 413.0*t42*t40 + 413.0*t41*qd[2])*t46;
+  vr[0] = -(0.00016*(25000.0*t22*t6 + t23*t7)*t19 + 0.00016*(25000.0*t30*t47 - t39*t48)*t46);
+  vr[1] = -(-0.00016*(-t38*t48 + 25000.0*t36*t47)*t46 + 0.00016*(25000.0*t11*t22 + t23*t10)*t19);
 }
 
 // g# = C^T g, n_independent
-// operations: 30 add, 62 mul, 4 div, 8 trig, 0 other calls
+// operations: 30 add, 66 mul, 2 div, 8 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[4]);
   const double t1 = std::sin(q[4]);
@@ -504,25 +502,27 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t10 = t0*t2;
   const double t11 = t9 + t10;
   const double t12 = t11*t0 - t1*t8;
-  const double t13 = std::sin(q[2]);
-  const double t14 = std::sin(q[3]);
-  const double t15 = t13*t14;
-  const double t16 = std::cos(q[2]);
-  const double t17 = std::cos(q[3]);
-  const double t18 = -t17*t16;
-  const double t19 = 9.81*t13*t14 - 9.81*t17*t16;
-  const double t20 = t15 + t18;
-  const double t21 = 0.981*t16 + 0.25*(-0.8*t17*t19 + 0.8*(9.81*t17*t13 + 9.81*t16*t14)*t14) - 0.096*t19;
-  const double t22 = t17*t13;
-  const double t23 = t16*t14;
-  const double t24 = t22 + t23;
-  const double t25 = t20*t13 + t16*t24;
-  gr[0] = 0.032*(125.0*t5*t8 + 12.0*t4*(t6 + t0 + t7))/t12 - 0.032*(12.0*(t15 - t16 + t18)*t19 + 125.0*t20*t21)/t25;
-  gr[1] = 0.032*(12.0*(t9 + t1 + t10)*t4 + 125.0*t11*t5)/t12 + 0.032*(125.0*t21*t24 + 12.0*(t13 + t22 + t23)*t19)/t25;
+  const double t13 = 1.0/t12;
+  const double t14 = std::sin(q[2]);
+  const double t15 = std::sin(q[3]);
+  const double t16 = t14*t15;
+  const double t17 = std::cos(q[2]);
+  const double t18 = std::cos(q[3]);
+  const double t19 = -t18*t17;
+  const double t20 = 9.81*t14*t15 - 9.81*t18*t17;
+  const double t21 = t16 + t19;
+  const double t22 = 0.981*t17 + 0.25*(-0.8*t18*t20 + 0.8*(9.81*t18*t14 + 9.81*t17*t15)*t15) - 0.096*t20;
+  const double t23 = t18*t14;
+  const double t24 = t17*t15;
+  const double t25 = t23 + t24;
+  const double t26 = t21*t14 + t17*t25;
+  const double t27 = 1.0/t26;
+  gr[0] = 0.032*(125.0*t5*t8 + 12.0*t4*(t6 + t0 + t7))*t13 - 0.032*(12.0*(t16 - t17 + t19)*t20 + 125.0*t21*t22)*t27;
+  gr[1] = 0.032*(12.0*(t9 + t1 + t10)*t4 + 125.0*t11*t5)*t13 + 0.032*(125.0*t22*t25 + 12.0*(t14 + t23 + t24)*t20)*t27;
 }
 
 // M#, v# and g# together
-// operations: 108 add, 228 mul, 36 div, 8 trig, 0 other calls
+// operations: 108 add, 264 mul, 2 div, 8 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -539,64 +539,66 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   const double t12 = t4*t1;
   const double t13 = t11 + t12;
   const double t14 = t6*t0 + t4*t13;
-  const double t15 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
-  const double t16 = std::cos(q[5]);
-  const double t17 = 0.08252 + 0.048*t16;
-  const double t18 = std::sin(q[4]);
-  const double t19 = std::sin(q[5]);
-  const double t20 = -t18*t19;
-  const double t21 = std::cos(q[4]);
-  const double t22 = t21*t16;
-  const double t23 = t20 + t22;
-  const double t24 = 0.024*t16 + 0.01652;
-  const double t25 = t20 + t21 + t22;
-  const double t26 = t17*t23 - t24*t25;
-  const double t27 = t18*t16;
-  const double t28 = t21*t19;
-  const double t29 = t27 + t28;
-  const double t30 = t29*t21 - t18*t23;
-  const double t31 = 413.0*t21 - 25000.0*t23*t24 - 413.0*t18*t19 + 413.0*t21*t16;
-  Mr[0] = 0.00064*(25000.0*t6*t10/t14 + t15*t9/t14)/t14 + 0.00064*(25000.0*t26*t23/t30 + t25*t31/t30)/t30;
-  const double t32 = t27 + t18 + t28;
-  const double t33 = t0 + t11 + t12;
-  Mr[1] = -(-0.00064*(t32*t31/t30 + 25000.0*t26*t29/t30)/t30 + 0.00064*(25000.0*t13*t10/t14 + t33*t15/t14)/t14);
-  const double t34 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
-  const double t35 = t8*t33 - t7*t13;
-  const double t36 = t32*t24 - t29*t17;
-  const double t37 = -25000.0*t29*t24 + 413.0*t18*t16 + 413.0*t21*t19 + 413.0*t18;
-  Mr[2] = -(0.00064*(t34*t9/t14 - 25000.0*t35*t6/t14)/t14 - 0.00064*(-25000.0*t36*t23/t30 + t37*t25/t30)/t30);
-  Mr[3] = -(0.00064*(25000.0*t35*t13/t14 - t34*t33/t14)/t14 - 0.00064*(-25000.0*t36*t29/t30 + t32*t37/t30)/t30);
-  const double t38 = t23*t25 + t32*t29;
-  const double t39 = qd[5]*qd[5];
-  const double t40 = 2.0*qd[5]*t38 + qd[4]*(t18*t18 + t21*t21 + t29*(t27 + 2.0*t18 + t28) + (t20 + 2.0*t21 + t22)*t23);
-  const double t41 = t23*t23 + t29*t29;
-  const double t42 = (2.0*qd[5]*t41 + t38*qd[4])*qd[4] + t41*t39;
-  const double t43 = qd[4]*qd[4];
-  const double t44 = qd[5] + qd[4];
-  const double t45 = ((t38*t39 + t40*qd[4])*t24 - t42*t17)/t30 - (0.024*t43*t19 - 0.024*t44*t44*t19);
-  const double t46 = 600.0*t43*t19 - (413.0*t38*t39 - 25000.0*t42*t24 + 413.0*t40*qd[4])/t30;
-  const double t47 = qd[2]*qd[2];
-  const double t48 = qd[2] + qd[3];
-  const double t49 = t13*t13;
-  const double t50 = t33*t13 + t6*t9;
-  const double t51 = (t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t49)*qd[2] - 2.0*t50*qd[3];
-  const double t52 = qd[3]*qd[3];
-  const double t53 = t6*t6 + t49;
-  const double t54 = (2.0*t53*qd[3] + qd[2]*t50)*qd[2] + t53*t52;
-  const double t55 = 0.024*t47*t1 - 0.024*t48*t48*t1 + (t8*(t51*qd[2] - t52*t50) + t7*t54)/t14;
-  const double t56 = 600.0*t47*t1 + (25000.0*t8*t54 - 413.0*t52*t50 + 413.0*t51*qd[2])/t14;
-  vr[0] = -(0.00016*(25000.0*t45*t23 + t46*t25)/t30 + 0.00016*(25000.0*t6*t55 - t9*t56)/t14);
-  vr[1] = -(-0.00016*(-t33*t56 + 25000.0*t13*t55)/t14 + 0.00016*(25000.0*t29*t45 + t46*t32)/t30);
-  const double t57 = 9.81*t18*t19 - 9.81*t21*t16;
-  const double t58 = 0.981*t21 - 0.096*t57 - 0.25*(-0.8*(9.81*t18*t16 + 9.81*t21*t19)*t19 + 0.8*t57*t16);
-  const double t59 = 9.81*t0*t1 - 9.81*t3*t4;
-  const double t60 = 0.981*t4 + 0.25*(-0.8*t3*t59 + 0.8*(9.81*t3*t0 + 9.81*t4*t1)*t1) - 0.096*t59;
-  gr[0] = 0.032*(125.0*t58*t23 + 12.0*t57*t25)/t30 - 0.032*(12.0*t9*t59 + 125.0*t6*t60)/t14;
-  gr[1] = 0.032*(12.0*t32*t57 + 125.0*t29*t58)/t30 + 0.032*(125.0*t60*t13 + 12.0*t33*t59)/t14;
+  const double t15 = 1.0/t14;
+  const double t16 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
+  const double t17 = std::cos(q[5]);
+  const double t18 = 0.08252 + 0.048*t17;
+  const double t19 = std::sin(q[4]);
+  const double t20 = std::sin(q[5]);
+  const double t21 = -t19*t20;
+  const double t22 = std::cos(q[4]);
+  const double t23 = t22*t17;
+  const double t24 = t21 + t23;
+  const double t25 = 0.024*t17 + 0.01652;
+  const double t26 = t21 + t22 + t23;
+  const double t27 = t18*t24 - t25*t26;
+  const double t28 = t19*t17;
+  const double t29 = t22*t20;
+  const double t30 = t28 + t29;
+  const double t31 = t30*t22 - t19*t24;
+  const double t32 = 1.0/t31;
+  const double t33 = 413.0*t22 - 25000.0*t24*t25 - 413.0*t19*t20 + 413.0*t22*t17;
+  Mr[0] = 0.00064*(25000.0*t6*t10*t15 + t16*t9*t15)*t15 + 0.00064*(25000.0*t27*t24*t32 + t26*t33*t32)*t32;
+  const double t34 = t28 + t19 + t29;
+  const double t35 = t0 + t11 + t12;
+  Mr[1] = -(-0.00064*(t34*t33*t32 + 25000.0*t27*t30*t32)*t32 + 0.00064*(25000.0*t13*t10*t15 + t35*t16*t15)*t15);
+  const double t36 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
+  const double t37 = t8*t35 - t7*t13;
+  const double t38 = t34*t25 - t30*t18;
+  const double t39 = -25000.0*t30*t25 + 413.0*t19*t17 + 413.0*t22*t20 + 413.0*t19;
+  Mr[2] = -(0.00064*(t36*t9*t15 - 25000.0*t37*t6*t15)*t15 - 0.00064*(-25000.0*t38*t24*t32 + t39*t26*t32)*t32);
+  Mr[3] = -(0.00064*(25000.0*t37*t13*t15 - t36*t35*t15)*t15 - 0.00064*(-25000.0*t38*t30*t32 + t34*t39*t32)*t32);
+  const double t40 = t24*t26 + t34*t30;
+  const double t41 = qd[5]*qd[5];
+  const double t42 = 2.0*qd[5]*t40 + qd[4]*(t19*t19 + t22*t22 + t30*(t28 + 2.0*t19 + t29) + (t21 + 2.0*t22 + t23)*t24);
+  const double t43 = t24*t24 + t30*t30;
+  const double t44 = (2.0*qd[5]*t43 + t40*qd[4])*qd[4] + t43*t41;
+  const double t45 = qd[4]*qd[4];
+  const double t46 = qd[5] + qd[4];
+  const double t47 = ((t40*t41 + t42*qd[4])*t25 - t44*t18)*t32 - (0.024*t45*t20 - 0.024*t46*t46*t20);
+  const double t48 = 600.0*t45*t20 - (413.0*t40*t41 - 25000.0*t44*t25 + 413.0*t42*qd[4])*t32;
+  const double t49 = qd[2]*qd[2];
+  const double t50 = qd[2] + qd[3];
+  const double t51 = t13*t13;
+  const double t52 = t35*t13 + t6*t9;
+  const double t53 = (t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t51)*qd[2] - 2.0*t52*qd[3];
+  const double t54 = qd[3]*qd[3];
+  const double t55 = t6*t6 + t51;
+  const double t56 = (2.0*t55*qd[3] + qd[2]*t52)*qd[2] + t55*t54;
+  const double t57 = 0.024*t49*t1 - 0.024*t50*t50*t1 + (t8*(t53*qd[2] - t54*t52) + t7*t56)*t15;
+  const double t58 = 600.0*t49*t1 + (25000.0*t8*t56 - 413.0*t54*t52 + 413.0*t53*qd[2])*t15;
+  vr[0] = -(0.00016*(25000.0*t47*t24 + t48*t26)*t32 + 0.00016*(25000.0*t6*t57 - t9*t58)*t15);
+  vr[1] = -(-0.00016*(-t35*t58 + 25000.0*t13*t57)*t15 + 0.00016*(25000.0*t30*t47 + t48*t34)*t32);
+  const double t59 = 9.81*t19*t20 - 9.81*t22*t17;
+  const double t60 = 0.981*t22 - 0.096*t59 - 0.25*(-0.8*(9.81*t19*t17 + 9.81*t22*t20)*t20 + 0.8*t59*t17);
+  const double t61 = 9.81*t0*t1 - 9.81*t3*t4;
+  const double t62 = 0.981*t4 + 0.25*(-0.8*t3*t61 + 0.8*(9.81*t3*t0 + 9.81*t4*t1)*t1) - 0.096*t61;
+  gr[0] = 0.032*(125.0*t60*t24 + 12.0*t59*t26)*t32 - 0.032*(12.0*t9*t61 + 125.0*t6*t62)*t15;
+  gr[1] = 0.032*(12.0*t34*t59 + 125.0*t30*t60)*t32 + 0.032*(125.0*t62*t13 + 12.0*t35*t61)*t15;
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 108 add, 236 mul, 48 div, 8 trig, 0 other calls
+// operations: 108 add, 284 mul, 2 div, 8 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -613,88 +615,90 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t12 = t4*t1;
   const double t13 = t11 + t12;
   const double t14 = t6*t0 + t4*t13;
-  const double t15 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
-  const double t16 = std::cos(q[5]);
-  const double t17 = 0.08252 + 0.048*t16;
-  const double t18 = std::sin(q[4]);
-  const double t19 = std::sin(q[5]);
-  const double t20 = -t18*t19;
-  const double t21 = std::cos(q[4]);
-  const double t22 = t21*t16;
-  const double t23 = t20 + t22;
-  const double t24 = 0.024*t16 + 0.01652;
-  const double t25 = t20 + t21 + t22;
-  const double t26 = t17*t23 - t24*t25;
-  const double t27 = t18*t16;
-  const double t28 = t21*t19;
-  const double t29 = t27 + t28;
-  const double t30 = t29*t21 - t18*t23;
-  const double t31 = 413.0*t21 - 25000.0*t23*t24 - 413.0*t18*t19 + 413.0*t21*t16;
-  Mr[0] = 0.00064*(25000.0*t6*t10/t14 + t15*t9/t14)/t14 + 0.00064*(25000.0*t26*t23/t30 + t25*t31/t30)/t30;
-  const double t32 = t27 + t18 + t28;
-  const double t33 = t0 + t11 + t12;
-  Mr[1] = -(-0.00064*(t32*t31/t30 + 25000.0*t26*t29/t30)/t30 + 0.00064*(25000.0*t13*t10/t14 + t33*t15/t14)/t14);
-  const double t34 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
-  const double t35 = t8*t33 - t7*t13;
-  const double t36 = t32*t24 - t29*t17;
-  const double t37 = -25000.0*t29*t24 + 413.0*t18*t16 + 413.0*t21*t19 + 413.0*t18;
-  Mr[2] = -(0.00064*(t34*t9/t14 - 25000.0*t35*t6/t14)/t14 - 0.00064*(-25000.0*t36*t23/t30 + t37*t25/t30)/t30);
-  Mr[3] = -(0.00064*(25000.0*t35*t13/t14 - t34*t33/t14)/t14 - 0.00064*(-25000.0*t36*t29/t30 + t32*t37/t30)/t30);
-  const double t38 = t23*t25 + t32*t29;
-  const double t39 = qd[5]*qd[5];
-  const double t40 = 2.0*qd[5]*t38 + qd[4]*(t18*t18 + t21*t21 + t29*(t27 + 2.0*t18 + t28) + (t20 + 2.0*t21 + t22)*t23);
-  const double t41 = t38*t39 + t40*qd[4];
-  const double t42 = t23*t23 + t29*t29;
-  const double t43 = (2.0*qd[5]*t42 + t38*qd[4])*qd[4] + t42*t39;
-  const double t44 = qd[4]*qd[4];
-  const double t45 = qd[5] + qd[4];
-  const double t46 = (t41*t24 - t43*t17)/t30 - (0.024*t44*t19 - 0.024*t45*t45*t19);
-  const double t47 = 600.0*t44*t19 - (413.0*t38*t39 - 25000.0*t43*t24 + 413.0*t40*qd[4])/t30;
-  const double t48 = qd[2]*qd[2];
-  const double t49 = qd[2] + qd[3];
-  const double t50 = t13*t13;
-  const double t51 = t33*t13 + t6*t9;
-  const double t52 = (t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t50)*qd[2] - 2.0*t51*qd[3];
-  const double t53 = qd[3]*qd[3];
-  const double t54 = t52*qd[2] - t53*t51;
-  const double t55 = t6*t6 + t50;
-  const double t56 = (2.0*t55*qd[3] + qd[2]*t51)*qd[2] + t55*t53;
-  const double t57 = 0.024*t48*t1 - 0.024*t49*t49*t1 + (t8*t54 + t7*t56)/t14;
-  const double t58 = 600.0*t48*t1 + (25000.0*t8*t56 - 413.0*t53*t51 + 413.0*t52*qd[2])/t14;
-  vr[0] = -(0.00016*(25000.0*t46*t23 + t47*t25)/t30 + 0.00016*(25000.0*t6*t57 - t9*t58)/t14);
-  vr[1] = -(-0.00016*(-t33*t58 + 25000.0*t13*t57)/t14 + 0.00016*(25000.0*t29*t46 + t47*t32)/t30);
-  const double t59 = 9.81*t18*t19 - 9.81*t21*t16;
-  const double t60 = 0.981*t21 - 0.096*t59 - 0.25*(-0.8*(9.81*t18*t16 + 9.81*t21*t19)*t19 + 0.8*t59*t16);
-  const double t61 = 9.81*t0*t1 - 9.81*t3*t4;
-  const double t62 = 0.981*t4 + 0.25*(-0.8*t3*t61 + 0.8*(9.81*t3*t0 + 9.81*t4*t1)*t1) - 0.096*t61;
-  gr[0] = 0.032*(125.0*t60*t23 + 12.0*t59*t25)/t30 - 0.032*(12.0*t9*t61 + 125.0*t6*t62)/t14;
-  gr[1] = 0.032*(12.0*t32*t59 + 125.0*t29*t60)/t30 + 0.032*(125.0*t62*t13 + 12.0*t33*t61)/t14;
-  const double t63 = -4.0*t6/t14;
-  Q[0] = t63;
-  const double t64 = 4.0*t23/t30;
-  Q[1] = t64;
-  const double t65 = 4.0*t13/t14;
-  Q[2] = t65;
-  const double t66 = 4.0*t29/t30;
-  Q[3] = t66;
+  const double t15 = 1.0/t14;
+  const double t16 = 413.0*t0*t1 - 413.0*t4 - 25000.0*t8*t6 - 413.0*t3*t4;
+  const double t17 = std::cos(q[5]);
+  const double t18 = 0.08252 + 0.048*t17;
+  const double t19 = std::sin(q[4]);
+  const double t20 = std::sin(q[5]);
+  const double t21 = -t19*t20;
+  const double t22 = std::cos(q[4]);
+  const double t23 = t22*t17;
+  const double t24 = t21 + t23;
+  const double t25 = 0.024*t17 + 0.01652;
+  const double t26 = t21 + t22 + t23;
+  const double t27 = t18*t24 - t25*t26;
+  const double t28 = t19*t17;
+  const double t29 = t22*t20;
+  const double t30 = t28 + t29;
+  const double t31 = t30*t22 - t19*t24;
+  const double t32 = 1.0/t31;
+  const double t33 = 413.0*t22 - 25000.0*t24*t25 - 413.0*t19*t20 + 413.0*t22*t17;
+  Mr[0] = 0.00064*(25000.0*t6*t10*t15 + t16*t9*t15)*t15 + 0.00064*(25000.0*t27*t24*t32 + t26*t33*t32)*t32;
+  const double t34 = t28 + t19 + t29;
+  const double t35 = t0 + t11 + t12;
+  Mr[1] = -(-0.00064*(t34*t33*t32 + 25000.0*t27*t30*t32)*t32 + 0.00064*(25000.0*t13*t10*t15 + t35*t16*t15)*t15);
+  const double t36 = -25000.0*t8*t13 + 413.0*t0 + 413.0*t3*t0 + 413.0*t4*t1;
+  const double t37 = t8*t35 - t7*t13;
+  const double t38 = t34*t25 - t30*t18;
+  const double t39 = -25000.0*t30*t25 + 413.0*t19*t17 + 413.0*t22*t20 + 413.0*t19;
+  Mr[2] = -(0.00064*(t36*t9*t15 - 25000.0*t37*t6*t15)*t15 - 0.00064*(-25000.0*t38*t24*t32 + t39*t26*t32)*t32);
+  Mr[3] = -(0.00064*(25000.0*t37*t13*t15 - t36*t35*t15)*t15 - 0.00064*(-25000.0*t38*t30*t32 + t34*t39*t32)*t32);
+  const double t40 = t24*t26 + t34*t30;
+  const double t41 = qd[5]*qd[5];
+  const double t42 = 2.0*qd[5]*t40 + qd[4]*(t19*t19 + t22*t22 + t30*(t28 + 2.0*t19 + t29) + (t21 + 2.0*t22 + t23)*t24);
+  const double t43 = t40*t41 + t42*qd[4];
+  const double t44 = t24*t24 + t30*t30;
+  const double t45 = (2.0*qd[5]*t44 + t40*qd[4])*qd[4] + t44*t41;
+  const double t46 = qd[4]*qd[4];
+  const double t47 = qd[5] + qd[4];
+  const double t48 = (t43*t25 - t45*t18)*t32 - (0.024*t46*t20 - 0.024*t47*t47*t20);
+  const double t49 = 600.0*t46*t20 - (413.0*t40*t41 - 25000.0*t45*t25 + 413.0*t42*qd[4])*t32;
+  const double t50 = qd[2]*qd[2];
+  const double t51 = qd[2] + qd[3];
+  const double t52 = t13*t13;
+  const double t53 = t35*t13 + t6*t9;
+  const double t54 = (t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t52)*qd[2] - 2.0*t53*qd[3];
+  const double t55 = qd[3]*qd[3];
+  const double t56 = t54*qd[2] - t55*t53;
+  const double t57 = t6*t6 + t52;
+  const double t58 = (2.0*t57*qd[3] + qd[2]*t53)*qd[2] + t57*t55;
+  const double t59 = 0.024*t50*t1 - 0.024*t51*t51*t1 + (t8*t56 + t7*t58)*t15;
+  const double t60 = 600.0*t50*t1 + (25000.0*t8*t58 - 413.0*t55*t53 + 413.0*t54*qd[2])*t15;
+  vr[0] = -(0.00016*(25000.0*t48*t24 + t49*t26)*t32 + 0.00016*(25000.0*t6*t59 - t9*t60)*t15);
+  vr[1] = -(-0.00016*(-t35*t60 + 25000.0*t13*t59)*t15 + 0.00016*(25000.0*t30*t48 + t49*t34)*t32);
+  const double t61 = 9.81*t19*t20 - 9.81*t22*t17;
+  const double t62 = 0.981*t22 - 0.096*t61 - 0.25*(-0.8*(9.81*t19*t17 + 9.81*t22*t20)*t20 + 0.8*t61*t17);
+  const double t63 = 9.81*t0*t1 - 9.81*t3*t4;
+  const double t64 = 0.981*t4 + 0.25*(-0.8*t3*t63 + 0.8*(9.81*t3*t0 + 9.81*t4*t1)*t1) - 0.096*t63;
+  gr[0] = 0.032*(125.0*t62*t24 + 12.0*t61*t26)*t32 - 0.032*(12.0*t9*t63 + 125.0*t6*t64)*t15;
+  gr[1] = 0.032*(12.0*t34*t61 + 125.0*t30*t62)*t32 + 0.032*(125.0*t64*t13 + 12.0*t35*t63)*t15;
+  const double t65 = -4.0*t6*t15;
+  Q[0] = t65;
+  const double t66 = 4.0*t24*t32;
+  Q[1] = t66;
+  const double t67 = 4.0*t13*t15;
+  Q[2] = t67;
+  const double t68 = 4.0*t30*t32;
+  Q[3] = t68;
   C[0] = 1.0;
   C[1] = 0.0;
   C[2] = 0.0;
   C[3] = 1.0;
-  C[4] = t63;
-  C[5] = t65;
-  C[6] = 4.0*t9/t14;
-  C[7] = -4.0*t33/t14;
-  C[8] = t64;
-  C[9] = t66;
-  C[10] = -4.0*t25/t30;
-  C[11] = -4.0*t32/t30;
+  C[4] = t65;
+  C[5] = t67;
+  C[6] = 4.0*t9*t15;
+  C[7] = -4.0*t35*t15;
+  C[8] = t66;
+  C[9] = t68;
+  C[10] = -4.0*t26*t32;
+  C[11] = -4.0*t34*t32;
   D[0] = 0.0;
   D[1] = 0.0;
-  D[2] = t56/t14;
-  D[3] = t54/t14;
-  D[4] = t43/t30;
-  D[5] = -t41/t30;
+  D[2] = t58*t15;
+  D[3] = t56*t15;
+  D[4] = t45*t32;
+  D[5] = -t43*t32;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

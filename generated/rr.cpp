@@ -43,59 +43,55 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 6 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = t2;
-  M[3] = t1;
+  M[3] = P.m2*t1 + P.Jz2;
 }
 
 // v(q, q'), n_coordinates
-// operations: 2 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  const double t0 = qd[0] + qd[1];
-  const double t1 = std::sin(q[1]);
-  const double t2 = qd[0]*qd[0];
-  v[0] = -(t0*t0*P.m2*t1*P.lg2 - P.m2*t1*t2*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t1*t2*P.lg2;
+  const double t0 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
 }
 
 // g(q), n_coordinates
-// operations: 5 add, 19 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  g[0] = -(P.g*P.m2*t4*P.lg2 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1);
-  g[1] = -P.g*P.m2*t4*P.lg2;
+  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
+  g[1] = t4;
 }
 
 // M, v and g together
-// operations: 13 add, 43 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = t2;
-  M[3] = t1;
-  const double t3 = qd[0] + qd[1];
-  const double t4 = std::sin(q[1]);
-  const double t5 = qd[0]*qd[0];
-  v[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t4*t5*P.lg2;
-  const double t6 = std::cos(q[0]);
-  const double t7 = std::sin(q[0]);
-  const double t8 = -t0*t6 + t4*t7;
-  g[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
-  g[1] = -P.g*P.m2*t8*P.lg2;
+  M[3] = P.m2*t1 + P.Jz2;
+  const double t3 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  g[1] = t6;
 }
 
 // phi(q), n_constraints
@@ -142,81 +138,75 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 6 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t2;
   Mr[2] = t2;
-  Mr[3] = t1;
+  Mr[3] = P.m2*t1 + P.Jz2;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 2 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  const double t0 = qd[0] + qd[1];
-  const double t1 = std::sin(q[1]);
-  const double t2 = qd[0]*qd[0];
-  vr[0] = -(t0*t0*P.m2*t1*P.lg2 - P.m2*t1*t2*P.lg2)*P.l1;
-  vr[1] = P.l1*P.m2*t1*t2*P.lg2;
+  const double t0 = std::sin(q[1]);
+  vr[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
+  vr[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
 }
 
 // g# = C^T g, n_independent
-// operations: 5 add, 19 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  gr[0] = -(P.g*P.m2*t4*P.lg2 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1);
-  gr[1] = -P.g*P.m2*t4*P.lg2;
+  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
+  gr[1] = t4;
 }
 
 // M#, v# and g# together
-// operations: 13 add, 43 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t2;
   Mr[2] = t2;
-  Mr[3] = t1;
-  const double t3 = qd[0] + qd[1];
-  const double t4 = std::sin(q[1]);
-  const double t5 = qd[0]*qd[0];
-  vr[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
-  vr[1] = P.l1*P.m2*t4*t5*P.lg2;
-  const double t6 = std::cos(q[0]);
-  const double t7 = std::sin(q[0]);
-  const double t8 = -t0*t6 + t4*t7;
-  gr[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
-  gr[1] = -P.g*P.m2*t8*P.lg2;
+  Mr[3] = P.m2*t1 + P.Jz2;
+  const double t3 = std::sin(q[1]);
+  vr[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  vr[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  gr[1] = t6;
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 13 add, 43 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t2;
   Mr[2] = t2;
-  Mr[3] = t1;
-  const double t3 = qd[0] + qd[1];
-  const double t4 = std::sin(q[1]);
-  const double t5 = qd[0]*qd[0];
-  vr[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
-  vr[1] = P.l1*P.m2*t4*t5*P.lg2;
-  const double t6 = std::cos(q[0]);
-  const double t7 = std::sin(q[0]);
-  const double t8 = -t0*t6 + t4*t7;
-  gr[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
-  gr[1] = -P.g*P.m2*t8*P.lg2;
+  Mr[3] = P.m2*t1 + P.Jz2;
+  const double t3 = std::sin(q[1]);
+  vr[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  vr[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  gr[1] = t6;
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;

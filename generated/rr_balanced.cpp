@@ -52,19 +52,19 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 6 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -96,13 +96,11 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 2 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  const double t0 = qd[0] + qd[1];
-  const double t1 = std::sin(q[1]);
-  const double t2 = qd[0]*qd[0];
-  v[0] = -(t0*t0*P.m2*t1*P.lg2 - P.m2*t1*t2*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t1*t2*P.lg2;
+  const double t0 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
@@ -110,15 +108,15 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // g(q), n_coordinates
-// operations: 5 add, 21 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  g[0] = -(P.g*P.m2*t4*P.lg2 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1);
-  g[1] = -P.g*P.m2*t4*P.lg2;
+  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
+  g[1] = t4;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -126,19 +124,19 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 }
 
 // M, v and g together
-// operations: 13 add, 45 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -167,20 +165,18 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[33] = 0.0;
   M[34] = 0.0;
   M[35] = P.M2;
-  const double t3 = qd[0] + qd[1];
-  const double t4 = std::sin(q[1]);
-  const double t5 = qd[0]*qd[0];
-  v[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t4*t5*P.lg2;
+  const double t3 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
   v[5] = 0.0;
-  const double t6 = std::cos(q[0]);
-  const double t7 = std::sin(q[0]);
-  const double t8 = -t0*t6 + t4*t7;
-  g[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
-  g[1] = -P.g*P.m2*t8*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  g[1] = t6;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -188,49 +184,53 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
 }
 
 // phi(q), n_constraints
-// operations: 10 add, 14 mul, 4 div, 4 trig, 0 other calls
+// operations: 10 add, 18 mul, 2 div, 4 trig, 0 other calls
 void constraints([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi) noexcept {
   const double t0 = std::cos(q[0]);
   const double t1 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  phi[0] = -(q[2] + t0*t1/P.M1);
-  const double t2 = std::sin(q[0]);
-  phi[1] = -(q[3] + t1*t2/P.M1);
-  const double t3 = std::cos(q[1]);
-  const double t4 = std::sin(q[1]);
-  phi[2] = P.m2*(-t3*t0 + t4*t2)*P.lg2/P.M2 + P.l1*t0 - q[4];
-  phi[3] = -(P.m2*P.lg2*(t3*t2 + t4*t0)/P.M2 + q[5] - P.l1*t2);
+  const double t2 = 1.0/P.M1;
+  phi[0] = -(q[2] + t0*t1*t2);
+  const double t3 = std::sin(q[0]);
+  phi[1] = -(q[3] + t1*t3*t2);
+  const double t4 = std::cos(q[1]);
+  const double t5 = std::sin(q[1]);
+  const double t6 = 1.0/P.M2;
+  phi[2] = P.m2*(-t4*t0 + t5*t3)*P.lg2*t6 + P.l1*t0 - q[4];
+  phi[3] = -(P.m2*P.lg2*(t4*t3 + t5*t0)*t6 + q[5] - P.l1*t3);
 }
 
 // A(q) = dphi/dq, n_constraints x n_coordinates
-// operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
+// operations: 6 add, 18 mul, 2 div, 4 trig, 0 other calls
 void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict A) noexcept {
   const double t0 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   const double t1 = std::sin(q[0]);
-  A[0] = t0*t1/P.M1;
+  const double t2 = 1.0/P.M1;
+  A[0] = t0*t1*t2;
   A[1] = 0.0;
   A[2] = -1.0;
   A[3] = 0.0;
   A[4] = 0.0;
   A[5] = 0.0;
-  const double t2 = std::cos(q[0]);
-  A[6] = -t2*t0/P.M1;
+  const double t3 = std::cos(q[0]);
+  A[6] = -t3*t0*t2;
   A[7] = 0.0;
   A[8] = 0.0;
   A[9] = -1.0;
   A[10] = 0.0;
   A[11] = 0.0;
-  const double t3 = std::cos(q[1]);
-  const double t4 = std::sin(q[1]);
-  const double t5 = P.m2*P.lg2*(t3*t1 + t4*t2)/P.M2;
-  A[12] = t5 - P.l1*t1;
-  A[13] = t5;
+  const double t4 = std::cos(q[1]);
+  const double t5 = std::sin(q[1]);
+  const double t6 = 1.0/P.M2;
+  const double t7 = P.m2*P.lg2*(t4*t1 + t5*t3)*t6;
+  A[12] = t7 - P.l1*t1;
+  A[13] = t7;
   A[14] = 0.0;
   A[15] = 0.0;
   A[16] = -1.0;
   A[17] = 0.0;
-  const double t6 = P.m2*(-t3*t2 + t4*t1)*P.lg2/P.M2;
-  A[18] = t6 + P.l1*t2;
-  A[19] = t6;
+  const double t8 = P.m2*(-t4*t3 + t5*t1)*P.lg2*t6;
+  A[18] = t8 + P.l1*t3;
+  A[19] = t8;
   A[20] = 0.0;
   A[21] = 0.0;
   A[22] = 0.0;
@@ -238,25 +238,27 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // b(q, q') with A q'' + b = 0, n_constraints
-// operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
+// operations: 10 add, 44 mul, 2 div, 4 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
   const double t2 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  b[0] = t0*t1*t2/P.M1;
-  const double t3 = std::sin(q[0]);
-  b[1] = t0*t2*t3/P.M1;
-  const double t4 = qd[1]*qd[1];
-  const double t5 = std::cos(q[1]);
-  const double t6 = std::sin(q[1]);
-  const double t7 = -t5*t1 + t6*t3;
-  b[2] = -(t4*P.m2*t7*P.lg2/P.M2 + qd[0]*(qd[0]*(P.m2*t7*P.lg2/P.M2 + P.l1*t1) + 2.0*qd[1]*P.m2*t7*P.lg2/P.M2));
-  const double t8 = t5*t3 + t6*t1;
-  b[3] = t4*P.m2*P.lg2*t8/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t8/P.M2 + qd[0]*(P.m2*P.lg2*t8/P.M2 - P.l1*t3));
+  const double t3 = 1.0/P.M1;
+  b[0] = t0*t1*t2*t3;
+  const double t4 = std::sin(q[0]);
+  b[1] = t0*t2*t4*t3;
+  const double t5 = qd[1]*qd[1];
+  const double t6 = std::cos(q[1]);
+  const double t7 = std::sin(q[1]);
+  const double t8 = -t6*t1 + t7*t4;
+  const double t9 = 1.0/P.M2;
+  b[2] = -(t5*P.m2*t8*P.lg2*t9 + qd[0]*(qd[0]*(P.m2*t8*P.lg2*t9 + P.l1*t1) + 2.0*qd[1]*P.m2*t8*P.lg2*t9));
+  const double t10 = t6*t4 + t7*t1;
+  b[3] = t5*P.m2*P.lg2*t10*t9 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t10*t9 + qd[0]*(P.m2*P.lg2*t10*t9 - P.l1*t4));
 }
 
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
-// operations: 6 add, 14 mul, 4 div, 4 trig, 0 other calls
+// operations: 6 add, 18 mul, 2 div, 4 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
   C[1] = 0.0;
@@ -264,39 +266,43 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   C[3] = 1.0;
   const double t0 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
   const double t1 = std::sin(q[0]);
-  C[4] = t0*t1/P.M1;
+  const double t2 = 1.0/P.M1;
+  C[4] = t0*t1*t2;
   C[5] = 0.0;
-  const double t2 = std::cos(q[0]);
-  C[6] = -t2*t0/P.M1;
+  const double t3 = std::cos(q[0]);
+  C[6] = -t3*t0*t2;
   C[7] = 0.0;
-  const double t3 = std::cos(q[1]);
-  const double t4 = std::sin(q[1]);
-  const double t5 = P.m2*P.lg2*(t3*t1 + t4*t2)/P.M2;
-  C[8] = t5 - P.l1*t1;
-  C[9] = t5;
-  const double t6 = P.m2*(-t3*t2 + t4*t1)*P.lg2/P.M2;
-  C[10] = t6 + P.l1*t2;
-  C[11] = t6;
+  const double t4 = std::cos(q[1]);
+  const double t5 = std::sin(q[1]);
+  const double t6 = 1.0/P.M2;
+  const double t7 = P.m2*P.lg2*(t4*t1 + t5*t3)*t6;
+  C[8] = t7 - P.l1*t1;
+  C[9] = t7;
+  const double t8 = P.m2*(-t4*t3 + t5*t1)*P.lg2*t6;
+  C[10] = t8 + P.l1*t3;
+  C[11] = t8;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
-// operations: 10 add, 36 mul, 8 div, 4 trig, 0 other calls
+// operations: 10 add, 44 mul, 2 div, 4 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
   D[0] = 0.0;
   D[1] = 0.0;
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
   const double t2 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  D[2] = t0*t1*t2/P.M1;
-  const double t3 = std::sin(q[0]);
-  D[3] = t0*t2*t3/P.M1;
-  const double t4 = qd[1]*qd[1];
-  const double t5 = std::cos(q[1]);
-  const double t6 = std::sin(q[1]);
-  const double t7 = -t5*t1 + t6*t3;
-  D[4] = -(t4*P.m2*t7*P.lg2/P.M2 + qd[0]*(qd[0]*(P.m2*t7*P.lg2/P.M2 + P.l1*t1) + 2.0*qd[1]*P.m2*t7*P.lg2/P.M2));
-  const double t8 = t5*t3 + t6*t1;
-  D[5] = t4*P.m2*P.lg2*t8/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t8/P.M2 + qd[0]*(P.m2*P.lg2*t8/P.M2 - P.l1*t3));
+  const double t3 = 1.0/P.M1;
+  D[2] = t0*t1*t2*t3;
+  const double t4 = std::sin(q[0]);
+  D[3] = t0*t2*t4*t3;
+  const double t5 = qd[1]*qd[1];
+  const double t6 = std::cos(q[1]);
+  const double t7 = std::sin(q[1]);
+  const double t8 = -t6*t1 + t7*t4;
+  const double t9 = 1.0/P.M2;
+  D[4] = -(t5*P.m2*t8*P.lg2*t9 + qd[0]*(qd[0]*(P.m2*t8*P.lg2*t9 + P.l1*t1) + 2.0*qd[1]*P.m2*t8*P.lg2*t9));
+  const double t10 = t6*t4 + t7*t1;
+  D[5] = t5*P.m2*P.lg2*t10*t9 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t10*t9 + qd[0]*(P.m2*P.lg2*t10*t9 - P.l1*t4));
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
@@ -353,16 +359,17 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 22 add, 61 mul, 12 div, 4 trig, 0 other calls
+// operations: 22 add, 72 mul, 3 div, 4 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = P.lg1*P.lg1;
   const double t1 = P.m2 + P.M2;
   const double t2 = P.lg2*P.lg2;
   Mr[0] = (P.M2*(t0*P.m1*P.m1 + P.l1*(2.0*P.lg1*P.m1*t1 + P.l1*(P.m2*(2.0*P.M2 + P.m2 + P.M1) + P.M2*(P.M2 + P.M1))) + P.M1*(t0*P.m1 + P.Jz1 + P.m2*t2 + P.Jz2)) + P.M1*t2*P.m2*P.m2)/(P.M2*P.M1);
-  const double t3 = (P.m2*t2*t1 + P.M2*P.Jz2)/P.M2;
-  Mr[1] = t3;
-  Mr[2] = t3;
-  Mr[3] = t3;
+  const double t3 = 1.0/P.M2;
+  const double t4 = (P.m2*t2*t1 + P.M2*P.Jz2)*t3;
+  Mr[1] = t4;
+  Mr[2] = t4;
+  Mr[3] = t4;
   vr[0] = 0.0;
   vr[1] = 0.0;
   gr[0] = 0.0;
@@ -375,37 +382,38 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[1] = 0.0;
   C[2] = 0.0;
   C[3] = 1.0;
-  const double t4 = P.l1*t1 + P.lg1*P.m1;
-  const double t5 = std::sin(q[0]);
-  C[4] = t4*t5/P.M1;
+  const double t5 = P.l1*t1 + P.lg1*P.m1;
+  const double t6 = std::sin(q[0]);
+  const double t7 = 1.0/P.M1;
+  C[4] = t5*t6*t7;
   C[5] = 0.0;
-  const double t6 = std::cos(q[0]);
-  C[6] = -t6*t4/P.M1;
+  const double t8 = std::cos(q[0]);
+  C[6] = -t8*t5*t7;
   C[7] = 0.0;
-  const double t7 = std::cos(q[1]);
-  const double t8 = std::sin(q[1]);
-  const double t9 = t7*t5 + t8*t6;
-  const double t10 = P.m2*P.lg2*t9/P.M2;
-  const double t11 = t10 - P.l1*t5;
-  C[8] = t11;
-  C[9] = t10;
-  const double t12 = -t7*t6 + t8*t5;
-  const double t13 = P.m2*t12*P.lg2/P.M2;
-  const double t14 = t13 + P.l1*t6;
-  C[10] = t14;
-  C[11] = t13;
+  const double t9 = std::cos(q[1]);
+  const double t10 = std::sin(q[1]);
+  const double t11 = t9*t6 + t10*t8;
+  const double t12 = P.m2*P.lg2*t11*t3;
+  const double t13 = t12 - P.l1*t6;
+  C[8] = t13;
+  C[9] = t12;
+  const double t14 = -t9*t8 + t10*t6;
+  const double t15 = P.m2*t14*P.lg2*t3;
+  const double t16 = t15 + P.l1*t8;
+  C[10] = t16;
+  C[11] = t15;
   D[0] = 0.0;
   D[1] = 0.0;
-  const double t15 = qd[0]*qd[0];
-  D[2] = t15*t6*t4/P.M1;
-  D[3] = t15*t4*t5/P.M1;
-  const double t16 = qd[1]*qd[1];
-  D[4] = -(t16*P.m2*t12*P.lg2/P.M2 + qd[0]*(qd[0]*t14 + 2.0*qd[1]*P.m2*t12*P.lg2/P.M2));
-  D[5] = t16*P.m2*P.lg2*t9/P.M2 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t9/P.M2 + qd[0]*t11);
+  const double t17 = qd[0]*qd[0];
+  D[2] = t17*t8*t5*t7;
+  D[3] = t17*t5*t6*t7;
+  const double t18 = qd[1]*qd[1];
+  D[4] = -(t18*P.m2*t14*P.lg2*t3 + qd[0]*(qd[0]*t16 + 2.0*qd[1]*P.m2*t14*P.lg2*t3));
+  D[5] = t18*P.m2*P.lg2*t11*t3 + qd[0]*(2.0*qd[1]*P.m2*P.lg2*t11*t3 + qd[0]*t13);
 }
 
 // named points in ground coordinates, n_points x n_dimensions
-// operations: 8 add, 18 mul, 4 div, 4 trig, 0 other calls
+// operations: 8 add, 22 mul, 2 div, 4 trig, 0 other calls
 void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict r) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
@@ -416,10 +424,12 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t5 = t0*t3 + t2*t1;
   r[1] = P.l2*t5 + P.l1*t3;
   const double t6 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  r[2] = -t1*t6/P.M1;
-  r[3] = -t6*t3/P.M1;
-  r[4] = P.m2*t4*P.lg2/P.M2 + P.l1*t1;
-  r[5] = -(P.m2*P.lg2*t5/P.M2 - P.l1*t3);
+  const double t7 = 1.0/P.M1;
+  r[2] = -t1*t6*t7;
+  r[3] = -t6*t3*t7;
+  const double t8 = 1.0/P.M2;
+  r[4] = P.m2*t4*P.lg2*t8 + P.l1*t1;
+  r[5] = -(P.m2*P.lg2*t5*t8 - P.l1*t3);
   r[6] = q[2];
   r[7] = q[3];
   r[8] = q[4];
@@ -427,7 +437,7 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates
-// operations: 8 add, 20 mul, 4 div, 4 trig, 0 other calls
+// operations: 8 add, 24 mul, 2 div, 4 trig, 0 other calls
 void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
@@ -448,28 +458,30 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   J[10] = 0.0;
   J[11] = 0.0;
   const double t6 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  J[12] = t6*t1/P.M1;
+  const double t7 = 1.0/P.M1;
+  J[12] = t6*t1*t7;
   J[13] = 0.0;
   J[14] = 0.0;
   J[15] = 0.0;
   J[16] = 0.0;
   J[17] = 0.0;
-  J[18] = -t3*t6/P.M1;
+  J[18] = -t3*t6*t7;
   J[19] = 0.0;
   J[20] = 0.0;
   J[21] = 0.0;
   J[22] = 0.0;
   J[23] = 0.0;
-  const double t7 = P.m2*P.lg2*t4/P.M2;
-  J[24] = t7 - P.l1*t1;
-  J[25] = t7;
+  const double t8 = 1.0/P.M2;
+  const double t9 = P.m2*P.lg2*t4*t8;
+  J[24] = t9 - P.l1*t1;
+  J[25] = t9;
   J[26] = 0.0;
   J[27] = 0.0;
   J[28] = 0.0;
   J[29] = 0.0;
-  const double t8 = P.m2*t5*P.lg2/P.M2;
-  J[30] = t8 + P.l1*t3;
-  J[31] = t8;
+  const double t10 = P.m2*t5*P.lg2*t8;
+  J[30] = t10 + P.l1*t3;
+  J[31] = t10;
   J[32] = 0.0;
   J[33] = 0.0;
   J[34] = 0.0;
@@ -501,7 +513,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
-// operations: 17 add, 53 mul, 8 div, 4 trig, 0 other calls
+// operations: 17 add, 61 mul, 2 div, 4 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::cos(q[0]);
@@ -514,10 +526,12 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[1] = -(qd[1]*P.l2*t5*t6 + qd[0]*(qd[1]*P.l2*t6 + qd[0]*(P.l2*t6 + P.l1*t3)));
   const double t7 = qd[0]*qd[0];
   const double t8 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
-  c[2] = t7*t1*t8/P.M1;
-  c[3] = t7*t8*t3/P.M1;
-  c[4] = -(qd[0]*(qd[0]*(P.m2*t4*P.lg2/P.M2 + P.l1*t1) + qd[1]*P.m2*t4*P.lg2/P.M2) + qd[1]*P.m2*t4*t5*P.lg2/P.M2);
-  c[5] = qd[1]*P.m2*t5*P.lg2*t6/P.M2 + qd[0]*(qd[1]*P.m2*P.lg2*t6/P.M2 + qd[0]*(P.m2*P.lg2*t6/P.M2 - P.l1*t3));
+  const double t9 = 1.0/P.M1;
+  c[2] = t7*t1*t8*t9;
+  c[3] = t7*t8*t3*t9;
+  const double t10 = 1.0/P.M2;
+  c[4] = -(qd[0]*(qd[0]*(P.m2*t4*P.lg2*t10 + P.l1*t1) + qd[1]*P.m2*t4*P.lg2*t10) + qd[1]*P.m2*t4*t5*P.lg2*t10);
+  c[5] = qd[1]*P.m2*t5*P.lg2*t6*t10 + qd[0]*(qd[1]*P.m2*P.lg2*t6*t10 + qd[0]*(P.m2*P.lg2*t6*t10 - P.l1*t3));
   c[6] = 0.0;
   c[7] = 0.0;
   c[8] = 0.0;

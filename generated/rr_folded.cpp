@@ -54,30 +54,28 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 2 add, 6 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 7 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
   const double t0 = std::sin(q[1]);
-  const double t1 = 0.024*t0*qd[0]*qd[0];
-  const double t2 = qd[0] + qd[1];
-  v[0] = t1 - 0.024*t2*t2*t0;
-  v[1] = t1;
+  v[0] = -0.024*qd[1]*t0*(qd[1] + 2.0*qd[0]);
+  v[1] = 0.024*t0*qd[0]*qd[0];
 }
 
 // g(q), n_coordinates
-// operations: 5 add, 15 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 5 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  const double t0 = std::cos(q[0]);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::sin(q[0]);
-  const double t4 = 9.81*t1*t0 - 9.81*t2*t3;
-  const double t5 = 0.096*t4;
-  g[0] = 0.981*t0 + t5 + 0.25*(0.8*(9.81*t2*t0 + 9.81*t1*t3)*t2 + 0.8*t4*t1);
-  g[1] = t5;
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
+  const double t2 = 0.94176*t0*t1;
+  const double t3 = std::sin(q[1]);
+  const double t4 = std::sin(q[0]);
+  const double t5 = -0.94176*t3*t4;
+  g[0] = t2 + 2.943*t1 + t5;
+  g[1] = t2 + t5;
 }
 
 // M, v and g together
-// operations: 9 add, 23 mul, 0 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
   M[0] = 0.08252 + 0.048*t0;
@@ -86,16 +84,14 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[2] = t1;
   M[3] = 0.01652;
   const double t2 = std::sin(q[1]);
-  const double t3 = 0.024*t2*qd[0]*qd[0];
-  const double t4 = qd[0] + qd[1];
-  v[0] = t3 - 0.024*t4*t4*t2;
-  v[1] = t3;
-  const double t5 = std::cos(q[0]);
-  const double t6 = std::sin(q[0]);
-  const double t7 = 9.81*t0*t5 - 9.81*t2*t6;
-  const double t8 = 0.096*t7;
-  g[0] = 0.981*t5 + t8 + 0.25*(0.8*(9.81*t2*t5 + 9.81*t0*t6)*t2 + 0.8*t7*t0);
-  g[1] = t8;
+  v[0] = -0.024*qd[1]*t2*(qd[1] + 2.0*qd[0]);
+  v[1] = 0.024*t2*qd[0]*qd[0];
+  const double t3 = std::cos(q[0]);
+  const double t4 = 0.94176*t0*t3;
+  const double t5 = std::sin(q[0]);
+  const double t6 = -0.94176*t2*t5;
+  g[0] = t4 + 2.943*t3 + t6;
+  g[1] = t4 + t6;
 }
 
 // phi(q), n_constraints
@@ -153,30 +149,28 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 2 add, 6 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 7 mul, 0 div, 1 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::sin(q[1]);
-  const double t1 = 0.024*t0*qd[0]*qd[0];
-  const double t2 = qd[0] + qd[1];
-  vr[0] = t1 - 0.024*t2*t2*t0;
-  vr[1] = t1;
+  vr[0] = -0.024*qd[1]*t0*(qd[1] + 2.0*qd[0]);
+  vr[1] = 0.024*t0*qd[0]*qd[0];
 }
 
 // g# = C^T g, n_independent
-// operations: 5 add, 15 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 5 mul, 0 div, 4 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[0]);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::sin(q[0]);
-  const double t4 = 9.81*t1*t0 - 9.81*t2*t3;
-  const double t5 = 0.096*t4;
-  gr[0] = 0.981*t0 + t5 + 0.25*(0.8*(9.81*t2*t0 + 9.81*t1*t3)*t2 + 0.8*t4*t1);
-  gr[1] = t5;
+  const double t0 = std::cos(q[1]);
+  const double t1 = std::cos(q[0]);
+  const double t2 = 0.94176*t0*t1;
+  const double t3 = std::sin(q[1]);
+  const double t4 = std::sin(q[0]);
+  const double t5 = -0.94176*t3*t4;
+  gr[0] = t2 + 2.943*t1 + t5;
+  gr[1] = t2 + t5;
 }
 
 // M#, v# and g# together
-// operations: 9 add, 23 mul, 0 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 0 div, 4 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[1]);
   Mr[0] = 0.08252 + 0.048*t0;
@@ -185,20 +179,18 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   Mr[2] = t1;
   Mr[3] = 0.01652;
   const double t2 = std::sin(q[1]);
-  const double t3 = 0.024*t2*qd[0]*qd[0];
-  const double t4 = qd[0] + qd[1];
-  vr[0] = t3 - 0.024*t4*t4*t2;
-  vr[1] = t3;
-  const double t5 = std::cos(q[0]);
-  const double t6 = std::sin(q[0]);
-  const double t7 = 9.81*t0*t5 - 9.81*t2*t6;
-  const double t8 = 0.096*t7;
-  gr[0] = 0.981*t5 + t8 + 0.25*(0.8*(9.81*t2*t5 + 9.81*t0*t6)*t2 + 0.8*t7*t0);
-  gr[1] = t8;
+  vr[0] = -0.024*qd[1]*t2*(qd[1] + 2.0*qd[0]);
+  vr[1] = 0.024*t2*qd[0]*qd[0];
+  const double t3 = std::cos(q[0]);
+  const double t4 = 0.94176*t0*t3;
+  const double t5 = std::sin(q[0]);
+  const double t6 = -0.94176*t2*t5;
+  gr[0] = t4 + 2.943*t3 + t6;
+  gr[1] = t4 + t6;
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 9 add, 23 mul, 0 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 0 div, 4 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = std::cos(q[1]);
   Mr[0] = 0.08252 + 0.048*t0;
@@ -207,16 +199,14 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   Mr[2] = t1;
   Mr[3] = 0.01652;
   const double t2 = std::sin(q[1]);
-  const double t3 = 0.024*t2*qd[0]*qd[0];
-  const double t4 = qd[0] + qd[1];
-  vr[0] = t3 - 0.024*t4*t4*t2;
-  vr[1] = t3;
-  const double t5 = std::cos(q[0]);
-  const double t6 = std::sin(q[0]);
-  const double t7 = 9.81*t0*t5 - 9.81*t2*t6;
-  const double t8 = 0.096*t7;
-  gr[0] = 0.981*t5 + t8 + 0.25*(0.8*(9.81*t2*t5 + 9.81*t0*t6)*t2 + 0.8*t7*t0);
-  gr[1] = t8;
+  vr[0] = -0.024*qd[1]*t2*(qd[1] + 2.0*qd[0]);
+  vr[1] = 0.024*t2*qd[0]*qd[0];
+  const double t3 = std::cos(q[0]);
+  const double t4 = 0.94176*t0*t3;
+  const double t5 = std::sin(q[0]);
+  const double t6 = -0.94176*t2*t5;
+  gr[0] = t4 + 2.943*t3 + t6;
+  gr[1] = t4 + t6;
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;

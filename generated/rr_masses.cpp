@@ -51,19 +51,19 @@ void balance([[maybe_unused]] Params& P) noexcept {
 }
 
 // M(q), n_coordinates x n_coordinates
-// operations: 6 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -95,13 +95,11 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 }
 
 // v(q, q'), n_coordinates
-// operations: 2 add, 13 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  const double t0 = qd[0] + qd[1];
-  const double t1 = std::sin(q[1]);
-  const double t2 = qd[0]*qd[0];
-  v[0] = -(t0*t0*P.m2*t1*P.lg2 - P.m2*t1*t2*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t1*t2*P.lg2;
+  const double t0 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
@@ -109,15 +107,15 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 }
 
 // g(q), n_coordinates
-// operations: 5 add, 21 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 11 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  g[0] = -(P.g*P.m2*t4*P.lg2 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1);
-  g[1] = -P.g*P.m2*t4*P.lg2;
+  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
+  g[1] = t4;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -125,19 +123,19 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 }
 
 // M, v and g together
-// operations: 13 add, 45 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 33 mul, 0 div, 4 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
-  M[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1;
-  const double t2 = P.l1*P.m2*t0*P.lg2 + t1;
+  const double t1 = P.lg2*P.lg2;
+  M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
+  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
   M[2] = 0.0;
   M[3] = 0.0;
   M[4] = 0.0;
   M[5] = 0.0;
   M[6] = t2;
-  M[7] = t1;
+  M[7] = P.m2*t1 + P.Jz2;
   M[8] = 0.0;
   M[9] = 0.0;
   M[10] = 0.0;
@@ -166,20 +164,18 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[33] = 0.0;
   M[34] = 0.0;
   M[35] = P.M2;
-  const double t3 = qd[0] + qd[1];
-  const double t4 = std::sin(q[1]);
-  const double t5 = qd[0]*qd[0];
-  v[0] = -(t3*t3*P.m2*t4*P.lg2 - P.m2*t4*t5*P.lg2)*P.l1;
-  v[1] = P.l1*P.m2*t4*t5*P.lg2;
+  const double t3 = std::sin(q[1]);
+  v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
+  v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
   v[2] = 0.0;
   v[3] = 0.0;
   v[4] = 0.0;
   v[5] = 0.0;
-  const double t6 = std::cos(q[0]);
-  const double t7 = std::sin(q[0]);
-  const double t8 = -t0*t6 + t4*t7;
-  g[0] = -(P.g*P.m2*t8*P.lg2 - P.l1*P.m2*(P.g*t4*(t0*t7 + t4*t6) - P.g*t8*t0) - P.g*P.lg1*t6*P.m1);
-  g[1] = -P.g*P.m2*t8*P.lg2;
+  const double t4 = std::cos(q[0]);
+  const double t5 = std::sin(q[0]);
+  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
+  g[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
+  g[1] = t6;
   g[2] = 0.0;
   g[3] = P.g*P.M1;
   g[4] = 0.0;
@@ -303,10 +299,10 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 18 add, 36 mul, 0 div, 4 trig, 0 other calls
+// operations: 20 add, 36 mul, 0 div, 4 trig, 0 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
   const double t2 = std::sin(q[0]);
   const double t3 = std::sin(q[1]);
   const double t4 = std::cos(q[0]);
@@ -314,15 +310,15 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t6 = P.L2*t5 + P.l1*t2;
   const double t7 = -t0*t4 + t3*t2;
   const double t8 = t7*P.L2 - P.l1*t4;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1;
-  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.l1*P.m2*t0*P.lg2 + t1;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t9;
   Mr[2] = t9;
-  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + t1;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 14 add, 43 mul, 0 div, 4 trig, 0 other calls
+// operations: 13 add, 41 mul, 0 div, 4 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[0]);
@@ -335,30 +331,27 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
   const double t8 = t7*P.L2 - P.l1*t3;
   const double t9 = t6*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
   const double t10 = t6*P.L2*t4 + qd[0]*(qd[0]*t5 + 2.0*qd[1]*P.L2*t4);
-  const double t11 = qd[0] + qd[1];
-  const double t12 = qd[0]*qd[0];
-  vr[0] = -(P.M2*(t5*t9 - t8*t10) + (t11*t11*P.m2*t2*P.lg2 - P.m2*t2*t12*P.lg2)*P.l1);
-  vr[1] = -P.M2*(t9*t4 - t7*t10)*P.L2 + P.l1*P.m2*t2*t12*P.lg2;
+  vr[0] = -(P.M2*(t5*t9 - t8*t10) + qd[1]*P.l1*P.m2*t2*P.lg2*(qd[1] + 2.0*qd[0]));
+  vr[1] = -P.M2*(t9*t4 - t7*t10)*P.L2 + P.l1*P.m2*t2*qd[0]*qd[0]*P.lg2;
 }
 
 // g# = C^T g, n_independent
-// operations: 9 add, 25 mul, 0 div, 4 trig, 0 other calls
+// operations: 7 add, 17 mul, 0 div, 4 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
+  const double t0 = std::cos(q[0]);
+  const double t1 = std::cos(q[1]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::sin(q[0]);
-  const double t4 = -t0*t1 + t2*t3;
-  const double t5 = P.g*P.m2*t4*P.lg2;
-  gr[0] = -(t5 - P.l1*P.m2*(P.g*t2*(t0*t3 + t2*t1) - P.g*t4*t0) - P.g*P.lg1*t1*P.m1 - (P.M1*t1*P.L1 - (t4*P.L2 - P.l1*t1)*P.M2)*P.g);
-  gr[1] = -(t5 + P.g*P.M2*t4*P.L2);
+  const double t4 = -t1*t0 + t2*t3;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t0 - P.g*((t4*P.L2 - P.l1*t0)*P.M2 + P.m2*t4*P.lg2);
+  gr[1] = -P.g*t4*(P.m2*P.lg2 + P.M2*P.L2);
 }
 
 // M#, v# and g# together
-// operations: 34 add, 90 mul, 0 div, 4 trig, 0 other calls
+// operations: 34 add, 82 mul, 0 div, 4 trig, 0 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
   const double t2 = std::sin(q[0]);
   const double t3 = std::sin(q[1]);
   const double t4 = std::cos(q[0]);
@@ -366,28 +359,25 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   const double t6 = P.L2*t5 + P.l1*t2;
   const double t7 = -t0*t4 + t3*t2;
   const double t8 = t7*P.L2 - P.l1*t4;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1;
-  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.l1*P.m2*t0*P.lg2 + t1;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t9;
   Mr[2] = t9;
-  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + t1;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
   const double t10 = qd[1]*qd[1];
   const double t11 = t10*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
   const double t12 = t10*P.L2*t5 + qd[0]*(qd[0]*t6 + 2.0*qd[1]*P.L2*t5);
-  const double t13 = qd[0] + qd[1];
-  const double t14 = qd[0]*qd[0];
-  vr[0] = -(P.M2*(t6*t11 - t8*t12) + (t13*t13*P.m2*t3*P.lg2 - P.m2*t3*t14*P.lg2)*P.l1);
-  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*t14*P.lg2;
-  const double t15 = P.g*P.m2*t7*P.lg2;
-  gr[0] = -(t15 - P.l1*P.m2*(P.g*t3*t5 - P.g*t7*t0) - P.g*P.lg1*t4*P.m1 - (P.M1*t4*P.L1 - t8*P.M2)*P.g);
-  gr[1] = -(t15 + P.g*P.M2*t7*P.L2);
+  vr[0] = -(P.M2*(t6*t11 - t8*t12) + qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]));
+  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t4 - P.g*(t8*P.M2 + P.m2*t7*P.lg2);
+  gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 34 add, 98 mul, 0 div, 4 trig, 0 other calls
+// operations: 34 add, 90 mul, 0 div, 4 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   const double t0 = std::cos(q[1]);
-  const double t1 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  const double t1 = P.lg2*P.lg2;
   const double t2 = std::sin(q[0]);
   const double t3 = std::sin(q[1]);
   const double t4 = std::cos(q[0]);
@@ -395,21 +385,19 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t6 = P.L2*t5 + P.l1*t2;
   const double t7 = -t0*t4 + t3*t2;
   const double t8 = t7*P.L2 - P.l1*t4;
-  Mr[0] = P.lg1*P.lg1*P.m1 + P.l1*P.m2*(P.l1 + 2.0*t0*P.lg2) + P.Jz1 + t1 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1;
-  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.l1*P.m2*t0*P.lg2 + t1;
+  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + (t6*t6 + t8*t8)*P.M2 + P.L1*P.L1*(t4*t4 + t2*t2)*P.M1 + P.Jz1 + P.Jz2;
+  const double t9 = P.M2*P.L2*(t6*t5 + t8*t7) + P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   Mr[1] = t9;
   Mr[2] = t9;
-  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + t1;
+  Mr[3] = P.L2*P.L2*P.M2*(t7*t7 + t5*t5) + P.m2*t1 + P.Jz2;
   const double t10 = qd[1]*qd[1];
   const double t11 = t10*t7*P.L2 + qd[0]*(2.0*qd[1]*t7*P.L2 + qd[0]*t8);
   const double t12 = t10*P.L2*t5 + qd[0]*(qd[0]*t6 + 2.0*qd[1]*P.L2*t5);
-  const double t13 = qd[0] + qd[1];
-  const double t14 = qd[0]*qd[0];
-  vr[0] = -(P.M2*(t6*t11 - t8*t12) + (t13*t13*P.m2*t3*P.lg2 - P.m2*t3*t14*P.lg2)*P.l1);
-  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*t14*P.lg2;
-  const double t15 = P.g*P.m2*t7*P.lg2;
-  gr[0] = -(t15 - P.l1*P.m2*(P.g*t3*t5 - P.g*t7*t0) - P.g*P.lg1*t4*P.m1 - (P.M1*t4*P.L1 - t8*P.M2)*P.g);
-  gr[1] = -(t15 + P.g*P.M2*t7*P.L2);
+  vr[0] = -(P.M2*(t6*t11 - t8*t12) + qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]));
+  const double t13 = qd[0]*qd[0];
+  vr[1] = -P.M2*(t11*t5 - t7*t12)*P.L2 + P.l1*P.m2*t3*t13*P.lg2;
+  gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t4 - P.g*(t8*P.M2 + P.m2*t7*P.lg2);
+  gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
   Q[0] = 1.0;
   Q[1] = 0.0;
   Q[2] = 0.0;
@@ -428,8 +416,8 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[11] = -t7*P.L2;
   D[0] = 0.0;
   D[1] = 0.0;
-  D[2] = -t14*t4*P.L1;
-  D[3] = -t14*P.L1*t2;
+  D[2] = -t13*t4*P.L1;
+  D[3] = -t13*P.L1*t2;
   D[4] = t11;
   D[5] = -t12;
 }

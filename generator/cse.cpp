@@ -294,15 +294,20 @@ std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
   // Uses of each node within this function's code.
   std::map<int, int> uses;
   std::set<int> forced;  // always a temporary: calls (sin and cos of one angle pair up) and pow bases
+  std::map<std::vector<int>, int> den_uses;  // products dividing by each denominator
   std::function<void(int)> visit = [&](int id) {
     if (uses[id]++ > 0) return;
     const Node& n = node(id);
     if (n.op == Op::sin || n.op == Op::cos || n.op == Op::call) forced.insert(id);
     if (n.op == Op::pow && node(n.args[0]).op != Op::leaf) forced.insert(n.args[0]);
+    if (n.op == Op::mul && !n.den.empty()) ++den_uses[n.den];
     for (int a : n.args) visit(a);
     for (int a : n.den) visit(a);
   };
   for (const auto& o : outputs) visit(o.second);
+  // A denominator shared by several products (the five-bar's C has one per leg) is inverted once
+  // and multiplied: one division instead of one per use.
+  std::map<std::vector<int>, std::string> reciprocal;
 
   std::vector<Statement> code;
   std::map<int, std::string> temporary;
@@ -369,7 +374,11 @@ std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
         for (int a : n.args) parts.push_back(factor(a));
         for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? "*" : "") + parts[i];
         counts.mul += static_cast<int>(parts.size()) - 1;
-        if (!n.den.empty()) {
+        if (auto it = reciprocal.find(n.den); !n.den.empty() && it != reciprocal.end()) {
+          if (n.args.empty() && c == 1) return it->second;
+          s += "*" + it->second;
+          ++counts.mul;
+        } else if (!n.den.empty()) {
           std::string d;
           for (std::size_t i = 0; i < n.den.size(); ++i) d += (i ? "*" : "") + factor(n.den[i]);
           counts.mul += static_cast<int>(n.den.size()) - 1;
@@ -406,8 +415,17 @@ std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
     const Node& n = node(id);
     for (int a : n.args) define(a);
     for (int a : n.den) define(a);
+    if (share && n.op == Op::mul && !n.den.empty() && den_uses[n.den] > 1 && !reciprocal.count(n.den)) {
+      std::string d;
+      for (std::size_t i = 0; i < n.den.size(); ++i) d += (i ? "*" : "") + factor(n.den[i]);
+      counts.mul += static_cast<int>(n.den.size()) - 1;
+      ++counts.div;
+      const std::string name = "t" + std::to_string(temporary.size() + reciprocal.size());
+      code.push_back({"const double " + name, "1.0/" + (n.den.size() > 1 ? "(" + d + ")" : d)});
+      reciprocal[n.den] = name;
+    }
     if (is_temporary(id)) {
-      const std::string name = "t" + std::to_string(temporary.size());
+      const std::string name = "t" + std::to_string(temporary.size() + reciprocal.size());
       code.push_back({"const double " + name, value(id)});
       temporary[id] = name;
     }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -62,28 +63,6 @@ std::string int_list(const std::vector<int>& v) {
 EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options, const BalanceSolution* balance) {
   const Description& d = *m.description;
 
-  const std::vector<KernelSpec> specs = {
-      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", &m.evaluation.M}}},
-      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", &m.evaluation.v}}},
-      {"gravity", "g(q), n_coordinates", false, {{"g", &m.evaluation.g}}},
-      {"model", "M, v and g together", true, {{"M", &m.evaluation.M}, {"v", &m.evaluation.v}, {"g", &m.evaluation.g}}},
-      {"constraints", "phi(q), n_constraints", false, {{"phi", &m.phi}}},
-      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {{"A", &m.A}}},
-      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {{"b", &m.b}}},
-      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {{"C", &m.C}}},
-      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {{"D", &m.D}}},
-      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {{"Q", &m.Q}}},
-      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", &m.evaluation.Mr}}},
-      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", &m.evaluation.vr}}},
-      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", &m.evaluation.gr}}},
-      {"reduced_model", "M#, v# and g# together", true, {{"Mr", &m.evaluation.Mr}, {"vr", &m.evaluation.vr}, {"gr", &m.evaluation.gr}}},
-      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
-       true, {{"Mr", &m.evaluation.Mr}, {"vr", &m.evaluation.vr}, {"gr", &m.evaluation.gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
-      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
-      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
-      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
-  };
-
   // One graph over every distinct output matrix: one common-subexpression pass for all.
   std::vector<GiNaC::symbol> angles;
   ExpressionGraph graph;
@@ -94,6 +73,79 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   }
   for (const Parameter& p : d.parameters) graph.bind(p.symbol, "P." + p.name);
 
+  ExpressionGraph keys = graph;  // same spellings; its structural hashes order factors deterministically
+  std::set<std::string> parameter_names;
+  for (const Parameter& p : d.parameters) parameter_names.insert(p.name);
+  const NestingRules rules{
+      [&](const GiNaC::symbol& s) { return parameter_names.count(s.get_name()) > 0; },
+      [&](const ex& atom) {
+        char key[17];
+        std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys.node(keys.add(atom)).hash));
+        return std::string(key);
+      }};
+  // Entries as they are emitted: sums nested, sines of sums through the angle-sum identities.
+  auto prepare = [&](std::vector<ex> entries) {
+    for (ex& e : entries) e = nest(e, rules);
+    return share_angle_sums(entries, angles);
+  };
+  // Operations of straight-line code computing every entry of the matrices together.
+  auto cost = [&](const std::vector<const matrix*>& mats) {
+    std::vector<ex> entries;
+    for (const matrix* mat : mats)
+      for (unsigned i = 0; i < mat->rows(); ++i)
+        for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
+    entries = prepare(entries);
+    ExpressionGraph g = graph;
+    std::vector<std::pair<std::string, int>> targets;
+    for (std::size_t k = 0; k < entries.size(); ++k) targets.emplace_back("x[" + std::to_string(k) + "]", g.add(entries[k]));
+    OperationCounts counts;
+    g.emit(targets, counts);
+    return counts.add + counts.mul + counts.div + counts.trig + counts.call;
+  };
+  // M, v, g (and M#, v#, g#) in whichever form is cheaper: the nested recursive one
+  // (m.evaluation) or the expanded one. The expanded form wins for two-link arms (rr: 47
+  // operations against 56); it is not tried when it is large (it then loses by far and costs
+  // time to nest).
+  auto small = [](const std::vector<const matrix*>& mats) {
+    std::size_t nodes = 0;
+    std::function<void(const ex&)> count = [&](const ex& e) {
+      if (++nodes > 4000) return;
+      for (std::size_t i = 0; i < e.nops() && nodes <= 4000; ++i) count(e.op(i));
+    };
+    for (const matrix* mat : mats)
+      for (unsigned i = 0; i < mat->rows(); ++i)
+        for (unsigned j = 0; j < mat->cols(); ++j) count((*mat)(i, j));
+    return nodes <= 4000;
+  };
+  auto choose = [&](std::vector<const matrix*> nested, std::vector<const matrix*> expanded) {
+    return small(expanded) && cost(expanded) < cost(nested) ? expanded : nested;
+  };
+  const auto joint = choose({&m.evaluation.M, &m.evaluation.v, &m.evaluation.g}, {&m.M, &m.v, &m.g});
+  const auto reduced = choose({&m.evaluation.Mr, &m.evaluation.vr, &m.evaluation.gr}, {&m.Mr, &m.vr, &m.gr});
+  const matrix *M = joint[0], *v = joint[1], *g = joint[2], *Mr = reduced[0], *vr = reduced[1], *gr = reduced[2];
+
+  const std::vector<KernelSpec> specs = {
+      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", M}}},
+      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", v}}},
+      {"gravity", "g(q), n_coordinates", false, {{"g", g}}},
+      {"model", "M, v and g together", true, {{"M", M}, {"v", v}, {"g", g}}},
+      {"constraints", "phi(q), n_constraints", false, {{"phi", &m.phi}}},
+      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {{"A", &m.A}}},
+      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {{"b", &m.b}}},
+      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {{"C", &m.C}}},
+      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {{"D", &m.D}}},
+      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {{"Q", &m.Q}}},
+      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", Mr}}},
+      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", vr}}},
+      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", gr}}},
+      {"reduced_model", "M#, v# and g# together", true, {{"Mr", Mr}, {"vr", vr}, {"gr", gr}}},
+      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
+       true, {{"Mr", Mr}, {"vr", vr}, {"gr", gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
+      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
+      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
+      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
+  };
+
   std::vector<const matrix*> matrices;
   for (const KernelSpec& s : specs)
     for (const auto& o : s.outputs)
@@ -102,20 +154,7 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   for (const matrix* mat : matrices)
     for (unsigned i = 0; i < mat->rows(); ++i)
       for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
-  {
-    ExpressionGraph keys = graph;  // same spellings; its structural hashes order factors deterministically
-    std::set<std::string> parameter_names;
-    for (const Parameter& p : d.parameters) parameter_names.insert(p.name);
-    const NestingRules rules{
-        [&](const GiNaC::symbol& s) { return parameter_names.count(s.get_name()) > 0; },
-        [&](const ex& atom) {
-          char key[17];
-          std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys.node(keys.add(atom)).hash));
-          return std::string(key);
-        }};
-    for (ex& e : entries) e = nest(e, rules);
-  }
-  entries = share_angle_sums(entries, angles);
+  entries = prepare(entries);
   std::map<const matrix*, std::vector<int>> nodes;
   std::size_t next = 0;
   for (const matrix* mat : matrices) {
