@@ -131,10 +131,22 @@ struct TrigFactor {
   ex arg;
 };
 
+// Canonical arguments already decided: (argument as written) -> (canonical argument, negated?).
+using ArgumentCache = std::map<ex, std::pair<ex, bool>, GiNaC::ex_is_less>;
+
 // sin/cos of arg with arg's sign made canonical; returns the sign taken out (sin is odd).
-std::pair<ex, int> canonical_trig(bool is_sin, const ex& arg, const std::vector<symbol>& angles) {
+std::pair<ex, int> canonical_trig(bool is_sin, const ex& arg, const std::vector<symbol>& angles, ArgumentCache& cache) {
+  if (auto it = cache.find(arg); it != cache.end()) {
+    const auto& [c, negate] = it->second;
+    if (c.is_zero()) return {is_sin ? ex(0) : ex(1), 1};
+    if (is_sin) return {GiNaC::sin(c), negate ? -1 : 1};
+    return {GiNaC::cos(c), 1};
+  }
   const ex a = arg.expand();
-  if (a.is_zero()) return {is_sin ? ex(0) : ex(1), 1};
+  if (a.is_zero()) {
+    cache.emplace(arg, std::pair<ex, bool>{0, false});
+    return {is_sin ? ex(0) : ex(1), 1};
+  }
   bool negate = false;
   bool decided = false;
   for (const symbol& s : angles) {
@@ -146,20 +158,26 @@ std::pair<ex, int> canonical_trig(bool is_sin, const ex& arg, const std::vector<
   }
   if (!decided && is_a<numeric>(a)) negate = ex_to<numeric>(a).is_negative();
   const ex c = negate ? (-a).expand() : a;
+  cache.emplace(arg, std::pair<ex, bool>{c, negate});
   if (is_sin) return {GiNaC::sin(c), negate ? -1 : 1};
   return {GiNaC::cos(c), 1};
 }
 
 bool trig_function(const ex& e, bool& is_sin) {
-  if (!is_a<GiNaC::function>(e)) return false;
-  const std::string name = ex_to<GiNaC::function>(e).get_name();
-  if (name != "sin" && name != "cos") return false;
-  is_sin = name == "sin";
-  return true;
+  // By serial number, not by name: this runs on every factor of every term.
+  if (GiNaC::is_the_function<GiNaC::sin_SERIAL>(e)) {
+    is_sin = true;
+    return true;
+  }
+  if (GiNaC::is_the_function<GiNaC::cos_SERIAL>(e)) {
+    is_sin = false;
+    return true;
+  }
+  return false;
 }
 
 // One expanded term: its trigonometric factors multiplied out into a sum.
-ex linearize_term(const ex& term, const std::vector<symbol>& angles) {
+ex linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCache& cache) {
   std::vector<TrigFactor> trig;
   ex rest = 1;
   auto take = [&](const ex& f) {
@@ -180,7 +198,7 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles) {
   }
   if (trig.size() < 2) {
     if (trig.size() == 1) {
-      const auto [t, sign] = canonical_trig(trig[0].is_sin, trig[0].arg, angles);
+      const auto [t, sign] = canonical_trig(trig[0].is_sin, trig[0].arg, angles, cache);
       return rest * sign * t;
     }
     return term;
@@ -218,7 +236,7 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles) {
   }
   ex r = 0;
   for (const Piece& p : sum) {
-    const auto [t, sign] = canonical_trig(p.f.is_sin, p.f.arg, angles);
+    const auto [t, sign] = canonical_trig(p.f.is_sin, p.f.arg, angles, cache);
     r += p.coefficient * sign * t;
   }
   return (rest * r).expand();
@@ -228,10 +246,11 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles) {
 
 ex linearize_trig(const ex& e, const std::vector<symbol>& angles) {
   const ex x = e.expand();
-  if (!is_a<GiNaC::add>(x)) return linearize_term(x, angles);
+  ArgumentCache cache;
+  if (!is_a<GiNaC::add>(x)) return linearize_term(x, angles, cache);
   GiNaC::exvector terms;
   terms.reserve(x.nops());
-  for (std::size_t i = 0; i < x.nops(); ++i) terms.push_back(linearize_term(x.op(i), angles));
+  for (std::size_t i = 0; i < x.nops(); ++i) terms.push_back(linearize_term(x.op(i), angles, cache));
   return ex(GiNaC::add(terms)).expand();
 }
 
