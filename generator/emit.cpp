@@ -7,6 +7,7 @@
 #include <kainjow/mustache.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -61,6 +62,7 @@ std::string int_list(const std::vector<int>& v) {
 }  // namespace
 
 EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options, const BalanceSolution* balance) {
+  const auto started = std::chrono::steady_clock::now();
   const Description& d = *m.description;
 
   // One graph over every distinct output matrix: one common-subexpression pass for all.
@@ -284,8 +286,12 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   ctx.set("balance_body", balance_body);
   ctx.set("balance_operations", balance_operations);
 
+  const auto rendering = std::chrono::steady_clock::now();
   out.header = render(read_template(options.template_dir, "kernel.hpp.mustache"), ctx);
   out.source = render(read_template(options.template_dir, "kernel.cpp.mustache"), ctx);
+  auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  out.cse_ms = ms(started, rendering);
+  out.render_ms = ms(rendering, std::chrono::steady_clock::now());
   return out;
 }
 

@@ -26,6 +26,7 @@ struct EmittedKernels {
   std::string header_name, source_name;  // <mechanism>.hpp, <mechanism>.cpp
   std::string header, source;
   std::vector<FunctionStats> stats;
+  double cse_ms = 0, render_ms = 0;  // nesting, CSE and code of every function; the templates
 };
 
 // `balance`: the solved balancing of a mechanism with a balance: section (model is then the

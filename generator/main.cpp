@@ -56,14 +56,13 @@ int main(int argc, char** argv) {
     mechgen::EmitOptions options{template_dir,
                                  std::filesystem::path(description_path).filename().string(), fold};
     const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options, balance ? &*balance : nullptr);
-    const auto t3 = clock::now();
     const std::vector<mechgen::OutputFile> files = {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
         {(std::filesystem::path(out_dir) / k.source_name).string(), k.source}};
     if (stats) {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
       std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << ms(t1, t2)
-                << " ms, cse+emit " << ms(t2, t3) << " ms\n";
+                << " ms, cse " << k.cse_ms << " ms, emit " << k.render_ms << " ms\n";
       for (const auto& f : k.stats) std::cerr << "  " << f.name << ": " << f.counts.text() << "\n";
     }
     if (check) {
