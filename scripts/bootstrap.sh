@@ -14,6 +14,7 @@ packages=(
   libboost-dev                     # Boost.Odeint (header-only)
   libgtest-dev libgmock-dev        # tests
   libbenchmark-dev                 # benchmarks
+  jq                               # the benchmark table (scripts/bench.sh)
   libmujoco-dev                    # independent engine, tests only
   gnuplot-nox                      # plots of mechsim simulate --plot and the study
   clang-14 libclang-rt-14-dev      # libFuzzer harnesses (scripts/fuzz.sh)
