@@ -23,6 +23,11 @@ find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 add_library(kainjow_mustache INTERFACE)
 target_include_directories(kainjow_mustache SYSTEM INTERFACE ${KAINJOW_MUSTACHE_INCLUDE_DIR})
 
+# Where `cmake --install` puts things (cmake/install.cmake); the generator finds its installed
+# templates relative to its own executable.
+include(GNUInstallDirs)
+set(MECHGEN_INSTALL_TEMPLATEDIR ${CMAKE_INSTALL_DATADIR}/mechgen/templates)
+
 add_subdirectory(generator)
 
 # ---- generated kernels -------------------------------------------------------------------

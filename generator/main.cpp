@@ -6,6 +6,7 @@
 #include "fold_parameters.hpp"
 #include "load_description.hpp"
 #include "mechanism_model.hpp"
+#include "template_dir.hpp"
 #include "write_files.hpp"
 
 #include <CLI/CLI.hpp>
@@ -17,7 +18,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
-  std::string description_path, out_dir = ".", template_dir = MECHGEN_TEMPLATE_DIR;
+  std::string description_path, out_dir = ".", template_dir = mechgen::default_template_dir();
   bool check = false, stats = false, no_balance = false, fold = false;
   std::string name_override;
   app.add_option("description", description_path, "mechanism description (YAML)")->required();
