@@ -1,38 +1,60 @@
-# The runtime: links the generated kernels (target mechgen_models) for dynamics, and mechsim.
-# Needs from the including project: mechgen_models, Eigen3::Eigen, CLI11::CLI11,
+# The runtime, in two libraries:
+#   mechgen_runtime  the model-independent part (dynamics, assembly, singularity, simulation,
+#                    control, trajectories, tracking) written against runtime/model.hpp: installed
+#                    and exported as mechgen::runtime (cmake/install.cmake), so a project of its
+#                    own wraps its kernels in GeneratedModel<mechgen::NAME::Kernels> and links it;
+#   mechgen_builtin  the mechanisms built in (registry: the generated kernels of mechanisms/, target
+#                    mechgen_models) and the balancing study; used by mechsim, mechgen_study, the
+#                    tests and the benchmarks, never installed.
+# Needs from the including project: mechgen_models, Eigen3::Eigen, Boost::headers, CLI11::CLI11,
 # nlohmann_json::nlohmann_json, and ${MECHGEN_WARNINGS}.
 #
-# Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder) so
-# that they can never collide with a generated "<mechanism>.hpp".
+# Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder;
+# installed: <prefix>/include/mechgen) so that they can never collide with a generated
+# "<mechanism>.hpp".
 get_filename_component(MECHGEN_RUNTIME_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 
 file(GLOB MECHGEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM MECHGEN_RUNTIME_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/balancing_study.cpp)
+set(MECHGEN_BUILTIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study.cpp)
+set(MECHGEN_CORE_SOURCES ${MECHGEN_RUNTIME_SOURCES})
+list(REMOVE_ITEM MECHGEN_CORE_SOURCES ${MECHGEN_BUILTIN_SOURCES})
+# The headers of the installed library (registry.hpp and study.hpp belong to mechgen_builtin).
+file(GLOB MECHGEN_RUNTIME_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+list(REMOVE_ITEM MECHGEN_RUNTIME_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/registry.hpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/study.hpp)
+set(MECHGEN_RUNTIME_HEADERS ${MECHGEN_RUNTIME_HEADERS} PARENT_SCOPE)
 
-add_library(mechgen_runtime STATIC ${MECHGEN_RUNTIME_SOURCES})
-target_include_directories(mechgen_runtime PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
-target_link_libraries(mechgen_runtime PUBLIC Eigen3::Eigen mechgen_models)
+add_library(mechgen_runtime STATIC ${MECHGEN_CORE_SOURCES})
+target_include_directories(mechgen_runtime PUBLIC $<BUILD_INTERFACE:${MECHGEN_RUNTIME_INCLUDE_ROOT}>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mechgen>)
+target_link_libraries(mechgen_runtime PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 target_compile_features(mechgen_runtime PUBLIC cxx_std_20)
 target_compile_options(mechgen_runtime PRIVATE ${MECHGEN_WARNINGS})
+set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
+
+add_library(mechgen_builtin STATIC ${MECHGEN_BUILTIN_SOURCES})
+target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models)
+target_compile_options(mechgen_builtin PRIVATE ${MECHGEN_WARNINGS})
 
 # The same library with Eigen's allocation guard armed, for the tests that prove the hot paths
 # never allocate: EIGEN_RUNTIME_NO_MALLOC makes Eigen check every heap allocation, but the check
 # is an eigen_assert, which NDEBUG (Release) compiles out, hence -UNDEBUG. Both are PUBLIC: every
 # translation unit that shares Eigen's inline functions must see the same definitions. Built only
-# when a test links it.
+# when a test links it; it holds the built-in mechanisms too.
 add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
 target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
-target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models)
+target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers)
 target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)
 target_compile_definitions(mechgen_runtime_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG PRIVATE ${MECHGEN_WARNINGS})
 
 add_executable(mechsim mechsim.cpp)
-target_link_libraries(mechsim PRIVATE mechgen_runtime CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(mechsim PRIVATE mechgen_builtin CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mechsim PRIVATE ${MECHGEN_WARNINGS})
 
 # The adaptive-balancing study (runtime/study): a table on stdout, CSV and SVG plots in out/.
 add_executable(mechgen_study balancing_study.cpp)
-target_link_libraries(mechgen_study PRIVATE mechgen_runtime)
+target_link_libraries(mechgen_study PRIVATE mechgen_builtin)
 target_compile_options(mechgen_study PRIVATE ${MECHGEN_WARNINGS})

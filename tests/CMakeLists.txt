@@ -18,7 +18,7 @@ gtest_discover_tests(runtime_dynamics_test)
 # libqhull_r include folder): find the header and the library directly.
 add_executable(mujoco_rr_test mujoco_rr_test.cpp)
 target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(mujoco_rr_test PRIVATE mechgen_runtime ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_link_libraries(mujoco_rr_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
 target_compile_options(mujoco_rr_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(mujoco_rr_test)
 
@@ -83,7 +83,7 @@ gtest_discover_tests(assembly_test)
 # The five_bar's kernels against CASES §4 kinematics and its inverse dynamics against the open
 # tree with Lagrange multipliers (hand-written rr leg terms), with and without an effector mass.
 add_executable(five_bar_dynamics_test five_bar_dynamics_test.cpp)
-target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_runtime nlohmann_json::nlohmann_json
+target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_builtin nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(five_bar_dynamics_test PRIVATE
                            MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -93,18 +93,18 @@ gtest_discover_tests(five_bar_dynamics_test)
 # The five_bar released under gravity, ours against MuJoCo (a connect equality closes its loop).
 add_executable(mujoco_five_bar_test mujoco_five_bar_test.cpp)
 target_include_directories(mujoco_five_bar_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(mujoco_five_bar_test PRIVATE mechgen_runtime ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_link_libraries(mujoco_five_bar_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
 target_compile_options(mujoco_five_bar_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(mujoco_five_bar_test)
 
 # ---- mechsim on closed chains -------------------------------------------------------------
 
 # The closed-chain CLI tests check mechsim's answers against the kernels (A q'' + b = 0).
-target_link_libraries(mechsim_cli_test PRIVATE mechgen_runtime)
+target_link_libraries(mechsim_cli_test PRIVATE mechgen_builtin)
 
 # ---- balancing at run time ---------------------------------------------------------------
 add_executable(balancing_test balancing_test.cpp)
-target_link_libraries(balancing_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(balancing_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(balancing_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(balancing_test)
 
@@ -167,19 +167,19 @@ gtest_discover_tests(simulation_test)
 # g# = 0 for the re-balanced five-bar at rest, the sliding condition outside the boundary layer
 # with +-20 % mass errors, and the study's three cases (shortened) with the payload step.
 add_executable(study_test study_test.cpp)
-target_link_libraries(study_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(study_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(study_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(study_test)
 
 # ---- long run ----------------------------------------------------------------------------
 add_executable(long_run_test long_run_test.cpp)
-target_link_libraries(long_run_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(long_run_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(long_run_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(long_run_test PROPERTIES TIMEOUT 600)
 
 # ---- singular postures -------------------------------------------------------------------
 add_executable(singularity_test singularity_test.cpp)
-target_link_libraries(singularity_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(singularity_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(singularity_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(singularity_test)
 
@@ -189,11 +189,11 @@ gtest_discover_tests(singularity_test)
 # against finite differences), the five-bar's closed chain, computed-torque tracking of the tip
 # circle to 1e-8 m, and the errors (dimension mismatch, unknown point, unreachable circle).
 add_executable(trajectory_test trajectory_test.cpp)
-target_link_libraries(trajectory_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(trajectory_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(trajectory_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(trajectory_test)
 
 add_executable(fixed_dynamics_test fixed_dynamics_test.cpp)
-target_link_libraries(fixed_dynamics_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(fixed_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(fixed_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(fixed_dynamics_test)
