@@ -90,6 +90,7 @@ add_subdirectory(runtime)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 add_subdirectory(bench)
+include(cmake/install.cmake)
 
 if(MECHGEN_BUILD_TESTS)
   enable_testing()
