@@ -197,3 +197,21 @@ add_executable(fixed_dynamics_test fixed_dynamics_test.cpp)
 target_link_libraries(fixed_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(fixed_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(fixed_dynamics_test)
+
+# ---- the installed package (cmake/, examples/) ----------------------------------------------
+
+# `cmake --install` into a prefix under the build folder, then examples/three_link_balanced built
+# against that prefix alone and run: its sliding-mode tracking error within the boundary layer's
+# bound, the generator rerun after an edit of the description and not otherwise. The same
+# compiler, build type and flags as this build (so it also runs in the sanitized suite, whose
+# instrumented runtime library needs the sanitizer flags in the example's link too).
+set(MECHGEN_OUTSIDE_ARGS -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}")
+add_test(NAME install_example.three_link_balanced
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_example ${MECHGEN_OUTSIDE_ARGS}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install_example.cmake)
+# It installs from this build folder (cmake --install writes its install_manifest.txt here): one
+# install at a time. It builds a small project of its own (seconds in Release).
+set_tests_properties(install_example.three_link_balanced PROPERTIES
+                     LABELS install RESOURCE_LOCK mechgen_install TIMEOUT 900)
