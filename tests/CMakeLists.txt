@@ -211,7 +211,13 @@ add_test(NAME install_example.three_link_balanced
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_example ${MECHGEN_OUTSIDE_ARGS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install_example.cmake)
-# It installs from this build folder (cmake --install writes its install_manifest.txt here): one
-# install at a time. It builds a small project of its own (seconds in Release).
-set_tests_properties(install_example.three_link_balanced PROPERTIES
+# README's "Add your own mechanism" walk-through, its commands and files read from README.md.
+add_test(NAME install_walkthrough.readme
+         COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/walkthrough ${MECHGEN_OUTSIDE_ARGS}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_walkthrough.cmake)
+# Both install from this build folder (cmake --install writes its install_manifest.txt here): one
+# at a time. Each builds a small project of its own: seconds in Release, install_example about a
+# minute in the sanitized build (Debug).
+set_tests_properties(install_example.three_link_balanced install_walkthrough.readme PROPERTIES
                      LABELS install RESOURCE_LOCK mechgen_install TIMEOUT 900)
