@@ -57,14 +57,12 @@ void register_all() {
     const int sympy = it == kSympyOperations.end() ? 0 : it->second;
     benchmark::RegisterBenchmark(("chain_" + std::to_string(n) + "/generate").c_str(),
                                  [=](benchmark::State& s) { run(s, root + "bench/chain_" + std::to_string(n) + ".yaml", sympy); })
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(n <= 6 ? 20 : 3);
+        ->Unit(benchmark::kMillisecond);
   }
   for (const char* name : {"rr", "rr_masses", "rr_balanced", "point_mass", "five_bar", "five_bar_balanced"})
     benchmark::RegisterBenchmark((std::string(name) + "/generate").c_str(),
                                  [=](benchmark::State& s) { run(s, root + name + ".yaml", 0); })
-        ->Unit(benchmark::kMillisecond)
-        ->Iterations(5);
+        ->Unit(benchmark::kMillisecond);
 }
 
 const int registered = (register_all(), 0);

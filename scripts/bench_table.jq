@@ -17,7 +17,7 @@ def median(name): [.benchmarks[] | select(.run_name == name and .aggregate_name 
             "MuJoCo \(ratio($r | ns("five_bar/forward_dynamics/mujoco"); $r | ns($n)))× slower"
           elif ($n | test("five_bar/(inverse_dynamics|smc_step|rk4_step)")) then
             "\(ratio($r | ns($n); $r | ns("five_bar/forward_dynamics/generated_model_interface")))× forward dynamics (Model interface), \(ratio($r | ns($n); $r | ns("five_bar/forward_dynamics/generated")))× (fixed size)"
-          elif ($n | test("chain_(6|8|10)/generate")) then
+          elif ($n | test("chain_(6|8|10)/generate$")) then
             ($r | median($n)) as $m | "\($m.operations) operations, \($m.ratio_to_sympy * 100 | round / 100)× SymPy's \($m.sympy_operations)"
-          elif ($n | test("/generate/iterations")) then "\($r | median($n) | .operations) operations"
+          elif ($n | test("/generate$")) then "\($r | median($n) | .operations) operations"
           else "" end ) + " |" )
