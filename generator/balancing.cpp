@@ -186,6 +186,7 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   // One condition per non-constant monomial.
   std::vector<ex> conditions;
   std::vector<std::string> condition_text;
+  std::vector<ex> condition_monomial;
   std::vector<bool> trig_monomial;  // a sine/cosine monomial (else a coordinate's own power)
   std::vector<symbol> vars = unknowns;
   vars.insert(vars.end(), multipliers.begin(), multipliers.end());
@@ -203,6 +204,7 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
                                                ", and it does not involve them");
     conditions.push_back(c);
     condition_text.push_back(what);
+    condition_monomial.push_back(monomial);
     std::vector<symbol> trig = basis.s;
     trig.insert(trig.end(), basis.c.begin(), basis.c.end());
     trig_monomial.push_back(depends_on_any(monomial, trig));
@@ -222,15 +224,20 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
       if (trig_monomial[a] != trig_monomial[b]) return !trig_monomial[a];
       return condition_text[a] < condition_text[b];
     });
-    std::vector<ex> c2;
+    std::vector<ex> c2, m2;
     std::vector<std::string> t2;
     for (std::size_t i : order) {
       c2.push_back(conditions[i]);
       t2.push_back(condition_text[i]);
+      m2.push_back(condition_monomial[i]);
     }
     conditions = c2;
     condition_text = t2;
+    condition_monomial = m2;
   }
+  for (std::size_t i = 0; i < conditions.size(); ++i) out.conditions.push_back({condition_monomial[i], conditions[i]});
+  out.multipliers = multipliers;
+  out.basis = basis;
   for (const Expr& f : balance.fix) conditions.push_back(f.value);
   if (!balance.fix.empty()) out.fixed_by.push_back("the description's balance.fix equations");
 

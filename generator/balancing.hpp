@@ -13,6 +13,7 @@
 
 #include "description.hpp"
 #include "mechanism_model.hpp"
+#include "trig.hpp"
 
 #include <ginac/ginac.h>
 
@@ -31,6 +32,16 @@ struct BalanceSolution {
   std::optional<bool> mass_matrix_constant;
   std::optional<bool> velocity_terms_vanish;
   std::optional<bool> gravity_vanishes;
+
+  // What was solved (for the report): each monomial of Ep - lambda^T phi, reduced modulo
+  // sin^2 + cos^2 = 1, whose coefficient must vanish, in the order solved; the multipliers
+  // lambda_j (one per constraint equation) and the sines and cosines the monomials are written in.
+  struct Condition {
+    GiNaC::ex monomial, coefficient;
+  };
+  std::vector<Condition> conditions;
+  std::vector<GiNaC::symbol> multipliers;
+  TrigBasis basis;
 };
 
 // Throws DescriptionError (at the balance section) when the unknowns cannot balance the
