@@ -13,6 +13,7 @@ add_library(mechgen_core STATIC
   recursive_dynamics.cpp
   shared_expressions.cpp
   emit.cpp
+  latex.cpp
   write_files.cpp
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
