@@ -1,4 +1,4 @@
-# The GiNaC program: description -> derivation -> CSE -> emitted text.
+# The GiNaC program: description -> derivation -> CSE -> emitted text (and the derivation report).
 add_library(mechgen_core STATIC
   expression_parser.cpp
   load_description.cpp
@@ -14,6 +14,7 @@ add_library(mechgen_core STATIC
   shared_expressions.cpp
   emit.cpp
   latex.cpp
+  report.cpp
   write_files.cpp
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

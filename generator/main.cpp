@@ -1,11 +1,13 @@
 // mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
-//   mechgen DESCRIPTION.yaml [-o DIR] [--check] [--templates DIR] [--stats] [--no-balance] [--fold-parameters] [--name NAME]
+//   mechgen DESCRIPTION.yaml [-o DIR] [--report FILE.md] [--check] [--templates DIR] [--stats] [--no-balance]
+//           [--fold-parameters] [--name NAME]
 #include "diagnostic.hpp"
 #include "balancing.hpp"
 #include "emit.hpp"
 #include "fold_parameters.hpp"
 #include "load_description.hpp"
 #include "mechanism_model.hpp"
+#include "report.hpp"
 #include "template_dir.hpp"
 #include "write_files.hpp"
 
@@ -20,9 +22,11 @@ int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
   std::string description_path, out_dir = ".", template_dir = mechgen::default_template_dir();
   bool check = false, stats = false, no_balance = false, fold = false;
-  std::string name_override;
+  std::string name_override, report_path;
   app.add_option("description", description_path, "mechanism description (YAML)")->required();
   app.add_option("-o,--output", out_dir, "folder for <name>.hpp and <name>.cpp");
+  app.add_option("--report", report_path,
+                 "also write the derivation (Markdown with LaTeX math) to this file");
   app.add_flag("--check", check, "write nothing; exit 1 when the files in the folder are stale");
   app.add_option("--templates", template_dir, "folder of the Mustache templates");
   app.add_flag("--stats", stats, "print operation counts and times to stderr");
@@ -48,22 +52,36 @@ int main(int argc, char** argv) {
     const auto t1 = clock::now();
     mechgen::MechanismModel model = mechgen::derive_mechanism(d);
     std::optional<mechgen::BalanceSolution> balance;
+    std::optional<mechgen::MechanismModel> derived;  // before balancing, for the report
     if (d.balance) {
       balance = mechgen::solve_balance(d, model);
+      if (!report_path.empty()) derived = model;
       model = mechgen::balanced_model(model, *balance);
+    }
+    // The report shows the derivation with the parameters as symbols: made before any folding.
+    const std::string source_name = std::filesystem::path(description_path).filename().string();
+    std::optional<std::string> report;
+    double report_ms = 0;
+    if (!report_path.empty()) {
+      const auto r0 = clock::now();
+      report = derived ? mechgen::derivation_report(*derived, &*balance, &model, source_name)
+                       : mechgen::derivation_report(model, nullptr, nullptr, source_name);
+      report_ms = std::chrono::duration<double, std::milli>(clock::now() - r0).count();
     }
     if (fold) mechgen::fold_parameters(model, d);
     const auto t2 = clock::now();
-    mechgen::EmitOptions options{template_dir,
-                                 std::filesystem::path(description_path).filename().string(), fold};
+    mechgen::EmitOptions options{template_dir, source_name, fold};
     const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options, balance ? &*balance : nullptr);
-    const std::vector<mechgen::OutputFile> files = {
+    std::vector<mechgen::OutputFile> files = {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
         {(std::filesystem::path(out_dir) / k.source_name).string(), k.source}};
+    if (report) files.push_back({report_path, *report});
     if (stats) {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-      std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << ms(t1, t2)
-                << " ms, cse " << k.cse_ms << " ms, emit " << k.render_ms << " ms\n";
+      std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << ms(t1, t2) - report_ms
+                << " ms, cse " << k.cse_ms << " ms, emit " << k.render_ms << " ms";
+      if (report) std::cerr << ", report " << report_ms << " ms";
+      std::cerr << "\n";
       for (const auto& f : k.stats) std::cerr << "  " << f.name << ": " << f.counts.text() << "\n";
     }
     if (check) {

@@ -63,6 +63,9 @@ foreach(name IN LISTS MECHGEN_KERNELS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 endforeach()
 
+# The derivation report (mechgen --report): the seed's quantities in its LaTeX, deterministic.
+mechgen_generator_test(report_test)
+
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
@@ -122,6 +125,20 @@ foreach(rel IN LISTS MECHGEN_BAD_FILES)
   add_test(NAME pipeline_${folder}.${stem}
            COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=${rel}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/${folder}/${stem}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+# With --report: no report either, for the errors the derivation and the balancing find (the
+# last steps before writing) and for one the loader finds.
+file(GLOB MECHGEN_BAD_MODEL_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_model/*.yaml)
+foreach(rel IN LISTS MECHGEN_BAD_MODEL_FILES ITEMS data/bad/balance_empty.yaml)
+  get_filename_component(folder ${rel} DIRECTORY)
+  get_filename_component(folder ${folder} NAME)
+  get_filename_component(stem ${rel} NAME_WE)
+  add_test(NAME pipeline_report.${folder}.${stem}
+           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=${rel} -DREPORT=ON
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline_report/${folder}/${stem}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

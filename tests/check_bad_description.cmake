@@ -3,9 +3,10 @@
 # (prefixed with FILE as passed; an expectation starting with a path names a file relative to
 # FILE's folder), and leave DIR as it was: no new file, the files already there byte-identical,
 # no temporary (*.tmp.*) left.
-#   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."]
+#   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."] [-DREPORT=ON]
 #         -DWORK=folder -P check_bad_description.cmake      (run from the folder FILE is relative to)
-# Without EXPECT the expectation is read from FILE's first line.
+# Without EXPECT the expectation is read from FILE's first line. With REPORT, mechgen is also
+# asked for `--report DIR/report.md`, which must not appear either.
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/out)
@@ -48,7 +49,11 @@ file(GLOB before RELATIVE ${WORK}/out ${WORK}/out/* ${WORK}/out/.*)
 list(REMOVE_DUPLICATES before)
 list(SORT before)
 
-execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out
+set(report_option)
+if(REPORT)
+  set(report_option --report ${WORK}/out/report.md)
+endif()
+execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(problems "")
 if(NOT rc STREQUAL "1")

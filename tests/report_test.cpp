@@ -1,0 +1,122 @@
+// report_test.cpp — the derivation report (mechgen --report): the seed's quantities in its
+// LaTeX (rr's M#, the balanced rr's counter-mass positions and constant M#), the term-count
+// threshold, names and signs printed one way, and the same text whatever GiNaC's order.
+#include "balancing.hpp"
+#include "latex.hpp"
+#include "load_description.hpp"
+#include "mechanism_model.hpp"
+#include "report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+namespace mechgen {
+namespace {
+
+std::string report_of(const std::string& file) {
+  const Description d = load_description(MECHGEN_SOURCE_DIR "/mechanisms/" + file);
+  const MechanismModel m = derive_mechanism(d);
+  if (!d.balance) return derivation_report(m, nullptr, nullptr, file);
+  const BalanceSolution s = solve_balance(d, m);
+  const MechanismModel b = balanced_model(m, s);
+  return derivation_report(m, &s, &b, file);
+}
+
+// The text from the heading that starts with `title` to the next section heading.
+std::string section(const std::string& report, const std::string& title) {
+  const std::size_t start = report.find(title);
+  if (start == std::string::npos) return "";
+  const std::size_t end = report.find("\n## ", start + 1);
+  return report.substr(start, end == std::string::npos ? std::string::npos : end - start);
+}
+
+TEST(Report, RRReducedMassMatrixIsTheSeeds) {
+  const std::string reduced = section(report_of("rr.yaml"), ". Reduced model");
+  ASSERT_FALSE(reduced.empty());
+  // Seed, below (47): M#11 = Jz1 + Jz2 + m1 lg1^2 + m2 (l1^2 + 2 l1 lg2 c2 + lg2^2),
+  // M#12 = M#21 = Jz2 + m2 lg2 (l1 c2 + lg2), M#22 = Jz2 + m2 lg2^2.
+  const std::string m11 = "J_{z1} + J_{z2} + 2 l_{1} l_{g2} m_{2} \\cos(\\theta_{2}) + l_{1}^{2} m_{2} + "
+                          "l_{g1}^{2} m_{1} + l_{g2}^{2} m_{2}";
+  const std::string m12 = "J_{z2} + l_{1} l_{g2} m_{2} \\cos(\\theta_{2}) + l_{g2}^{2} m_{2}";
+  const std::string m22 = "J_{z2} + l_{g2}^{2} m_{2}";
+  EXPECT_NE(reduced.find("M^{\\#} = \\begin{bmatrix} " + m11 + " & " + m12 + " \\\\ " + m12 + " & " + m22 +
+                         " \\end{bmatrix}"),
+            std::string::npos)
+      << reduced;
+  // v#2 = m2 l1 lg2 s2 th1'^2, with the rates as dotted thetas.
+  EXPECT_NE(reduced.find("\\\\ l_{1} l_{g2} m_{2} \\sin(\\theta_{2}) \\dot{\\theta}_{1}^{2} \\end{bmatrix}"),
+            std::string::npos)
+      << reduced;
+}
+
+TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
+  const std::string report = report_of("rr_balanced.yaml");
+  const std::string balancing = section(report, ". Static balancing");
+  ASSERT_FALSE(balancing.empty());
+  // ERRATA A (57): L1 = -(m1 lg1 + (M2 + m2) l1) / M1, L2 = -m2 lg2 / M2.
+  EXPECT_NE(balancing.find("L_{1} &= -\\frac{M_{2} l_{1} + l_{1} m_{2} + l_{g1} m_{1}}{M_{1}}"), std::string::npos)
+      << balancing;
+  EXPECT_NE(balancing.find("L_{2} &= -\\frac{l_{g2} m_{2}}{M_{2}}"), std::string::npos) << balancing;
+  // One of the conditions solved: the coefficient of y1 fixes the multiplier of cm1's y coupling.
+  EXPECT_NE(balancing.find("y_{1}:\\quad & M_{1} g + \\lambda_{2} = 0"), std::string::npos) << balancing;
+  EXPECT_NE(balancing.find("the mass matrix is constant; the velocity terms vanish"), std::string::npos);
+  // (59): M#12 = M#21 = M#22 = Jz2 + m2 (M2 + m2) lg2^2 / M2, and v# = g# = 0 (60)-(63).
+  const std::string balanced = section(report, ". Balanced reduced model");
+  EXPECT_NE(balanced.find("M^{\\#}_{1,2} = M^{\\#}_{2,1} = M^{\\#}_{2,2} &= "
+                          "J_{z2} + \\frac{l_{g2}^{2} m_{2}^{2}}{M_{2}} + l_{g2}^{2} m_{2}"),
+            std::string::npos)
+      << balanced;
+  EXPECT_NE(balanced.find("v^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\end{bmatrix}"), std::string::npos) << balanced;
+  EXPECT_NE(balanced.find("g^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\end{bmatrix}"), std::string::npos) << balanced;
+}
+
+TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) {
+  const std::string report = report_of("five_bar.yaml");
+  // METHOD.md §8: C = [I; J1^-1; J2^-1], J1^-1 = 1/(l1 l2 s12) [[l2 c112, l2 s112], ...].
+  EXPECT_NE(report.find("C_{3,1} &= \\frac{\\cos(\\theta_{11} + \\theta_{12})}{l_{1} \\sin(\\theta_{12})}"),
+            std::string::npos);
+  // v# has hundreds of terms: given by its count, which is above the threshold.
+  const std::string reduced = section(report, ". Reduced model");
+  std::smatch match;
+  const std::regex counted(R"(v\^\{\\#\} = \\begin\{bmatrix\} \\text\{\((\d+) terms\)\})");
+  ASSERT_TRUE(std::regex_search(reduced, match, counted)) << reduced;
+  EXPECT_GT(std::stoul(match[1].str()), report_max_terms);
+}
+
+TEST(Report, SameTextWhateverTheSymbolOrder) {
+  // Every load makes new symbols, which changes GiNaC's operand order; not the report's.
+  EXPECT_EQ(report_of("rr_masses.yaml"), report_of("rr_masses.yaml"));
+  EXPECT_EQ(report_of("five_bar.yaml"), report_of("five_bar.yaml"));
+}
+
+TEST(Latex, NamesFollowTheSeedsNotation) {
+  EXPECT_EQ(latex_name("th1"), "\\theta_{1}");
+  EXPECT_EQ(latex_name("th12"), "\\theta_{12}");
+  EXPECT_EQ(latex_name("th1'"), "\\dot{\\theta}_{1}");
+  EXPECT_EQ(latex_name("th1''"), "\\ddot{\\theta}_{1}");
+  EXPECT_EQ(latex_name("Jz1"), "J_{z1}");
+  EXPECT_EQ(latex_name("lg1"), "l_{g1}");
+  EXPECT_EQ(latex_name("M1"), "M_{1}");
+  EXPECT_EQ(latex_name("lambda2"), "\\lambda_{2}");
+  EXPECT_EQ(latex_name("m_leg"), "m_{\\mathrm{leg}}");
+  EXPECT_EQ(latex_name("g"), "g");
+  EXPECT_EQ(latex_name("length"), "\\mathrm{length}");
+}
+
+TEST(Latex, EqualExpressionsPrintAlike) {
+  const GiNaC::symbol a("a"), b("b"), c("c");
+  LatexPrinter tex;
+  // A sum in a product takes the sign that makes its first term positive.
+  EXPECT_EQ(tex((a - b) / (c - a)), tex((b - a) / (a - c)));
+  EXPECT_EQ(tex((a - b) / (c - a)), "-\\frac{a - b}{a - c}");
+  EXPECT_EQ(tex(GiNaC::numeric(1, 2) * a * GiNaC::pow(b + c, 2)), "\\frac{1}{2} a (b + c)^{2}");
+  EXPECT_EQ(tex(-2 * a * b / c), "-\\frac{2 a b}{c}");
+  EXPECT_EQ(tex(GiNaC::sqrt(a) + GiNaC::sin(b)), "\\sin(b) + \\sqrt{a}");
+  tex.bind(a, "\\alpha");
+  EXPECT_EQ(tex(2 * a), "2 \\alpha");
+}
+
+}  // namespace
+}  // namespace mechgen
