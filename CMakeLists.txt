@@ -35,7 +35,8 @@ add_subdirectory(generator)
 # Every description in mechanisms/ has its kernels committed in generated/. The build emits
 # them afresh into the build folder (again whenever the description, a template or the
 # generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
-# copy differs, and `cmake --build build --target regenerate` refreshes it.
+# copy (or a description's derivation report, generated/<name>.md) differs, and
+# `cmake --build build --target regenerate` refreshes both.
 set(MECHGEN_MECHANISMS five_bar five_bar_balanced point_mass rr rr_balanced rr_masses)
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
 # five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free
@@ -53,6 +54,14 @@ set(MECHGEN_KERNEL_rr_folded_DESCRIPTION rr)
 set(MECHGEN_KERNEL_rr_folded_OPTIONS --fold-parameters --name rr_folded)
 set(MECHGEN_KERNEL_five_bar_folded_DESCRIPTION five_bar)
 set(MECHGEN_KERNEL_five_bar_folded_OPTIONS --fold-parameters --name five_bar_folded)
+# The derivation report of each description, committed beside its kernels (a variant's would
+# repeat its description's: the report shows the derivation before --fold-parameters).
+foreach(name IN LISTS MECHGEN_KERNELS)
+  set(MECHGEN_KERNEL_${name}_REPORT)
+  if(name IN_LIST MECHGEN_MECHANISMS)
+    set(MECHGEN_KERNEL_${name}_REPORT --report ${CMAKE_SOURCE_DIR}/generated/${name}.md)
+  endif()
+endforeach()
 
 file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
 file(GLOB_RECURSE MECHGEN_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mechanisms/parts/*.yaml)
@@ -75,11 +84,12 @@ target_include_directories(mechgen_models PUBLIC ${MECHGEN_BUILD_GENERATED})
 target_compile_options(mechgen_models PRIVATE ${MECHGEN_WARNINGS})
 
 add_custom_target(regenerate
-  COMMENT "refresh the committed kernels in generated/")
+  COMMENT "refresh the committed kernels and derivation reports in generated/")
 foreach(name IN LISTS MECHGEN_KERNELS)
   add_custom_command(TARGET regenerate POST_BUILD
     COMMAND mechgen ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml
             -o ${CMAKE_SOURCE_DIR}/generated --templates ${CMAKE_SOURCE_DIR}/templates
+            ${MECHGEN_KERNEL_${name}_REPORT}
             ${MECHGEN_KERNEL_${name}_OPTIONS}
     VERBATIM)
 endforeach()

@@ -50,12 +50,13 @@ mechgen_generator_test(exam_seed_five_bar)
 mechgen_generator_test(exam_seed_balancing)
 mechgen_generator_test(recursive_dynamics_test)
 
-# Every committed kernel equals a fresh generation (generated/ is never stale), and two
-# generations in separate processes are byte-identical.
+# Every committed kernel and derivation report equals a fresh generation (generated/ is never
+# stale), and two generations in separate processes are byte-identical.
 foreach(name IN LISTS MECHGEN_KERNELS)
   set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml)
   add_test(NAME generated_is_fresh.${name}
-           COMMAND mechgen ${desc} -o ${CMAKE_SOURCE_DIR}/generated --check ${MECHGEN_KERNEL_${name}_OPTIONS})
+           COMMAND mechgen ${desc} -o ${CMAKE_SOURCE_DIR}/generated ${MECHGEN_KERNEL_${name}_REPORT} --check
+                   ${MECHGEN_KERNEL_${name}_OPTIONS})
   add_test(NAME generation_is_deterministic.${name}
            COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DDESCRIPTION=${desc}
                    "-DOPTIONS=${MECHGEN_KERNEL_${name}_OPTIONS}"

@@ -1,8 +1,10 @@
-# Two generations of one description in separate processes give byte-identical files.
+# Two generations of one description in separate processes give byte-identical files (the
+# kernels and the derivation report).
 # cmake -DMECHGEN=... -DDESCRIPTION=... [-DOPTIONS=...] -DWORK=... -P check_determinism.cmake
 foreach(run a b)
   file(REMOVE_RECURSE ${WORK}/${run})
-  execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK}/${run} ${OPTIONS} RESULT_VARIABLE rc)
+  execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK}/${run} --report ${WORK}/${run}/report.md ${OPTIONS}
+                  RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "mechgen failed on ${DESCRIPTION}")
   endif()
