@@ -402,7 +402,7 @@ class Report {
     line("The coordinate rates through $p$, $\\dot{q} = \\Gamma p$, with $q = " + row_transposed(qall) + "$:");
     show("\\Gamma", s.Gamma);
 
-    heading("Acceleration energy and the model in $p$");
+    heading("Acceleration energy and the model in the quasi-velocities");
     scalar("S", s.S, "The acceleration energy (terms free of accelerations omitted):");
     scalar("E_p", s.Ep, "The potential energy:");
     show("M", s.M);
