@@ -241,6 +241,13 @@ class Report {
     return column(e);
   }
 
+  // In running text a vector is a tuple: inline math keeps no \\ (Markdown may eat one).
+  std::string pair(const Vec3& v) {
+    std::string s = "(" + expr(v.x.value) + ", " + expr(v.y.value);
+    if (!d_.planar) s += ", " + expr(v.z.value);
+    return s + ")";
+  }
+
   std::string vec(const matrix& v) {
     std::vector<std::string> e;
     for (unsigned i = 0; i < m_.dimensions && i < v.rows(); ++i) e.push_back(expr(v(i, 0)));
@@ -309,13 +316,13 @@ class Report {
     std::vector<std::string> parts;
     for (const RigidBody& b : sub.bodies)
       parts.push_back("body " + code(b.name) + " on frame " + code(b.frame) + ": mass " +
-                      inline_math(expr(b.mass.value)) + ", centre of mass " + inline_math(vec(b.com)) +
+                      inline_math(expr(b.mass.value)) + ", centre of mass " + inline_math(pair(b.com)) +
                       " in the frame, central moment of inertia " + inline_math(expr(b.inertia.value)));
     for (const PointMass& pm : sub.masses)
       parts.push_back("point mass " + code(pm.name) + " on frame " + code(pm.frame) + ": mass " +
-                      inline_math(expr(pm.mass.value)) + " at " + inline_math(vec(pm.at)) + " in the frame");
+                      inline_math(expr(pm.mass.value)) + " at " + inline_math(pair(pm.at)) + " in the frame");
     for (const Point& pt : sub.points)
-      parts.push_back("point " + code(pt.name) + " on frame " + code(pt.frame) + " at " + inline_math(vec(pt.at)));
+      parts.push_back("point " + code(pt.name) + " on frame " + code(pt.frame) + " at " + inline_math(pair(pt.at)));
     if (!parts.empty()) line(bullets(parts));
 
     const unsigned n = static_cast<unsigned>(s.n_independent);
