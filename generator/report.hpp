@@ -13,7 +13,7 @@
 namespace mechgen {
 
 // An expression with more terms than this, multiplied out, is given by its number of terms:
-// the five-bar's reduced model has entries of 46 to 500 terms, a wall no one reads.
+// the five-bar family's reduced models have entries of 46 to 784 terms, a wall no one reads.
 inline constexpr std::size_t report_max_terms = 40;
 
 // `derived`: the model as derived (before balancing). With a balance: section, `balance` is its
