@@ -19,6 +19,8 @@ namespace {
 
 // Rows of a bmatrix wider than this (LaTeX source characters) make the matrix a list of entries.
 constexpr std::size_t max_row_chars = 200;
+// Sines and cosines of sums of more coordinates than this are not expanded (see Report::expr).
+constexpr std::size_t max_trig_width = 3;
 
 std::size_t term_count(const ex& e) {
   const ex x = e.expand();
@@ -26,14 +28,18 @@ std::size_t term_count(const ex& e) {
   return is_a<GiNaC::add>(x) ? x.nops() : 1;
 }
 
-bool has_trig(const ex& e) {
+// The most coordinates in the argument of one sine or cosine of e (0: none); expanding sin of a
+// sum of k angles gives 2^(k-1) products.
+std::size_t trig_width(const ex& e, const std::vector<GiNaC::symbol>& angles) {
+  std::size_t width = 0;
   if (is_a<GiNaC::function>(e)) {
     const std::string name = ex_to<GiNaC::function>(e).get_name();
-    if (name == "sin" || name == "cos") return true;
+    if (name == "sin" || name == "cos")
+      width = static_cast<std::size_t>(
+          std::count_if(angles.begin(), angles.end(), [&](const GiNaC::symbol& a) { return e.op(0).has(a); }));
   }
-  for (std::size_t i = 0; i < e.nops(); ++i)
-    if (has_trig(e.op(i))) return true;
-  return false;
+  for (std::size_t i = 0; i < e.nops(); ++i) width = std::max(width, trig_width(e.op(i), angles));
+  return width;
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }
@@ -116,7 +122,9 @@ class Report {
       if (t.size() < best.size()) best = t;
     };
     consider(fold_squares(e.expand()));
-    if (has_trig(e)) {
+    // Reduced forms of sines and cosines of long sums (a chain's) only grow: not tried.
+    const std::size_t width = trig_width(e, basis_.angles);
+    if (width > 0 && width <= max_trig_width) {
       // trig_reduce reduces a numerator; a closed chain's denominators (l1 l2 sin(th12) written
       // through sines of sums) need their own reduction.
       const ex nd = GiNaC::numer_denom(e);
