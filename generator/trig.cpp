@@ -176,8 +176,9 @@ bool trig_function(const ex& e, bool& is_sin) {
   return false;
 }
 
-// One expanded term: its trigonometric factors multiplied out into a sum.
-ex linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCache& cache) {
+// One expanded term, its trigonometric factors multiplied out into a sum, appended to `out` as
+// terms (products of atoms: nothing left to expand).
+void linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCache& cache, GiNaC::exvector& out) {
   std::vector<TrigFactor> trig;
   ex rest = 1;
   auto take = [&](const ex& f) {
@@ -199,9 +200,11 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCac
   if (trig.size() < 2) {
     if (trig.size() == 1) {
       const auto [t, sign] = canonical_trig(trig[0].is_sin, trig[0].arg, angles, cache);
-      return rest * sign * t;
+      out.push_back(rest * sign * t);
+      return;
     }
-    return term;
+    out.push_back(term);
+    return;
   }
   // Sum of (coefficient, one trig factor or none) as the factors are multiplied in.
   struct Piece {
@@ -234,12 +237,10 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCac
     }
     sum = std::move(next);
   }
-  ex r = 0;
   for (const Piece& p : sum) {
     const auto [t, sign] = canonical_trig(p.f.is_sin, p.f.arg, angles, cache);
-    r += p.coefficient * sign * t;
+    out.push_back(rest * p.coefficient * sign * t);
   }
-  return (rest * r).expand();
 }
 
 }  // namespace
@@ -247,11 +248,14 @@ ex linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCac
 ex linearize_trig(const ex& e, const std::vector<symbol>& angles) {
   const ex x = e.expand();
   ArgumentCache cache;
-  if (!is_a<GiNaC::add>(x)) return linearize_term(x, angles, cache);
   GiNaC::exvector terms;
-  terms.reserve(x.nops());
-  for (std::size_t i = 0; i < x.nops(); ++i) terms.push_back(linearize_term(x.op(i), angles, cache));
-  return ex(GiNaC::add(terms)).expand();
+  if (is_a<GiNaC::add>(x)) {
+    terms.reserve(x.nops());
+    for (std::size_t i = 0; i < x.nops(); ++i) linearize_term(x.op(i), angles, cache, terms);
+  } else {
+    linearize_term(x, angles, cache, terms);
+  }
+  return GiNaC::add(terms);  // collects like terms (sin^2 + cos^2 cancels here)
 }
 
 bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {
