@@ -86,6 +86,8 @@ void model(const Params& P, const double* q, const double* qd, double* M, double
 void constraints(const Params& P, const double* q, double* phi) noexcept;
 // A(q) = dphi/dq, n_constraints x n_coordinates
 void constraint_jacobian(const Params& P, const double* q, double* A) noexcept;
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+void constraint_system(const Params& P, const double* q, double* phi, double* A) noexcept;
 // b(q, q') with A q'' + b = 0, n_constraints
 void constraint_bias(const Params& P, const double* q, const double* qd, double* b) noexcept;
 // C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent
@@ -146,6 +148,7 @@ struct Kernels {
   static void model(const Params& P, const double* q, const double* qd, double* M, double* v, double* g) noexcept { five_bar::model(P, q, qd, M, v, g); }
   static void constraints(const Params& P, const double* q, double* phi) noexcept { five_bar::constraints(P, q, phi); }
   static void constraint_jacobian(const Params& P, const double* q, double* A) noexcept { five_bar::constraint_jacobian(P, q, A); }
+  static void constraint_system(const Params& P, const double* q, double* phi, double* A) noexcept { five_bar::constraint_system(P, q, phi, A); }
   static void constraint_bias(const Params& P, const double* q, const double* qd, double* b) noexcept { five_bar::constraint_bias(P, q, qd, b); }
   static void complement(const Params& P, const double* q, double* C) noexcept { five_bar::complement(P, q, C); }
   static void complement_bias(const Params& P, const double* q, const double* qd, double* D) noexcept { five_bar::complement_bias(P, q, qd, D); }

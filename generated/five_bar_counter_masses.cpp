@@ -289,6 +289,57 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[23] = -P.l2*t11;
 }
 
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+// operations: 18 add, 24 mul, 0 div, 8 trig, 0 other calls
+void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi, [[maybe_unused]] double* __restrict A) noexcept {
+  const double t0 = 0.5*P.d;
+  const double t1 = std::sin(q[2]);
+  const double t2 = std::sin(q[3]);
+  const double t3 = std::cos(q[3]);
+  const double t4 = std::cos(q[2]);
+  const double t5 = t1*t2 - t3*t4;
+  const double t6 = t5*P.l2;
+  phi[0] = t0 + q[0] + t6 - P.l1*t4;
+  const double t7 = t3*t1 + t4*t2;
+  phi[1] = q[1] - P.l2*t7 - P.l1*t1;
+  const double t8 = std::sin(q[4]);
+  const double t9 = std::sin(q[5]);
+  const double t10 = std::cos(q[4]);
+  const double t11 = std::cos(q[5]);
+  const double t12 = -t8*t9 + t10*t11;
+  const double t13 = P.l2*t12;
+  const double t14 = P.l1*t10;
+  phi[2] = -(t0 - q[0] + t13 + t14);
+  const double t15 = t8*t11 + t10*t9;
+  phi[3] = -P.l2*t15 + q[1] - P.l1*t8;
+  A[0] = 1.0;
+  A[1] = 0.0;
+  const double t16 = P.l2*t7;
+  A[2] = t16 + P.l1*t1;
+  A[3] = t16;
+  A[4] = 0.0;
+  A[5] = 0.0;
+  A[6] = 0.0;
+  A[7] = 1.0;
+  A[8] = -(P.l1*t4 - t5*P.l2);
+  A[9] = t6;
+  A[10] = 0.0;
+  A[11] = 0.0;
+  A[12] = 1.0;
+  A[13] = 0.0;
+  A[14] = 0.0;
+  A[15] = 0.0;
+  const double t17 = P.l2*t15;
+  A[16] = P.l1*t8 + t17;
+  A[17] = t17;
+  A[18] = 0.0;
+  A[19] = 1.0;
+  A[20] = 0.0;
+  A[21] = 0.0;
+  A[22] = -(t13 + t14);
+  A[23] = -P.l2*t12;
+}
+
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 12 add, 31 mul, 0 div, 8 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {

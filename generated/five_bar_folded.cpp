@@ -252,6 +252,58 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[23] = -(t14 + t15);
 }
 
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+// operations: 26 add, 25 mul, 0 div, 8 trig, 0 other calls
+void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi, [[maybe_unused]] double* __restrict A) noexcept {
+  const double t0 = std::cos(q[3]);
+  const double t1 = std::cos(q[2]);
+  const double t2 = -0.25*t0*t1;
+  const double t3 = std::sin(q[2]);
+  const double t4 = std::sin(q[3]);
+  const double t5 = 0.25*t3*t4;
+  const double t6 = -0.25*t1;
+  phi[0] = t2 + 0.1 + t5 + t6 + q[0];
+  phi[1] = q[1] - 0.25*t0*t3 - 0.25*t3 - 0.25*t1*t4;
+  const double t7 = std::cos(q[4]);
+  const double t8 = std::cos(q[5]);
+  const double t9 = 0.25*t7*t8;
+  const double t10 = std::sin(q[4]);
+  const double t11 = std::sin(q[5]);
+  const double t12 = -0.25*t10*t11;
+  const double t13 = 0.25*t7;
+  phi[2] = -(0.1 + t9 - q[0] + t12 + t13);
+  const double t14 = 0.25*t10;
+  const double t15 = 0.25*t10*t8;
+  const double t16 = 0.25*t7*t11;
+  phi[3] = -(t14 + t15 - q[1] + t16);
+  A[0] = 1.0;
+  A[1] = 0.0;
+  const double t17 = 0.25*t0*t3;
+  const double t18 = 0.25*t1*t4;
+  A[2] = t17 + t18 + 0.25*t3;
+  A[3] = t17 + t18;
+  A[4] = 0.0;
+  A[5] = 0.0;
+  A[6] = 0.0;
+  A[7] = 1.0;
+  A[8] = t2 + t5 + t6;
+  A[9] = t2 + t5;
+  A[10] = 0.0;
+  A[11] = 0.0;
+  A[12] = 1.0;
+  A[13] = 0.0;
+  A[14] = 0.0;
+  A[15] = 0.0;
+  A[16] = t14 + t15 + t16;
+  A[17] = t15 + t16;
+  A[18] = 0.0;
+  A[19] = 1.0;
+  A[20] = 0.0;
+  A[21] = 0.0;
+  A[22] = -(t9 + t12 + t13);
+  A[23] = -(t9 + t12);
+}
+
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 12 add, 31 mul, 0 div, 8 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {

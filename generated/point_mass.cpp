@@ -76,6 +76,12 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
 
 }
 
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi, [[maybe_unused]] double* __restrict A) noexcept {
+
+}
+
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {

@@ -237,6 +237,51 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[23] = -1.0;
 }
 
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+// operations: 12 add, 20 mul, 2 div, 4 trig, 0 other calls
+void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi, [[maybe_unused]] double* __restrict A) noexcept {
+  const double t0 = std::cos(q[0]);
+  const double t1 = P.l1*(P.m2 + P.M2) + P.lg1*P.m1;
+  const double t2 = 1.0/P.M1;
+  phi[0] = -(q[2] + t0*t1*t2);
+  const double t3 = std::sin(q[0]);
+  const double t4 = t1*t3*t2;
+  phi[1] = -(q[3] + t4);
+  const double t5 = std::cos(q[1]);
+  const double t6 = std::sin(q[1]);
+  const double t7 = 1.0/P.M2;
+  const double t8 = P.m2*(-t5*t0 + t6*t3)*P.lg2*t7;
+  const double t9 = P.l1*t0;
+  phi[2] = t8 + t9 - q[4];
+  const double t10 = P.m2*P.lg2*(t5*t3 + t6*t0)*t7;
+  const double t11 = -P.l1*t3;
+  phi[3] = -(t10 + q[5] + t11);
+  A[0] = t4;
+  A[1] = 0.0;
+  A[2] = -1.0;
+  A[3] = 0.0;
+  A[4] = 0.0;
+  A[5] = 0.0;
+  A[6] = -t0*t1*t2;
+  A[7] = 0.0;
+  A[8] = 0.0;
+  A[9] = -1.0;
+  A[10] = 0.0;
+  A[11] = 0.0;
+  A[12] = t10 + t11;
+  A[13] = t10;
+  A[14] = 0.0;
+  A[15] = 0.0;
+  A[16] = -1.0;
+  A[17] = 0.0;
+  A[18] = t8 + t9;
+  A[19] = t8;
+  A[20] = 0.0;
+  A[21] = 0.0;
+  A[22] = 0.0;
+  A[23] = -1.0;
+}
+
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 10 add, 44 mul, 2 div, 4 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {

@@ -230,6 +230,49 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[23] = -1.0;
 }
 
+// phi and A together (one evaluation of the sines and cosines: Newton's method on phi)
+// operations: 10 add, 14 mul, 0 div, 4 trig, 0 other calls
+void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict phi, [[maybe_unused]] double* __restrict A) noexcept {
+  const double t0 = std::cos(q[0]);
+  phi[0] = -(-t0*P.L1 + q[2]);
+  const double t1 = std::sin(q[0]);
+  const double t2 = -P.L1*t1;
+  phi[1] = -(q[3] + t2);
+  const double t3 = std::cos(q[1]);
+  const double t4 = std::sin(q[1]);
+  const double t5 = -t3*t0 + t4*t1;
+  const double t6 = t5*P.L2;
+  const double t7 = -P.l1*t0;
+  phi[2] = -(t6 + t7 + q[4]);
+  const double t8 = t3*t1 + t4*t0;
+  const double t9 = -P.L2*t8;
+  phi[3] = -(q[5] + t9 - P.l1*t1);
+  A[0] = t2;
+  A[1] = 0.0;
+  A[2] = -1.0;
+  A[3] = 0.0;
+  A[4] = 0.0;
+  A[5] = 0.0;
+  A[6] = t0*P.L1;
+  A[7] = 0.0;
+  A[8] = 0.0;
+  A[9] = -1.0;
+  A[10] = 0.0;
+  A[11] = 0.0;
+  A[12] = -(P.L2*t8 + P.l1*t1);
+  A[13] = t9;
+  A[14] = 0.0;
+  A[15] = 0.0;
+  A[16] = -1.0;
+  A[17] = 0.0;
+  A[18] = -(t6 + t7);
+  A[19] = -t5*P.L2;
+  A[20] = 0.0;
+  A[21] = 0.0;
+  A[22] = 0.0;
+  A[23] = -1.0;
+}
+
 // b(q, q') with A q'' + b = 0, n_constraints
 // operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
 void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict b) noexcept {

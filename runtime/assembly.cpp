@@ -121,11 +121,10 @@ void succeed(AssemblyResult& r) {
 void newton(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double tolerance,
             int max_iterations, AssemblyResult& r) {
   for (r.iterations = 0;; ++r.iterations) {
-    model.constraints(q.data(), ws.phi.data());
+    model.constraint_system(q.data(), ws.phi.data(), ws.A.data());
     measure(ws, r);
     if (!std::isfinite(r.residual))
       return fail(r, AssemblyStatus::not_finite, "the constraints are not finite at this posture");
-    model.constraint_jacobian(q.data(), ws.A.data());
     if (!factor_free_block(ws))
       return fail(r, AssemblyStatus::singular,
                   "singular posture: the constraints do not fix the free coordinates here");

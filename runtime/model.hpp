@@ -65,6 +65,8 @@ class Model {
   virtual void constraints(const double* q, double* phi) const noexcept = 0;
   virtual void constraint_jacobian(const double* q, double* A) const noexcept = 0;
   virtual void constraint_bias(const double* q, const double* qd, double* b) const noexcept = 0;
+  // phi and A in one call (one evaluation of the sines and cosines).
+  virtual void constraint_system(const double* q, double* phi, double* A) const noexcept = 0;
   virtual void complement(const double* q, double* C) const noexcept = 0;
   virtual void complement_bias(const double* q, const double* qd, double* D) const noexcept = 0;
   virtual void actuation(const double* q, double* Q) const noexcept = 0;
@@ -224,6 +226,14 @@ class GeneratedModel final : public Model {
   void reduced_model(const double* q, const double* qd, double* Mr, double* vr,
                      double* gr) const noexcept override {
     K::reduced_model(params_, q, qd, Mr, vr, gr);
+  }
+  void constraint_system(const double* q, double* phi, double* A) const noexcept override {
+    if constexpr (requires { &K::constraint_system; }) {
+      K::constraint_system(params_, q, phi, A);
+    } else {
+      K::constraints(params_, q, phi);
+      K::constraint_jacobian(params_, q, A);
+    }
   }
   void reduced_dynamics(const double* q, const double* qd, double* Mr, double* vr, double* gr, double* Q,
                         double* C, double* D) const noexcept override {

@@ -86,6 +86,7 @@ class StubModel final : public Model {
   }
   void constraints(const double*, double*) const noexcept override {}
   void constraint_jacobian(const double*, double*) const noexcept override {}
+  void constraint_system(const double*, double*, double*) const noexcept override {}
   void constraint_bias(const double*, const double*, double*) const noexcept override {}
   void complement(const double*, double* C) const noexcept override { C[0] = 1; }
   void complement_bias(const double*, const double*, double* D) const noexcept override { D[0] = 0; }
