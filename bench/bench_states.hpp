@@ -6,12 +6,13 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
+#include "five_bar_kinematics.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
-#include <string_view>
 #include <vector>
 
 namespace mechgen::bench {
@@ -22,30 +23,19 @@ struct State {
 
 constexpr int kRing = 64;
 
-inline double parameter(const runtime::Model& m, std::string_view name) {
-  return m.parameter(runtime::index_of(m.parameter_names(), name));
-}
-
 // Consistent five_bar states: (x, y) in the workspace above the bases, legs by inverse kinematics
 // (METHOD.md §8, the description's assembly mode) polished by assembly, rates through C.
 inline std::vector<State> five_bar_states(const runtime::Model& m) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> x(-0.08, 0.08), y(0.22, 0.38), rate(-0.5, 0.5), torque(-3, 3);
-  const double l1 = parameter(m, "l1"), l2 = parameter(m, "l2"), d = parameter(m, "d");
   runtime::AssemblyWorkspace aws(m);
   const bool fixed[6] = {true, true, false, false, false, false};
   runtime::RowMatrix C(6, 2);
   std::vector<State> states;
   for (int k = 0; k < kRing; ++k) {
     State s{Eigen::VectorXd(6), Eigen::VectorXd(6), Eigen::VectorXd(2), Eigen::VectorXd(2)};
-    s.q << x(rng), y(rng), 0, 0, 0, 0;
-    const double base_x[2] = {-d / 2, d / 2}, sigma[2] = {-1, 1};
-    for (int i = 0; i < 2; ++i) {
-      const double dx = s.q(0) - base_x[i], dy = s.q(1);
-      const double q2 = sigma[i] * std::acos((dx * dx + dy * dy - l1 * l1 - l2 * l2) / (2 * l1 * l2));
-      s.q(2 + 2 * i) = std::atan2(dy, dx) - std::atan2(l2 * std::sin(q2), l1 + l2 * std::cos(q2));
-      s.q(3 + 2 * i) = q2;
-    }
+    const double px = x(rng), py = y(rng);
+    s.q = check::five_bar_inverse_kinematics(m, px, py);
     if (!runtime::assemble(m, aws, s.q, fixed).ok) throw std::runtime_error("five_bar assembly failed");
     m.complement(s.q.data(), C.data());
     s.qd = C * Eigen::Vector2d(rate(rng), rate(rng));

@@ -26,7 +26,6 @@
 namespace {
 
 using mechgen::bench::cycle;
-using mechgen::bench::parameter;
 using mechgen::bench::State;
 using mechgen::runtime::Model;
 using Eigen::VectorXd;
@@ -84,9 +83,9 @@ void rr_dynamic(benchmark::State& bench) {
 // and the 2 x 2 solve by Cramer's rule.
 void rr_closed_form(benchmark::State& bench) {
   const auto model = mechgen::runtime::make_model("rr");
-  const double l1 = parameter(*model, "l1"), lg1 = parameter(*model, "lg1"), lg2 = parameter(*model, "lg2");
-  const double m1 = parameter(*model, "m1"), m2 = parameter(*model, "m2"), g = parameter(*model, "g");
-  const double J1 = parameter(*model, "Jz1"), J2 = parameter(*model, "Jz2");
+  const double l1 = model->parameter("l1"), lg1 = model->parameter("lg1"), lg2 = model->parameter("lg2");
+  const double m1 = model->parameter("m1"), m2 = model->parameter("m2"), g = model->parameter("g");
+  const double J1 = model->parameter("Jz1"), J2 = model->parameter("Jz2");
   const double a = m1 * lg1 * lg1 + J1 + m2 * (l1 * l1 + lg2 * lg2) + J2 - (m2 * lg2 * lg2 + J2);
   const double b = m2 * l1 * lg2, d = m2 * lg2 * lg2 + J2, e = g * (m1 * lg1 + m2 * l1), f = g * m2 * lg2;
   // Checked against the kernels once, so that the reference computes the same thing.
@@ -191,7 +190,7 @@ void five_bar_stacked(benchmark::State& bench) {
 // body), so that the two mechanisms are the same.
 void five_bar_mujoco(benchmark::State& bench) {
   auto model = mechgen::runtime::make_model("five_bar");
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "mP"), 0.0);
+  model->set_parameter("mP", 0.0);
   const auto states = mechgen::bench::five_bar_states(*model);
   mechgen::mujoco::Instance mj(mechgen::mujoco::five_bar_mjcf(*model, states[0].q, 1e-4));
   mjModel* m = mj.model();

@@ -106,7 +106,7 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   };
   // M, v, g (and M#, v#, g#) in whichever form is cheaper: the nested recursive one
   // (m.evaluation) or the expanded one. The expanded form wins for two-link arms (rr: 47
-  // operations against 56); it is not tried when it is large (it then loses by far and costs
+  // operations against 60); it is not tried when it is large (it then loses by far and costs
   // time to nest).
   auto small = [](const std::vector<const matrix*>& mats) {
     std::size_t nodes = 0;

@@ -76,12 +76,12 @@ class Nester {
     return m;
   }
 
+  // Made of parameters and numbers only (a parameter-only sum or product too).
   bool parametric(const ex& atom) const {
     if (is_a<GiNaC::symbol>(atom)) return rules_.is_parameter(ex_to<GiNaC::symbol>(atom));
-    if (is_a<numeric>(atom)) return true;
     for (std::size_t i = 0; i < atom.nops(); ++i)
       if (!parametric(atom.op(i))) return false;
-    return !is_a<GiNaC::function>(atom) || atom.nops() > 0;
+    return true;
   }
 
   static ex value(const Monomial& m) {

@@ -235,7 +235,7 @@ Json info(const Model& model) {
 Json balance_json(const Model& model) {
   Json out = Json::object();
   for (std::string_view name : model.balance_unknowns())
-    out[std::string(name)] = model.parameter(mechgen::runtime::index_of(model.parameter_names(), name));
+    out[std::string(name)] = model.parameter(name);
   return out;
 }
 

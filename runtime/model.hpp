@@ -56,6 +56,10 @@ class Model {
   virtual double parameter(int index) const = 0;
   virtual double default_parameter(int index) const = 0;
   virtual void set_parameter(int index, double value) = 0;
+  // By name: std::out_of_range naming the model and the name when it has no such parameter.
+  int parameter_index(std::string_view name) const;
+  double parameter(std::string_view name) const { return parameter(parameter_index(name)); }
+  void set_parameter(std::string_view name, double value) { set_parameter(parameter_index(name), value); }
 
   // The kernels, with this model's parameters (shapes: see the kernel template).
   virtual void mass_matrix(const double* q, double* M) const noexcept = 0;
@@ -138,11 +142,19 @@ inline int index_of(std::span<const std::string_view> names, std::string_view na
   return -1;
 }
 
+inline int Model::parameter_index(std::string_view name) const {
+  const int i = index_of(parameter_names(), name);
+  if (i < 0) throw std::out_of_range(std::string(name_) + " has no parameter '" + std::string(name) + "'");
+  return i;
+}
+
 // A generated kernel set K (struct Kernels of generated/<name>.hpp) as a Model.
 template <class K>
 class GeneratedModel final : public Model {
  public:
   using Params = typename K::Params;
+  using Model::parameter;  // the by-name overloads, next to the overrides below
+  using Model::set_parameter;
 
   explicit GeneratedModel(const Params& params = Params{})
       : Model(Description{K::mechanism_name, K::n_constraints, K::n_dimensions, K::coordinate_names,

@@ -19,23 +19,16 @@ std::unique_ptr<Model> model_named(const std::string& name) {
   return m;
 }
 
-int parameter_index(const Model& m, std::string_view name) {
-  const int i = index_of(m.parameter_names(), name);
-  if (i < 0) throw std::runtime_error(std::string(m.name()) + " has no parameter '" + std::string(name) + "'");
-  return i;
-}
-
-void set(Model& m, std::string_view name, double value) { m.set_parameter(parameter_index(m, name), value); }
 
 }  // namespace
 
 std::vector<std::pair<std::string, double>> balanced_counter_masses(double mP) {
   auto balanced = model_named("five_bar_balanced");
-  set(*balanced, "mP", mP);
+  balanced->set_parameter("mP", mP);
   balanced->balance();
   std::vector<std::pair<std::string, double>> out;
   for (std::string_view name : balanced->balance_unknowns())
-    out.emplace_back(std::string(name), balanced->parameter(parameter_index(*balanced, name)));
+    out.emplace_back(std::string(name), balanced->parameter(name));
   return out;
 }
 
@@ -58,9 +51,9 @@ std::vector<StudyCase> run_balancing_study(const StudyOptions& options) {
     auto plant = model_named(spec.plant);
     auto model = model_named(spec.model);
     for (Model* m : {plant.get(), model.get()}) {
-      set(*m, "mP", 0.0);
+      m->set_parameter("mP", 0.0);
       if (spec.counter_masses_for_0kg)
-        for (const auto& [name, value] : L0) set(*m, name, value);
+        for (const auto& [name, value] : L0) m->set_parameter(name, value);
       m->balance();  // five_bar_balanced: for mP = 0; the others: nothing to do
     }
 
@@ -97,7 +90,7 @@ std::vector<StudyCase> run_balancing_study(const StudyOptions& options) {
     }
 
     // The payload arrives: the plant changes, the controller's model does not.
-    set(*plant, "mP", options.payload);
+    plant->set_parameter("mP", options.payload);
     plant->balance();  // re-balanced case: the counter-masses follow the payload
 
     // Continue from the end state (its full q selects the assembly mode), the reference shifted.

@@ -94,9 +94,9 @@ TEST(Assembly, CasesAreForThisGeometry) {
   const auto model = five_bar();
   const auto& cases = five_bar_cases();
   EXPECT_EQ(cases["bases"], nlohmann::json::parse("[[-0.1, 0.0], [0.1, 0.0]]"));
-  EXPECT_EQ(model->parameter(mechgen::runtime::index_of(model->parameter_names(), "d")), 0.2);
-  EXPECT_EQ(model->parameter(mechgen::runtime::index_of(model->parameter_names(), "l1")), 0.25);
-  EXPECT_EQ(model->parameter(mechgen::runtime::index_of(model->parameter_names(), "l2")), 0.25);
+  EXPECT_EQ(model->parameter("d"), 0.2);
+  EXPECT_EQ(model->parameter("l1"), 0.25);
+  EXPECT_EQ(model->parameter("l2"), 0.25);
 }
 
 // ---- exam: CASES 5R-1..3 ------------------------------------------------------------------------

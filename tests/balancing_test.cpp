@@ -15,12 +15,6 @@ namespace {
 using mechgen::runtime::Model;
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-int parameter(const Model& m, std::string_view name) {
-  const int i = mechgen::runtime::index_of(m.parameter_names(), name);
-  EXPECT_GE(i, 0) << name;
-  return i;
-}
-
 // Assembles the model with the effector at (x, y), from its assembly guess.
 Eigen::VectorXd assembled(const Model& m, double x, double y) {
   Eigen::VectorXd q(m.n_coordinates());
@@ -52,9 +46,9 @@ TEST(Balancing, FiveBarGravityDoesNoWorkInAnyPostureForEveryPayload) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(-0.08, 0.08), uy(0.22, 0.34);
   for (double payload : {0.0, 0.2, 0.5, 1.0, 2.5}) {
-    balanced->set_parameter(parameter(*balanced, "mP"), payload);
+    balanced->set_parameter("mP", payload);
     balanced->balance();
-    plain->set_parameter(parameter(*plain, "mP"), payload);
+    plain->set_parameter("mP", payload);
     for (int n = 0; n < 100; ++n) {
       const double x = ux(rng), y = uy(rng);
       const Eigen::VectorXd q = assembled(*balanced, x, y);
@@ -75,14 +69,14 @@ TEST(Balancing, FiveBarGravityDoesNoWorkInAnyPostureForEveryPayload) {
 TEST(Balancing, CounterMassesMoveWithThePayload) {
   auto m = mechgen::runtime::make_model("five_bar_balanced");
   ASSERT_TRUE(m);
-  const int mP = parameter(*m, "mP"), L12 = parameter(*m, "L12"), L22 = parameter(*m, "L22");
+  const int mP = m->parameter_index("mP"), L12 = m->parameter_index("L12"), L22 = m->parameter_index("L22");
   m->set_parameter(mP, 0.0);
   m->balance();
   const double before = m->parameter(L12);
   m->set_parameter(mP, 1.0);
   m->balance();
   // L12 = -(m2 lg2 + mP l2 / 2) / M12: one kilogram more moves it by l2 / (2 M12).
-  const double l2 = m->parameter(parameter(*m, "l2")), M12 = m->parameter(parameter(*m, "M12"));
+  const double l2 = m->parameter("l2"), M12 = m->parameter("M12");
   EXPECT_NEAR(m->parameter(L12) - before, -l2 / (2 * M12), 1e-15);
   EXPECT_DOUBLE_EQ(m->parameter(L12), m->parameter(L22));
 }

@@ -34,7 +34,7 @@ void expect_near(const VectorXd& got, const VectorXd& want, double tol, const ch
 // CASES §4's balanced five-bar: five_bar_balanced with a massless effector, re-balanced.
 std::unique_ptr<Model> cases_five_bar() {
   auto model = mechgen::runtime::make_model("five_bar_balanced");
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "mP"), 0.0);
+  model->set_parameter("mP", 0.0);
   model->balance();
   return model;
 }
@@ -56,8 +56,8 @@ void state_5r1(const Model& model, VectorXd& q, VectorXd& qd) {
 
 TEST(ExamSeedControl, BalancedFiveBarIsCases4) {
   auto model = cases_five_bar();
-  EXPECT_NEAR(model->parameter(mechgen::runtime::index_of(model->parameter_names(), "L11")), -0.24, 1e-15);
-  EXPECT_NEAR(model->parameter(mechgen::runtime::index_of(model->parameter_names(), "L12")), -0.08, 1e-15);
+  EXPECT_NEAR(model->parameter("L11"), -0.24, 1e-15);
+  EXPECT_NEAR(model->parameter("L12"), -0.08, 1e-15);
   VectorXd q, qd;
   state_5r1(*model, q, qd);
   expect_near(q, vec({0, 0.3, 2.1351228961908681, -1.7721542475852274, 1.0064697573989251, 1.7721542475852274}),
@@ -115,7 +115,7 @@ TEST(ExamSeedControl, SeedLawIsCases5) {
 // and computed torque e#'' + Kd e#' + Kp e# = 0; on the unbalanced five-bar, where v#, g# != 0.
 TEST(ModelBasedControl, ReachingLawAndErrorDynamicsAreExact) {
   auto model = mechgen::runtime::make_model("five_bar");
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "mP"), 0.3);
+  model->set_parameter("mP", 0.3);
   VectorXd q, qd;
   state_5r1(*model, q, qd);
   const VectorXd qr = vec({0.01, 0.29}), qdr = vec({0.02, 0.1}), qddr = vec({0.2, -0.3});

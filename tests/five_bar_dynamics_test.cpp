@@ -35,7 +35,6 @@ using Eigen::VectorXd;
 
 const nlohmann::json& cases() { return mechgen::check::cases(MECHGEN_TEST_DATA_DIR); }
 using mechgen::check::expect_matches_case;
-using mechgen::check::parameter;
 using mechgen::check::to_vector;
 
 // q from (x, y): inverse kinematics (METHOD.md §8; leg 1 elbow out to the left, q12 < 0, leg 2 to
@@ -54,10 +53,10 @@ VectorXd assemble_five_bar(const Model& model, double x, double y) {
 TEST(ExamFiveBar, KinematicsMatchCases) {
   auto model = mechgen::runtime::make_model("five_bar");
   const auto& fb = cases()["cases"]["five_bar"];
-  ASSERT_EQ(parameter(*model, "l1"), 0.25);
-  ASSERT_EQ(parameter(*model, "l2"), 0.25);
-  ASSERT_EQ(-parameter(*model, "d") / 2, fb["bases"][0][0].get<double>());
-  ASSERT_EQ(parameter(*model, "d") / 2, fb["bases"][1][0].get<double>());
+  ASSERT_EQ(model->parameter("l1"), 0.25);
+  ASSERT_EQ(model->parameter("l2"), 0.25);
+  ASSERT_EQ(-model->parameter("d") / 2, fb["bases"][0][0].get<double>());
+  ASSERT_EQ(model->parameter("d") / 2, fb["bases"][1][0].get<double>());
   ASSERT_EQ(fb["states"].size(), 3u);
   RowMatrix C(6, 2), A(4, 6);
   VectorXd b(4), D(6);
@@ -94,9 +93,9 @@ struct Leg {
 };
 
 Leg leg_terms(const Model& model, double th1, double th2, double w1, double w2) {
-  const double l1 = parameter(model, "l1"), l2 = parameter(model, "l2"), lg1 = parameter(model, "lg1"),
-               lg2 = parameter(model, "lg2"), m1 = parameter(model, "m1"), m2 = parameter(model, "m2"),
-               Jz1 = parameter(model, "Jz1"), Jz2 = parameter(model, "Jz2"), g = parameter(model, "g");
+  const double l1 = model.parameter("l1"), l2 = model.parameter("l2"), lg1 = model.parameter("lg1"),
+               lg2 = model.parameter("lg2"), m1 = model.parameter("m1"), m2 = model.parameter("m2"),
+               Jz1 = model.parameter("Jz1"), Jz2 = model.parameter("Jz2"), g = model.parameter("g");
   const double c1 = std::cos(th1), c2 = std::cos(th2), s2 = std::sin(th2);
   const double c12 = std::cos(th1 + th2), s1 = std::sin(th1), s12 = std::sin(th1 + th2);
   Leg leg;
@@ -118,7 +117,7 @@ Leg leg_terms(const Model& model, double th1, double th2, double w1, double w2) 
 //   leg i:     [tau_i; 0] + J_i^T lambda_i = M_i q_i'' + h_i
 //   effector:  mP P'' + mP g [0; 1] = -lambda1 - lambda2   (the legs push back on it)
 VectorXd open_tree_torques(const Model& model, const VectorXd& q, const Vector2d& Pd, const Vector2d& Pdd) {
-  const double mP = parameter(model, "mP"), g = parameter(model, "g");
+  const double mP = model.parameter("mP"), g = model.parameter("g");
   Eigen::Matrix<double, 6, 6> K = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> rhs;
   for (int i = 0; i < 2; ++i) {
@@ -161,7 +160,7 @@ void check_inverse_dynamics_against_open_tree(Model& model, std::uint32_t seed) 
     const VectorXd z = open_tree_torques(model, q, Pd, Pdd);
     const double scale = z.head(2).cwiseAbs().maxCoeff();
     EXPECT_LE((u - z.head(2)).cwiseAbs().maxCoeff(), 1e-10 * scale)
-        << "mP = " << parameter(model, "mP") << ", P = (" << s[0] << ", " << s[1] << "), P' = " << Pd.transpose()
+        << "mP = " << model.parameter("mP") << ", P = (" << s[0] << ", " << s[1] << "), P' = " << Pd.transpose()
         << ", P'' = " << Pdd.transpose() << "\n  runtime   " << u.transpose() << "\n  open tree "
         << z.head(2).transpose();
   }
@@ -169,13 +168,13 @@ void check_inverse_dynamics_against_open_tree(Model& model, std::uint32_t seed) 
 
 TEST(CheckFiveBar, InverseDynamicsMatchesOpenTreeWithMultipliers) {
   auto model = mechgen::runtime::make_model("five_bar");
-  ASSERT_EQ(parameter(*model, "mP"), 0.0);
+  ASSERT_EQ(model->parameter("mP"), 0.0);
   check_inverse_dynamics_against_open_tree(*model, 1);
 }
 
 TEST(CheckFiveBar, InverseDynamicsMatchesOpenTreeWithEffectorMass) {
   auto model = mechgen::runtime::make_model("five_bar");
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "mP"), 0.3);
+  model->set_parameter("mP", 0.3);
   check_inverse_dynamics_against_open_tree(*model, 2);
 
   // The effector mass matters: the torques differ from the massless effector's by its weight and

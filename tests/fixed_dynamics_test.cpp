@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 #include <stdexcept>
 
@@ -32,17 +33,16 @@ std::vector<State> states(const mechgen::runtime::Model& m, double lo, double hi
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coordinate(lo, hi), rate(-1, 1), torque(-3, 3);
   mechgen::runtime::AssemblyWorkspace aws(m);
-  std::vector<bool> held(static_cast<std::size_t>(m.n_coordinates()), false);
+  const auto n = static_cast<std::size_t>(m.n_coordinates());
+  const auto held = std::make_unique<bool[]>(n);  // the independent coordinates
   for (int i : m.independent_indices()) held[static_cast<std::size_t>(i)] = true;
-  std::unique_ptr<bool[]> fixed(new bool[held.size()]);
-  for (std::size_t k = 0; k < held.size(); ++k) fixed[k] = held[k];
   std::vector<State> out;
   while (static_cast<int>(out.size()) < count) {
     State s{VectorXd(m.n_coordinates()), VectorXd(m.n_coordinates()), VectorXd(m.n_actuators())};
     for (int k = 0; k < m.n_coordinates(); ++k) s.q(k) = m.assembly_guess()[static_cast<std::size_t>(k)];
     for (int i : m.independent_indices()) s.q(i) = coordinate(rng);
     if (m.n_constraints() > 0 &&
-        !mechgen::runtime::assemble(m, aws, s.q, std::span<const bool>(fixed.get(), held.size())).ok)
+        !mechgen::runtime::assemble(m, aws, s.q, std::span<const bool>(held.get(), n)).ok)
       continue;
     mechgen::runtime::RowMatrix C(m.n_coordinates(), m.n_independent());
     m.complement(s.q.data(), C.data());
@@ -87,7 +87,7 @@ TEST(FixedDynamics, FoldedClosedChainMatchesTheModelPath) {
 TEST(FoldedParameters, KernelsSayTheyAreFoldedAndTheModelRefusesChanges) {
   static_assert(mechgen::rr_folded::parameters_folded && !mechgen::rr::parameters_folded);
   mechgen::runtime::GeneratedModel<mechgen::rr_folded::Kernels> folded;
-  const int m2 = mechgen::runtime::index_of(folded.parameter_names(), "m2");
+  const int m2 = folded.parameter_index("m2");
   EXPECT_NO_THROW(folded.set_parameter(m2, folded.default_parameter(m2)));  // the folded value
   EXPECT_THROW(folded.set_parameter(m2, 3.0), std::logic_error);
 }

@@ -24,14 +24,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 
 namespace {
 
@@ -41,7 +36,6 @@ using Eigen::Vector2d;
 using Eigen::Vector4d;
 using Eigen::VectorXd;
 
-using mechgen::check::parameter;
 const auto inverse_kinematics = mechgen::check::five_bar_inverse_kinematics;
 
 
@@ -144,7 +138,7 @@ Comparison run(const Model& model, double x0, double y0, const Vector2d& u, doub
   const double kTimestep = timestep;
   OurFiveBar ours(model, u);
   VectorXd q = ours.posture(Vector2d(x0, y0), inverse_kinematics(model, x0, y0));
-  const double l2 = parameter(model, "l2");
+  const double l2 = model.parameter("l2");
 
   MujocoFiveBar mujoco(five_bar_mjcf(model, q, timestep));
   EXPECT_EQ(mujoco.model().nq, 4);
@@ -185,7 +179,7 @@ Comparison run(const Model& model, double x0, double y0, const Vector2d& u, doub
 // compared over the first 0.25 s.
 TEST(MujocoFiveBar, ReleaseFromRestUnderGravityAgrees) {
   auto model = mechgen::runtime::make_model("five_bar");
-  ASSERT_EQ(parameter(*model, "mP"), 0.0);  // no effector body needed in MJCF
+  ASSERT_EQ(model->parameter("mP"), 0.0);  // no effector body needed in MJCF
   const Comparison c = run(*model, 0.02, 0.3, Vector2d::Zero(), 0.25);
   EXPECT_GT(c.travel, 0.3) << "the mechanism barely moved: the comparison would prove little";
   EXPECT_GT(c.min_sin, 0.1);

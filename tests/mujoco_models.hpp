@@ -25,12 +25,6 @@
 
 namespace mechgen::mujoco {
 
-inline double model_parameter(const runtime::Model& model, std::string_view name) {
-  const int i = runtime::index_of(model.parameter_names(), name);
-  if (i < 0) throw std::runtime_error(std::string(model.name()) + " has no parameter " + std::string(name));
-  return model.parameter(i);
-}
-
 // The rr arm: hinges about z at the base and at l1 along link 1, each link's CoM at lg along its x
 // axis, gravity -g along y, no contacts, damping or armature.
 inline std::string rr_mjcf(const runtime::Model& rr) {
@@ -44,14 +38,14 @@ inline std::string rr_mjcf(const runtime::Model& rr) {
   };
   xml << "<mujoco model=\"rr\">\n"
       << "<compiler angle=\"radian\"/>\n"
-      << "<option gravity=\"0 " << -model_parameter(rr, "g") << " 0\">\n"
+      << "<option gravity=\"0 " << -rr.parameter("g") << " 0\">\n"
       << "<flag contact=\"disable\"/>\n"
       << "</option>\n"
       << "<worldbody>\n"
       << "<body name=\"link1\" pos=\"0 0 0\">\n";
-  link("th1", model_parameter(rr, "lg1"), model_parameter(rr, "m1"), model_parameter(rr, "Jz1"));
-  xml << "<body name=\"link2\" pos=\"" << model_parameter(rr, "l1") << " 0 0\">\n";
-  link("th2", model_parameter(rr, "lg2"), model_parameter(rr, "m2"), model_parameter(rr, "Jz2"));
+  link("th1", rr.parameter("lg1"), rr.parameter("m1"), rr.parameter("Jz1"));
+  xml << "<body name=\"link2\" pos=\"" << rr.parameter("l1") << " 0 0\">\n";
+  link("th2", rr.parameter("lg2"), rr.parameter("m2"), rr.parameter("Jz2"));
   xml << "</body>\n</body>\n</worldbody>\n</mujoco>\n";
   return xml.str();
 }
@@ -74,27 +68,27 @@ inline std::string five_bar_mjcf(const runtime::Model& m, const Eigen::VectorXd&
   };
   xml << "<mujoco model=\"five_bar\">\n"
       << "<compiler angle=\"radian\"/>\n"
-      << "<option gravity=\"0 " << -model_parameter(m, "g") << " 0\" timestep=\"" << timestep
+      << "<option gravity=\"0 " << -m.parameter("g") << " 0\" timestep=\"" << timestep
       << "\" integrator=\"RK4\">\n"
       << "<flag contact=\"disable\"/>\n"
       << "</option>\n"
       << "<worldbody>\n";
-  const double base_x[2] = {-model_parameter(m, "d") / 2, model_parameter(m, "d") / 2};
+  const double base_x[2] = {-m.parameter("d") / 2, m.parameter("d") / 2};
   for (int i = 0; i < 2; ++i) {
     const std::string leg = "leg" + std::to_string(i + 1);
     const double th1 = q(2 + 2 * i), th2 = q(3 + 2 * i);
     xml << "<body name=\"" << leg << "_link1\" pos=\"" << base_x[i] << " 0 0\" axisangle=\"0 0 1 " << th1 << "\">\n";
     hinge(leg + "_th1", th1);
-    inertial(model_parameter(m, "lg1"), model_parameter(m, "m1"), model_parameter(m, "Jz1"));
-    xml << "<body name=\"" << leg << "_link2\" pos=\"" << model_parameter(m, "l1") << " 0 0\" axisangle=\"0 0 1 "
+    inertial(m.parameter("lg1"), m.parameter("m1"), m.parameter("Jz1"));
+    xml << "<body name=\"" << leg << "_link2\" pos=\"" << m.parameter("l1") << " 0 0\" axisangle=\"0 0 1 "
         << th2 << "\">\n";
     hinge(leg + "_th2", th2);
-    inertial(model_parameter(m, "lg2"), model_parameter(m, "m2"), model_parameter(m, "Jz2"));
+    inertial(m.parameter("lg2"), m.parameter("m2"), m.parameter("Jz2"));
     xml << "</body>\n</body>\n";
   }
   xml << "</worldbody>\n"
       << "<equality>\n"
-      << "<connect body1=\"leg1_link2\" body2=\"leg2_link2\" anchor=\"" << model_parameter(m, "l2")
+      << "<connect body1=\"leg1_link2\" body2=\"leg2_link2\" anchor=\"" << m.parameter("l2")
       << " 0 0\" solref=\"" << 2 * timestep << " 1\"/>\n"
       << "</equality>\n"
       << "</mujoco>\n";

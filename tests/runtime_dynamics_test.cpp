@@ -282,8 +282,8 @@ TEST(ExamSeedRR, ReducedModelAndTorquesMatchCases) {
 
 TEST(ExamPointMass, MassAndGravity) {
   auto model = mechgen::runtime::make_model("point_mass");
-  const double m = model->parameter(mechgen::runtime::index_of(model->parameter_names(), "m"));
-  const double g = model->parameter(mechgen::runtime::index_of(model->parameter_names(), "g"));
+  const double m = model->parameter("m");
+  const double g = model->parameter("g");
   const VectorXd q = VectorXd::Random(2), qd = VectorXd::Random(2);
   RowMatrix Mr(2, 2);
   VectorXd vr(2), gr(2);
@@ -482,8 +482,8 @@ TEST(ExamSeedRRMasses, ReducedModelAndTorquesMatchCases) {
     if (i >= 0) model->set_parameter(i, std::stod(value.get<std::string>()));
   }
   const auto& rrm = cases()["cases"]["RR_masses_unbalanced"];
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "L1"), rrm["L1"].get<double>());
-  model->set_parameter(mechgen::runtime::index_of(model->parameter_names(), "L2"), rrm["L2"].get<double>());
+  model->set_parameter("L1", rrm["L1"].get<double>());
+  model->set_parameter("L2", rrm["L2"].get<double>());
   ASSERT_EQ(model->n_independent(), 2);
   ASSERT_EQ(model->independent_indices()[0], 0);  // q# = [th1, th2]
   ASSERT_EQ(model->independent_indices()[1], 1);
@@ -542,7 +542,7 @@ TEST(CheckRandomPostures, StackedSystemAgreesWithReducedForm) {
   std::vector<std::unique_ptr<Model>> models;
   for (std::string_view name : {"five_bar", "rr_masses", "rr"}) models.push_back(mechgen::runtime::make_model(name));
   models.push_back(mechgen::runtime::make_model("five_bar"));  // with an effector mass
-  models.back()->set_parameter(mechgen::runtime::index_of(models.back()->parameter_names(), "mP"), 0.3);
+  models.back()->set_parameter("mP", 0.3);
   models.push_back(std::make_unique<GeneratedModel<CircleKernels>>());
   std::mt19937 rng(2024);
   std::uniform_real_distribution<double> effort(-5, 5);

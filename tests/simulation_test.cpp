@@ -23,18 +23,12 @@ namespace {
 using mechgen::runtime::Model;
 using Eigen::VectorXd;
 
-double param(const Model& m, const char* name) {
-  return m.parameter(mechgen::runtime::index_of(m.parameter_names(), name));
-}
-void set_param(Model& m, const char* name, double value) {
-  m.set_parameter(mechgen::runtime::index_of(m.parameter_names(), name), value);
-}
 
 // Ep of an rr arm (joint at height 0, relative angles t1, t2): METHOD §3 (37).
 double rr_potential(const Model& m, double t1, double t2) {
-  const double g = param(m, "g");
-  return g * (param(m, "m1") * param(m, "lg1") * std::sin(t1) +
-              param(m, "m2") * (param(m, "l1") * std::sin(t1) + param(m, "lg2") * std::sin(t1 + t2)));
+  const double g = m.parameter("g");
+  return g * (m.parameter("m1") * m.parameter("lg1") * std::sin(t1) +
+              m.parameter("m2") * (m.parameter("l1") * std::sin(t1) + m.parameter("lg2") * std::sin(t1 + t2)));
 }
 
 struct EnergyRecord {
@@ -85,10 +79,10 @@ TEST(FreeMotion, RrConservesEnergy) {
 // Ep of an rr leg with counter-masses M1 on link 1 at L1 and M2 on link 2 at L2: METHOD §6.2 (56).
 double leg_potential(const Model& m, double t1, double t2, const char* M1, const char* L1,
                      const char* M2, const char* L2) {
-  const double g = param(m, "g"), mM1 = param(m, M1), mM2 = param(m, M2);
-  return g * ((mM1 * param(m, L1) + param(m, "m1") * param(m, "lg1") + (mM2 + param(m, "m2")) * param(m, "l1")) *
+  const double g = m.parameter("g"), mM1 = m.parameter(M1), mM2 = m.parameter(M2);
+  return g * ((mM1 * m.parameter(L1) + m.parameter("m1") * m.parameter("lg1") + (mM2 + m.parameter("m2")) * m.parameter("l1")) *
                   std::sin(t1) +
-              (mM2 * param(m, L2) + param(m, "m2") * param(m, "lg2")) * std::sin(t1 + t2));
+              (mM2 * m.parameter(L2) + m.parameter("m2") * m.parameter("lg2")) * std::sin(t1 + t2));
 }
 
 // The unbalanced five-bar falls into a leg singularity within 0.3 s from rest (its lowest posture,
@@ -97,8 +91,8 @@ double leg_potential(const Model& m, double t1, double t2, const char* M1, const
 // constant), thrown with an initial velocity: the closed chain's inertial (v#) terms over 2 s.
 TEST(FreeMotion, FiveBarConservesEnergyAndKeepsItsLoopsClosed) {
   auto model = mechgen::runtime::make_model("five_bar");
-  set_param(*model, "mP", 0.3);  // an effector mass, so that the coupling carries load
-  const double mP = param(*model, "mP"), g = param(*model, "g");
+  model->set_parameter("mP", 0.3);  // an effector mass, so that the coupling carries load
+  const double mP = model->parameter("mP"), g = model->parameter("g");
   // q = [x, y, th11, th12, th21, th22]: two rr legs (relative angles) at height 0, and P at y.
   auto potential = [&](const VectorXd& q) {
     return rr_potential(*model, q(2), q(3)) + rr_potential(*model, q(4), q(5)) + mP * g * q(1);
@@ -117,9 +111,9 @@ TEST(FreeMotion, FiveBarConservesEnergyAndKeepsItsLoopsClosed) {
 
 TEST(FreeMotion, FiveBarBalancedOverTwoSeconds) {
   auto model = mechgen::runtime::make_model("five_bar_balanced");
-  set_param(*model, "mP", 0.3);
+  model->set_parameter("mP", 0.3);
   model->balance();  // the counter-mass positions in Params follow (the kernels' already do)
-  const double mP = param(*model, "mP"), g = param(*model, "g");
+  const double mP = model->parameter("mP"), g = model->parameter("g");
   auto potential = [&](const VectorXd& q) {
     return leg_potential(*model, q(2), q(3), "M11", "L11", "M12", "L12") +
            leg_potential(*model, q(4), q(5), "M21", "L21", "M22", "L22") + mP * g * q(1);
@@ -154,9 +148,9 @@ double planar_error(const mechgen::runtime::Sample& s) {
 
 TEST(ClosedLoop, ComputedTorqueWithTheExactModelTracksTheCircle) {
   auto model = mechgen::runtime::make_model("five_bar");
-  set_param(*model, "mP", 0.3);
+  model->set_parameter("mP", 0.3);
   auto controller_model = mechgen::runtime::make_model("five_bar");
-  set_param(*controller_model, "mP", 0.3);
+  controller_model->set_parameter("mP", 0.3);
   const auto circle = effector_circle();
   for (auto integrator : {mechgen::runtime::Integrator::rk4, mechgen::runtime::Integrator::dopri5}) {
     mechgen::runtime::SimulationOptions opt;
@@ -182,13 +176,13 @@ TEST(ClosedLoop, ComputedTorqueWithTheExactModelTracksTheCircle) {
 
 TEST(ClosedLoop, SlidingModeWithMassErrorsStaysInItsBoundaryLayer) {
   auto plant = mechgen::runtime::make_model("five_bar");
-  set_param(*plant, "mP", 0.3);
+  plant->set_parameter("mP", 0.3);
   auto wrong = mechgen::runtime::make_model("five_bar");  // +-20 % on every mass and inertia
-  set_param(*wrong, "mP", 0.3 * 1.2);
-  set_param(*wrong, "m1", param(*plant, "m1") * 1.2);
-  set_param(*wrong, "m2", param(*plant, "m2") * 0.8);
-  set_param(*wrong, "Jz1", param(*plant, "Jz1") * 0.8);
-  set_param(*wrong, "Jz2", param(*plant, "Jz2") * 1.2);
+  wrong->set_parameter("mP", 0.3 * 1.2);
+  wrong->set_parameter("m1", plant->parameter("m1") * 1.2);
+  wrong->set_parameter("m2", plant->parameter("m2") * 0.8);
+  wrong->set_parameter("Jz1", plant->parameter("Jz1") * 0.8);
+  wrong->set_parameter("Jz2", plant->parameter("Jz2") * 1.2);
 
   mechgen::runtime::ControlGains gains;
   gains.lambda = 10;

@@ -30,12 +30,6 @@ namespace {
 using mechgen::runtime::Model;
 using Eigen::VectorXd;
 
-double param(const Model& m, const char* name) {
-  return m.parameter(mechgen::runtime::index_of(m.parameter_names(), name));
-}
-void set_param(Model& m, const char* name, double value) {
-  m.set_parameter(mechgen::runtime::index_of(m.parameter_names(), name), value);
-}
 
 // The largest |q''| of every coordinate at rest with u = 0, at posture q.
 double rest_acceleration(const Model& m, const VectorXd& q) {
@@ -48,11 +42,11 @@ double rest_acceleration(const Model& m, const VectorXd& q) {
 
 TEST(Balancing, TheBalancedFiveBarHoldsAnyPostureAtRestWithZeroTorque) {
   auto balanced = mechgen::runtime::make_model("five_bar_balanced");
-  set_param(*balanced, "mP", 0.5);
+  balanced->set_parameter("mP", 0.5);
   balanced->balance();
   auto unbalanced = mechgen::runtime::make_model("five_bar");
-  set_param(*unbalanced, "mP", 0.5);
-  ASSERT_NE(param(*balanced, "L11"), -0.24);  // balance() moved the counter-masses for 0.5 kg
+  unbalanced->set_parameter("mP", 0.5);
+  ASSERT_NE(balanced->parameter("L11"), -0.24);  // balance() moved the counter-masses for 0.5 kg
 
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> ux(-0.1, 0.1), uy(0.2, 0.4);  // the effector's workspace
@@ -79,13 +73,13 @@ TEST(Balancing, TheBalancedFiveBarHoldsAnyPostureAtRestWithZeroTorque) {
 
 TEST(SlidingMode, TheSlidingConditionHoldsOutsideTheBoundaryLayerWithMassErrors) {
   auto plant = mechgen::runtime::make_model("five_bar");
-  set_param(*plant, "mP", 0.3);
+  plant->set_parameter("mP", 0.3);
   auto wrong = mechgen::runtime::make_model("five_bar");  // +-20 % on every mass and inertia
-  set_param(*wrong, "mP", 0.3 * 1.2);
-  set_param(*wrong, "m1", param(*plant, "m1") * 1.2);
-  set_param(*wrong, "m2", param(*plant, "m2") * 0.8);
-  set_param(*wrong, "Jz1", param(*plant, "Jz1") * 0.8);
-  set_param(*wrong, "Jz2", param(*plant, "Jz2") * 1.2);
+  wrong->set_parameter("mP", 0.3 * 1.2);
+  wrong->set_parameter("m1", plant->parameter("m1") * 1.2);
+  wrong->set_parameter("m2", plant->parameter("m2") * 0.8);
+  wrong->set_parameter("Jz1", plant->parameter("Jz1") * 0.8);
+  wrong->set_parameter("Jz2", plant->parameter("Jz2") * 1.2);
 
   const auto gains = mechgen::runtime::StudyOptions::default_study_gains();  // lambda 10, k 10, Phi 0.05
   mechgen::runtime::ModelSlidingMode smc(*wrong, gains);
