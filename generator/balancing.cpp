@@ -161,8 +161,11 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   std::vector<symbol> coordinates, multipliers;
   for (const Coordinate* c : m.coordinates) coordinates.push_back(c->symbol);
   ex F = 0;
-  for (const SubsystemModel& s : m.subsystems) F += s.Ep_joint;
-  for (unsigned j = 0; j < m.phi.rows(); ++j) {
+  out.subsystems = balance.subsystems;
+  const bool whole = balance.subsystems.empty();
+  for (const SubsystemModel& s : m.subsystems)
+    if (whole || std::count(balance.subsystems.begin(), balance.subsystems.end(), s.subsystem->name)) F += s.Ep_joint;
+  for (unsigned j = 0; whole && j < m.phi.rows(); ++j) {
     multipliers.emplace_back("lambda" + std::to_string(j + 1));
     F -= multipliers.back() * m.phi(j, 0);
   }
@@ -342,7 +345,7 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   const MechanismModel b = balanced_model(m, out);
   out.mass_matrix_constant = posture_free(b.Mr, b);
   out.velocity_terms_vanish = vanishes(b.vr, b);
-  out.gravity_vanishes = true;  // by construction (see balanced_model)
+  out.gravity_vanishes = whole ? std::optional<bool>(true) : vanishes(b.gr, b);  // whole: by construction
   return out;
 }
 
@@ -375,8 +378,10 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
   for (matrix* x : {&b.phi, &b.A, &b.b, &b.C, &b.D, &b.Q, &b.points, &b.point_jacobian, &b.point_bias})
     *x = apply(*x, Reduce::no);
   // Ep - lambda^T phi is constant, so g = dEp/dq = A^T lambda and g# = C^T g = (A C)^T lambda = 0:
-  // exactly zero by construction, serial or closed.
-  b.gr = matrix(m.gr.rows(), m.gr.cols());
+  // exactly zero by construction, serial or closed. Balancing some subsystems only zeroes their
+  // entries of g; g# = C^T g keeps the others' weight.
+  const bool whole = s.subsystems.empty();
+  b.gr = whole ? matrix(m.gr.rows(), m.gr.cols()) : b.C.transpose().mul(b.g);
   // The evaluation forms: an entry the reduction made free of the coordinates is taken as it is
   // (exact zeros and constants); the others get the closed forms put in.
   auto evaluation = [&](const matrix& nested, const matrix& exact) {
@@ -392,7 +397,7 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
   e.g = evaluation(m.evaluation.g, b.g);
   e.Mr = evaluation(m.evaluation.Mr, b.Mr);
   e.vr = evaluation(m.evaluation.vr, b.vr);
-  e.gr = b.gr;
+  e.gr = whole ? b.gr : b.C.transpose().mul(e.g);
   return b;
 }
 

@@ -7,6 +7,9 @@
 // integer combinations of the coordinates (and of the coordinates themselves), so after
 // reduction modulo sin^2 + cos^2 = 1 every monomial's coefficient must vanish. With the masses
 // given, the coefficients are linear in the unknown positions and in the lambda_j: solved exactly.
+// With balance.subsystems, only the listed subsystems' own potential energy must be constant, in
+// all their coordinates (no multipliers): the counter-masses of a parallel robot's legs cancel
+// the legs' weight, and the weight of what the legs carry stays in g#.
 // A one-parameter family left by a closed chain (how a payload is shared between the legs that
 // carry it) is fixed by the description's `fix` equations, else by sharing equally.
 #pragma once
@@ -24,6 +27,8 @@
 namespace mechgen {
 
 struct BalanceSolution {
+  // The subsystems whose weight is balanced (balance.subsystems); empty: the whole mechanism.
+  std::vector<std::string> subsystems;
   std::vector<const Parameter*> unknowns;
   std::vector<GiNaC::ex> closed_forms;   // unknown_i = closed_forms[i], in the other parameters
   std::vector<std::string> fixed_by;     // how the free parameters of a family were fixed

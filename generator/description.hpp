@@ -69,12 +69,22 @@ struct Frame {
   Mark mark;
 };
 
+// A central inertia tensor, symmetric; entries in the body's inertia basis.
+struct InertiaTensor {
+  Expr xx, yy, zz, xy, xz, yz;
+};
+
 struct RigidBody {
   std::string name;
   std::string frame;
   Expr mass;
   Vec3 com;      // centre of mass in the frame's coordinates
-  Expr inertia;  // central moment of inertia about z (planar)
+  Expr inertia;  // planar: central moment of inertia about z (= tensor.zz)
+  // Spatial: the central inertia tensor in a basis rotated from the frame's by orientation_angle
+  // about orientation_axis (0 about z: the frame's own basis). Planar: only zz is used.
+  InertiaTensor tensor;
+  Vec3 orientation_axis;
+  Expr orientation_angle;
   Mark mark;
 };
 
@@ -110,10 +120,18 @@ struct Actuator {
   Mark mark;
 };
 
-// "Point a of one subsystem coincides with point b of another" (two equations in the plane).
+// "Point a of one subsystem coincides with point b of another" (one equation per dimension).
 // Points are named "subsystem.point".
 struct Coupling {
   std::string point_a, point_b;
+  Mark mark;
+};
+
+// "Points a and b stay at the distance length" (one equation |r_a - r_b|^2 = length^2): a rod
+// with a spherical joint at each end.
+struct Distance {
+  std::string point_a, point_b;
+  Expr length;
   Mark mark;
 };
 
@@ -123,6 +141,10 @@ struct Balance {
   std::vector<std::string> unknowns;  // parameter names, in the order given
   std::vector<Mark> unknown_marks;
   std::vector<Expr> fix;              // each expression = 0, in parameters
+  // The subsystems whose weight is balanced; empty: the whole mechanism on its constraints.
+  // Listed: each listed subsystem's own potential energy must be constant in its coordinates
+  // (the others' weight stays in g#).
+  std::vector<std::string> subsystems;
   Mark mark;
 };
 
@@ -130,7 +152,7 @@ struct Description {
   std::string file;
   std::string name;     // C identifier; the kernels' namespace
   std::string summary;
-  bool planar = true;   // every rotation about z, every vector in the x-y plane
+  bool planar = true;   // dimensions 2: every rotation about z, every vector in the x-y plane
   std::vector<Parameter> parameters;
   Vec3 gravity;
   std::vector<Subsystem> subsystems;
@@ -138,6 +160,7 @@ struct Description {
   std::vector<std::string> independent;  // coordinate names; default: all
   Mark independent_mark;                 // the `independent` key; line 0 when not written
   std::vector<Coupling> couplings;
+  std::vector<Distance> distances;
   std::vector<Expr> constraints;         // free-form phi_j(q) = 0
   std::optional<Balance> balance;
   // Assembly guess for closed chains: coordinate -> number (exact when rational, else

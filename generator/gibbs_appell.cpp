@@ -43,8 +43,9 @@ struct VelocityComponent {
 }  // namespace
 
 SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
-  if (!planar) throw DescriptionError(sub.mark, "spatial subsystems are not supported yet");
-  const SubsystemKinematics kin = compute_kinematics(sub);
+  const SubsystemKinematics kin = compute_kinematics(sub, planar);
+  const unsigned dims = planar ? 2 : 3;
+  const char* const axis_name[] = {"x", "y", "z"};
   const auto& coords = sub.coordinates;
   const unsigned n = static_cast<unsigned>(coords.size());
   std::vector<symbol> angles;
@@ -79,22 +80,30 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.Psi_inv = map_entries(m.Psi.inverse(), [](const ex& e) { return GiNaC::normal(e); });
 
   // w = [w_omega; w_v]: angular velocities of the rigid bodies, then their CoM velocities
-  // (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3).
+  // (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3). Planar: the
+  // angular velocity about z and the velocity in the plane. Spatial: all three components, in
+  // the body's inertia basis (the frame's rotated by the body's orientation, a constant R_b).
   std::vector<VelocityComponent> w;
+  const unsigned n_omega = planar ? 1 : 3;
+  std::vector<matrix> inertia_basis;  // R_b per body: inertia basis -> frame basis
   for (const RigidBody& b : sub.bodies)
-    w.push_back({"wz_" + b.name, kin.frames.at(b.frame).omega(2, 0)});
-  std::vector<matrix> body_velocity;
-  for (const RigidBody& b : sub.bodies) {
-    const matrix vG = linearized(kin.velocity_in_frame(b.frame, column(b.com), coords), angles);
-    body_velocity.push_back(vG);
-    w.push_back({"vx_" + b.name, vG(0, 0)});
-    w.push_back({"vy_" + b.name, vG(1, 0)});
+    inertia_basis.push_back(planar ? GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3))
+                                   : rotation(column(b.orientation_axis), b.orientation_angle.value));
+  for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
+    const RigidBody& b = sub.bodies[bi];
+    const matrix omega = linearized(inertia_basis[bi].transpose().mul(kin.frames.at(b.frame).omega), angles);
+    for (unsigned k = 3 - n_omega; k < 3; ++k) w.push_back({std::string("w") + axis_name[k] + "_" + b.name, omega(k, 0)});
+  }
+  for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
+    const RigidBody& b = sub.bodies[bi];
+    const matrix vG = linearized(
+        inertia_basis[bi].transpose().mul(kin.velocity_in_frame(b.frame, column(b.com), coords)), angles);
+    for (unsigned k = 0; k < dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + b.name, vG(k, 0)});
   }
   for (const PointMass& pm : sub.masses) {
     const matrix v0 =
         linearized(kin.frames.at(pm.frame).R.mul(kin.velocity_in_frame(pm.frame, column(pm.at), coords)), angles);
-    w.push_back({"vx_" + pm.name, v0(0, 0)});
-    w.push_back({"vy_" + pm.name, v0(1, 0)});
+    for (unsigned k = 0; k < dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + pm.name, v0(k, 0)});
   }
 
   // Each component of w is either one of p# (the seed's p# = [wz1; wz2]) or a new entry of p°.
@@ -144,44 +153,65 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
                             .mul_scalar(q_rate(k, 0)));
   m.b = linearized(A_rate.mul(p_vec), angles);
 
+  // The w component k of body/mass e, as a 3-vector (planar: the plane's, z = 0).
+  auto velocity_of = [&](const std::vector<symbol>& from, std::size_t first) {
+    matrix v(3, 1);
+    for (unsigned k = 0; k < dims; ++k) v(k, 0) = from[first + k];
+    return v;
+  };
+  auto omega_of = [&](const std::vector<symbol>& from, std::size_t first) {
+    matrix v(3, 1);
+    for (unsigned k = 0; k < n_omega; ++k) v(3 - n_omega + k, 0) = from[first + k];
+    return v;
+  };
+  const std::size_t first_velocity = n_omega * sub.bodies.size();  // index in w of the CoM velocities
+
   // q = [q#; q°] with q° the CoM coordinates; Gamma = d q'*/dp (§1.7).
   std::vector<ex> q_rate_star;
   for (unsigned i = 0; i < n; ++i) q_rate_star.push_back(q_rate(i, 0));
-  std::size_t wi = sub.bodies.size();  // index in w of the first CoM velocity component
-  for (const RigidBody& b : sub.bodies) {
-    const matrix vB(3, 1, GiNaC::lst{w_symbol[wi], w_symbol[wi + 1], 0});
-    const matrix v0 = kin.frames.at(b.frame).R.mul(vB);
-    for (const char* axis : {"x_", "y_"}) m.q_dependent.emplace_back(axis + b.name);
-    q_rate_star.push_back(v0(0, 0));
-    q_rate_star.push_back(v0(1, 0));
-    wi += 2;
+  std::size_t wi = first_velocity;
+  for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
+    const RigidBody& b = sub.bodies[bi];
+    const matrix v0 = kin.frames.at(b.frame).R.mul(inertia_basis[bi]).mul(velocity_of(w_symbol, wi));
+    for (unsigned k = 0; k < dims; ++k) {
+      m.q_dependent.emplace_back(axis_name[k] + std::string("_") + b.name);
+      q_rate_star.push_back(v0(k, 0));
+    }
+    wi += dims;
   }
   for (const PointMass& pm : sub.masses) {
-    for (const char* axis : {"x_", "y_"}) m.q_dependent.emplace_back(axis + pm.name);
-    q_rate_star.push_back(w_symbol[wi]);
-    q_rate_star.push_back(w_symbol[wi + 1]);
-    wi += 2;
+    for (unsigned k = 0; k < dims; ++k) {
+      m.q_dependent.emplace_back(axis_name[k] + std::string("_") + pm.name);
+      q_rate_star.push_back(w_symbol[wi + k]);
+    }
+    wi += dims;
   }
   const unsigned nq = static_cast<unsigned>(q_rate_star.size());
   m.Gamma = matrix(nq, np);
   for (unsigned i = 0; i < nq; ++i)
     for (unsigned j = 0; j < np; ++j) m.Gamma(i, j) = q_rate_star[i].diff(m.p[j].p);
 
-  // Acceleration energy (§2.2, §2.3) in p and p'.
+  // Acceleration energy (§2.1-§2.3) in p and p': per rigid body, in its inertia basis,
+  //   S = 1/2 m a.a + 1/2 alpha.I alpha + alpha.(omega x I omega),  a = v' + omega x v,
+  // per point mass 1/2 m a.a with a its inertial acceleration. Planar: omega = [0, 0, wz].
   m.S = 0;
-  wi = 0;
-  for (const RigidBody& b : sub.bodies) {
-    const ex wz = w_symbol[wi], wz_rate = w_rate[wi];
-    const std::size_t vi = sub.bodies.size() + 2 * wi;
-    const ex vx = w_symbol[vi], vy = w_symbol[vi + 1];
-    const ex ax = w_rate[vi] - wz * vy, ay = w_rate[vi + 1] + wz * vx;
-    m.S += ex(1) / 2 * b.mass.value * (ax * ax + ay * ay) + ex(1) / 2 * b.inertia.value * wz_rate * wz_rate;
-    ++wi;
+  for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
+    const RigidBody& b = sub.bodies[bi];
+    const InertiaTensor& t = b.tensor;
+    const matrix I(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value,
+                                    t.yz.value, t.xz.value, t.yz.value, t.zz.value});
+    const matrix omega = omega_of(w_symbol, n_omega * bi), alpha = omega_of(w_rate, n_omega * bi);
+    const std::size_t vi = first_velocity + dims * bi;
+    const matrix a = velocity_of(w_rate, vi).add(cross(omega, velocity_of(w_symbol, vi)));
+    const matrix I_alpha = I.mul(alpha);
+    m.S += ex(1) / 2 * b.mass.value * dot(a, a) + ex(1) / 2 * dot(alpha, I_alpha) +
+           dot(alpha, cross(omega, I.mul(omega)));
   }
-  wi = 3 * sub.bodies.size();
+  wi = first_velocity + dims * sub.bodies.size();
   for (const PointMass& pm : sub.masses) {
-    m.S += ex(1) / 2 * pm.mass.value * (w_rate[wi] * w_rate[wi] + w_rate[wi + 1] * w_rate[wi + 1]);
-    wi += 2;
+    const matrix a = velocity_of(w_rate, wi);
+    m.S += ex(1) / 2 * pm.mass.value * dot(a, a);
+    wi += dims;
   }
 
   // M = d2S/dp'2 (33), v = dS/dp' at p' = 0 (34: S is quadratic in p').
@@ -201,10 +231,11 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.Ep_joint = 0;
   std::size_t qi = 0;
   auto add_mass = [&](const ex& mass, const std::string& frame, const matrix& at) {
-    const matrix rq(3, 1, GiNaC::lst{m.q_dependent[qi], m.q_dependent[qi + 1], 0});
+    matrix rq(3, 1);
+    for (unsigned k = 0; k < dims; ++k) rq(k, 0) = m.q_dependent[qi + k];
     m.Ep -= mass * dot(gvec, rq);
     m.Ep_joint -= mass * dot(gvec, kin.position(frame, at));
-    qi += 2;
+    qi += dims;
   };
   for (const RigidBody& b : sub.bodies) add_mass(b.mass.value, b.frame, column(b.com));
   for (const PointMass& pm : sub.masses) add_mass(pm.mass.value, pm.frame, column(pm.at));

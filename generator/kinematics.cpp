@@ -28,6 +28,14 @@ matrix rotation_z(const ex& angle) {
   return matrix(3, 3, GiNaC::lst{c, -s, 0, s, c, 0, 0, 0, 1});
 }
 
+matrix rotation(const matrix& a, const ex& angle) {
+  const ex c = GiNaC::cos(angle), s = GiNaC::sin(angle), k = 1 - c;
+  const ex x = a(0, 0), y = a(1, 0), z = a(2, 0);
+  return matrix(3, 3, GiNaC::lst{c + k * x * x, k * x * y - s * z, k * x * z + s * y,
+                                 k * x * y + s * z, c + k * y * y, k * y * z - s * x,
+                                 k * x * z - s * y, k * y * z + s * x, c + k * z * z});
+}
+
 static matrix time_derivative(const matrix& m, const std::vector<Coordinate>& coordinates) {
   matrix d(m.rows(), m.cols());
   for (unsigned i = 0; i < m.rows(); ++i)
@@ -46,7 +54,7 @@ matrix SubsystemKinematics::velocity_in_frame(const std::string& frame, const ma
   return f.v.add(cross(f.omega, at)).add(time_derivative(at, coordinates));
 }
 
-SubsystemKinematics compute_kinematics(const Subsystem& subsystem) {
+SubsystemKinematics compute_kinematics(const Subsystem& subsystem, bool planar) {
   SubsystemKinematics k;
   std::vector<GiNaC::symbol> angles;
   for (const Coordinate& c : subsystem.coordinates) angles.push_back(c.symbol);
@@ -57,13 +65,20 @@ SubsystemKinematics compute_kinematics(const Subsystem& subsystem) {
     matrix o = column(f.origin);
     if (f.offset) o = o.add(column(f.direction).mul_scalar(f.offset->value));
     const ex rel_angle = f.angle ? f.angle->value : ex(0);
-    const matrix R_rel = rotation_z(rel_angle);  // planar: the axis is z
-    const matrix R_rel_T = R_rel.transpose();
     const matrix axis = column(f.axis);
+    const matrix R_rel = planar ? rotation_z(rel_angle) : rotation(axis, rel_angle);
+    const matrix R_rel_T = R_rel.transpose();
 
     FrameState s;
-    s.angle = parent.angle + rel_angle;
-    s.R = rotation_z(s.angle);
+    if (planar) {
+      s.angle = parent.angle + rel_angle;
+      s.R = rotation_z(s.angle);
+    } else {
+      s.angle = 0;
+      s.R = parent.R.mul(R_rel);
+      for (unsigned i = 0; i < 3; ++i)
+        for (unsigned j = 0; j < 3; ++j) s.R(i, j) = linearize_trig(s.R(i, j), angles);
+    }
     s.r = parent.r.add(parent.R.mul(o));
     const ex rel_rate = time_derivative(rel_angle, subsystem.coordinates);
     s.omega = R_rel_T.mul(parent.omega.add(axis.mul_scalar(rel_rate)));

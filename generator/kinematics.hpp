@@ -6,7 +6,8 @@
 //   v_i     = R_pi^T (v_p + omega_p x o_pi + o_pi')
 // which keeps them in the relative angles (the seed's l1 s2 th1', eq. 20) instead of the
 // absolute ones. The core is 3D; a planar frame rotates about z and its absolute angle is kept
-// as a sum of angles, so R_0i = Rz(th1 + th2) rather than a product of two matrices.
+// as a sum of angles, so R_0i = Rz(th1 + th2) rather than a product of two matrices. A spatial
+// frame's R_0i = R_0p R_pi is a product, its entries linearized (products of sines as sums).
 #pragma once
 
 #include "description.hpp"
@@ -25,9 +26,11 @@ GiNaC::ex time_derivative(const GiNaC::ex& e, const std::vector<Coordinate>& coo
 GiNaC::matrix cross(const GiNaC::matrix& a, const GiNaC::matrix& b);
 GiNaC::matrix column(const Vec3& v);
 GiNaC::matrix rotation_z(const GiNaC::ex& angle);
+// Rotation by angle about a unit axis (Rodrigues): R = c I + s [a]x + (1 - c) a a^T.
+GiNaC::matrix rotation(const GiNaC::matrix& axis, const GiNaC::ex& angle);
 
 struct FrameState {
-  GiNaC::ex angle;       // planar: absolute angle about z (R = Rz(angle))
+  GiNaC::ex angle;       // planar: absolute angle about z (R = Rz(angle)); spatial: unused
   GiNaC::matrix R;       // 3x3, frame basis -> ground basis
   GiNaC::matrix r;       // 3x1, origin in ground coordinates
   GiNaC::matrix omega;   // 3x1, absolute angular velocity, frame basis (linear in rates)
@@ -43,6 +46,7 @@ struct SubsystemKinematics {
                                   const std::vector<Coordinate>& coordinates) const;
 };
 
-SubsystemKinematics compute_kinematics(const Subsystem& subsystem);
+// planar: every frame rotates about z (absolute angles as sums); else R_0i = R_0p R_pi.
+SubsystemKinematics compute_kinematics(const Subsystem& subsystem, bool planar = true);
 
 }  // namespace mechgen

@@ -351,6 +351,12 @@ class Reader {
   Vec3 vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
               const ExpressionParser& parser);
   void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
+  Vec3 unit_vector(const Entry& e, const std::string& what, const ExpressionParser& parser);
+  void read_inertia(const Entry& e, const std::string& owner, RigidBody& b,
+                    const ExpressionParser& parser);
+  void read_orientation(const Entry& e, const std::string& owner, RigidBody& b,
+                        const ExpressionParser& parser);
+  std::string point_name(const YAML::Node& item, const Mark& where, const std::string& what);
 
   // A subsystem body defined once under parts: (inline or in its own file).
   struct Part {
@@ -408,6 +414,7 @@ class Reader {
   void read_actuators(const Entry& e);
   void read_independent(const Entry& e);
   void read_couplings(const Entry& e);
+  void read_distances(const Entry& e, const ExpressionParser& parser);
   void read_constraints(const Entry& e, const ExpressionParser& parser);
   void read_assembly(const Entry& e, const ExpressionParser& parser);
   void read_balance(const Entry& e, const ExpressionParser& parser);
@@ -515,21 +522,103 @@ Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::strin
   }
 }
 
-// A planar vector [x, y]; absent: [0, 0].
+// A vector [x, y] (planar) or [x, y, z] (spatial); absent: zero.
 Vec3 Reader::vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
                     const ExpressionParser& parser) {
   if (!e) return vec(zero(where), zero(where), zero(where), where);
   const YAML::Node& n = e->value;
   Mark m = mark(n, e->mark);
+  const std::string shape = d_.planar ? "[x, y]" : "[x, y, z]";
   if (n.IsNull()) fail(e->mark, what + " has no value");
-  if (!n.IsSequence()) fail(m, what + " must be a vector [x, y], got " + kind_of(n));
-  if (n.size() == 3)
-    fail(m, "spatial vectors are not supported yet: planar descriptions have 2 components");
-  if (n.size() != 2)
-    fail(m, what + " must have 2 components [x, y], got " + std::to_string(n.size()));
+  if (!n.IsSequence()) fail(m, what + " must be a vector " + shape + ", got " + kind_of(n));
+  if (d_.planar && n.size() == 3)
+    fail(m, what + " has 3 components, but the description is planar; write 'dimensions: 3' "
+                   "at the top for a spatial mechanism");
+  const std::size_t size = d_.planar ? 2 : 3;
+  if (n.size() != size)
+    fail(m, what + " must have " + std::to_string(size) + " components " + shape + ", got " +
+                std::to_string(n.size()));
   Expr x = expression(n[0], m, what, allowed, parser);
   Expr y = expression(n[1], m, what, allowed, parser);
-  return vec(std::move(x), std::move(y), zero(m), m);
+  Expr z = d_.planar ? zero(m) : expression(n[2], m, what, allowed, parser);
+  return vec(std::move(x), std::move(y), std::move(z), m);
+}
+
+// An axis or a direction: x, y or z, or a vector. A numeric vector is normalised; a symbolic
+// one must already be a unit vector (it cannot be checked for every value of the parameters).
+Vec3 Reader::unit_vector(const Entry& e, const std::string& what, const ExpressionParser& parser) {
+  Mark m = mark(e.value, e.mark);
+  if (e.value.IsScalar()) {
+    const std::string name = e.value.Scalar();
+    const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
+    if (axis < 0)
+      fail(m, what + " must be x, y, z or a vector, got '" + name + "'");
+    if (d_.planar && axis == 2)
+      fail(m, what + " is z, but the description is planar; write 'dimensions: 3' at the top "
+                     "for a spatial mechanism");
+    return vec({axis == 0 ? 1 : 0, m}, {axis == 1 ? 1 : 0, m}, {axis == 2 ? 1 : 0, m}, m);
+  }
+  Vec3 v = vector(&e, e.mark, what, Allowed::parameters, parser);
+  GiNaC::ex n2 = (v.x.value * v.x.value + v.y.value * v.y.value + v.z.value * v.z.value).expand();
+  if (is_constant(n2)) {
+    auto value = finite_value(n2);
+    if (!value || *value <= 0) fail(v.mark, what + " must be a nonzero real vector");
+    if (!(n2 - 1).is_zero() && abs(*value - 1) > 1e-14)
+      for (Expr* c : {&v.x, &v.y, &v.z}) c->value = c->value / sqrt(n2);
+  }
+  return v;
+}
+
+// Planar: the moment of inertia about z. Spatial: the central tensor {xx, yy, zz, xy, xz, yz}
+// (products of inertia default to 0), positive definite when it is numeric.
+void Reader::read_inertia(const Entry& e, const std::string& owner, RigidBody& b,
+                          const ExpressionParser& parser) {
+  const std::string what = "the inertia of " + owner;
+  if (d_.planar) {
+    if (e.value.IsMap())
+      fail(mark(e.value, e.mark), what + " is a tensor, but the description is planar (a body "
+                                         "has one moment of inertia, about z); write 'dimensions: 3' "
+                                         "at the top for a spatial mechanism");
+    b.inertia = expression(e.value, e.mark, what, Allowed::parameters, parser);
+    check_positive(b.inertia, e.value, what);
+    b.tensor = {zero(e.mark), zero(e.mark), b.inertia, zero(e.mark), zero(e.mark), zero(e.mark)};
+    return;
+  }
+  if (!e.value.IsMap())
+    fail(mark(e.value, e.mark), what + " must be a tensor {xx, yy, zz, xy, xz, yz} (the description "
+                                       "is spatial), got " + kind_of(e.value));
+  Fields k(*this, e.value, e.mark, what, {"xx", "yy", "zz", "xy", "xz", "yz"}, {"xx", "yy", "zz"});
+  auto entry = [&](const char* key) {
+    const Entry* x = k.find(key);
+    if (!x) return zero(e.mark);
+    Expr v = expression(x->value, x->mark, what + " (" + key + ")", Allowed::parameters, parser);
+    if (key[0] == key[1]) check_positive(v, x->value, what + " (" + key + ")");
+    return v;
+  };
+  b.tensor = {entry("xx"), entry("yy"), entry("zz"), entry("xy"), entry("xz"), entry("yz")};
+  b.inertia = b.tensor.zz;
+  const InertiaTensor& t = b.tensor;
+  GiNaC::matrix I(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value,
+                                   t.yz.value, t.xz.value, t.yz.value, t.zz.value});
+  if (!is_constant(I.determinant())) return;
+  auto minor2 = finite_value(I(0, 0) * I(1, 1) - I(0, 1) * I(0, 1));
+  auto minor3 = finite_value(I.determinant());
+  if (!minor2 || !minor3 || *minor2 <= 0 || *minor3 <= 0)
+    fail(mark(e.value, e.mark), what + " is not positive definite");
+}
+
+// orientation: {axis, angle}: the inertia basis is the frame's rotated by angle about axis.
+void Reader::read_orientation(const Entry& e, const std::string& owner, RigidBody& b,
+                              const ExpressionParser& parser) {
+  const std::string what = "the orientation of " + owner;
+  if (d_.planar)
+    fail(e.mark, owner + " has an orientation, but the description is planar; write "
+                         "'dimensions: 3' at the top for a spatial mechanism");
+  Fields k(*this, e.value, e.mark, what, {"axis", "angle"}, {"axis", "angle"});
+  b.orientation_axis = unit_vector(k.get("axis"), "the axis of " + what, parser);
+  const Entry& angle = k.get("angle");
+  b.orientation_angle = expression(angle.value, angle.mark, "the angle of " + what,
+                                   Allowed::parameters, parser);
 }
 
 // A mass or an inertia that is a plain number must be positive.
@@ -547,14 +636,21 @@ Description Reader::read(const YAML::Node& root) {
   d_.file = file_;
   d_.mark = top;
   Fields f(*this, root, top, "the description",
-           {"mechanism", "summary", "parameters", "gravity", "parts", "subsystems", "actuators",
-            "independent", "couplings", "constraints", "assembly", "balance"},
+           {"mechanism", "summary", "dimensions", "parameters", "gravity", "parts", "subsystems",
+            "actuators", "independent", "couplings", "distances", "constraints", "assembly",
+            "balance"},
            {"mechanism", "subsystems"});
 
   const Entry& mechanism = f.get("mechanism");
   d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
   check_name(d_.name, mark(mechanism.value, mechanism.mark), "mechanism");
   if (const Entry* e = f.find("summary")) d_.summary = scalar(e->value, e->mark, "summary");
+  if (const Entry* e = f.find("dimensions")) {
+    const std::string value = scalar(e->value, e->mark, "dimensions");
+    if (value != "2" && value != "3")
+      fail(mark(e->value, e->mark), "dimensions must be 2 (planar) or 3 (spatial), got '" + value + "'");
+    d_.planar = value == "2";
+  }
 
   // Pass 1: the names expressions may use.
   d_.symbols["pi"] = GiNaC::Pi;
@@ -632,6 +728,7 @@ Description Reader::read(const YAML::Node& root) {
       for (const auto& c : s.coordinates) d_.independent.push_back(c.name);
   }
   if (const Entry* e = f.find("couplings")) read_couplings(*e);
+  if (const Entry* e = f.find("distances")) read_distances(*e, everywhere);
   if (const Entry* e = f.find("constraints")) read_constraints(*e, everywhere);
   if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
   if (const Entry* e = f.find("balance")) read_balance(*e, everywhere);
@@ -729,8 +826,9 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
     std::string owner = "frame '" + entry.key + "'";
     Fields k(*this, entry.value, entry.mark, owner,
              {"parent", "origin", "angle", "offset", "direction", "axis"}, {"parent"});
-    if (const Entry* axis = k.find("axis"))
-      fail(axis->mark, "axis is not supported yet: planar frames rotate about z");
+    if (const Entry* axis = k.find("axis"); axis && d_.planar)
+      fail(axis->mark, owner + " has an axis, but the description is planar (every frame rotates "
+                               "about z); write 'dimensions: 3' at the top for a spatial mechanism");
     Frame fr;
     fr.name = entry.key;
     fr.mark = entry.mark;
@@ -745,28 +843,17 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
     if (const Entry* o = k.find("offset"))
       fr.offset =
           expression(o->value, o->mark, "the offset of " + owner, Allowed::coordinates, parser);
-    fr.axis = vec(zero(entry.mark), zero(entry.mark), {1, entry.mark}, entry.mark);
+    if (const Entry* axis = k.find("axis"))
+      fr.axis = unit_vector(*axis, "the axis of " + owner, parser);
+    else
+      fr.axis = vec(zero(entry.mark), zero(entry.mark), {1, entry.mark}, entry.mark);
     const Entry* dir = k.find("direction");
     if (dir && !fr.offset)
       fail(dir->mark, owner +
                           " has a direction but no offset (direction is the axis of a "
                           "prismatic joint)");
     if (dir) {
-      fr.direction =
-          vector(dir, entry.mark, "the direction of " + owner, Allowed::parameters, parser);
-      // A numeric direction is normalised; a symbolic one must already be a unit vector.
-      GiNaC::ex n2 = (fr.direction.x.value * fr.direction.x.value +
-                      fr.direction.y.value * fr.direction.y.value)
-                         .expand();
-      if (is_constant(n2)) {
-        auto v = finite_value(n2);
-        if (!v || *v <= 0)
-          fail(fr.direction.mark, "the direction of " + owner + " must be a nonzero real vector");
-        if (!(n2 - 1).is_zero() && abs(*v - 1) > 1e-14) {
-          fr.direction.x.value = fr.direction.x.value / sqrt(n2);
-          fr.direction.y.value = fr.direction.y.value / sqrt(n2);
-        }
-      }
+      fr.direction = unit_vector(*dir, "the direction of " + owner, parser);
     } else {
       fr.direction = vec({1, entry.mark}, zero(entry.mark), zero(entry.mark), entry.mark);
     }
@@ -837,8 +924,8 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
     for (const auto& entry : map_entries(e->value, e->mark, "bodies", "body")) {
       declare(entry, "body");
       std::string owner = "body '" + entry.key + "'";
-      Fields k(*this, entry.value, entry.mark, owner, {"frame", "mass", "com", "inertia"},
-               {"frame", "mass", "inertia"});
+      Fields k(*this, entry.value, entry.mark, owner,
+               {"frame", "mass", "com", "inertia", "orientation"}, {"frame", "mass", "inertia"});
       RigidBody b;
       b.name = entry.key;
       b.mark = entry.mark;
@@ -849,10 +936,10 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
       check_positive(b.mass, mass.value, "the mass of " + owner);
       b.com =
           vector(k.find("com"), entry.mark, "the com of " + owner, Allowed::coordinates, parser);
-      const Entry& inertia = k.get("inertia");
-      b.inertia = expression(inertia.value, inertia.mark, "the inertia of " + owner,
-                             Allowed::parameters, parser);
-      check_positive(b.inertia, inertia.value, "the inertia of " + owner);
+      read_inertia(k.get("inertia"), owner, b, parser);
+      b.orientation_axis = vec(zero(entry.mark), zero(entry.mark), {1, entry.mark}, entry.mark);
+      b.orientation_angle = zero(entry.mark);
+      if (const Entry* o = k.find("orientation")) read_orientation(*o, owner, b, parser);
       s.bodies.push_back(std::move(b));
     }
 
@@ -1093,7 +1180,10 @@ void Reader::read_instance(Source& src, Subsystem& s, const ExpressionParser& ev
   // base: a fixed frame in the mechanism's ground that replaces the part's ground.
   if (const Entry* b = f.find("base")) {
     std::string what = "the base of " + owner;
-    Fields k(*this, b->value, b->mark, what, {"origin", "angle"}, {});
+    Fields k(*this, b->value, b->mark, what, {"origin", "angle", "axis"}, {});
+    if (const Entry* axis = k.find("axis"); axis && d_.planar)
+      fail(axis->mark, what + " has an axis, but the description is planar (every frame rotates "
+                              "about z); write 'dimensions: 3' at the top for a spatial mechanism");
     for (const Frame& fr : s.frames)
       if (fr.name == "base")
         fail(fr.mark, "frame 'base' of part '" + part.name + "' clashes with the base frame of " +
@@ -1107,7 +1197,10 @@ void Reader::read_instance(Source& src, Subsystem& s, const ExpressionParser& ev
     if (const Entry* a = k.find("angle"))
       base.angle = expression(a->value, a->mark, "the angle of " + what, Allowed::parameters,
                               everywhere);
-    base.axis = vec(zero(b->mark), zero(b->mark), {1, b->mark}, b->mark);
+    if (const Entry* axis = k.find("axis"))
+      base.axis = unit_vector(*axis, "the axis of " + what, everywhere);
+    else
+      base.axis = vec(zero(b->mark), zero(b->mark), {1, b->mark}, b->mark);
     base.direction = vec({1, b->mark}, zero(b->mark), zero(b->mark), b->mark);
     for (Frame& fr : s.frames)
       if (fr.parent == "ground") fr.parent = "base";
@@ -1134,33 +1227,66 @@ void Reader::read_couplings(const Entry& e) {
     if (!item.IsSequence() || item.size() != 2)
       fail(m, "a coupling must be a pair of points [subsystem.point, subsystem.point], got " +
                   (item.IsSequence() ? std::to_string(item.size()) + " items" : kind_of(item)));
-    std::string names[2];
-    for (std::size_t k = 0; k < 2; ++k) {
-      Mark nm = mark(item[k], m);
-      names[k] = scalar(item[k], nm, "a coupled point");
-      auto dot = names[k].find('.');
-      if (dot == std::string::npos)
-        fail(nm, "coupling names point '" + names[k] +
-                     "' without its subsystem; write subsystem.point, as in leg1.tip");
-      std::string sub = names[k].substr(0, dot), point = names[k].substr(dot + 1);
-      auto s = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
-                            [&](const Subsystem& x) { return x.name == sub; });
-      if (s == d_.subsystems.end()) {
-        std::vector<std::string> known;
-        for (const auto& x : d_.subsystems) known.push_back(x.name);
-        fail(nm, "coupling names unknown subsystem '" + sub + "' (subsystems: " +
-                     names_list(known) + ")");
-      }
-      std::vector<std::string> points;
-      for (const auto& p : s->points) points.push_back(p.name);
-      if (std::find(points.begin(), points.end(), point) == points.end())
-        fail(nm, "coupling names unknown point '" + names[k] + "' (" +
-                     (points.empty() ? "subsystem " + sub + " has no points"
-                                     : "points of " + sub + ": " + names_list(points)) +
-                     ")");
-    }
+    const std::string names[2] = {point_name(item[0], m, "coupling"),
+                                  point_name(item[1], m, "coupling")};
     if (names[0] == names[1]) fail(m, "coupling joins point '" + names[0] + "' to itself");
     d_.couplings.push_back({names[0], names[1], m});
+  }
+}
+
+// A point named subsystem.point that exists; `what` (coupling, distance) names the user.
+std::string Reader::point_name(const YAML::Node& item, const Mark& where, const std::string& what) {
+  Mark nm = mark(item, where);
+  std::string name = scalar(item, nm, "a " + what + "'s point");
+  auto dot = name.find('.');
+  if (dot == std::string::npos)
+    fail(nm, what + " names point '" + name +
+                 "' without its subsystem; write subsystem.point, as in leg1.tip");
+  std::string sub = name.substr(0, dot), point = name.substr(dot + 1);
+  auto s = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
+                        [&](const Subsystem& x) { return x.name == sub; });
+  if (s == d_.subsystems.end()) {
+    std::vector<std::string> known;
+    for (const auto& x : d_.subsystems) known.push_back(x.name);
+    fail(nm, what + " names unknown subsystem '" + sub + "' (subsystems: " + names_list(known) + ")");
+  }
+  std::vector<std::string> points;
+  for (const auto& p : s->points) points.push_back(p.name);
+  if (std::find(points.begin(), points.end(), point) == points.end())
+    fail(nm, what + " names unknown point '" + name + "' (" +
+                 (points.empty() ? "subsystem " + sub + " has no points"
+                                 : "points of " + sub + ": " + names_list(points)) +
+                 ")");
+  return name;
+}
+
+// distances: [{between: [a.P, b.Q], length: L}, ...]: rods with a spherical joint at each end.
+void Reader::read_distances(const Entry& e, const ExpressionParser& parser) {
+  const YAML::Node& list = e.value;
+  if (list.IsNull()) return;
+  if (!list.IsSequence())
+    fail(mark(list, e.mark), "distances must be a sequence of {between: [a.P, b.Q], length: L}, got " +
+                                 kind_of(list));
+  for (const auto& item : list) {
+    Mark m = mark(item, e.mark);
+    Fields k(*this, item, m, "a distance", {"between", "length"}, {"between", "length"});
+    const Entry& between = k.get("between");
+    Mark bm = mark(between.value, between.mark);
+    if (!between.value.IsSequence() || between.value.size() != 2)
+      fail(bm, "a distance is between two points [subsystem.point, subsystem.point], got " +
+                   (between.value.IsSequence() ? std::to_string(between.value.size()) + " items"
+                                               : kind_of(between.value)));
+    Distance dist;
+    dist.point_a = point_name(between.value[0], bm, "distance");
+    dist.point_b = point_name(between.value[1], bm, "distance");
+    if (dist.point_a == dist.point_b)
+      fail(bm, "distance joins point '" + dist.point_a + "' to itself");
+    const Entry& length = k.get("length");
+    dist.length = expression(length.value, length.mark, "the length of a distance",
+                             Allowed::parameters, parser);
+    check_positive(dist.length, length.value, "the length of a distance");
+    dist.mark = m;
+    d_.distances.push_back(std::move(dist));
   }
 }
 
@@ -1215,7 +1341,8 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
   const Entry* unknowns = &e;
   std::optional<Fields> k;
   if (value.IsMap()) {
-    k.emplace(*this, value, e.mark, "balance", std::vector<std::string>{"unknowns", "fix"},
+    k.emplace(*this, value, e.mark, "balance",
+              std::vector<std::string>{"unknowns", "fix", "subsystems"},
               std::vector<std::string>{"unknowns"});
     unknowns = &k->get("unknowns");
   }
@@ -1271,6 +1398,21 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
                          "' does not depend on any balance unknown (" + names_list(b.unknowns) +
                          ")");
       b.fix.push_back(std::move(x));
+    }
+  }
+  if (const Entry* only = k ? k->find("subsystems") : nullptr) {
+    const YAML::Node& names = only->value;
+    if (!names.IsSequence() || names.size() == 0)
+      fail(mark(names, only->mark), "the subsystems of balance must be a list of subsystem names");
+    for (const auto& item : names) {
+      Mark m = mark(item, only->mark);
+      std::string name = scalar(item, m, "a balanced subsystem");
+      if (std::none_of(d_.subsystems.begin(), d_.subsystems.end(),
+                       [&](const Subsystem& x) { return x.name == name; }))
+        fail(m, "balance names unknown subsystem '" + name + "'");
+      if (std::find(b.subsystems.begin(), b.subsystems.end(), name) != b.subsystems.end())
+        fail(m, "subsystem '" + name + "' is listed twice in balance");
+      b.subsystems.push_back(name);
     }
   }
   d_.balance = std::move(b);

@@ -35,7 +35,9 @@ MechanismModel derive_mechanism(const Description& d) {
   unsigned offset = 0;
   for (std::size_t si = 0; si < m.subsystems.size(); ++si) {
     const SubsystemModel& s = m.subsystems[si];
-    const std::optional<RecursiveDynamics> r = recursive_dynamics(d.subsystems[si], d.gravity);
+    // The recursion is planar; a spatial subsystem's kernels evaluate the expanded forms.
+    const std::optional<RecursiveDynamics> r =
+        d.planar ? recursive_dynamics(d.subsystems[si], d.gravity) : std::nullopt;
     const unsigned n = s.Mr.rows();
     for (unsigned i = 0; i < n; ++i) {
       m.v(offset + i, 0) = s.vr(i, 0);
@@ -77,6 +79,16 @@ MechanismModel derive_mechanism(const Description& d) {
       m.constraint_names.push_back(c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")");
     }
   }
+  for (const Distance& c : d.distances) {
+    for (const std::string* name : {&c.point_a, &c.point_b})
+      if (!point_position.count(*name))
+        throw DescriptionError(c.mark, "distance names unknown point '" + *name + "'");
+    const matrix ab = point_position.at(c.point_a).sub(point_position.at(c.point_b));
+    ex squared = 0;
+    for (unsigned k = 0; k < m.dimensions; ++k) squared += ab(k, 0) * ab(k, 0);
+    phi.push_back(squared - c.length.value * c.length.value);
+    m.constraint_names.push_back("|" + c.point_a + " - " + c.point_b + "| = length");
+  }
   for (std::size_t k = 0; k < d.constraints.size(); ++k) {
     phi.push_back(d.constraints[k].value);
     m.constraint_names.push_back("constraint " + std::to_string(k + 1) + " (line " +
@@ -87,6 +99,7 @@ MechanismModel derive_mechanism(const Description& d) {
   std::vector<Mark> phi_mark;
   for (const Coupling& c : d.couplings)
     for (unsigned k = 0; k < m.dimensions; ++k) phi_mark.push_back(c.mark);
+  for (const Distance& c : d.distances) phi_mark.push_back(c.mark);
   for (const Expr& c : d.constraints) phi_mark.push_back(c.mark);
   auto count = [](unsigned n, const std::string& what) {
     return std::to_string(n) + " " + what + (n == 1 ? "" : "s");

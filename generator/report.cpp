@@ -21,6 +21,8 @@ namespace {
 constexpr std::size_t max_row_chars = 200;
 // Sines and cosines of sums of more coordinates than this are not expanded (see Report::expr).
 constexpr std::size_t max_trig_width = 3;
+// Fractions whose denominators multiply more posture-dependent factors are not reduced.
+constexpr std::size_t max_denominator_factors = 2;
 
 std::size_t term_count(const ex& e) {
   const ex x = e.expand();
@@ -40,6 +42,26 @@ std::size_t trig_width(const ex& e, const std::vector<GiNaC::symbol>& angles) {
   }
   for (std::size_t i = 0; i < e.nops(); ++i) width = std::max(width, trig_width(e.op(i), angles));
   return width;
+}
+
+// The factors of a denominator that depend on the coordinates. Reducing a fraction whose
+// denominator multiplies more of them (a Delta's reduced model: the three legs' Jacobians) costs
+// GiNaC seconds of polynomial gcds and has not shortened one.
+std::size_t posture_factors(const ex& d, const std::vector<GiNaC::symbol>& coordinates) {
+  const ex factors = is_a<GiNaC::mul>(d) ? d : GiNaC::lst{d};
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < factors.nops(); ++i)
+    if (std::any_of(coordinates.begin(), coordinates.end(), [&](const GiNaC::symbol& q) { return factors.op(i).has(q); })) ++n;
+  return n;
+}
+
+// The numeric factor of a term (1 when it has none).
+GiNaC::numeric numeric_factor(const ex& t) {
+  if (is_a<GiNaC::numeric>(t)) return ex_to<GiNaC::numeric>(t);
+  if (is_a<GiNaC::mul>(t))
+    for (std::size_t i = 0; i < t.nops(); ++i)
+      if (is_a<GiNaC::numeric>(t.op(i))) return ex_to<GiNaC::numeric>(t.op(i));
+  return 1;
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }
@@ -116,9 +138,9 @@ class Report {
   std::string expr(const ex& e) {
     const std::size_t n = term_count(e);
     if (n > report_max_terms) return "\\text{(" + std::to_string(n) + " terms)}";
-    std::string best = tex_(e);
+    std::string best = tex_(canonical(e));
     auto consider = [&](const ex& form) {
-      const std::string t = tex_(form);
+      const std::string t = tex_(canonical(form));
       if (t.size() < best.size()) best = t;
     };
     consider(fold_squares(e.expand()));
@@ -128,10 +150,12 @@ class Report {
       // trig_reduce reduces a numerator; a closed chain's denominators (l1 l2 sin(th12) written
       // through sines of sums) need their own reduction.
       const ex nd = GiNaC::numer_denom(e);
-      const ex num = reduced(nd.op(0)), den = denominator(nd.op(1));
-      consider(reduced(e));
-      consider(nd.op(0) / den);
-      consider(num / den);
+      if (posture_factors(nd.op(1), basis_.angles) <= max_denominator_factors) {
+        const ex num = reduced(nd.op(0)), den = denominator(nd.op(1));
+        consider(reduced(e));
+        consider(nd.op(0) / den);
+        consider(num / den);
+      }
       // C^T M C: a sum of fractions, each denominator reduced on its own, then over one.
       const ex x = e.expand();
       ex termwise = 0;
@@ -140,9 +164,36 @@ class Report {
         termwise += t.op(0) / denominator(t.op(1));
       }
       consider(termwise);
-      consider(reduced(termwise));
+      if (posture_factors(nd.op(1), basis_.angles) <= max_denominator_factors) consider(reduced(termwise));
     }
     return best;
+  }
+
+  // A spatial mechanism's fraction in one form whatever GiNaC's run-dependent term order: the
+  // cancelled numerator and denominator multiplied out, the denominator's integer content and
+  // the sign of its first term (in the printed order) divided out. GiNaC's normal() of the same
+  // fraction factors it differently from run to run (l_a (R sin - ...) or R l_a sin - ...).
+  // Planar fractions are left as derived: their reports are fixed and already deterministic.
+  ex canonical(const ex& f) const {
+    if (d_.planar) return f;
+    const ex nd = GiNaC::numer_denom(f);
+    const ex d = nd.op(1).expand();
+    if (is_a<GiNaC::numeric>(d)) return f;
+    GiNaC::numeric c = d.integer_content();
+    const ex terms = is_a<GiNaC::add>(d) ? d : GiNaC::lst{d};
+    std::string first;
+    GiNaC::numeric sign = 1;
+    for (std::size_t i = 0; i < terms.nops(); ++i) {
+      const ex t = terms.op(i);
+      const bool negative = numeric_factor(t).is_negative();
+      const std::string text = tex_(negative ? -t : t);  // uninfluenced by the sign
+      if (first.empty() || text < first) {
+        first = text;
+        sign = negative ? -1 : 1;
+      }
+    }
+    c *= sign;
+    return (nd.op(0) / c).expand() / (d / c).expand();
   }
 
   ex shorter(const ex& a, const ex& b) const { return tex_(b).size() < tex_(a).size() ? b : a; }

@@ -96,7 +96,10 @@ ex trig_reduce(const ex& e, const TrigBasis& basis) {
     to_basis[GiNaC::cos(arg)] = c;
   }
   ex r = GiNaC::normal(e.subs(to_basis, GiNaC::subs_options::no_pattern));
-  ex num = GiNaC::numer(r).expand(), den = GiNaC::denom(r);
+  // One numer_denom call: separate numer() and denom() calls may each pick the other sign (GiNaC
+  // normalises afresh, in a run-dependent order), which flipped a Delta report entry's sign.
+  const ex nd = GiNaC::numer_denom(r);
+  ex num = nd.op(0).expand(), den = nd.op(1);
   exmap square;
   for (std::size_t i = 0; i < basis.angles.size(); ++i)
     square[GiNaC::pow(basis.s[i], 2)] = 1 - GiNaC::pow(basis.c[i], 2);
@@ -157,6 +160,17 @@ std::pair<ex, int> canonical_trig(bool is_sin, const ex& arg, const std::vector<
     break;
   }
   if (!decided && is_a<numeric>(a)) negate = ex_to<numeric>(a).is_negative();
+  if (!decided && !is_a<numeric>(a)) {
+    // A constant angle (parameters, as a body's orientation): the sign of its alphabetically first
+    // symbol, so that cos(-2 a) and cos(2 a) are one term (GiNaC keeps both as written).
+    std::map<std::string, symbol> by_name;
+    for (auto it = a.preorder_begin(); it != a.preorder_end(); ++it)
+      if (is_a<symbol>(*it)) by_name.emplace(ex_to<symbol>(*it).get_name(), ex_to<symbol>(*it));
+    if (!by_name.empty()) {
+      const ex k = a.coeff(by_name.begin()->second, 1);
+      if (is_a<numeric>(k)) negate = ex_to<numeric>(k).is_negative();
+    }
+  }
   const ex c = negate ? (-a).expand() : a;
   cache.emplace(arg, std::pair<ex, bool>{c, negate});
   if (is_sin) return {GiNaC::sin(c), negate ? -1 : 1};

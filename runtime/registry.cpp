@@ -1,5 +1,7 @@
 #include "runtime/registry.hpp"
 
+#include "delta.hpp"
+#include "delta_balanced.hpp"
 #include "five_bar.hpp"
 #include "five_bar_balanced.hpp"
 #include "five_bar_counter_masses.hpp"
@@ -7,6 +9,7 @@
 #include "rr.hpp"
 #include "rr_balanced.hpp"
 #include "rr_masses.hpp"
+#include "spatial_arm.hpp"
 
 #include <algorithm>
 
@@ -27,6 +30,8 @@ Entry entry() {
 // One line per mechanism in generated/.
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all{
+      entry<delta::Kernels>(),
+      entry<delta_balanced::Kernels>(),
       entry<five_bar::Kernels>(),
       entry<five_bar_balanced::Kernels>(),
       entry<five_bar_counter_masses::Kernels>(),
@@ -34,6 +39,7 @@ const std::vector<Entry>& entries() {
       entry<rr::Kernels>(),
       entry<rr_balanced::Kernels>(),
       entry<rr_masses::Kernels>(),
+      entry<spatial_arm::Kernels>(),
   };
   return all;
 }

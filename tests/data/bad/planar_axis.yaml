@@ -1,4 +1,4 @@
-# expect: 9:40: error: axis is not supported yet: planar frames rotate about z
+# expect: 9:40: error: frame 'B1' has an axis, but the description is planar (every frame rotates about z); write 'dimensions: 3' at the top for a spatial mechanism
 mechanism: rr
 parameters: {l1: 0.25, lg1: 0.1, m1: 1.0, Jz1: 0.006, g: 9.81}
 gravity: [0, -g]

@@ -1,4 +1,4 @@
-# expect: 12:41: error: spatial vectors are not supported yet: planar descriptions have 2 components
+# expect: 12:41: error: the com of body 'link1' has 3 components, but the description is planar; write 'dimensions: 3' at the top for a spatial mechanism
 mechanism: rr
 parameters: {l1: 0.25, lg1: 0.1, m1: 1.0, Jz1: 0.006, g: 9.81}
 gravity: [0, -g]
