@@ -49,6 +49,7 @@ mechgen_generator_test(exam_seed_rr_masses)
 mechgen_generator_test(exam_seed_five_bar)
 mechgen_generator_test(exam_seed_balancing)
 mechgen_generator_test(recursive_dynamics_test)
+mechgen_generator_test(spatial_derivation_test)
 
 # Every committed kernel and derivation report equals a fresh generation (generated/ is never
 # stale), and two generations in separate processes are byte-identical.
