@@ -48,6 +48,7 @@ GiNaC::exmap rename(const Derived& from, const Derived& to) {
   for (const auto& [name, value] : from.d.symbols)
     if (to.d.symbols.count(name) && GiNaC::is_a<GiNaC::symbol>(value)) m[value] = to.d.symbols.at(name);
   for (const mechgen::Coordinate* c : from.model.coordinates) {
+    if (!to.d.symbols.count(c->name)) continue;  // only in `from`: stays its own symbol
     const mechgen::Coordinate& t = to.coordinate(c->name);
     m[c->rate] = t.rate;
     m[c->acceleration] = t.acceleration;
@@ -72,6 +73,18 @@ TEST(SpatialDerivation, PlanarIsTheSpecialCase) {
   EXPECT_TRUE(same(subs(spatial.model.gr, to_planar), planar.model.gr, planar)) << "g#";
   // The kernels' forms too (the spatial model evaluates its expanded forms).
   EXPECT_TRUE(same(subs(spatial.model.evaluation.Mr, to_planar), planar.model.Mr, planar));
+}
+
+// A spatial coupling is three equations; holding a point mass at the pendulum's tip by one gives
+// the pendulum carrying that mass (M# = M + m J^T J and so on), exactly.
+TEST(SpatialDerivation, SpatialCouplingHoldsAPointMassLikeTheArmCarryingIt) {
+  const Derived serial(MECHGEN_TEST_DATA_DIR "/spatial/pendulum_serial.yaml");
+  const Derived coupled(MECHGEN_TEST_DATA_DIR "/spatial/pendulum_coupled.yaml");
+  ASSERT_EQ(coupled.model.phi.rows(), 3u);
+  const GiNaC::exmap to_serial = rename(coupled, serial);
+  EXPECT_TRUE(same(subs(coupled.model.Mr, to_serial), serial.model.Mr, serial)) << "M#";
+  EXPECT_TRUE(same(subs(coupled.model.vr, to_serial), serial.model.vr, serial)) << "v#";
+  EXPECT_TRUE(same(subs(coupled.model.gr, to_serial), serial.model.gr, serial)) << "g#";
 }
 
 matrix rotation_about(int axis, const ex& a) {

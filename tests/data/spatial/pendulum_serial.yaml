@@ -1,0 +1,16 @@
+# A spatial two-axis pendulum (yaw about z, then pitch about y) with a point mass at its tip.
+mechanism: pendulum_serial
+dimensions: 3
+parameters: {l: 0.4, h: 0.1, m1: 1.2, c: 0.15, Ixx: 0.002, Iyy: 0.011, Izz: 0.010, Ixy: 0.0004, mt: 0.3, g: 9.81}
+gravity: [0, 0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2]
+    frames:
+      yaw: {parent: ground, axis: z, angle: th1}
+      pitch: {parent: yaw, origin: [0, 0, h], axis: y, angle: th2}
+    bodies:
+      rod: {frame: pitch, mass: m1, com: [c, 0, 0], inertia: {xx: Ixx, yy: Iyy, zz: Izz, xy: Ixy}}
+    masses:
+      tip_mass: {frame: pitch, mass: mt, at: [l, 0, 0]}
+actuators: {tau1: th1, tau2: th2}
