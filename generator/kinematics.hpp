@@ -47,6 +47,6 @@ struct SubsystemKinematics {
 };
 
 // planar: every frame rotates about z (absolute angles as sums); else R_0i = R_0p R_pi.
-SubsystemKinematics compute_kinematics(const Subsystem& subsystem, bool planar = true);
+SubsystemKinematics compute_kinematics(const Subsystem& subsystem, bool planar);
 
 }  // namespace mechgen

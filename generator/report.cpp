@@ -307,6 +307,13 @@ class Report {
     return s + ")";
   }
 
+  std::string matrix_tex(const matrix& m) {
+    std::vector<std::vector<std::string>> cells(m.rows());
+    for (unsigned i = 0; i < m.rows(); ++i)
+      for (unsigned j = 0; j < m.cols(); ++j) cells[i].push_back(expr(m(i, j)));
+    return bmatrix(cells);
+  }
+
   std::string vec(const matrix& v) {
     std::vector<std::string> e;
     for (unsigned i = 0; i < m_.dimensions && i < v.rows(); ++i) e.push_back(expr(v(i, 0)));
@@ -373,10 +380,22 @@ class Report {
     };
     out_ << "## " << section_ << ". Subsystem " << code(sub.name) << "\n\n";
     std::vector<std::string> parts;
-    for (const RigidBody& b : sub.bodies)
+    for (const RigidBody& b : sub.bodies) {
+      std::string inertia = "central moment of inertia " + inline_math(expr(b.inertia.value));
+      if (!d_.planar) {
+        const InertiaTensor& t = b.tensor;
+        inertia = "central inertia tensor " +
+                  inline_math("(I_{xx}, I_{yy}, I_{zz}, I_{xy}, I_{xz}, I_{yz}) = (" + expr(t.xx.value) + ", " +
+                              expr(t.yy.value) + ", " + expr(t.zz.value) + ", " + expr(t.xy.value) + ", " +
+                              expr(t.xz.value) + ", " + expr(t.yz.value) + ")");
+        if (!b.orientation_angle.value.is_zero())
+          inertia += " in the frame's axes turned by " + inline_math(expr(b.orientation_angle.value)) + " about " +
+                     inline_math(pair(b.orientation_axis));
+      }
       parts.push_back("body " + code(b.name) + " on frame " + code(b.frame) + ": mass " +
                       inline_math(expr(b.mass.value)) + ", centre of mass " + inline_math(pair(b.com)) +
-                      " in the frame, central moment of inertia " + inline_math(expr(b.inertia.value)));
+                      " in the frame, " + inertia);
+    }
     for (const PointMass& pm : sub.masses)
       parts.push_back("point mass " + code(pm.name) + " on frame " + code(pm.frame) + ": mass " +
                       inline_math(expr(pm.mass.value)) + " at " + inline_math(pair(pm.at)) + " in the frame");
@@ -406,15 +425,23 @@ class Report {
     }
 
     heading("Kinematics");
-    const SubsystemKinematics kin = compute_kinematics(sub);
-    line("Frames, from the ground outwards: the absolute angle about $z$, the origin in ground "
-         "coordinates, the angular velocity and the origin's velocity in the frame's own basis.");
+    const SubsystemKinematics kin = compute_kinematics(sub, d_.planar);
+    if (d_.planar) {
+      line("Frames, from the ground outwards: the absolute angle about $z$, the origin in ground "
+           "coordinates, the angular velocity and the origin's velocity in the frame's own basis.");
+    } else {
+      line("Frames, from the ground outwards: the rotation $R$ from the frame's basis to the ground's, "
+           "the origin in ground coordinates, the angular velocity and the origin's velocity in the "
+           "frame's own basis.");
+    }
     for (const Frame& f : sub.frames) {
       const FrameState& st = kin.frames.at(f.name);
       const std::string fn = roman(f.name);
-      math(fn + ":\\quad \\theta_{" + fn + "} = " + expr(st.angle) + ", \\quad \\mathbf{r}_{" + fn + "} = " +
-           vec(st.r) + ", \\quad \\omega_{" + fn + "} = " + expr(st.omega(2, 0)) + ", \\quad [\\mathbf{v}_{" + fn +
-           "}]_{" + fn + "} = " + vec(st.v));
+      const std::string orientation =
+          d_.planar ? "\\theta_{" + fn + "} = " + expr(st.angle) : "R_{" + fn + "} = " + matrix_tex(st.R);
+      const std::string omega = d_.planar ? expr(st.omega(2, 0)) : vec(st.omega);
+      math(fn + ":\\quad " + orientation + ", \\quad \\mathbf{r}_{" + fn + "} = " + vec(st.r) + ", \\quad \\omega_{" +
+           fn + "} = " + omega + ", \\quad [\\mathbf{v}_{" + fn + "}]_{" + fn + "} = " + vec(st.v));
     }
     if (!s.q_dependent.empty()) {
       line("Centres of mass in ground coordinates, the dependent coordinates $q^{\\circ}$:");
