@@ -544,6 +544,63 @@ TEST(LoadDescription, BalanceIsOptional) {
   EXPECT_FALSE(d.balance);
 }
 
+// A spatial description: axes by name and by (normalised) vector, a tensor with an orientation,
+// a base turned about z, a distance and a balance of chosen subsystems.
+const char* const kSpatial = R"(mechanism: spatial
+dimensions: 3
+parameters: {l: 0.3, m: 1.0, Ixx: 0.01, Iyy: 0.02, Izz: 0.03, Ixy: 0.001, a: 0.2, L: 0.1, g: 9.81}
+gravity: [0, 0, -g]
+parts:
+  leg:
+    coordinates: [th]
+    frames:
+      A: {parent: ground, origin: [l, 0, 0], axis: [1, 1, 0], angle: th}
+    bodies:
+      link: {frame: A, mass: m, com: [l/2, 0, 0], inertia: {xx: Ixx, yy: Iyy, zz: Izz, xy: Ixy}, orientation: {axis: y, angle: a}}
+    masses:
+      c: {frame: A, mass: m, at: [L, 0, 0]}
+    points:
+      E: {frame: A, at: [l, 0, 0]}
+subsystems:
+  leg1: {part: leg, coordinates: {th: th1}}
+  leg2: {part: leg, coordinates: {th: th2}, base: {axis: z, angle: pi/2, origin: [0, 0, 1]}}
+distances:
+  - {between: [leg1.E, leg2.E], length: 2*l}
+independent: [th1]
+balance: {unknowns: [L], subsystems: [leg2]}
+)";
+
+TEST(LoadDescription, SpatialDescription) {
+  const Description d = parse_description(kSpatial, "spatial.yaml");
+  EXPECT_FALSE(d.planar);
+  EXPECT_TRUE(same(d.gravity.z.value, -d.symbols.at("g")));
+  ASSERT_EQ(d.subsystems.size(), 2u);
+  const Frame& a = d.subsystems[0].frames[0];
+  EXPECT_TRUE(same(a.axis.x.value, GiNaC::sqrt(GiNaC::ex(2)) / 2));
+  EXPECT_TRUE(same(a.axis.y.value, GiNaC::sqrt(GiNaC::ex(2)) / 2));
+  EXPECT_TRUE(a.axis.z.value.is_zero());
+  EXPECT_TRUE(a.direction.x.value == 1);  // the default direction: x
+  const RigidBody& link = d.subsystems[0].bodies[0];
+  EXPECT_TRUE(link.tensor.xx.value.is_equal(d.symbols.at("Ixx")));
+  EXPECT_TRUE(link.tensor.xy.value.is_equal(d.symbols.at("Ixy")));
+  EXPECT_TRUE(link.tensor.xz.value.is_zero());  // products default to 0
+  EXPECT_TRUE(link.orientation_axis.y.value == 1);
+  EXPECT_TRUE(link.orientation_angle.value.is_equal(d.symbols.at("a")));
+  const Subsystem& leg2 = d.subsystems[1];
+  ASSERT_EQ(leg2.frames.size(), 2u);
+  EXPECT_EQ(leg2.frames[0].name, "base");
+  EXPECT_TRUE(leg2.frames[0].axis.z.value == 1);
+  EXPECT_TRUE(leg2.frames[0].origin.z.value == 1);
+  EXPECT_EQ(leg2.frames[1].parent, "base");
+  ASSERT_EQ(d.distances.size(), 1u);
+  EXPECT_EQ(d.distances[0].point_a, "leg1.E");
+  EXPECT_EQ(d.distances[0].point_b, "leg2.E");
+  EXPECT_TRUE(same(d.distances[0].length.value, 2 * d.symbols.at("l")));
+  EXPECT_EQ(d.distances[0].mark.line, 20);
+  ASSERT_TRUE(d.balance);
+  EXPECT_EQ(d.balance->subsystems, (std::vector<std::string>{"leg2"}));
+}
+
 // ---- the expression parser ----------------------------------------------------------------
 
 class Expressions : public ::testing::Test {
