@@ -415,9 +415,9 @@ void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* 
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 49 add, 93 mul, 3 div, 6 trig, 1 other calls
+// operations: 47 add, 86 mul, 3 div, 6 trig, 1 other calls
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
-  const double t0 = P.la*P.la*P.mb + 2.0*P.Ja + 2.0*P.lga*P.lga*P.ma;
+  const double t0 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma;
   const double t1 = std::cos(q[4]);
   const double t2 = P.la*t1;
   const double t3 = 2.0*q[0];
@@ -444,68 +444,68 @@ void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t24 = t20*q[2]*P.la - (P.R + t21 + t4)*P.la*t23;
   const double t25 = t24*t24;
   const double t26 = 1.0/t25;
-  const double t27 = 1.5*P.mb;
-  Mr[0] = 0.5*t0*(t5*t5*t12 + t15*t15*t19 + t22*t22*t26) + P.mp + t27;
+  const double t27 = P.mp + 1.5*P.mb;
+  Mr[0] = t0*(t5*t5*t12 + t15*t15*t19 + t22*t22*t26) + t27;
   const double t28 = -2.0*q[1] + t8*(t2 + P.R + t4);
   const double t29 = t8*(t14 + P.R + t4) + 2.0*q[1];
-  const double t30 = -0.5*t0*(t5*t28*t12 + q[1]*t22*t26 - t29*t15*t19);
+  const double t30 = -t0*(t5*t28*t12 + q[1]*t22*t26 - t29*t15*t19);
   Mr[1] = t30;
   const double t31 = q[2] + P.la*t16;
   const double t32 = q[2] + P.la*t6;
   const double t33 = q[2] + P.la*t23;
-  const double t34 = 0.5*(2.0*t15*t31*t19 + 2.0*t32*t5*t12 - t22*t33*t26)*t0;
+  const double t34 = t0*(2.0*t15*t31*t19 + 2.0*t32*t5*t12 - t22*t33*t26);
   Mr[2] = t34;
   Mr[3] = t30;
-  Mr[4] = 0.5*t0*(q[1]*q[1]*t26 + t28*t28*t12 + t29*t29*t19) + P.mp + t27;
-  const double t35 = -0.5*t0*(-2.0*t29*t31*t19 - q[1]*t33*t26 + 2.0*t32*t28*t12);
+  Mr[4] = t27 + t0*(q[1]*q[1]*t26 + t28*t28*t12 + t29*t29*t19);
+  const double t35 = -t0*(-2.0*t29*t31*t19 - q[1]*t33*t26 + 2.0*t32*t28*t12);
   Mr[5] = t35;
   Mr[6] = t34;
   Mr[7] = t35;
-  Mr[8] = 0.5*t0*(t33*t33*t26 + 4.0*t31*t31*t19 + 4.0*t32*t32*t12) + P.mp + t27;
+  Mr[8] = t0*(t33*t33*t26 + 4.0*t31*t31*t19 + 4.0*t32*t32*t12) + t27;
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 57 add, 105 mul, 3 div, 6 trig, 1 other calls
+// operations: 57 add, 101 mul, 3 div, 6 trig, 1 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  const double t0 = std::cos(q[3]);
-  const double t1 = -q[0];
-  const double t2 = -P.r;
-  const double t3 = qd[1]*qd[1];
-  const double t4 = P.R + t1 + t2;
-  const double t5 = std::sin(q[3]);
-  const double t6 = qd[2]*qd[2];
-  const double t7 = qd[0]*qd[0];
-  const double t8 = t3 + ((2.0*P.la*qd[2] - t4*P.la*qd[3])*t0 + P.la*t5*(2.0*qd[0] - q[2]*qd[3]))*qd[3] + t6 + t7;
-  const double t9 = t0*q[2]*P.la - t4*P.la*t5;
-  const double t10 = t9*t9;
-  const double t11 = 1.0/t10;
-  const double t12 = std::cos(q[4]);
-  const double t13 = P.la*t12;
-  const double t14 = 2.0*q[0];
-  const double t15 = 2.0*t3;
-  const double t16 = 2.0*t6;
+  const double t0 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma;
+  const double t1 = std::cos(q[3]);
+  const double t2 = -q[0];
+  const double t3 = -P.r;
+  const double t4 = qd[1]*qd[1];
+  const double t5 = P.R + t2 + t3;
+  const double t6 = std::sin(q[3]);
+  const double t7 = qd[2]*qd[2];
+  const double t8 = qd[0]*qd[0];
+  const double t9 = t4 + ((2.0*P.la*qd[2] - t5*P.la*qd[3])*t1 + P.la*t6*(2.0*qd[0] - q[2]*qd[3]))*qd[3] + t7 + t8;
+  const double t10 = t1*q[2]*P.la - t5*P.la*t6;
+  const double t11 = t10*t10;
+  const double t12 = 1.0/t11;
+  const double t13 = std::cos(q[4]);
+  const double t14 = P.la*t13;
+  const double t15 = 2.0*q[0];
+  const double t16 = 2.0*t4;
   const double t17 = 2.0*t7;
-  const double t18 = 2.0*P.R;
-  const double t19 = std::sqrt(3.0);
-  const double t20 = -2.0*P.r;
-  const double t21 = t18 - t19*q[1] + t20 + q[0];
-  const double t22 = std::sin(q[4]);
-  const double t23 = t15 + t16 + t17 + ((-P.la*t21*qd[4] + 4.0*P.la*qd[2])*t12 - 2.0*(qd[0] - qd[1]*t19 + q[2]*qd[4])*P.la*t22)*qd[4];
-  const double t24 = 2.0*q[2]*P.la*t12 - P.la*t22*t21;
-  const double t25 = t24*t24;
-  const double t26 = 1.0/t25;
-  const double t27 = std::cos(q[5]);
-  const double t28 = P.la*t27;
-  const double t29 = std::sin(q[5]);
-  const double t30 = t18 + t20 + q[0] + t19*q[1];
-  const double t31 = t15 + (4.0*P.la*qd[2]*t27 - 2.0*P.la*(qd[0] + qd[1]*t19)*t29 - qd[5]*(2.0*q[2]*P.la*t29 + P.la*t30*t27))*qd[5] + t16 + t17;
-  const double t32 = P.la*t30*t29 - 2.0*q[2]*P.la*t27;
-  const double t33 = t32*t32;
-  const double t34 = 1.0/t33;
-  const double t35 = P.la*P.la*P.mb + 2.0*P.Ja + 2.0*P.lga*P.lga*P.ma;
-  vr[0] = 0.5*(-(P.R + t0*P.la + t1 + t2)*t8*t11 + (t13 + P.R + t14 + t2)*t23*t26 + (t28 + P.R + t14 + t2)*t31*t34)*t35;
-  vr[1] = -0.5*t35*(-q[1]*t8*t11 + t23*(-2.0*q[1] + t19*(t13 + P.R + t2))*t26 - (t19*(t28 + P.R + t2) + 2.0*q[1])*t31*t34);
-  vr[2] = 0.5*t35*(2.0*(q[2] + P.la*t29)*t31*t34 + 2.0*(q[2] + P.la*t22)*t23*t26 + (q[2] + P.la*t5)*t8*t11);
+  const double t18 = 2.0*t8;
+  const double t19 = 2.0*P.R;
+  const double t20 = std::sqrt(3.0);
+  const double t21 = -2.0*P.r;
+  const double t22 = t19 - t20*q[1] + t21 + q[0];
+  const double t23 = std::sin(q[4]);
+  const double t24 = t16 + t17 + t18 + ((-P.la*t22*qd[4] + 4.0*P.la*qd[2])*t13 - 2.0*(qd[0] - qd[1]*t20 + q[2]*qd[4])*P.la*t23)*qd[4];
+  const double t25 = 2.0*q[2]*P.la*t13 - P.la*t23*t22;
+  const double t26 = t25*t25;
+  const double t27 = 1.0/t26;
+  const double t28 = std::cos(q[5]);
+  const double t29 = P.la*t28;
+  const double t30 = std::sin(q[5]);
+  const double t31 = t19 + t21 + q[0] + t20*q[1];
+  const double t32 = t16 + (4.0*P.la*qd[2]*t28 - 2.0*P.la*(qd[0] + qd[1]*t20)*t30 - qd[5]*(2.0*q[2]*P.la*t30 + P.la*t31*t28))*qd[5] + t17 + t18;
+  const double t33 = P.la*t31*t30 - 2.0*q[2]*P.la*t28;
+  const double t34 = t33*t33;
+  const double t35 = 1.0/t34;
+  vr[0] = t0*(-(P.R + t1*P.la + t2 + t3)*t9*t12 + (t14 + P.R + t15 + t3)*t24*t27 + (t29 + P.R + t15 + t3)*t32*t35);
+  vr[1] = -t0*(-q[1]*t9*t12 + t24*(-2.0*q[1] + t20*(t14 + P.R + t3))*t27 - (t20*(t29 + P.R + t3) + 2.0*q[1])*t32*t35);
+  vr[2] = t0*(2.0*(q[2] + P.la*t30)*t32*t35 + 2.0*(q[2] + P.la*t23)*t24*t27 + (q[2] + P.la*t6)*t9*t12);
 }
 
 // g# = C^T g, n_independent
@@ -538,9 +538,9 @@ void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 }
 
 // M#, v# and g# together
-// operations: 84 add, 210 mul, 6 div, 6 trig, 1 other calls
+// operations: 82 add, 200 mul, 6 div, 6 trig, 1 other calls
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = P.la*P.la*P.mb + 2.0*P.Ja + 2.0*P.lga*P.lga*P.ma;
+  const double t0 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma;
   const double t1 = std::cos(q[4]);
   const double t2 = P.la*t1;
   const double t3 = 2.0*q[0];
@@ -570,24 +570,24 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   const double t27 = t22*q[2]*P.la - t25*P.la*t26;
   const double t28 = t27*t27;
   const double t29 = 1.0/t28;
-  const double t30 = 1.5*P.mb;
-  Mr[0] = 0.5*t0*(t5*t5*t13 + t16*t16*t21 + t24*t24*t29) + P.mp + t30;
+  const double t30 = P.mp + 1.5*P.mb;
+  Mr[0] = t0*(t5*t5*t13 + t16*t16*t21 + t24*t24*t29) + t30;
   const double t31 = -2.0*q[1] + t8*(t2 + P.R + t4);
   const double t32 = t8*(t15 + P.R + t4) + 2.0*q[1];
-  const double t33 = -0.5*t0*(t5*t31*t13 + q[1]*t24*t29 - t32*t16*t21);
+  const double t33 = -t0*(t5*t31*t13 + q[1]*t24*t29 - t32*t16*t21);
   Mr[1] = t33;
   const double t34 = q[2] + P.la*t18;
   const double t35 = q[2] + P.la*t6;
   const double t36 = q[2] + P.la*t26;
-  const double t37 = 0.5*(2.0*t16*t34*t21 + 2.0*t35*t5*t13 - t24*t36*t29)*t0;
+  const double t37 = t0*(2.0*t16*t34*t21 + 2.0*t35*t5*t13 - t24*t36*t29);
   Mr[2] = t37;
   Mr[3] = t33;
-  Mr[4] = 0.5*t0*(q[1]*q[1]*t29 + t31*t31*t13 + t32*t32*t21) + P.mp + t30;
-  const double t38 = -0.5*t0*(-2.0*t32*t34*t21 - q[1]*t36*t29 + 2.0*t35*t31*t13);
+  Mr[4] = t30 + t0*(q[1]*q[1]*t29 + t31*t31*t13 + t32*t32*t21);
+  const double t38 = -t0*(-2.0*t32*t34*t21 - q[1]*t36*t29 + 2.0*t35*t31*t13);
   Mr[5] = t38;
   Mr[6] = t37;
   Mr[7] = t38;
-  Mr[8] = 0.5*t0*(t36*t36*t29 + 4.0*t34*t34*t21 + 4.0*t35*t35*t13) + P.mp + t30;
+  Mr[8] = t0*(t36*t36*t29 + 4.0*t34*t34*t21 + 4.0*t35*t35*t13) + t30;
   const double t39 = qd[1]*qd[1];
   const double t40 = qd[2]*qd[2];
   const double t41 = qd[0]*qd[0];
@@ -597,9 +597,9 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   const double t45 = 2.0*t41;
   const double t46 = t43 + t44 + t45 + ((-P.la*t10*qd[4] + 4.0*P.la*qd[2])*t1 - 2.0*(qd[0] - qd[1]*t8 + q[2]*qd[4])*P.la*t6)*qd[4];
   const double t47 = t43 + (4.0*P.la*qd[2]*t14 - 2.0*P.la*(qd[0] + qd[1]*t8)*t18 - qd[5]*(2.0*q[2]*P.la*t18 + P.la*t17*t14))*qd[5] + t44 + t45;
-  vr[0] = 0.5*(-t24*t42*t29 + t5*t46*t13 + t16*t47*t21)*t0;
-  vr[1] = -0.5*t0*(-q[1]*t42*t29 + t46*t31*t13 - t32*t47*t21);
-  vr[2] = 0.5*t0*(2.0*t34*t47*t21 + 2.0*t35*t46*t13 + t36*t42*t29);
+  vr[0] = t0*(-t24*t42*t29 + t5*t46*t13 + t16*t47*t21);
+  vr[1] = -t0*(-q[1]*t42*t29 + t46*t31*t13 - t32*t47*t21);
+  vr[2] = t0*(2.0*t34*t47*t21 + 2.0*t35*t46*t13 + t36*t42*t29);
   const double t48 = P.la*P.mb + 2.0*P.ma*P.lga;
   const double t49 = 1.0/t19;
   const double t50 = 1.0/t11;
@@ -610,9 +610,9 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
-// operations: 84 add, 224 mul, 6 div, 6 trig, 1 other calls
+// operations: 82 add, 214 mul, 6 div, 6 trig, 1 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
-  const double t0 = P.la*P.la*P.mb + 2.0*P.Ja + 2.0*P.lga*P.lga*P.ma;
+  const double t0 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma;
   const double t1 = std::cos(q[4]);
   const double t2 = P.la*t1;
   const double t3 = 2.0*q[0];
@@ -642,24 +642,24 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t27 = t22*q[2]*P.la - t25*P.la*t26;
   const double t28 = t27*t27;
   const double t29 = 1.0/t28;
-  const double t30 = 1.5*P.mb;
-  Mr[0] = 0.5*t0*(t5*t5*t13 + t16*t16*t21 + t24*t24*t29) + P.mp + t30;
+  const double t30 = P.mp + 1.5*P.mb;
+  Mr[0] = t0*(t5*t5*t13 + t16*t16*t21 + t24*t24*t29) + t30;
   const double t31 = -2.0*q[1] + t8*(t2 + P.R + t4);
   const double t32 = t8*(t15 + P.R + t4) + 2.0*q[1];
-  const double t33 = -0.5*t0*(t5*t31*t13 + q[1]*t24*t29 - t32*t16*t21);
+  const double t33 = -t0*(t5*t31*t13 + q[1]*t24*t29 - t32*t16*t21);
   Mr[1] = t33;
   const double t34 = q[2] + P.la*t18;
   const double t35 = q[2] + P.la*t6;
   const double t36 = q[2] + P.la*t26;
-  const double t37 = 0.5*(2.0*t16*t34*t21 + 2.0*t35*t5*t13 - t24*t36*t29)*t0;
+  const double t37 = t0*(2.0*t16*t34*t21 + 2.0*t35*t5*t13 - t24*t36*t29);
   Mr[2] = t37;
   Mr[3] = t33;
-  Mr[4] = 0.5*t0*(q[1]*q[1]*t29 + t31*t31*t13 + t32*t32*t21) + P.mp + t30;
-  const double t38 = -0.5*t0*(-2.0*t32*t34*t21 - q[1]*t36*t29 + 2.0*t35*t31*t13);
+  Mr[4] = t30 + t0*(q[1]*q[1]*t29 + t31*t31*t13 + t32*t32*t21);
+  const double t38 = -t0*(-2.0*t32*t34*t21 - q[1]*t36*t29 + 2.0*t35*t31*t13);
   Mr[5] = t38;
   Mr[6] = t37;
   Mr[7] = t38;
-  Mr[8] = 0.5*t0*(t36*t36*t29 + 4.0*t34*t34*t21 + 4.0*t35*t35*t13) + P.mp + t30;
+  Mr[8] = t0*(t36*t36*t29 + 4.0*t34*t34*t21 + 4.0*t35*t35*t13) + t30;
   const double t39 = qd[1]*qd[1];
   const double t40 = qd[2]*qd[2];
   const double t41 = qd[0]*qd[0];
@@ -669,9 +669,9 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t45 = 2.0*t41;
   const double t46 = t43 + t44 + t45 + ((-P.la*t10*qd[4] + 4.0*P.la*qd[2])*t1 - 2.0*(qd[0] - qd[1]*t8 + q[2]*qd[4])*P.la*t6)*qd[4];
   const double t47 = t43 + (4.0*P.la*qd[2]*t14 - 2.0*P.la*(qd[0] + qd[1]*t8)*t18 - qd[5]*(2.0*q[2]*P.la*t18 + P.la*t17*t14))*qd[5] + t44 + t45;
-  vr[0] = 0.5*(-t24*t42*t29 + t5*t46*t13 + t16*t47*t21)*t0;
-  vr[1] = -0.5*t0*(-q[1]*t42*t29 + t46*t31*t13 - t32*t47*t21);
-  vr[2] = 0.5*t0*(2.0*t34*t47*t21 + 2.0*t35*t46*t13 + t36*t42*t29);
+  vr[0] = t0*(-t24*t42*t29 + t5*t46*t13 + t16*t47*t21);
+  vr[1] = -t0*(-q[1]*t42*t29 + t46*t31*t13 - t32*t47*t21);
+  vr[2] = t0*(2.0*t34*t47*t21 + 2.0*t35*t46*t13 + t36*t42*t29);
   const double t48 = P.la*P.mb + 2.0*P.ma*P.lga;
   const double t49 = 1.0/t19;
   const double t50 = 1.0/t11;

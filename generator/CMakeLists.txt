@@ -11,6 +11,7 @@ add_library(mechgen_core STATIC
   nesting.cpp
   fold_parameters.cpp
   recursive_dynamics.cpp
+  spatial_recursive_dynamics.cpp
   shared_expressions.cpp
   emit.cpp
   latex.cpp

@@ -34,4 +34,9 @@ struct RecursiveDynamics {
 // the coordinates); the expanded forms are then used for evaluation too.
 std::optional<RecursiveDynamics> recursive_dynamics(const Subsystem& subsystem, const Vec3& gravity);
 
+// The same for a spatial subsystem (spatial_recursive_dynamics.cpp): frames about any constant
+// axis, full inertia tensors (omega x I omega), composite 3x3 inertias. Also nothing when a
+// frame's axis depends on the coordinates.
+std::optional<RecursiveDynamics> spatial_recursive_dynamics(const Subsystem& subsystem, const Vec3& gravity);
+
 }  // namespace mechgen

@@ -1,5 +1,6 @@
 // recursive_dynamics_test — the kernels' nested M, v and g (composite bodies and Newton-Euler
-// over the frames, generator/recursive_dynamics.hpp) equal the expanded Gibbs-Appell ones,
+// over the frames, generator/recursive_dynamics.hpp, planar and spatial) equal the expanded
+// Gibbs-Appell ones,
 // exactly (every entry's difference vanishes modulo sin^2 + cos^2 = 1): the seed's arms, the
 // five-bar's legs, a four-link chain, and a prismatic joint along a slanted direction carrying a
 // pendulum whose angle is offset by a parameter (frames given by any expressions).
@@ -63,6 +64,18 @@ TEST(RecursiveDynamics, FourLinkChain) {
 
 TEST(RecursiveDynamics, PrismaticJointAndOffsetAngle) {
   expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/slider_pendulum.yaml", true);
+}
+
+// Spatial subsystems (spatial_recursive_dynamics.cpp): omega x I omega, tilted tensors, axes
+// that are not x, y or z, a prismatic rail in space.
+TEST(RecursiveDynamics, SpatialArm) { expect_recursion_matches(MECHGEN_SOURCE_DIR "/mechanisms/spatial_arm.yaml", true); }
+
+TEST(RecursiveDynamics, DeltaLegsAndPlatform) {
+  expect_recursion_matches(MECHGEN_SOURCE_DIR "/mechanisms/delta.yaml", false);
+}
+
+TEST(RecursiveDynamics, SpatialRailSlantedAxesAndTiltedTensors) {
+  expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/spatial_slider_arm.yaml", true);
 }
 
 // The nested forms are not a copy of the expanded ones: something to compare.

@@ -10,6 +10,7 @@
 #include "balancing.hpp"
 #include "exam_support.hpp"
 #include "kinematics.hpp"
+#include "shared_expressions.hpp"
 
 #include <gtest/gtest.h>
 
@@ -71,8 +72,16 @@ TEST(SpatialDerivation, PlanarIsTheSpecialCase) {
   EXPECT_TRUE(same(subs(spatial.model.Mr, to_planar), planar.model.Mr, planar)) << "M#";
   EXPECT_TRUE(same(subs(spatial.model.vr, to_planar), planar.model.vr, planar)) << "v#";
   EXPECT_TRUE(same(subs(spatial.model.gr, to_planar), planar.model.gr, planar)) << "g#";
-  // The kernels' forms too (the spatial model evaluates its expanded forms).
-  EXPECT_TRUE(same(subs(spatial.model.evaluation.Mr, to_planar), planar.model.Mr, planar));
+  // The kernels' forms too: the spatial recursion's against the planar derivation.
+  for (const auto* e : {&spatial.model.evaluation.Mr, &spatial.model.evaluation.vr, &spatial.model.evaluation.gr}) {
+    matrix plain(e->rows(), e->cols());
+    for (unsigned i = 0; i < e->rows(); ++i)
+      for (unsigned j = 0; j < e->cols(); ++j) plain(i, j) = mechgen::unshared((*e)(i, j));
+    const matrix& want = e == &spatial.model.evaluation.Mr   ? planar.model.Mr
+                         : e == &spatial.model.evaluation.vr ? planar.model.vr
+                                                             : planar.model.gr;
+    EXPECT_TRUE(same(subs(plain, to_planar), want, planar));
+  }
 }
 
 // A spatial coupling is three equations; holding a point mass at the pendulum's tip by one gives
