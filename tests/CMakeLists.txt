@@ -22,6 +22,13 @@ target_link_libraries(mujoco_rr_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} G
 target_compile_options(mujoco_rr_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(mujoco_rr_test)
 
+# The spatial arm (full inertia tensors, the forearm's turned) against MuJoCo, the same way.
+add_executable(mujoco_spatial_arm_test mujoco_spatial_arm_test.cpp)
+target_include_directories(mujoco_spatial_arm_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_spatial_arm_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_compile_options(mujoco_spatial_arm_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(mujoco_spatial_arm_test)
+
 # mechsim as users call it: the built binary, its stdout, stderr and exit code.
 add_executable(mechsim_cli_test mechsim_cli_test.cpp)
 target_link_libraries(mechsim_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
