@@ -46,6 +46,32 @@ inline std::vector<State> five_bar_states(const runtime::Model& m) {
   return states;
 }
 
+// Consistent delta states: the platform (x, y, z) in a box around the description's assembly
+// (x = y = 0, z = -0.83), the legs' angles th_i solved by the runtime assembly (Newton from the
+// description's guess, elbows out), rates q' = C q#' from platform velocities (A q' = 0).
+inline std::vector<State> delta_states(const runtime::Model& m) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> xy(-0.08, 0.08), z(-0.9, -0.76), rate(-0.5, 0.5), torque(-3, 3);
+  runtime::AssemblyWorkspace aws(m);
+  const bool fixed[6] = {true, true, true, false, false, false};
+  runtime::RowMatrix C(6, 3);
+  const auto guess = m.assembly_guess();
+  std::vector<State> states;
+  for (int k = 0; k < kRing; ++k) {
+    State s{Eigen::VectorXd(6), Eigen::VectorXd(6), Eigen::VectorXd(3), Eigen::VectorXd(3)};
+    for (int i = 0; i < 6; ++i) s.q(i) = guess[static_cast<std::size_t>(i)];
+    s.q.head(3) << xy(rng), xy(rng), z(rng);
+    const auto r = runtime::assemble(m, aws, s.q, fixed);
+    if (!r.ok) throw std::runtime_error("delta assembly failed: " + r.reason);
+    m.complement(s.q.data(), C.data());
+    s.qd = C * Eigen::Vector3d(rate(rng), rate(rng), rate(rng));
+    s.u << torque(rng), torque(rng), torque(rng);
+    s.qdd_independent << rate(rng), rate(rng), rate(rng);
+    states.push_back(s);
+  }
+  return states;
+}
+
 inline std::vector<State> rr_states() {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-3, 3), torque(-3, 3);

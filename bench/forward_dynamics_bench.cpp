@@ -7,13 +7,17 @@
 //   five_bar: the kernels at fixed size (also folded), through the Model interface (reduced form), through the
 //             seed's stacked system; MuJoCo's mj_forward on the same closed chain (its loop closed
 //             by a soft `connect`).
+//   delta:    the kernels at fixed size; MuJoCo's mj_forward on an equivalent Delta (each rod a
+//             dumbbell on a universal joint, three soft `connect`s, 12 dofs for our 3).
 // The MuJoCo mechanisms are built from the models' own parameters (tests/mujoco_models.hpp) and
-// checked against ours in the set-up: mass matrix and bias forces to 1e-10 relative.
+// checked against ours in the set-up: mass matrix and bias forces to 1e-10 relative (rr,
+// five_bar); the Delta's reduced mass matrix and hard-constrained accelerations (see delta_mujoco).
 #include "bench_states.hpp"
 #include "mujoco_models.hpp"
 
 #include "runtime/fixed_dynamics.hpp"
 
+#include "delta.hpp"
 #include "five_bar.hpp"
 #include "five_bar_folded.hpp"
 #include "rr.hpp"
@@ -21,7 +25,11 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -223,6 +231,144 @@ void five_bar_mujoco(benchmark::State& bench) {
   });
 }
 
+// A deviation for a message, 3 significant digits.
+std::string sci(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+void delta_fixed(benchmark::State& bench) {
+  using K = mechgen::delta::Kernels;
+  const auto model = mechgen::runtime::make_model("delta");
+  const auto P = params_of<K>(*model);
+  double qdd[6];
+  cycle(bench, mechgen::bench::delta_states(*model), [&](const State& s) {
+    if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+      throw std::runtime_error("M# not positive definite");
+    return qdd;
+  });
+}
+
+// The MuJoCo Delta's rods: inertia along the rod (MuJoCo needs it positive; the lumped model's is
+// 0) as a fraction of the inertia across them, mb lb^2 / 4 (0.032 kg m^2: 3.2e-11 kg m^2).
+constexpr double kDeltaRodSpinFraction = 1e-9;
+// Set-up bounds, relative to the largest entry. The rod spin inertia is the only modelling
+// difference (the universal joints spin the rods, by up to 0.33 rad/s at these states), and its
+// effect is linear in it: measured over the ring, reduced mass matrices within 1.47e-11 and
+// hard-constrained accelerations within 1.04e-11 of ours at 3.2e-11 kg m^2; 1.47e-8 and 1.04e-8 at
+// 3.2e-8; 1.47e-5 and 1.04e-5 at 3.2e-5; 1.5e-14 and 1.0e-14 (rounding) at 3.2e-14. The bounds are
+// 10 times the measured values; a modelling error is far larger (the rods' mass halved: 0.14).
+constexpr double kDeltaMassMatrixBound = 1.5e-10;
+constexpr double kDeltaAccelerationBound = 1e-10;
+// The loop as MuJoCo sees our state: closed (efc_pos, m) and moving tangentially (J qvel, m/s)
+// to rounding (measured 4.7e-16 and 1.3e-15).
+constexpr double kDeltaLoopBound = 1e-12;
+
+// MuJoCo's Delta (tests/mujoco_models.hpp: delta_mjcf), written in the first state's pose; each
+// state of the ring in its joints by delta_mujoco_state. Set-up checks at every state, from
+// MuJoCo's own M, qfrc_bias and constraint Jacobian efc_J (SkipWithError when one fails):
+//   * the loops are closed and the rates consistent (MuJoCo's efc_pos and efc_J qvel);
+//   * its reduced mass matrix C^T M C, C the null space of efc_J parametrised by the platform's
+//     velocities, against our M#;
+//   * its hard-constrained accelerations (hard_constrained_accelerations: a KKT solve, not MuJoCo's
+//     soft constraints) against FixedDynamics<delta> at the slides and the proximal hinges.
+// What is timed is mj_forward with MuJoCo's own constraints (solref 2 timesteps of 1e-4 s, the
+// default solimp), and its qacc is not the rigid mechanism's: measured over the ring, it differs
+// from the hard-constrained accelerations by up to 47 % of the largest (42 % at rest: the
+// softness, with the rods' low inertia against the platform's). With solimp 0.99999 that falls
+// to 4.4e-4 at rest but stays 4.5 % in motion: MuJoCo's constraint model leaves out J' qvel
+// (its qacc is then within 4.6e-4 of a KKT solve without J' qvel). MuJoCo corrects the drift
+// over the following steps; one call's accelerations are an approximation by design.
+void delta_mujoco(benchmark::State& bench) {
+  using K = mechgen::delta::Kernels;
+  const auto model = mechgen::runtime::make_model("delta");
+  const auto P = params_of<K>(*model);
+  const auto states = mechgen::bench::delta_states(*model);
+  const double mb = model->parameter("mb"), lb = model->parameter("lb");
+  mechgen::mujoco::Instance mj(
+      mechgen::mujoco::delta_mjcf(*model, states[0].q, 1e-4, kDeltaRodSpinFraction * mb * lb * lb / 4));
+  mjModel* m = mj.model();
+  mjData* d = mj.data();
+  const int nv = m->nv;
+  // MuJoCo's inputs per state: qpos, qvel, qfrc_applied (nq = nv: hinges and slides only).
+  std::vector<State> inputs;
+  try {
+    if (m->nq != nv || nv != 12 || m->neq != 3) throw std::runtime_error("unexpected MuJoCo Delta dimensions");
+    int platform_dof[3], leg_dof[3];
+    for (int k = 0; k < 3; ++k) {
+      platform_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, k == 0 ? "x" : k == 1 ? "y" : "z")];
+      leg_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, mechgen::mujoco::numbered("th", k + 1).c_str())];
+    }
+    const std::vector<std::string> anchors{"leg1_end", "A1", "leg2_end", "A2", "leg3_end", "A3"};
+    mechgen::runtime::RowMatrix Mmj(nv, nv), Mr(3, 3);
+    VectorXd vr(3), gr(3), qacc(nv);
+    double qdd[6];
+    for (const State& s : states) {
+      State in{VectorXd(nv), VectorXd(nv), VectorXd::Zero(nv), s.qdd_independent};
+      mechgen::mujoco::delta_mujoco_state(m, d, s.q, s.qd);
+      for (int k = 0; k < 3; ++k) in.u(leg_dof[k]) = s.u(k);
+      for (int i = 0; i < nv; ++i) {
+        in.q(i) = d->qpos[i];
+        in.qd(i) = d->qvel[i];
+        d->qfrc_applied[i] = in.u(i);
+      }
+      mj_forward(m, d);
+      if (d->nefc != 9) throw std::runtime_error("expected 9 constraint rows (three connects)");
+      const Eigen::Map<const mechgen::runtime::RowMatrix> J(d->efc_J, d->nefc, nv);
+      const double gap = Eigen::Map<const VectorXd>(d->efc_pos, d->nefc).cwiseAbs().maxCoeff();
+      const double drift = (J * in.qd).cwiseAbs().maxCoeff();
+      if (gap > kDeltaLoopBound || drift > kDeltaLoopBound * std::max(1.0, in.qd.cwiseAbs().maxCoeff()))
+        throw std::runtime_error("our state is not closed in MuJoCo's Delta: loop gap " + sci(gap) +
+                                 " m, J qvel " + sci(drift) + " m/s");
+
+      // C: MuJoCo's dof velocities from the platform's, J C = 0 (the other 9 dofs solved).
+      mj_fullM(m, Mmj.data(), d->qM);
+      std::vector<int> other;
+      for (int i = 0; i < nv; ++i)
+        if (std::find(platform_dof, platform_dof + 3, i) == platform_dof + 3) other.push_back(i);
+      Eigen::MatrixXd J_platform(9, 3), J_other(9, 9), C = Eigen::MatrixXd::Zero(nv, 3);
+      for (int k = 0; k < 3; ++k) J_platform.col(k) = J.col(platform_dof[k]);
+      for (int k = 0; k < 9; ++k) J_other.col(k) = J.col(other[static_cast<std::size_t>(k)]);
+      const Eigen::MatrixXd C_other = J_other.fullPivLu().solve(-J_platform);
+      for (int k = 0; k < 3; ++k) C(platform_dof[k], k) = 1;
+      for (int k = 0; k < 9; ++k) C.row(other[static_cast<std::size_t>(k)]) = C_other.row(k);
+      model->reduced_model(s.q.data(), s.qd.data(), Mr.data(), vr.data(), gr.data());
+      const Eigen::MatrixXd Mr_mj = C.transpose() * Mmj * C;
+      const double mass_error = (Mr_mj - Mr).cwiseAbs().maxCoeff() / Mr.cwiseAbs().maxCoeff();
+      if (!(mass_error <= kDeltaMassMatrixBound))
+        throw std::runtime_error("the MuJoCo Delta's reduced mass matrix differs from ours by " +
+                                 sci(mass_error) + " relative: the benchmark compares different mechanisms");
+
+      const double residual = mechgen::mujoco::hard_constrained_accelerations(m, d, anchors, qacc);
+      if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+        throw std::runtime_error("M# not positive definite");
+      Eigen::Matrix<double, 6, 1> theirs;
+      for (int k = 0; k < 3; ++k) theirs(k) = qacc(platform_dof[k]), theirs(3 + k) = qacc(leg_dof[k]);
+      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> ours(qdd);
+      const double scale = theirs.cwiseAbs().maxCoeff();
+      const double acceleration_error = (ours - theirs).cwiseAbs().maxCoeff() / scale;
+      if (!(residual <= 1e-12 * std::max(1.0, scale)) || !(acceleration_error <= kDeltaAccelerationBound))
+        throw std::runtime_error("the MuJoCo Delta's hard-constrained accelerations differ from ours by " +
+                                 sci(acceleration_error) + " relative (KKT residual " +
+                                 sci(residual) + "): the benchmark compares different mechanisms");
+      inputs.push_back(in);
+    }
+  } catch (const std::exception& e) {
+    bench.SkipWithError(e.what());
+    return;
+  }
+  cycle(bench, inputs, [&](const State& s) {
+    for (int i = 0; i < nv; ++i) {
+      d->qpos[i] = s.q(i);
+      d->qvel[i] = s.qd(i);
+      d->qfrc_applied[i] = s.u(i);
+    }
+    mj_forward(m, d);
+    return d->qacc;
+  });
+}
+
 BENCHMARK(rr_fixed<mechgen::rr::Kernels>)->Name("rr/forward_dynamics/generated");
 BENCHMARK(rr_fixed<mechgen::rr_folded::Kernels>)->Name("rr/forward_dynamics/generated_folded");
 BENCHMARK(rr_kernel)->Name("rr/reduced_model/generated");
@@ -234,5 +380,7 @@ BENCHMARK(five_bar_fixed<mechgen::five_bar_folded::Kernels>)->Name("five_bar/for
 BENCHMARK(five_bar_reduced)->Name("five_bar/forward_dynamics/generated_model_interface");
 BENCHMARK(five_bar_stacked)->Name("five_bar/forward_dynamics/stacked");
 BENCHMARK(five_bar_mujoco)->Name("five_bar/forward_dynamics/mujoco");
+BENCHMARK(delta_fixed)->Name("delta/forward_dynamics/generated");
+BENCHMARK(delta_mujoco)->Name("delta/forward_dynamics/mujoco");
 
 }  // namespace
