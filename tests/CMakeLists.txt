@@ -94,6 +94,14 @@ target_compile_definitions(five_bar_dynamics_test PRIVATE
 target_compile_options(five_bar_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(five_bar_dynamics_test)
 
+# The Delta robot (delta, delta_balanced) against routes computed in the test from its
+# description: closed-form inverse kinematics and Newton-Euler inverse dynamics (1e-10 relative),
+# energy in free motion (RK4), and static balancing of the legs (g# = the platform's weight).
+add_executable(delta_dynamics_test delta_dynamics_test.cpp)
+target_link_libraries(delta_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)
+target_compile_options(delta_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(delta_dynamics_test)
+
 # The five_bar released under gravity, ours against MuJoCo (a connect equality closes its loop).
 add_executable(mujoco_five_bar_test mujoco_five_bar_test.cpp)
 target_include_directories(mujoco_five_bar_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
