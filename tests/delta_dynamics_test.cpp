@@ -348,8 +348,9 @@ TEST(DeltaKinematics, ClosedFormInverseKinematicsIsTheAssemblyGuessBranch) {
 
 // 1e-10 relative: both routes are a few hundred double operations on the same state; rounding
 // (1e-16) amplified by the divisions by d.E_th and the rod-direction solve (their conditioning is
-// asserted above 0.2 and 0.05) stays below 1e-14 (measured: printed). A modelling slip is far above 1e-10: Jax for Ja
-// changes u by about 1e-2, a lost v# term by the whole Coriolis share (1e-1 at 1 m/s).
+// asserted above 0.2 and 0.05) stays below 1e-14 (measured: printed). A modelling slip is far
+// above 1e-10 (tried on this route): Jax for Ja about the hinge moves u by 9e-2 of max |u|, the
+// velocity term |d'|^2 left out of th'' by 0.16, the rod's moment with the wrong sign by 6.
 TEST(DeltaDynamics, InverseDynamicsMatchesNewtonEuler) {
   auto model = mechgen::runtime::make_model("delta");
   ASSERT_TRUE(model);
