@@ -1,18 +1,23 @@
 // mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
+#include "runtime/dynamics.hpp"
 #include "runtime/model.hpp"
 #include "runtime/registry.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <span>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -497,6 +502,191 @@ TEST(MechsimCliSimulate, ThePointOfASerialArmFollowsACircleInTaskSpace) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("error_unit"), "m");
   EXPECT_LE(j.at("max_error").get<double>(), 1e-3);  // 1 kHz zero-order hold; measured 1.2e-4
+}
+
+// ---- spatial mechanisms: delta (closed chain), spatial_arm (serial) ---------------------------
+
+using mechgen::runtime::RowMatrix;
+
+// A JSON object of named values as a vector in the model's coordinate (or actuator) order.
+Eigen::VectorXd by_names(const nlohmann::json& values, std::span<const std::string_view> names) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k) v(static_cast<Eigen::Index>(k)) = values.at(std::string(names[k])).get<double>();
+  return v;
+}
+
+std::string vector_assignments(const Eigen::VectorXd& values, const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k)
+    out += (out.empty() ? "" : ",") + names[k] + "=" + number(values(static_cast<Eigen::Index>(k)));
+  return out;
+}
+
+// The Delta given by its platform, moving, with torques: mechsim's q'' is the runtime's forward
+// dynamics at mechsim's (q, q'), satisfies A q'' + b = 0, and given back as x'', y'', z'' gives
+// back the torques.
+TEST(MechsimCliSpatial, DeltaEvalForwardDynamicsIsTheRuntimesAndRoundTrips) {
+  const std::vector<std::string> state = {"eval", "delta", "--q", "x=0.05,y=-0.03,z=-0.8", "--qd", "x=0.3,y=0.2,z=-0.1"};
+  std::vector<std::string> forward = state;
+  forward.insert(forward.end(), {"--tau", "tau1=1.5,tau2=0.5,tau3=-0.2"});
+  const auto j = eval_ok(forward);
+  ASSERT_FALSE(j.empty());
+  auto model = mechgen::runtime::make_model("delta");
+  const auto names = model->coordinate_names();
+  ASSERT_EQ(j["q"].size(), 6u);
+  ASSERT_EQ(j["qdd"].size(), 6u);
+  EXPECT_FALSE(j.contains("tau"));
+  EXPECT_EQ(j["q"]["z"], -0.8);  // given values are kept exactly
+  EXPECT_EQ(j["qd"]["x"], 0.3);
+  EXPECT_LE(j["constraint_residual"].get<double>(), 1e-12);
+  const Eigen::VectorXd q = by_names(j["q"], names), qd = by_names(j["qd"], names), qdd = by_names(j["qdd"], names);
+  // The legs' angles close the loops, in the guess's assembly mode (elbows out, th near 0.5).
+  Eigen::VectorXd phi(3), b(3);
+  RowMatrix A(3, 6);
+  model->constraints(q.data(), phi.data());
+  model->constraint_jacobian(q.data(), A.data());
+  model->constraint_bias(q.data(), qd.data(), b.data());
+  EXPECT_LE(phi.cwiseAbs().maxCoeff(), 1e-12);
+  for (int i = 3; i < 6; ++i) EXPECT_NEAR(q(i), 0.5, 0.3) << names[static_cast<std::size_t>(i)];
+  EXPECT_LE((A * qd).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE((A * qdd + b).cwiseAbs().maxCoeff(), 1e-12 * (1 + qdd.cwiseAbs().maxCoeff()));
+  // The runtime's forward dynamics at that state.
+  mechgen::runtime::Workspace ws(*model);
+  Eigen::VectorXd expected(6);
+  ASSERT_TRUE(mechgen::runtime::forward_dynamics(*model, ws, q, qd, Eigen::Vector3d(1.5, 0.5, -0.2), expected));
+  EXPECT_LE((qdd - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+      << "mechsim " << qdd.transpose() << "\nruntime " << expected.transpose();
+  // The reduced model mechsim prints is the kernels'.
+  RowMatrix Mr(3, 3);
+  model->reduced_mass_matrix(q.data(), Mr.data());
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(j["M"][r][c].get<double>(), Mr(r, c), 1e-14) << r << c;
+
+  std::vector<std::string> inverse = state;
+  inverse.insert(inverse.end(), {"--qdd", vector_assignments(qdd.head(3), {"x", "y", "z"})});
+  const auto back = eval_ok(inverse);
+  ASSERT_FALSE(back.empty());
+  EXPECT_NEAR(back["tau"]["tau1"].get<double>(), 1.5, 1e-10);
+  EXPECT_NEAR(back["tau"]["tau2"].get<double>(), 0.5, 1e-10);
+  EXPECT_NEAR(back["tau"]["tau3"].get<double>(), -0.2, 1e-10);
+  for (std::size_t k = 3; k < 6; ++k)
+    EXPECT_NEAR(back["qdd"][std::string(names[k])].get<double>(), qdd(static_cast<Eigen::Index>(k)),
+                1e-10 * qdd.cwiseAbs().maxCoeff()) << names[k];
+}
+
+// Forward kinematics: the actuated angles given, Newton finds the platform; that platform given
+// back finds the same angles.
+TEST(MechsimCliSpatial, DeltaLegAnglesAndPlatformGiveTheSamePosture) {
+  const auto j = eval_ok({"eval", "delta", "--q", "th1=0.4,th2=0.6,th3=0.5"});
+  ASSERT_FALSE(j.empty());
+  EXPECT_LE(j["constraint_residual"].get<double>(), 1e-12);
+  EXPECT_EQ(j["q"]["th2"], 0.6);
+  // Leg 1 highest (smallest angle) and leg 2 lowest: the platform moves off the axis.
+  EXPECT_GT(std::hypot(j["q"]["x"].get<double>(), j["q"]["y"].get<double>()), 0.01);
+  const auto back = eval_ok({"eval", "delta", "--q", assignments(j["q"], {"x", "y", "z"})});
+  ASSERT_FALSE(back.empty());
+  for (const char* th : {"th1", "th2", "th3"})
+    EXPECT_NEAR(back["q"][th].get<double>(), j["q"][th].get<double>(), 1e-12) << th;
+}
+
+// The balanced Delta: g# is the platform's weight alone, and the counter-masses are printed.
+TEST(MechsimCliSpatial, DeltaBalancedCarriesOnlyThePlatformsWeight) {
+  const auto j = eval_ok({"eval", "delta_balanced", "--q", "x=0.1,y=0.05,z=-0.9"});
+  ASSERT_FALSE(j.empty());
+  const double mp = j["params"]["mp"], mb = j["params"]["mb"], g = j["params"]["g"];
+  const double weight = (mp + 1.5 * mb) * g;
+  EXPECT_NEAR(j["g"][0].get<double>(), 0.0, 1e-12 * weight);
+  EXPECT_NEAR(j["g"][1].get<double>(), 0.0, 1e-12 * weight);
+  EXPECT_NEAR(j["g"][2].get<double>(), weight, 1e-12 * weight);
+  const double ma = j["params"]["ma"], lga = j["params"]["lga"], la = j["params"]["la"], mc = j["params"]["mc"];
+  for (const char* L : {"Lc1", "Lc2", "Lc3"})
+    EXPECT_NEAR(j["balance"][L].get<double>(), -(ma * lga + mb * la / 2) / mc, 1e-15) << L;
+  // Unbalanced, the same posture needs more than the platform's weight.
+  const auto plain = eval_ok({"eval", "delta", "--q", "x=0.1,y=0.05,z=-0.9"});
+  ASSERT_FALSE(plain.empty());
+  EXPECT_GT(plain["g"][2].get<double>(), 1.5 * weight);
+}
+
+// The serial spatial arm: every coordinate given; mechsim's torques are the runtime's inverse
+// dynamics, and given back as --tau they give back the accelerations.
+TEST(MechsimCliSpatial, SpatialArmEvalIsTheRuntimesAndRoundTrips) {
+  const std::vector<std::string> state = {"eval", "spatial_arm", "--q", "th1=0.3,th2=-0.4,th3=0.9", "--qd",
+                                          "th1=0.5,th2=-1.0,th3=2.0"};
+  std::vector<std::string> inverse = state;
+  inverse.insert(inverse.end(), {"--qdd", "th1=1,th2=-2,th3=3"});
+  const auto j = eval_ok(inverse);
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["constraint_residual"], 0.0);
+  auto model = mechgen::runtime::make_model("spatial_arm");
+  const Eigen::VectorXd q = by_names(j["q"], model->coordinate_names()), qd = by_names(j["qd"], model->coordinate_names());
+  const Eigen::VectorXd tau = by_names(j["tau"], model->actuator_names());
+  mechgen::runtime::Workspace ws(*model);
+  Eigen::VectorXd expected(3);
+  ASSERT_TRUE(mechgen::runtime::inverse_dynamics(*model, ws, q, qd, Eigen::Vector3d(1, -2, 3), expected));
+  EXPECT_LE((tau - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff())
+      << "mechsim " << tau.transpose() << "\nruntime " << expected.transpose();
+  // M# printed: the kernels', symmetric.
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_NEAR(j["M"][r][c].get<double>(), ws.Mr(r, c), 1e-15) << r << c;
+      EXPECT_EQ(j["M"][r][c], j["M"][c][r]) << r << c;
+    }
+  EXPECT_GT(std::abs(tau(0)), 0.01);  // the base yaw couples to the pitching links
+
+  std::vector<std::string> forward = state;
+  forward.insert(forward.end(), {"--tau", vector_assignments(tau, {"tau1", "tau2", "tau3"})});
+  const auto back = eval_ok(forward);
+  ASSERT_FALSE(back.empty());
+  EXPECT_NEAR(back["qdd"]["th1"].get<double>(), 1.0, 1e-10);
+  EXPECT_NEAR(back["qdd"]["th2"].get<double>(), -2.0, 1e-10);
+  EXPECT_NEAR(back["qdd"]["th3"].get<double>(), 3.0, 1e-10);
+}
+
+// The Delta tracking a sine in x, y, z (3 cm, 0.5 Hz about its assembly guess; the serial arms'
+// default amplitude, 0.5, is out of the Delta's reach), starting 5 cm off it: every controller
+// brings the error down, the loops stay closed.
+TEST(MechsimCliSpatial, DeltaTracksASineWithEveryController) {
+  for (const char* c : {"smc", "smc-seed", "ctc"}) {
+    const auto j = simulate({"delta", "--controller", c, "--trajectory", "sine:amp=0.03"});
+    ASSERT_FALSE(j.empty()) << c;
+    EXPECT_EQ(j["error_unit"], "m") << c;
+    EXPECT_NEAR(j["max_error"].get<double>(), 0.05, 1e-12) << c;  // the initial offset
+    EXPECT_LE(j["final_error"].get<double>(), 1e-3) << c;          // measured 3e-6 (ctc) to 1.2e-4 (smc)
+    EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12) << c;
+    EXPECT_EQ(j["steps"], 2000) << c;
+    EXPECT_EQ(j["peak_torque"].size(), 3u) << c;
+    EXPECT_GT(j["rms_torque"]["tau1"].get<double>(), 0.5) << c;  // holding the platform up
+    std::printf("delta %s: final error %.3g m, max |phi| %.3g\n", c, j["final_error"].get<double>(),
+                j["max_constraint_residual"].get<double>());
+  }
+}
+
+// Released at rest at its assembly guess, without torques: it falls (0.2 m in 0.2 s, before the
+// stretched legs at the workspace's bottom), conserving T + W.
+TEST(MechsimCliSpatial, DeltaFreeFallConservesEnergy) {
+  const auto j = simulate({"delta", "--controller", "none", "--trajectory", "sine:amp=0,offset=0", "--duration", "0.2",
+                           "--integrator", "dp5", "--tol", "1e-12", "--dt", "0.01"});
+  ASSERT_FALSE(j.empty());
+  EXPECT_GT(j["final_error"].get<double>(), 0.1);  // |P - P(0)|: it really fell
+  EXPECT_LE(j["energy_drift"].get<double>(), 1e-9);
+  EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12);
+  EXPECT_EQ(j["peak_torque"]["tau2"], 0.0);
+}
+
+TEST(MechsimCliSpatial, SpatialArmTracksItsDefaultSine) {
+  for (const char* c : {"smc", "ctc"}) {
+    const auto j = simulate({"spatial_arm", "--controller", c});
+    ASSERT_FALSE(j.empty()) << c;
+    EXPECT_EQ(j["error_unit"], "rad") << c;
+    EXPECT_LE(j["final_error"].get<double>(), 1e-3) << c;  // measured 4e-5 (smc), 4e-4 (ctc)
+    EXPECT_EQ(j["max_constraint_residual"], 0.0) << c;
+    EXPECT_EQ(j["steps"], 2000) << c;
+  }
+  const auto free = simulate({"spatial_arm", "--controller", "none", "--duration", "1", "--integrator", "dp5",
+                              "--tol", "1e-12", "--dt", "0.01"});
+  ASSERT_FALSE(free.empty());
+  EXPECT_GT(free["max_error"].get<double>(), 1.0);  // it swings far from the reference
+  EXPECT_LE(free["energy_drift"].get<double>(), 1e-9);
 }
 
 TEST(MechsimCli, HelpExitsZero) {
