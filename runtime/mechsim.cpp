@@ -483,8 +483,15 @@ TrajectoryChoice make_point_trajectory(const Model& model, const std::string& sp
   return out;
 }
 
+// Independent coordinates that are an effector's position in metres (x, y first: the five-bar
+// family, the Delta), not joint angles: the trajectories' defaults and the error's unit follow.
+bool effector_position(const Model& model) {
+  return model.n_independent() >= 2 && independent_names(model)[0] == "x" && independent_names(model)[1] == "y";
+}
+
 TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in) {
-  const bool five_bar = model.name().starts_with("five_bar");
+  // Defaults: a 5 cm circle at 1 Hz about the assembly guess for an effector, else a 0.5 rad sine.
+  const bool five_bar = effector_position(model);
   const std::string spec = !spec_in.empty() ? spec_in : five_bar ? "circle" : "sine";
   if (spec.starts_with("point:")) return make_point_trajectory(model, spec);
   const auto colon = spec.find(':');
@@ -507,7 +514,7 @@ TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in)
   TrajectoryChoice out;
   if (kind == "circle") {
     if (n < 2) throw InputError("--trajectory circle needs two independent coordinates");
-    const double cx = take("cx", five_bar ? 0.0 : rest(0)), cy = take("cy", five_bar ? 0.3 : rest(1));
+    const double cx = take("cx", rest(0)), cy = take("cy", rest(1));
     const double r = take("r", five_bar ? 0.05 : 0.5), f = take("f", 1.0);
     out.offset = take("offset", five_bar ? 0.01 : 0.05);
     out.trajectory = std::make_unique<mechgen::runtime::Circle>(rest, 0, 1, cx, cy, r, f);
@@ -664,8 +671,7 @@ Json simulate(const SimulateOptions& opt) {
   if (!std::isfinite(summary.rms_error) || !summary.rms_effort.allFinite())
     throw InputError("simulation failed: the result is not finite");
 
-  const bool metres = ref.point != nullptr ||
-                      (ni >= 2 && independent_names(*plant)[0] == "x" && independent_names(*plant)[1] == "y");
+  const bool metres = ref.point != nullptr || effector_position(*plant);
   Json out;
   out["mechanism"] = std::string(plant->name());
   out["controller"] = opt.controller;
@@ -754,8 +760,9 @@ int main(int argc, char** argv) {
                       "coordinates), ctc (computed torque), none (free motion, u = 0)")
       ->check(CLI::IsMember({"smc", "smc-seed", "ctc", "none"}))->capture_default_str();
   sim_cmd->add_option("--trajectory", sim_opt.trajectory,
-                      "KIND[:K=V,...]: circle (cx, cy, r, f; default for the five-bar family: r 0.05 "
-                      "m, f 1 Hz about (0, 0.3)), sine (amp, f, bias; default for serial arms), "
+                      "KIND[:K=V,...]: circle (cx, cy, r, f; default when the independent coordinates are "
+                      "an effector's x, y (the five-bar, the Delta): r 0.05 m, f 1 Hz about the assembly "
+                      "guess), sine (amp, f, bias; default otherwise), "
                       "quintic (delta, T); offset: the initial error of the first coordinate; "
                       "point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=.. "
                       "(a named point on a task-space path, inverse kinematics; error in m)");

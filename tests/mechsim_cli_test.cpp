@@ -642,15 +642,15 @@ TEST(MechsimCliSpatial, SpatialArmEvalIsTheRuntimesAndRoundTrips) {
   EXPECT_NEAR(back["qdd"]["th3"].get<double>(), 3.0, 1e-10);
 }
 
-// The Delta tracking a sine in x, y, z (3 cm, 0.5 Hz about its assembly guess; the serial arms'
-// default amplitude, 0.5, is out of the Delta's reach), starting 5 cm off it: every controller
-// brings the error down, the loops stay closed.
+// The Delta tracking a sine in x, y, z (3 cm, 0.5 Hz about its assembly guess), starting 1 cm off
+// it (an effector's default offset): every controller brings the error down, the loops stay
+// closed.
 TEST(MechsimCliSpatial, DeltaTracksASineWithEveryController) {
   for (const char* c : {"smc", "smc-seed", "ctc"}) {
     const auto j = simulate({"delta", "--controller", c, "--trajectory", "sine:amp=0.03"});
     ASSERT_FALSE(j.empty()) << c;
     EXPECT_EQ(j["error_unit"], "m") << c;
-    EXPECT_NEAR(j["max_error"].get<double>(), 0.05, 1e-12) << c;  // the initial offset
+    EXPECT_NEAR(j["max_error"].get<double>(), 0.01, 1e-12) << c;  // the initial offset
     EXPECT_LE(j["final_error"].get<double>(), 1e-3) << c;          // measured 3e-6 (ctc) to 1.2e-4 (smc)
     EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12) << c;
     EXPECT_EQ(j["steps"], 2000) << c;
@@ -671,6 +671,19 @@ TEST(MechsimCliSpatial, DeltaFreeFallConservesEnergy) {
   EXPECT_LE(j["energy_drift"].get<double>(), 1e-9);
   EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12);
   EXPECT_EQ(j["peak_torque"]["tau2"], 0.0);
+}
+
+// Without --trajectory the Delta, whose independent coordinates are its platform's x, y, z, gets
+// an effector's default (a 5 cm circle at 1 Hz about the assembly guess), not the serial arms'
+// 0.5 rad sine, which would be 0.5 m and out of its reach.
+TEST(MechsimCliSpatial, DeltaTracksItsDefaultCircle) {
+  const auto j = simulate({"delta"});
+  ASSERT_FALSE(j.empty());
+  EXPECT_EQ(j["trajectory"], "circle");
+  EXPECT_EQ(j["error_unit"], "m");
+  EXPECT_NEAR(j["max_error"].get<double>(), 0.01, 1e-12);
+  EXPECT_LE(j["final_error"].get<double>(), 1e-3);  // measured 1.2e-4
+  EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12);
 }
 
 TEST(MechsimCliSpatial, SpatialArmTracksItsDefaultSine) {
