@@ -40,7 +40,15 @@ double constraint_rcond(const Model& model, const Eigen::Ref<const Eigen::Vector
     if (column < dependent.cols()) dependent.col(column) = A.col(k);
     ++column;
   }
-  return rcond(dependent);
+  // Each constraint's grip on the dependent coordinates against its whole gradient: when every
+  // leg of a Delta is stretched at once, A° (diagonal) is uniformly tiny and its own condition
+  // number stays 1; this ratio goes to 0 with each leg.
+  double grip = 1;
+  for (int i = 0; i < nc; ++i) {
+    const double whole = A.row(i).norm();
+    if (whole > 0) grip = std::min(grip, dependent.row(i).norm() / whole);
+  }
+  return std::min(rcond(dependent), grip);
 }
 
 Singularity check_posture(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q, bool need_actuation) {

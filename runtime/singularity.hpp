@@ -4,6 +4,8 @@
 // Three matrices, each by its reciprocal condition number (smallest over largest singular value):
 //   A°  the constraints' Jacobian with respect to the dependent coordinates: C and D contain its
 //       inverse (a five-bar leg stretched or folded, th12 = 0 or pi);      threshold 1e-9
+//       also each row of A° against the same row of A (a Delta's legs all stretched at once
+//       leave A° diagonal, uniformly small, with a condition number of 1)
 //   M#  the reduced mass matrix (never singular for positive masses off A° singularities);
 //                                                                         threshold 1e-12
 //   Q   the actuation map, when square: inverse dynamics and control invert it (the five-bar's
@@ -30,8 +32,8 @@ inline constexpr double kConstraintRcond = 1e-9;
 inline constexpr double kMassRcond = 1e-12;
 inline constexpr double kActuationRcond = 1e-9;
 
-// The reciprocal condition number of A° at q (1 without constraints): how near the posture is to
-// a leg stretched or folded.
+// The reciprocal condition number of A° at q, or less when a row of A° is small against its row of
+// A (1 without constraints): how near the posture is to a leg stretched or folded.
 double constraint_rcond(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 // At q (every coordinate). `need_actuation`: also check Q (inverse dynamics, control).

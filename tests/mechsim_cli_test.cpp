@@ -495,6 +495,17 @@ TEST(MechsimCliSimulate, ASingularPostureStopsTheRunWithASummary) {
   EXPECT_EQ(r.err.rfind("mechsim: error: singular posture at t=", 0), 0u) << r.err;
 }
 
+TEST(MechsimCliSimulate, TheDeltaFallingToItsStretchedLegsStopsWithASummary) {
+  // Released from rest, the platform falls until all three legs stretch at once (t = 0.24 s), where
+  // A° stays diagonal with equal entries: named from each leg's grip, not A°'s condition number.
+  const RunResult r = mechsim({"simulate", "delta", "--controller", "none", "--duration", "0.5"});
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string stopped = j.at("stopped");
+  EXPECT_EQ(stopped.rfind("singular posture at t=0.2", 0), 0u) << stopped;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+}
+
 TEST(MechsimCliSimulate, ThePointOfASerialArmFollowsACircleInTaskSpace) {
   const RunResult r = mechsim({"simulate", "rr", "--controller", "ctc", "--duration", "1", "--trajectory",
                                "point:tip,circle:cx=0.3,cy=0.1,r=0.05"});
