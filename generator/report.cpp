@@ -564,12 +564,24 @@ class Report {
     out_ << "## " << section_ << ". Static balancing\n\n";
     std::string unknowns;
     for (std::size_t i = 0; i < b.unknowns.size(); ++i) unknowns += (i ? ", " : "") + name(b.unknowns[i]->name);
+    const bool whole = b.subsystems.empty();
     ex Ep = 0;
-    for (const SubsystemModel& s : m_.subsystems) Ep += s.Ep_joint;
-    line("Unknowns " + inline_math(unknowns) +
-         ". The mechanism is balanced when gravity does no work in any posture: $E_p - \\sum_j \\lambda_j "
-         "\\phi_j$ is constant for constant multipliers $\\lambda_j$, one per constraint equation. The "
-         "potential energy in the coordinates:");
+    std::string listed;
+    for (const SubsystemModel& s : m_.subsystems)
+      if (whole || std::count(b.subsystems.begin(), b.subsystems.end(), s.subsystem->name)) {
+        Ep += s.Ep_joint;
+        listed += (listed.empty() ? "" : ", ") + code(s.subsystem->name);
+      }
+    if (whole)
+      line("Unknowns " + inline_math(unknowns) +
+           ". The mechanism is balanced when gravity does no work in any posture: $E_p - \\sum_j \\lambda_j "
+           "\\phi_j$ is constant for constant multipliers $\\lambda_j$, one per constraint equation. The "
+           "potential energy in the coordinates:");
+    else
+      line("Unknowns " + inline_math(unknowns) + ". Only the weight of " + listed +
+           " is balanced (`balance.subsystems`): their potential energy must be constant in all their "
+           "coordinates, with no multipliers; the other subsystems' weight stays in $g^{\\#}$. Their "
+           "potential energy:");
     math("E_p = " + expr(Ep));
     line("With the sines and cosines of sums expanded and $\\sin^2 = 1 - \\cos^2$, the coefficient of "
          "every monomial must vanish (in the order solved):");
@@ -588,7 +600,10 @@ class Report {
       return !x ? question + " is not decided symbolically (the model depends on the dependent coordinates)"
                 : *x ? yes : no;
     };
-    line("With it $g^{\\#} = 0$ exactly (gravity does no work); " +
+    const std::string gravity = whole ? "With it $g^{\\#} = 0$ exactly (gravity does no work); "
+                                      : "With it the listed subsystems' entries of $g$ vanish and $g^{\\#} = C^T g$ "
+                                        "is the others' weight alone; ";
+    line(gravity +
          decided(b.mass_matrix_constant, "the mass matrix is constant", "the mass matrix depends on the posture",
                  "whether the mass matrix is constant") +
          "; " +
