@@ -85,6 +85,24 @@ TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) 
   EXPECT_GT(std::stoul(match[1].str()), report_max_terms);
 }
 
+// Spatial: frames by their rotation matrices, bodies by their tensors; the Delta's legs balanced
+// alone, its g# the platform's weight.
+TEST(Report, SpatialFramesTensorsAndTheDeltasLegsBalancedAlone) {
+  const std::string arm = report_of("spatial_arm.yaml");
+  EXPECT_NE(arm.find("R_{\\mathrm{upper}} = \\begin{bmatrix} \\cos(\\theta_{1}) \\cos(\\theta_{2}) & -\\sin(\\theta_{1}) & "
+                     "\\cos(\\theta_{1}) \\sin(\\theta_{2})"),
+            std::string::npos);
+  EXPECT_EQ(arm.find("\\theta_{\\mathrm{upper}}"), std::string::npos);  // no planar absolute angle
+  EXPECT_NE(arm.find("in the frame's axes turned by $a_{3}$ about $(1, 0, 0)$"), std::string::npos);
+  const std::string delta = report_of("delta_balanced.yaml");
+  const std::string balancing = section(delta, ". Static balancing");
+  EXPECT_NE(balancing.find("Only the weight of `leg1`, `leg2`, `leg3` is balanced"), std::string::npos) << balancing;
+  EXPECT_NE(balancing.find("L_{c1} &= -\\frac{2 \\mathrm{lga} m_{a} + l_{a} m_{b}}{2 m_{c}}"), std::string::npos) << balancing;
+  const std::string balanced = section(delta, ". Balanced reduced model");
+  EXPECT_NE(balanced.find("g^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\\\ \\frac{3}{2} g m_{b} + g m_{p} \\end{bmatrix}"),
+            std::string::npos);
+}
+
 TEST(Report, SameTextWhateverTheSymbolOrder) {
   // Every load makes new symbols, which changes GiNaC's operand order; not the report's.
   EXPECT_EQ(report_of("rr_masses.yaml"), report_of("rr_masses.yaml"));
