@@ -12,6 +12,24 @@ namespace mechgen {
 using GiNaC::ex;
 using GiNaC::matrix;
 
+namespace {
+
+// x as n/d, both multiplied out, cancelled, with d's integer content divided out and d positive at
+// `sample` (the description's defaults and assembly guess): the same expression in every run.
+ex canonical_fraction(const ex& x, const GiNaC::exmap& sample) {
+  const ex nd = GiNaC::numer_denom(x);
+  const ex n = nd.op(0).expand(), d = nd.op(1).expand();
+  GiNaC::numeric c = d.integer_content();
+  const ex at = GiNaC::evalf(d.subs(sample));
+  if (GiNaC::is_a<GiNaC::numeric>(at) && GiNaC::ex_to<GiNaC::numeric>(at).is_real() &&
+      GiNaC::ex_to<GiNaC::numeric>(at).is_negative())
+    c = -c;
+  if (c.is_zero()) return x;
+  return (n / c).expand() / (d / c).expand();
+}
+
+}  // namespace
+
 MechanismModel derive_mechanism(const Description& d) {
   MechanismModel m;
   m.description = &d;
@@ -167,9 +185,20 @@ MechanismModel derive_mechanism(const Description& d) {
     const matrix A_dep_inv = A_dep.inverse();
     const matrix C_dep = A_dep_inv.mul(A_ind).mul_scalar(-1);
     const matrix D_dep = A_dep_inv.mul(m.b).mul_scalar(-1);
+    // Planar: GiNaC's normal form (the committed planar kernels and reports are made from it).
+    // Spatial: one canonical fraction, since normal() of the same entry factors it differently
+    // from run to run (a Delta's l_a (R sin - ...) or R l_a sin - ...) and reports print forms.
+    GiNaC::exmap sample;
+    for (const Parameter& p : d.parameters) sample[p.symbol] = p.default_value;
+    for (unsigned k = 0; k < nq; ++k) {
+      const auto guess = d.assembly.find(m.coordinates[k]->name);
+      sample[m.coordinates[k]->symbol] = guess != d.assembly.end() ? guess->second.value : ex(GiNaC::numeric(k + 1, 7));
+      sample[m.coordinates[k]->rate] = GiNaC::numeric(k + 2, 5);
+    }
+    auto simplified = [&](const ex& x) { return d.planar ? GiNaC::normal(x) : canonical_fraction(x, sample); };
     for (unsigned i = 0; i < nc; ++i) {
-      for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = GiNaC::normal(C_dep(i, j));
-      m.D(dependent[i], 0) = GiNaC::normal(D_dep(i, 0));
+      for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = simplified(C_dep(i, j));
+      m.D(dependent[i], 0) = simplified(D_dep(i, 0));
     }
   }
 

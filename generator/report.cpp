@@ -55,13 +55,15 @@ std::size_t posture_factors(const ex& d, const std::vector<GiNaC::symbol>& coord
   return n;
 }
 
-// The numeric factor of a term (1 when it has none).
-GiNaC::numeric numeric_factor(const ex& t) {
-  if (is_a<GiNaC::numeric>(t)) return ex_to<GiNaC::numeric>(t);
-  if (is_a<GiNaC::mul>(t))
-    for (std::size_t i = 0; i < t.nops(); ++i)
-      if (is_a<GiNaC::numeric>(t.op(i))) return ex_to<GiNaC::numeric>(t.op(i));
-  return 1;
+// Whether e divides by something that depends on the coordinates (a power with a negative
+// exponent of such a base), found without normalising e.
+bool posture_denominator(const ex& e, const std::vector<GiNaC::symbol>& coordinates) {
+  if (is_a<GiNaC::power>(e) && is_a<GiNaC::numeric>(e.op(1)) && ex_to<GiNaC::numeric>(e.op(1)).is_negative() &&
+      std::any_of(coordinates.begin(), coordinates.end(), [&](const GiNaC::symbol& q) { return e.op(0).has(q); }))
+    return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (posture_denominator(e.op(i), coordinates)) return true;
+  return false;
 }
 
 std::string code(const std::string& s) { return "`" + s + "`"; }
@@ -138,9 +140,13 @@ class Report {
   std::string expr(const ex& e) {
     const std::size_t n = term_count(e);
     if (n > report_max_terms) return "\\text{(" + std::to_string(n) + " terms)}";
-    std::string best = tex_(canonical(e));
+    // A spatial fraction in the coordinates as derived: C and D are canonical fractions
+    // (mechanism_model.cpp), the rest sums and products of them; normalising again would factor
+    // them differently from run to run, and costs seconds of polynomial gcds for a Delta.
+    if (!d_.planar && posture_denominator(e, basis_.angles)) return tex_(e);
+    std::string best = tex_(e);
     auto consider = [&](const ex& form) {
-      const std::string t = tex_(canonical(form));
+      const std::string t = tex_(form);
       if (t.size() < best.size()) best = t;
     };
     consider(fold_squares(e.expand()));
@@ -167,33 +173,6 @@ class Report {
       if (posture_factors(nd.op(1), basis_.angles) <= max_denominator_factors) consider(reduced(termwise));
     }
     return best;
-  }
-
-  // A spatial mechanism's fraction in one form whatever GiNaC's run-dependent term order: the
-  // cancelled numerator and denominator multiplied out, the denominator's integer content and
-  // the sign of its first term (in the printed order) divided out. GiNaC's normal() of the same
-  // fraction factors it differently from run to run (l_a (R sin - ...) or R l_a sin - ...).
-  // Planar fractions are left as derived: their reports are fixed and already deterministic.
-  ex canonical(const ex& f) const {
-    if (d_.planar) return f;
-    const ex nd = GiNaC::numer_denom(f);
-    const ex d = nd.op(1).expand();
-    if (is_a<GiNaC::numeric>(d)) return f;
-    GiNaC::numeric c = d.integer_content();
-    const ex terms = is_a<GiNaC::add>(d) ? d : GiNaC::lst{d};
-    std::string first;
-    GiNaC::numeric sign = 1;
-    for (std::size_t i = 0; i < terms.nops(); ++i) {
-      const ex t = terms.op(i);
-      const bool negative = numeric_factor(t).is_negative();
-      const std::string text = tex_(negative ? -t : t);  // uninfluenced by the sign
-      if (first.empty() || text < first) {
-        first = text;
-        sign = negative ? -1 : 1;
-      }
-    }
-    c *= sign;
-    return (nd.op(0) / c).expand() / (d / c).expand();
   }
 
   ex shorter(const ex& a, const ex& b) const { return tex_(b).size() < tex_(a).size() ? b : a; }
