@@ -294,64 +294,28 @@ void delta_mujoco(benchmark::State& bench) {
   // MuJoCo's inputs per state: qpos, qvel, qfrc_applied (nq = nv: hinges and slides only).
   std::vector<State> inputs;
   try {
-    if (m->nq != nv || nv != 12 || m->neq != 3) throw std::runtime_error("unexpected MuJoCo Delta dimensions");
-    int platform_dof[3], leg_dof[3];
-    for (int k = 0; k < 3; ++k) {
-      platform_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, k == 0 ? "x" : k == 1 ? "y" : "z")];
-      leg_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, mechgen::mujoco::numbered("th", k + 1).c_str())];
-    }
-    const std::vector<std::string> anchors{"leg1_end", "A1", "leg2_end", "A2", "leg3_end", "A3"};
-    mechgen::runtime::RowMatrix Mmj(nv, nv), Mr(3, 3);
-    VectorXd vr(3), gr(3), qacc(nv);
     double qdd[6];
     for (const State& s : states) {
-      State in{VectorXd(nv), VectorXd(nv), VectorXd::Zero(nv), s.qdd_independent};
-      mechgen::mujoco::delta_mujoco_state(m, d, s.q, s.qd);
-      for (int k = 0; k < 3; ++k) in.u(leg_dof[k]) = s.u(k);
+      if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+        throw std::runtime_error("M# not positive definite");
+      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> ours(qdd);
+      const auto c = mechgen::mujoco::compare_delta(*model, m, d, s.q, s.qd, s.u, ours);
+      if (c.loop_gap > kDeltaLoopBound || c.loop_drift > kDeltaLoopBound * std::max(1.0, s.qd.cwiseAbs().maxCoeff()))
+        throw std::runtime_error("our state is not closed in MuJoCo's Delta: loop gap " + sci(c.loop_gap) +
+                                 " m, J qvel " + sci(c.loop_drift) + " m/s");
+      if (!(c.mass_error <= kDeltaMassMatrixBound))
+        throw std::runtime_error("the MuJoCo Delta's reduced mass matrix differs from ours by " +
+                                 sci(c.mass_error) + " relative: the benchmark compares different mechanisms");
+      if (!(c.kkt_residual <= 1e-12 * std::max(1.0, c.acceleration_scale)) || !(c.acceleration_error <= kDeltaAccelerationBound))
+        throw std::runtime_error("the MuJoCo Delta's hard-constrained accelerations differ from ours by " +
+                                 sci(c.acceleration_error) + " relative (KKT residual " + sci(c.kkt_residual) +
+                                 "): the benchmark compares different mechanisms");
+      State in{VectorXd(nv), VectorXd(nv), VectorXd(nv), s.qdd_independent};
       for (int i = 0; i < nv; ++i) {
         in.q(i) = d->qpos[i];
         in.qd(i) = d->qvel[i];
-        d->qfrc_applied[i] = in.u(i);
+        in.u(i) = d->qfrc_applied[i];
       }
-      mj_forward(m, d);
-      if (d->nefc != 9) throw std::runtime_error("expected 9 constraint rows (three connects)");
-      const Eigen::Map<const mechgen::runtime::RowMatrix> J(d->efc_J, d->nefc, nv);
-      const double gap = Eigen::Map<const VectorXd>(d->efc_pos, d->nefc).cwiseAbs().maxCoeff();
-      const double drift = (J * in.qd).cwiseAbs().maxCoeff();
-      if (gap > kDeltaLoopBound || drift > kDeltaLoopBound * std::max(1.0, in.qd.cwiseAbs().maxCoeff()))
-        throw std::runtime_error("our state is not closed in MuJoCo's Delta: loop gap " + sci(gap) +
-                                 " m, J qvel " + sci(drift) + " m/s");
-
-      // C: MuJoCo's dof velocities from the platform's, J C = 0 (the other 9 dofs solved).
-      mj_fullM(m, Mmj.data(), d->qM);
-      std::vector<int> other;
-      for (int i = 0; i < nv; ++i)
-        if (std::find(platform_dof, platform_dof + 3, i) == platform_dof + 3) other.push_back(i);
-      Eigen::MatrixXd J_platform(9, 3), J_other(9, 9), C = Eigen::MatrixXd::Zero(nv, 3);
-      for (int k = 0; k < 3; ++k) J_platform.col(k) = J.col(platform_dof[k]);
-      for (int k = 0; k < 9; ++k) J_other.col(k) = J.col(other[static_cast<std::size_t>(k)]);
-      const Eigen::MatrixXd C_other = J_other.fullPivLu().solve(-J_platform);
-      for (int k = 0; k < 3; ++k) C(platform_dof[k], k) = 1;
-      for (int k = 0; k < 9; ++k) C.row(other[static_cast<std::size_t>(k)]) = C_other.row(k);
-      model->reduced_model(s.q.data(), s.qd.data(), Mr.data(), vr.data(), gr.data());
-      const Eigen::MatrixXd Mr_mj = C.transpose() * Mmj * C;
-      const double mass_error = (Mr_mj - Mr).cwiseAbs().maxCoeff() / Mr.cwiseAbs().maxCoeff();
-      if (!(mass_error <= kDeltaMassMatrixBound))
-        throw std::runtime_error("the MuJoCo Delta's reduced mass matrix differs from ours by " +
-                                 sci(mass_error) + " relative: the benchmark compares different mechanisms");
-
-      const double residual = mechgen::mujoco::hard_constrained_accelerations(m, d, anchors, qacc);
-      if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
-        throw std::runtime_error("M# not positive definite");
-      Eigen::Matrix<double, 6, 1> theirs;
-      for (int k = 0; k < 3; ++k) theirs(k) = qacc(platform_dof[k]), theirs(3 + k) = qacc(leg_dof[k]);
-      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> ours(qdd);
-      const double scale = theirs.cwiseAbs().maxCoeff();
-      const double acceleration_error = (ours - theirs).cwiseAbs().maxCoeff() / scale;
-      if (!(residual <= 1e-12 * std::max(1.0, scale)) || !(acceleration_error <= kDeltaAccelerationBound))
-        throw std::runtime_error("the MuJoCo Delta's hard-constrained accelerations differ from ours by " +
-                                 sci(acceleration_error) + " relative (KKT residual " +
-                                 sci(residual) + "): the benchmark compares different mechanisms");
       inputs.push_back(in);
     }
   } catch (const std::exception& e) {

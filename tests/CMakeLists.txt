@@ -21,6 +21,11 @@ target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_rr_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
 target_compile_options(mujoco_rr_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(mujoco_rr_test)
+add_executable(mujoco_delta_test mujoco_delta_test.cpp)
+target_include_directories(mujoco_delta_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(mujoco_delta_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
+target_compile_options(mujoco_delta_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(mujoco_delta_test)
 
 # The spatial arm (full inertia tensors, the forearm's turned) against MuJoCo, the same way.
 add_executable(mujoco_spatial_arm_test mujoco_spatial_arm_test.cpp)

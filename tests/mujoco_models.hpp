@@ -403,6 +403,69 @@ inline double hard_constrained_accelerations(const mjModel* m, mjData* d, const 
   return relative.cwiseAbs().maxCoeff();
 }
 
+// MuJoCo's Delta (delta_mjcf) against ours at one state: our q, q' (x, y, z, th1, th2, th3,
+// consistent with the constraints) and torques u put into MuJoCo's joints (delta_mujoco_state),
+// then from MuJoCo's own M, qfrc_bias and efc_J:
+//   loop_gap, loop_drift  its loops' opening (efc_pos, m) and J qvel (m/s) at our state;
+//   mass_error            its reduced mass matrix C^T M C (C the null space of efc_J over the
+//                         platform's velocities) against our M#, relative to M#'s largest entry;
+//   acceleration_error    its hard-constrained accelerations (hard_constrained_accelerations) at
+//                         the slides and proximal hinges against `ours`, relative to the largest;
+//   kkt_residual          that solve's |J qacc + J' qvel|; acceleration_scale its largest entry.
+// Leaves d's qpos, qvel and qfrc_applied at the state (the benchmark times mj_forward there).
+struct DeltaComparison {
+  double loop_gap = 0, loop_drift = 0, mass_error = 0, acceleration_error = 0, kkt_residual = 0,
+         acceleration_scale = 0;
+};
+inline DeltaComparison compare_delta(const runtime::Model& model, const mjModel* m, mjData* d, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& qd, const Eigen::VectorXd& u, const Eigen::VectorXd& ours) {
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const int nv = m->nv;
+  if (m->nq != nv || nv != 12 || m->neq != 3) throw std::runtime_error("unexpected MuJoCo Delta dimensions");
+  int platform_dof[3], leg_dof[3];
+  for (int k = 0; k < 3; ++k) {
+    platform_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, k == 0 ? "x" : k == 1 ? "y" : "z")];
+    leg_dof[k] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, numbered("th", k + 1).c_str())];
+  }
+  delta_mujoco_state(m, d, q, qd);
+  Eigen::VectorXd qvel(nv);
+  for (int i = 0; i < nv; ++i) {
+    d->qfrc_applied[i] = 0;
+    qvel(i) = d->qvel[i];
+  }
+  for (int k = 0; k < 3; ++k) d->qfrc_applied[leg_dof[k]] = u(k);
+  mj_forward(m, d);
+  if (d->nefc != 9) throw std::runtime_error("expected 9 constraint rows (three connects)");
+  DeltaComparison out;
+  const Eigen::Map<const Rows> J(d->efc_J, d->nefc, nv);
+  out.loop_gap = Eigen::Map<const Eigen::VectorXd>(d->efc_pos, d->nefc).cwiseAbs().maxCoeff();
+  out.loop_drift = (J * qvel).cwiseAbs().maxCoeff();
+
+  Rows M(nv, nv);
+  mj_fullM(m, M.data(), d->qM);
+  std::vector<int> other;
+  for (int i = 0; i < nv; ++i)
+    if (std::find(platform_dof, platform_dof + 3, i) == platform_dof + 3) other.push_back(i);
+  Eigen::MatrixXd J_platform(9, 3), J_other(9, 9), C = Eigen::MatrixXd::Zero(nv, 3);
+  for (int k = 0; k < 3; ++k) J_platform.col(k) = J.col(platform_dof[k]);
+  for (int k = 0; k < 9; ++k) J_other.col(k) = J.col(other[static_cast<std::size_t>(k)]);
+  const Eigen::MatrixXd C_other = J_other.fullPivLu().solve(-J_platform);
+  for (int k = 0; k < 3; ++k) C(platform_dof[k], k) = 1;
+  for (int k = 0; k < 9; ++k) C.row(other[static_cast<std::size_t>(k)]) = C_other.row(k);
+  Rows Mr(3, 3);
+  Eigen::VectorXd vr(3), gr(3);
+  model.reduced_model(q.data(), qd.data(), Mr.data(), vr.data(), gr.data());
+  out.mass_error = (C.transpose() * M * C - Mr).cwiseAbs().maxCoeff() / Mr.cwiseAbs().maxCoeff();
+
+  Eigen::VectorXd qacc(nv);
+  out.kkt_residual = hard_constrained_accelerations(m, d, {"leg1_end", "A1", "leg2_end", "A2", "leg3_end", "A3"}, qacc);
+  Eigen::Matrix<double, 6, 1> theirs;
+  for (int k = 0; k < 3; ++k) theirs(k) = qacc(platform_dof[k]), theirs(3 + k) = qacc(leg_dof[k]);
+  out.acceleration_scale = theirs.cwiseAbs().maxCoeff();
+  out.acceleration_error = (ours - theirs).cwiseAbs().maxCoeff() / out.acceleration_scale;
+  return out;
+}
+
 // A MuJoCo model and its data, loaded from MJCF text (mj_loadXML reads files only: through a
 // temporary file, removed at once).
 class Instance {
