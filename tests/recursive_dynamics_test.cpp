@@ -78,6 +78,10 @@ TEST(RecursiveDynamics, SpatialRailSlantedAxesAndTiltedTensors) {
   expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/spatial_slider_arm.yaml", true);
 }
 
+TEST(RecursiveDynamics, SpatialAxisGivenInParameters) {
+  expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/tilted_pendulum.yaml", true);
+}
+
 // The nested forms are not a copy of the expanded ones: something to compare.
 TEST(RecursiveDynamics, IsItsOwnForm) {
   const Derived x(MECHGEN_SOURCE_DIR "/mechanisms/bench/chain_4.yaml");
