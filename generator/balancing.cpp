@@ -147,6 +147,10 @@ std::optional<bool> vanishes(const matrix& mat, const MechanismModel& m) {
 
 }  // namespace
 
+bool balances(const BalanceSolution& s, const std::string& name) {
+  return s.subsystems.empty() || std::find(s.subsystems.begin(), s.subsystems.end(), name) != s.subsystems.end();
+}
+
 BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   const Balance& balance = *d.balance;
   BalanceSolution out;
@@ -164,7 +168,7 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   out.subsystems = balance.subsystems;
   const bool whole = balance.subsystems.empty();
   for (const SubsystemModel& s : m.subsystems)
-    if (whole || std::count(balance.subsystems.begin(), balance.subsystems.end(), s.subsystem->name)) F += s.Ep_joint;
+    if (balances(out, s.subsystem->name)) F += s.Ep_joint;
   for (unsigned j = 0; whole && j < m.phi.rows(); ++j) {
     multipliers.emplace_back("lambda" + std::to_string(j + 1));
     F -= multipliers.back() * m.phi(j, 0);

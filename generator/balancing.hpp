@@ -49,6 +49,9 @@ struct BalanceSolution {
   TrigBasis basis;
 };
 
+// Whether subsystem `name`'s weight is balanced by s (every subsystem's without balance.subsystems).
+bool balances(const BalanceSolution& s, const std::string& name);
+
 // Throws DescriptionError (at the balance section) when the unknowns cannot balance the
 // mechanism, naming the condition that cannot be met, or when a family stays free.
 BalanceSolution solve_balance(const Description& d, const MechanismModel& m);

@@ -87,8 +87,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   const unsigned n_omega = planar ? 1 : 3;
   std::vector<matrix> inertia_basis;  // R_b per body: inertia basis -> frame basis
   for (const RigidBody& b : sub.bodies)
-    inertia_basis.push_back(planar ? GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3))
-                                   : rotation(column(b.orientation_axis), b.orientation_angle.value));
+    inertia_basis.push_back(planar ? GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)) : mechgen::inertia_basis(b));
   for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
     const RigidBody& b = sub.bodies[bi];
     const matrix omega = linearized(inertia_basis[bi].transpose().mul(kin.frames.at(b.frame).omega), angles);
@@ -197,9 +196,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.S = 0;
   for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
     const RigidBody& b = sub.bodies[bi];
-    const InertiaTensor& t = b.tensor;
-    const matrix I(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value,
-                                    t.yz.value, t.xz.value, t.yz.value, t.zz.value});
+    const matrix I = inertia_matrix(b.tensor);
     const matrix omega = omega_of(w_symbol, n_omega * bi), alpha = omega_of(w_rate, n_omega * bi);
     const std::size_t vi = first_velocity + dims * bi;
     const matrix a = velocity_of(w_rate, vi).add(cross(omega, velocity_of(w_symbol, vi)));

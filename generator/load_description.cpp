@@ -5,6 +5,8 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
+#include "kinematics.hpp"
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -597,9 +599,7 @@ void Reader::read_inertia(const Entry& e, const std::string& owner, RigidBody& b
   };
   b.tensor = {entry("xx"), entry("yy"), entry("zz"), entry("xy"), entry("xz"), entry("yz")};
   b.inertia = b.tensor.zz;
-  const InertiaTensor& t = b.tensor;
-  GiNaC::matrix I(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value,
-                                   t.yz.value, t.xz.value, t.yz.value, t.zz.value});
+  const GiNaC::matrix I = inertia_matrix(b.tensor);
   if (!is_constant(I.determinant())) return;
   auto minor2 = finite_value(I(0, 0) * I(1, 1) - I(0, 1) * I(0, 1));
   auto minor3 = finite_value(I.determinant());

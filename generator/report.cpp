@@ -547,7 +547,7 @@ class Report {
     ex Ep = 0;
     std::string listed;
     for (const SubsystemModel& s : m_.subsystems)
-      if (whole || std::count(b.subsystems.begin(), b.subsystems.end(), s.subsystem->name)) {
+      if (balances(b, s.subsystem->name)) {
         Ep += s.Ep_joint;
         listed += (listed.empty() ? "" : ", ") + code(s.subsystem->name);
       }

@@ -260,11 +260,9 @@ std::optional<RecursiveDynamics> spatial_recursive_dynamics(const Subsystem& sub
     return true;
   };
   for (const RigidBody& b : sub.bodies) {
-    const InertiaTensor& t = b.tensor;
-    const matrix I(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value, t.yz.value,
-                                    t.xz.value, t.yz.value, t.zz.value});
-    const matrix Rb = rotation(column(b.orientation_axis), b.orientation_angle.value);
-    if (!attach(b.frame, {b.mass.value, vec(b.com), from(Rb.mul(I).mul(Rb.transpose()))})) return std::nullopt;
+    const matrix Rb = inertia_basis(b);
+    if (!attach(b.frame, {b.mass.value, vec(b.com), from(Rb.mul(inertia_matrix(b.tensor)).mul(Rb.transpose()))}))
+      return std::nullopt;
   }
   for (const PointMass& pm : sub.masses)
     if (!attach(pm.frame, {pm.mass.value, vec(pm.at), M3{}})) return std::nullopt;

@@ -491,8 +491,8 @@ bool effector_position(const Model& model) {
 
 TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in) {
   // Defaults: a 5 cm circle at 1 Hz about the assembly guess for an effector, else a 0.5 rad sine.
-  const bool five_bar = effector_position(model);
-  const std::string spec = !spec_in.empty() ? spec_in : five_bar ? "circle" : "sine";
+  const bool effector = effector_position(model);
+  const std::string spec = !spec_in.empty() ? spec_in : effector ? "circle" : "sine";
   if (spec.starts_with("point:")) return make_point_trajectory(model, spec);
   const auto colon = spec.find(':');
   const std::string kind(trim(std::string_view(spec).substr(0, colon)));
@@ -515,18 +515,18 @@ TrajectoryChoice make_trajectory(const Model& model, const std::string& spec_in)
   if (kind == "circle") {
     if (n < 2) throw InputError("--trajectory circle needs two independent coordinates");
     const double cx = take("cx", rest(0)), cy = take("cy", rest(1));
-    const double r = take("r", five_bar ? 0.05 : 0.5), f = take("f", 1.0);
-    out.offset = take("offset", five_bar ? 0.01 : 0.05);
+    const double r = take("r", effector ? 0.05 : 0.5), f = take("f", 1.0);
+    out.offset = take("offset", effector ? 0.01 : 0.05);
     out.trajectory = std::make_unique<mechgen::runtime::Circle>(rest, 0, 1, cx, cy, r, f);
   } else if (kind == "sine") {
-    const double amp = take("amp", five_bar ? 0.05 : 0.5), f = take("f", 0.5);
+    const double amp = take("amp", effector ? 0.05 : 0.5), f = take("f", 0.5);
     const double bias = take("bias", std::nan(""));
-    out.offset = take("offset", five_bar ? 0.01 : 0.05);
+    out.offset = take("offset", effector ? 0.01 : 0.05);
     Eigen::VectorXd b = std::isnan(bias) ? rest : Eigen::VectorXd::Constant(n, bias);
     out.trajectory = std::make_unique<mechgen::runtime::JointSine>(
         b, Eigen::VectorXd::Constant(n, amp), Eigen::VectorXd::Constant(n, f), Eigen::VectorXd::Zero(n));
   } else if (kind == "quintic") {
-    const double delta = take("delta", five_bar ? 0.05 : 0.5), T = take("T", 1.0);
+    const double delta = take("delta", effector ? 0.05 : 0.5), T = take("T", 1.0);
     out.offset = take("offset", 0.0);
     if (!(T > 0)) throw InputError("--trajectory quintic: T must be positive");
     out.trajectory = std::make_unique<mechgen::runtime::Quintic>(rest, rest.array() + delta, 0.0, T);
