@@ -74,6 +74,13 @@ struct InertiaTensor {
   Expr xx, yy, zz, xy, xz, yz;
 };
 
+// The tensor as a symmetric 3x3 matrix in its own inertia basis. Here rather than in the
+// kinematics because the loader checks numeric tensors with it and must not need the derivation.
+inline GiNaC::matrix inertia_matrix(const InertiaTensor& t) {
+  return GiNaC::matrix(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value,
+                                        t.yz.value, t.xz.value, t.yz.value, t.zz.value});
+}
+
 struct RigidBody {
   std::string name;
   std::string frame;

@@ -36,11 +36,6 @@ matrix rotation(const matrix& a, const ex& angle) {
                                  k * x * z - s * y, k * y * z + s * x, c + k * z * z});
 }
 
-matrix inertia_matrix(const InertiaTensor& t) {
-  return matrix(3, 3, GiNaC::lst{t.xx.value, t.xy.value, t.xz.value, t.xy.value, t.yy.value, t.yz.value,
-                                 t.xz.value, t.yz.value, t.zz.value});
-}
-
 matrix inertia_basis(const RigidBody& b) { return rotation(column(b.orientation_axis), b.orientation_angle.value); }
 
 static matrix time_derivative(const matrix& m, const std::vector<Coordinate>& coordinates) {

@@ -28,8 +28,6 @@ GiNaC::matrix column(const Vec3& v);
 GiNaC::matrix rotation_z(const GiNaC::ex& angle);
 // Rotation by angle about a unit axis (Rodrigues): R = c I + s [a]x + (1 - c) a a^T.
 GiNaC::matrix rotation(const GiNaC::matrix& axis, const GiNaC::ex& angle);
-// A body's central inertia tensor as a symmetric 3x3 matrix (its own inertia basis).
-GiNaC::matrix inertia_matrix(const InertiaTensor& t);
 // R_b: a body's inertia basis -> its frame's basis (the body's orientation; identity by default).
 GiNaC::matrix inertia_basis(const RigidBody& b);
 

@@ -5,8 +5,6 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
-#include "kinematics.hpp"
-
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
