@@ -15,9 +15,10 @@
 // wide margin and is far below what a modelling difference makes: MuJoCo's forearm without its
 // turn (a3 = 0 in the MJCF only) is off by more than 1e-3 (ComparisonSeesTheForearmTurn).
 // The tensors go to MuJoCo as principal moments and axes (Eigen's eigen-decomposition): MuJoCo
-// 2.2.2's own decomposition of fullinertia is only good to about 3e-7 relative of the moments,
-// which would put M off by about 2e-8 relative; the fullinertia form is compared separately, to a
-// bound set by that looseness (FullInertiaAgreesToMujocosDecomposition).
+// 2.2.2's own decomposition of fullinertia (mju_eig3) is only good to about 3e-7 relative of the
+// moments, which puts M off by about 2e-8 relative (FullInertiaAgreesToMujocosDecomposition,
+// MujocosEig3IsWhereFullInertiaLosesDigits). The fullinertia form is compared at 1e-10 too, with
+// our parameters set to the tensors MuJoCo loaded (FullInertiaAgreesWithTheTensorsMujocoLoaded).
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
@@ -33,6 +34,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -259,6 +261,70 @@ TEST(MujocoSpatialArm, FullInertiaAgreesToMujocosDecomposition) {
   const Deviation d = compare(*arm, spatial_arm_mjcf(*arm, mechgen::mujoco::InertiaForm::full), 1e-6);
   std::printf("spatial_arm vs MuJoCo with fullinertia: max relative error M# %.2g, v# + g# %.2g, qdd %.2g\n", d.M,
               d.bias, d.qacc);
+}
+
+// The fullinertia model to 1e-10 after all: the tensors MuJoCo holds (rebuilt from its compiled
+// body_inertia and body_iquat, i.e. after its own decomposition) put into our parameters, and
+// the same fullinertia MJCF compared at kRelative. What is left of the 1e-6 above is then only
+// the decomposition's error in the tensors (bounded here by 1e-8 kg m^2, so that the tensors
+// copied are the description's); frames, the forearm's turn, and the places and signs of the
+// products of inertia then agree to rounding. Measured: M# 1.4e-15, v# + g# 3.6e-15, qdd 4.5e-15.
+TEST(MujocoSpatialArm, FullInertiaAgreesWithTheTensorsMujocoLoaded) {
+  auto arm = mechgen::runtime::make_model("spatial_arm");
+  const std::string mjcf = spatial_arm_mjcf(*arm, mechgen::mujoco::InertiaForm::full);
+  double moved = 0;  // how far MuJoCo's tensors are from the description's
+  {
+    MujocoArm mj(mjcf);
+    const mjModel& m = mj.model();
+    const std::pair<const char*, char> carriers[3] = {{"column", '1'}, {"upper_arm", '2'}, {"forearm_axes", '3'}};
+    for (const auto& [body, digit] : carriers) {
+      const int b = mj_name2id(&m, mjOBJ_BODY, body);
+      ASSERT_GE(b, 0) << body;
+      Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R;
+      mju_quat2Mat(R.data(), m.body_iquat + 4 * b);
+      const Eigen::Vector3d moments(m.body_inertia[3 * b], m.body_inertia[3 * b + 1], m.body_inertia[3 * b + 2]);
+      const Eigen::Matrix3d loaded = R * moments.asDiagonal() * R.transpose();
+      const int k = digit - '0';
+      moved = std::max(moved, (loaded - tensor(*arm, k)).cwiseAbs().maxCoeff());
+      const char* axes = "xyz";
+      const std::pair<int, int> entries[6] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+      for (const auto& [i, j] : entries)
+        arm->set_parameter(std::string{'I', digit, axes[i], axes[j]}, 0.5 * (loaded(i, j) + loaded(j, i)));
+    }
+  }
+  EXPECT_GT(moved, 1e-10);  // the parameters did change: this is not the principal comparison again
+  // ... by the decomposition's looseness only: a product of inertia misplaced in the MJCF's
+  // fullinertia would move them by 1e-4 and be copied into ours unseen without this bound.
+  EXPECT_LT(moved, 1e-8);
+  const Deviation d = compare(*arm, mjcf, kRelative);
+  std::printf("spatial_arm vs MuJoCo, fullinertia with the tensors MuJoCo loaded (moved %.2g kg m^2): "
+              "M# %.2g, v# + g# %.2g, qdd %.2g\n", moved, d.M, d.bias, d.qacc);
+}
+
+// Why fullinertia gets 1e-6 and not 1e-10: MuJoCo's own mju_eig3, which its compiler uses on a
+// fullinertia, stops while the tensor it rebuilds from its moments and axes is still off by
+// 6e-10..2.5e-9 kg m^2 (measured; 5 iterations each) on these tensors, far above rounding (1e-18).
+// If a MuJoCo release decomposes to rounding, this fails and the fullinertia bound above should
+// drop to kRelative.
+TEST(MujocoSpatialArm, MujocosEig3IsWhereFullInertiaLosesDigits) {
+  auto arm = mechgen::runtime::make_model("spatial_arm");
+  double loosest = 0;
+  for (const char digit : {'1', '2', '3'}) {
+    const auto I = [&](char a, char b) { return arm->parameter(std::string{'I', digit, a, b}); };
+    const mjtNum tensor[9] = {I('x', 'x'), I('x', 'y'), I('x', 'z'), I('x', 'y'), I('y', 'y'),
+                              I('y', 'z'), I('x', 'z'), I('y', 'z'), I('z', 'z')};
+    mjtNum moments[3], axes[9], quat[4];
+    mju_eig3(moments, axes, quat, tensor);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        double rebuilt = 0;
+        for (int k = 0; k < 3; ++k) rebuilt += axes[3 * i + k] * moments[k] * axes[3 * j + k];
+        loosest = std::max(loosest, std::abs(rebuilt - tensor[3 * i + j]));
+      }
+  }
+  std::printf("mju_eig3 rebuilds the arm's tensors to %.2g kg m^2\n", loosest);
+  EXPECT_GT(loosest, 1e-10);  // the looseness the fullinertia bound allows for is still there
+  EXPECT_LT(loosest, 1e-8);   // ... and no larger than measured (tensor_bound of LoadsTheArmWeDescribe)
 }
 
 // The comparison can fail: MuJoCo's forearm without its turn (a3 = 0 in the MJCF only) differs
