@@ -408,9 +408,10 @@ void set_parameters(Model& model, const std::vector<Assignment>& assignments, co
 // SPEC = KIND[:K=V,...]; KIND circle (cx, cy, r, f; the first two independent coordinates),
 // sine (amp, f, bias: every independent coordinate), quintic (delta, T: from the assembly guess).
 // offset: added to the first independent coordinate at t = 0 (the initial error).
-// point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=..: the
-// named point on a task-space path (runtime/trajectory PointPath, inverse kinematics for q#); the
-// summary's error is then the point's position error (m).
+// point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=.. (spatial
+// mechanisms add cz, or az and bz; the circle is then horizontal at height cz): the named point on
+// a task-space path (runtime/trajectory PointPath, inverse kinematics for q#); the summary's error
+// is then the point's position error (m).
 struct TrajectoryChoice {
   std::unique_ptr<mechgen::runtime::Trajectory> trajectory;
   double offset;
@@ -451,17 +452,36 @@ TrajectoryChoice make_point_trajectory(const Model& model, const std::string& sp
       if (a.name == key) return take(key);
     return fallback;
   };
-  if (model.n_dimensions() != 2)
-    throw InputError("--trajectory point: paths are planar (x, y); " + std::string(model.name()) + " is spatial");
+  // A spatial model's paths take a third coordinate (cz; az, bz): the circle is horizontal, at
+  // height cz, the line any segment. A planar model has no third coordinate to give.
+  const bool spatial = model.n_dimensions() == 3;
+  for (const char* key : {"cz", "az", "bz"})
+    if (!spatial && std::any_of(keys.begin(), keys.end(), [&](const Assignment& a) { return a.name == key; }))
+      throw InputError("--trajectory point:" + name + "," + shape + ": '" + key + "' is for spatial mechanisms; " +
+                       std::string(model.name()) + " is planar");
+  const auto point3 = [&](const char* x, const char* y, const char* z) {
+    Eigen::VectorXd v(model.n_dimensions());
+    v(0) = take(x);
+    v(1) = take(y);
+    if (spatial) {
+      if (std::none_of(keys.begin(), keys.end(), [&](const Assignment& a) { return a.name == z; }))
+        throw InputError("--trajectory point:" + name + "," + shape + " needs " + z + ": " +
+                         std::string(model.name()) + " is spatial");
+      v(2) = take(z);
+    }
+    return v;
+  };
   using mechgen::runtime::PointTarget;
   PointTarget target;
   try {
     if (shape == "circle") {
-      const double cx = take("cx"), cy = take("cy"), r = take("r"), f = take_or("f", 1.0);
-      target = PointTarget::circle(Eigen::Vector2d(cx, cy), r, f);
+      const Eigen::VectorXd centre = point3("cx", "cy", "cz");
+      const double r = take("r"), f = take_or("f", 1.0);
+      target = PointTarget::circle(centre, r, f);
     } else if (shape == "line") {
-      const double ax = take("ax"), ay = take("ay"), bx = take("bx"), by = take("by"), T = take_or("T", 1.0);
-      target = PointTarget::line(Eigen::Vector2d(ax, ay), Eigen::Vector2d(bx, by), T);
+      const Eigen::VectorXd a = point3("ax", "ay", "az"), b = point3("bx", "by", "bz");
+      const double T = take_or("T", 1.0);
+      target = PointTarget::line(a, b, T);
     } else {
       throw InputError("unknown point path '" + shape + "' in --trajectory (paths: circle, line)");
     }
@@ -765,7 +785,8 @@ int main(int argc, char** argv) {
                       "guess), sine (amp, f, bias; default otherwise), "
                       "quintic (delta, T); offset: the initial error of the first coordinate; "
                       "point:NAME,circle:cx=..,cy=..,r=..,f=.. or point:NAME,line:ax=..,ay=..,bx=..,by=..,T=.. "
-                      "(a named point on a task-space path, inverse kinematics; error in m)");
+                      "(a named point on a task-space path, inverse kinematics; error in m; spatial "
+                      "mechanisms add cz, or az and bz: the circle horizontal at height cz)");
   sim_cmd->add_option("--duration", sim_opt.duration, "Simulated time (s)")->capture_default_str();
   sim_cmd->add_option("--dt", sim_opt.dt, "RK4 step and sample interval (s)")->capture_default_str();
   sim_cmd->add_option("--control-rate", sim_opt.control_rate, "Controller rate (Hz), zero-order hold")

@@ -268,7 +268,8 @@ bool PointPath::newton(double t, std::string& why) const {
     }
     point_jacobian_independent();
     lu_.compute(Jr_);
-    const double rcond = lu_.rcond();
+    // An exactly singular J# (a zero pivot) gives Eigen's estimate as NaN: it is rcond 0.
+    const double rcond = std::isnan(lu_.rcond()) ? 0.0 : lu_.rcond();
     if (!(rcond > kSingularRcond)) {
       why = "singular posture: the Jacobian of point '" + name_ + "' with respect to q# is singular (rcond " +
             num_text(rcond) + ") at t = " + num_text(t) + ", r_d = " + vec_text(r_) +

@@ -713,6 +713,31 @@ TEST(MechsimCliSpatial, SpatialArmTracksItsDefaultSine) {
   EXPECT_LE(free["energy_drift"].get<double>(), 1e-9);
 }
 
+// Task-space paths in 3D: the arm's tip on a horizontal circle (cz its height) and the Delta's
+// platform joint on a slanted segment, each tracked to a fraction of a millimetre; a planar
+// mechanism refuses a third coordinate, a spatial one asks for it.
+TEST(MechsimCliSpatial, PointsFollowPathsInSpace) {
+  const auto arm = simulate({"spatial_arm", "--controller", "ctc", "--duration", "1", "--trajectory",
+                             "point:tip,circle:cx=0.35,cy=0.15,cz=0.05,r=0.05"});
+  ASSERT_FALSE(arm.empty());
+  EXPECT_EQ(arm["error_unit"], "m");
+  EXPECT_LE(arm["max_error"].get<double>(), 1e-3);  // 1 kHz zero-order hold; measured 5.4e-5 m
+  const auto delta = simulate({"delta", "--controller", "smc", "--duration", "1", "--trajectory",
+                               "point:A1,line:ax=0.05,ay=0,az=-0.83,bx=0.1,by=0.05,bz=-0.75"});
+  ASSERT_FALSE(delta.empty());
+  EXPECT_LE(delta["max_error"].get<double>(), 1e-3);  // measured 1.5e-4 m
+  EXPECT_LE(delta["max_constraint_residual"].get<double>(), 1e-12);
+  expect_rejected({"simulate", "rr", "--trajectory", "point:tip,circle:cx=0.3,cy=0.1,cz=0,r=0.05"},
+                  "--trajectory point:tip,circle: 'cz' is for spatial mechanisms; rr is planar");
+  expect_rejected({"simulate", "spatial_arm", "--trajectory", "point:tip,circle:cx=0.3,cy=0.1,r=0.05"},
+                  "--trajectory point:tip,circle needs cz: spatial_arm is spatial");
+  expect_rejected({"simulate", "spatial_arm", "--trajectory", "point:tip,line:ax=0.3,ay=0.1,az=0,bx=0.4,by=0"},
+                  "--trajectory point:tip,line needs bz: spatial_arm is spatial");
+  // Out of reach (the arm reaches 0.65 m from its shoulder): refused before the run.
+  expect_rejected({"simulate", "spatial_arm", "--trajectory", "point:tip,circle:cx=0.9,cy=0.1,cz=0,r=0.05"},
+                  "singular posture: the Jacobian of point 'tip' with respect to q# is singular (rcond 0)");
+}
+
 TEST(MechsimCli, HelpExitsZero) {
   const RunResult r = mechsim({"eval", "--help"});
   EXPECT_EQ(r.exit_code, 0);

@@ -4,6 +4,8 @@
 //     quintic): r(q#) = r_d to 1e-12, and q#', q#'' (analytic in PointPath) against central finite
 //     differences of the IK positions taken here (h = 1e-5: an independent check);
 //   * the five-bar's effector point P (a closed chain: dependent coordinates assembled);
+//   * spatial: spatial_arm's tip on a horizontal circle and a slanted line, the Delta's platform
+//     joint on a circle (a closed spatial chain);
 //   * computed torque with the exact model (continuous law, DP5 at 1e-12) keeps rr's tip on the
 //     circle to 1e-8 m;
 //   * a point / dimension mismatch, an unknown point and an unreachable circle: clear errors.
@@ -33,6 +35,12 @@ VectorXd vec2(double x, double y) {
   return v;
 }
 
+VectorXd vec3(double x, double y, double z) {
+  VectorXd v(3);
+  v << x, y, z;
+  return v;
+}
+
 // Full coordinates from q# (serial: q = q#; closed chains: PointPath's own assembled last_q).
 VectorXd point_of(const Model& m, const VectorXd& q_full, int point) {
   VectorXd r(m.n_points() * m.n_dimensions());
@@ -46,7 +54,8 @@ VectorXd point_of(const Model& m, const VectorXd& q_full, int point) {
 void check_path(const Model& m, const char* point, const PointTarget& target, double t_end) {
   PointPath path(m, point, target);
   const int n = path.size();
-  VectorXd q(n), qd(n), qdd(n), qp(n), qm(n), qp2(n), qm2(n), dummy1(n), dummy2(n), r(2), rd(2), rdd(2);
+  VectorXd q(n), qd(n), qdd(n), qp(n), qm(n), qp2(n), qm2(n), dummy1(n), dummy2(n), r(m.n_dimensions()),
+      rd(m.n_dimensions()), rdd(m.n_dimensions());
   const double h = 1e-5, h2 = 1e-4;
   double worst_pos = 0, worst_rate = 0, worst_acc = 0;
   for (int k = 0; k <= 40; ++k) {
@@ -134,6 +143,24 @@ TEST(PointPath, FiveBarEffectorCircleClosedChain) {
   ASSERT_TRUE(fb);
   ASSERT_EQ(fb->n_dimensions(), fb->n_independent());
   check_path(*fb, "leg1.tip", PointTarget::circle(vec2(0.0, 0.3), 0.03, 1.0), 1.0);
+}
+
+// Spatial: the arm's tip on a horizontal circle and on a slanted segment (three coordinates,
+// three dimensions), and the Delta's platform joint A1 (a closed spatial chain: the legs assembled
+// at every Newton step) on a circle about its assembled height.
+TEST(PointPath, SpatialArmTipCircleAndLine) {
+  auto arm = mechgen::runtime::make_model("spatial_arm");
+  ASSERT_TRUE(arm);
+  ASSERT_EQ(arm->n_dimensions(), 3);
+  check_path(*arm, "tip", PointTarget::circle(vec3(0.35, 0.15, 0.05), 0.05, 1.0), 1.0);
+  check_path(*arm, "tip", PointTarget::line(vec3(0.3, 0.1, 0.0), vec3(0.4, -0.1, 0.2), 0.5), 1.5);
+}
+
+TEST(PointPath, DeltaPlatformJointCircle) {
+  auto delta = mechgen::runtime::make_model("delta");
+  ASSERT_TRUE(delta);
+  ASSERT_EQ(delta->n_independent(), 3);
+  check_path(*delta, "A1", PointTarget::circle(vec3(0.05, 0.0, -0.83), 0.05, 1.0), 1.0);
 }
 
 TEST(PointPath, ComputedTorqueTracksRrTipCircle) {
