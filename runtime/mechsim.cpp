@@ -16,8 +16,10 @@
 //
 // Closed chains (n_constraints > 0): --q, --qd and --qdd may give any set of entries that fixes
 // the rest through phi(q) = 0, A q' = 0, A q'' + b = 0 (runtime/assembly: Newton from the
-// model's assembly guess for positions); over-determined sets are checked for consistency
-// (1e-9), and q, qd (and qdd) are printed for every coordinate, with constraint_residual.
+// model's assembly guess for positions; rates and accelerations given only for independent
+// coordinates have the independent ones left out at 0); over-determined sets are checked for
+// consistency (1e-9), and q, qd (and qdd) are printed for every coordinate, with
+// constraint_residual.
 //
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
 // one-line reason ("mechsim: error: ...").
@@ -253,6 +255,15 @@ class GivenMask {
   }
   bool operator[](std::size_t k) const { return given_[k]; }
   std::span<const bool> span() const { return {given_.get(), size_}; }
+  // When only independent coordinates are given, the independent ones left out count as given
+  // (their values 0, as on a serial mechanism): `--qd x=0.1` on the Delta means y' = z' = 0.
+  void complete_independent(const Model& model) {
+    const auto independent = model.independent_indices();
+    for (std::size_t k = 0; k < size_; ++k)
+      if (given_[k] && std::find(independent.begin(), independent.end(), static_cast<int>(k)) == independent.end())
+        return;
+    for (const int k : independent) given_[static_cast<std::size_t>(k)] = true;
+  }
 
  private:
   std::size_t size_;
@@ -315,10 +326,11 @@ Json eval(const EvalOptions& opt) {
   if (const auto s = mechgen::runtime::check_posture(*model, q, !opt.qdd.empty()); s.singular)
     throw InputError("singular posture: " + s.what);
 
-  // Rates: missing ones are 0 on a serial mechanism (and on a closed chain given none);
-  // otherwise A q' = 0 gives the rest.
+  // Rates: missing ones are 0 on a serial mechanism (and on a closed chain given none, or given
+  // only independent ones: those left out are 0); otherwise A q' = 0 gives the rest.
   const std::vector<Assignment> qd_given = parse_assignments(opt.qd, "--qd");
-  const GivenMask qd_mask(qd_given, coordinates, "--qd");
+  GivenMask qd_mask(qd_given, coordinates, "--qd");
+  qd_mask.complete_independent(*model);
   Eigen::VectorXd qd = values_by_name(qd_given, coordinates, "--qd", 0.0);
   if (closed && !qd_given.empty()) {
     const auto r = mechgen::runtime::complete_rates(*model, aws, q, qd, qd_mask.span());
@@ -331,7 +343,8 @@ Json eval(const EvalOptions& opt) {
   std::optional<Eigen::VectorXd> qdd, tau;
   if (!opt.qdd.empty()) {
     // Accelerations: on a serial mechanism of the independent coordinates (missing ones 0); on a
-    // closed chain of any set that fixes them, A q'' + b = 0 giving the rest.
+    // closed chain of any set that fixes them (only independent ones: those left out are 0),
+    // A q'' + b = 0 giving the rest.
     const std::vector<std::string_view> independent = independent_names(*model);
     const std::vector<Assignment> qdd_given = parse_assignments(opt.qdd, "--qdd");
     Eigen::VectorXd all(model->n_coordinates());
@@ -342,8 +355,9 @@ Json eval(const EvalOptions& opt) {
       for (int k = 0; k < model->n_independent(); ++k) all(model->independent_indices()[k]) = part(k);
     } else {
       all = values_by_name(qdd_given, coordinates, "--qdd", 0.0);
-      const auto r = mechgen::runtime::complete_accelerations(
-          *model, aws, q, qd, all, GivenMask(qdd_given, coordinates, "--qdd").span());
+      GivenMask qdd_mask(qdd_given, coordinates, "--qdd");
+      qdd_mask.complete_independent(*model);
+      const auto r = mechgen::runtime::complete_accelerations(*model, aws, q, qd, all, qdd_mask.span());
       if (!r.ok) assembly_failed(*model, r, "--qdd", "accelerations");
     }
     Eigen::VectorXd qdd_independent(model->n_independent());
@@ -758,10 +772,11 @@ int main(int argc, char** argv) {
               "solved from the assembly guess)")->required();
   assignments("--qd", eval_opt.qd,
               "Coordinate rates: missing ones are 0 (serial, or none given), else any set fixing the "
-              "motion (closed chains)");
+              "motion (closed chains; given only independent ones, those left out are 0)");
   assignments("--qdd", eval_opt.qdd,
               "Accelerations: of the independent coordinates, missing ones 0 (serial); of any set "
-              "fixing them (closed chains): prints qdd and tau");
+              "fixing them (closed chains; only independent ones: those left out are 0): prints qdd "
+              "and tau");
   assignments("--tau", eval_opt.tau, "Actuator efforts (missing ones are 0): prints qdd");
 
   SimulateOptions sim_opt;

@@ -355,6 +355,31 @@ TEST(MechsimCliClosedChain, ForwardDynamicsSatisfiesTheConstraintsAndRoundTrips)
   }
 }
 
+// Given only independent coordinates, a closed chain's missing independent rates and
+// accelerations are 0, as on a serial mechanism: `--qd x=1` is `--qd x=1,y=0` (five-bar), and
+// the Delta's `--qd x=0.1` is x' = 0.1, y' = z' = 0; the dependent ones follow from A q' = 0.
+TEST(MechsimCliClosedChain, MissingIndependentRatesAreZero) {
+  const auto eval = [](const std::vector<std::string>& args) {
+    const RunResult r = mechsim(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  };
+  const auto part = eval({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "x=1", "--qdd", "y=2"});
+  const auto full = eval({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "x=1,y=0", "--qdd", "x=0,y=2"});
+  ASSERT_FALSE(part.empty());
+  ASSERT_FALSE(full.empty());
+  EXPECT_EQ(part["qd"], full["qd"]);
+  EXPECT_EQ(part["qdd"], full["qdd"]);
+  EXPECT_EQ(part["tau"], full["tau"]);
+  EXPECT_NE(part["qd"]["th11"].get<double>(), 0.0);  // the dependent rates were solved, not zeroed
+  const auto delta = eval({"eval", "delta", "--q", "x=0.1,y=0,z=-0.8", "--qd", "x=0.1"});
+  ASSERT_FALSE(delta.empty());
+  EXPECT_EQ(delta["qd"]["x"], 0.1);
+  EXPECT_EQ(delta["qd"]["y"], 0.0);
+  EXPECT_EQ(delta["qd"]["z"], 0.0);
+  EXPECT_NE(delta["qd"]["th1"].get<double>(), 0.0);
+}
+
 TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
   expect_rejected({"eval", "five_bar", "--q", "th11=2.1"}, "--q: the given coordinates do not determine the posture");
   expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.6"}, "--q: Newton's method did not converge");
@@ -362,7 +387,9 @@ TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
   expect_rejected({"eval", "five_bar", "--q", "x=" + number(-0.1 + 0.5 * std::cos(M_PI / 3)) + ",y=" +
                                                     number(0.5 * std::sin(M_PI / 3))},
                   "--q: singular posture");
-  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "x=1"},
+  // A dependent rate alone leaves the motion free (x, y given alone would have their missing
+  // partner at 0: MissingIndependentRatesAreZero).
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "th11=1"},
                   "--qd: the given rates do not determine the motion");
   expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qdd", "th12=1"},
                   "--qdd: the given accelerations do not determine");
