@@ -257,19 +257,73 @@ void linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentC
   }
 }
 
+// A sum's terms (one term if it is not a sum).
+GiNaC::exvector terms_of(const ex& sum) {
+  GiNaC::exvector t;
+  if (is_a<GiNaC::add>(sum)) {
+    t.reserve(sum.nops());
+    for (std::size_t i = 0; i < sum.nops(); ++i) t.push_back(sum.op(i));
+  } else {
+    t.push_back(sum);
+  }
+  return t;
+}
+
+// linearize_trig of e, as the expanded, linearized sum. Products are multiplied out factor by
+// factor, each partial product linearized and collected before the next factor comes in: a
+// rotation's entries times a velocity's collapse as they go (sin^2 + cos^2, angle sums), where
+// expanding the whole product first made thousands of terms from a few dozen (a frame about an
+// axis given in parameters, under a tensor turned by a parameter angle).
+ex linearize(const ex& e, const std::vector<symbol>& angles, ArgumentCache& cache) {
+  const auto linearized_sum = [&](const GiNaC::exvector& expanded_terms) {
+    GiNaC::exvector out;
+    for (const ex& t : expanded_terms) linearize_term(t, angles, cache, out);
+    return ex(GiNaC::add(out));  // collects like terms (sin^2 + cos^2 cancels here)
+  };
+  if (is_a<GiNaC::add>(e)) {
+    GiNaC::exvector parts;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const GiNaC::exvector t = terms_of(linearize(e.op(i), angles, cache));
+      parts.insert(parts.end(), t.begin(), t.end());
+    }
+    return GiNaC::add(parts);
+  }
+  const bool repeated = is_a<GiNaC::power>(e) && is_a<GiNaC::add>(e.op(0)) && is_a<numeric>(e.op(1)) &&
+                        ex_to<numeric>(e.op(1)).is_pos_integer();
+  if (!is_a<GiNaC::mul>(e) && !repeated) return linearized_sum(terms_of(e.expand()));
+  GiNaC::exvector factors;
+  if (repeated) {
+    factors.assign(static_cast<std::size_t>(ex_to<numeric>(e.op(1)).to_int()), e.op(0));
+  } else {
+    for (std::size_t i = 0; i < e.nops(); ++i) factors.push_back(e.op(i));
+  }
+  // Factors that are not sums first, multiplied as one term; then the sums, one at a time.
+  ex product = 1;
+  GiNaC::exvector sums;
+  for (const ex& f : factors) {
+    const ex lf = linearize(f, angles, cache);
+    if (is_a<GiNaC::add>(lf))
+      sums.push_back(lf);
+    else
+      product *= lf;
+  }
+  product = linearized_sum(terms_of(product.expand()));
+  for (const ex& s : sums) {
+    const GiNaC::exvector left = terms_of(product), right = terms_of(s);
+    GiNaC::exvector pairs;
+    pairs.reserve(left.size() * right.size());
+    for (const ex& a : left)
+      for (const ex& b : right) pairs.push_back((a * b).expand());
+    product = linearized_sum(pairs);
+  }
+  return product;
+}
+
 }  // namespace
 
 ex linearize_trig(const ex& e, const std::vector<symbol>& angles) {
-  const ex x = e.expand();
   ArgumentCache cache;
-  GiNaC::exvector terms;
-  if (is_a<GiNaC::add>(x)) {
-    terms.reserve(x.nops());
-    for (std::size_t i = 0; i < x.nops(); ++i) linearize_term(x.op(i), angles, cache, terms);
-  } else {
-    linearize_term(x, angles, cache, terms);
-  }
-  return GiNaC::add(terms);  // collects like terms (sin^2 + cos^2 cancels here)
+  return linearize(e, angles, cache);
 }
 
 bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {

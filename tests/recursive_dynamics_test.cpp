@@ -82,6 +82,13 @@ TEST(RecursiveDynamics, SpatialAxisGivenInParameters) {
   expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/tilted_pendulum.yaml", true);
 }
 
+// Three parameter angles at once (an axis, an offset of the joint angle, the tensor's
+// orientation): they fuse with the coordinates' in ever more angle sums, the case that made the
+// expanded derivation slow.
+TEST(RecursiveDynamics, ParameterAnglesCompounding) {
+  expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/compound_angles.yaml", true);
+}
+
 // The nested forms are not a copy of the expanded ones: something to compare.
 TEST(RecursiveDynamics, IsItsOwnForm) {
   const Derived x(MECHGEN_SOURCE_DIR "/mechanisms/bench/chain_4.yaml");
