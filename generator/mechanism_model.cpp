@@ -28,6 +28,43 @@ ex canonical_fraction(const ex& x, const GiNaC::exmap& sample) {
   return (n / c).expand() / (d / c).expand();
 }
 
+// Rows and columns of one connected component of a matrix's sparsity, each in increasing order.
+struct DependentBlock {
+  std::vector<unsigned> rows, columns;
+};
+
+// The components in the order of their first row: rows joined through the columns they share.
+std::vector<DependentBlock> dependent_blocks(const matrix& a) {
+  const unsigned nr = a.rows(), nc = a.cols();
+  std::vector<int> row_block(nr, -1), column_block(nc, -1);
+  std::vector<DependentBlock> blocks;
+  for (unsigned start = 0; start < nr; ++start) {
+    if (row_block[start] >= 0) continue;
+    const int id = static_cast<int>(blocks.size());
+    blocks.emplace_back();
+    std::vector<unsigned> pending{start};
+    row_block[start] = id;
+    while (!pending.empty()) {
+      const unsigned i = pending.back();
+      pending.pop_back();
+      for (unsigned j = 0; j < nc; ++j) {
+        if (a(i, j).is_zero() || column_block[j] >= 0) continue;
+        column_block[j] = id;
+        for (unsigned k = 0; k < nr; ++k)
+          if (row_block[k] < 0 && !a(k, j).is_zero()) {
+            row_block[k] = id;
+            pending.push_back(k);
+          }
+      }
+    }
+  }
+  for (unsigned i = 0; i < nr; ++i) blocks[static_cast<std::size_t>(row_block[i])].rows.push_back(i);
+  // A column no row involves belongs to no block (A° is then singular: the caller counts them).
+  for (unsigned j = 0; j < nc; ++j)
+    if (column_block[j] >= 0) blocks[static_cast<std::size_t>(column_block[j])].columns.push_back(j);
+  return blocks;
+}
+
 }  // namespace
 
 MechanismModel derive_mechanism(const Description& d) {
@@ -170,21 +207,45 @@ MechanismModel derive_mechanism(const Description& d) {
       for (unsigned j = 0; j < nc; ++j) A_dep(i, j) = m.A(i, dependent[j]);
       for (unsigned j = 0; j < ni; ++j) A_ind(i, j) = m.A(i, m.independent[j]);
     }
-    if (GiNaC::normal(A_dep.determinant()).is_zero()) {
-      auto list = [&](const std::vector<int>& indices) {
-        std::string text;
-        for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[k]->name;
-        return "[" + text + "]";
-      };
-      throw DescriptionError(independent_written ? d.independent_mark : phi_mark.front(),
-                             "the constraints do not determine the dependent coordinates " +
-                                 list(dependent) + " from the independent ones " +
-                                 list(m.independent) + ": their Jacobian with respect to " +
-                                 list(dependent) + " is singular; choose other independent coordinates");
+    auto list = [&](const std::vector<int>& indices) {
+      std::string text;
+      for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[k]->name;
+      return "[" + text + "]";
+    };
+    auto singular = [&]() {
+      return DescriptionError(independent_written ? d.independent_mark : phi_mark.front(),
+                              "the constraints do not determine the dependent coordinates " +
+                                  list(dependent) + " from the independent ones " +
+                                  list(m.independent) + ": their Jacobian with respect to " +
+                                  list(dependent) + " is singular; choose other independent coordinates");
+    };
+    // A° block by block: the connected components of its sparsity (constraints and the dependent
+    // coordinates they involve) are separate loops, each solved on its own. A symbolic inverse
+    // grows fast with its size, and a mechanism of several loops (the Delta's legs, rods as
+    // bodies) would otherwise invert them all as one matrix.
+    matrix C_dep(nc, ni), D_dep(nc, 1);
+    const std::vector<DependentBlock> blocks = dependent_blocks(A_dep);
+    std::size_t covered = 0;
+    for (const DependentBlock& block : blocks) covered += block.columns.size();
+    if (covered != nc) throw singular();  // a dependent coordinate no constraint involves
+    for (const DependentBlock& block : blocks) {
+      if (block.rows.size() != block.columns.size()) throw singular();
+      const unsigned n = static_cast<unsigned>(block.rows.size());
+      matrix sub(n, n), sub_ind(n, ni), sub_b(n, 1);
+      for (unsigned i = 0; i < n; ++i) {
+        for (unsigned j = 0; j < n; ++j) sub(i, j) = A_dep(block.rows[i], block.columns[j]);
+        for (unsigned j = 0; j < ni; ++j) sub_ind(i, j) = A_ind(block.rows[i], j);
+        sub_b(i, 0) = m.b(block.rows[i], 0);
+      }
+      if (GiNaC::normal(sub.determinant()).is_zero()) throw singular();
+      const matrix sub_inv = sub.inverse();
+      const matrix C_block = sub_inv.mul(sub_ind).mul_scalar(-1);
+      const matrix D_block = sub_inv.mul(sub_b).mul_scalar(-1);
+      for (unsigned i = 0; i < n; ++i) {
+        for (unsigned j = 0; j < ni; ++j) C_dep(block.columns[i], j) = C_block(i, j);
+        D_dep(block.columns[i], 0) = D_block(i, 0);
+      }
     }
-    const matrix A_dep_inv = A_dep.inverse();
-    const matrix C_dep = A_dep_inv.mul(A_ind).mul_scalar(-1);
-    const matrix D_dep = A_dep_inv.mul(m.b).mul_scalar(-1);
     // Planar: GiNaC's normal form (the committed planar kernels and reports are made from it).
     // Spatial: one canonical fraction, since normal() of the same entry factors it differently
     // from run to run (a Delta's l_a (R sin - ...) or R l_a sin - ...) and reports print forms.
