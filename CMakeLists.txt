@@ -37,7 +37,7 @@ add_subdirectory(generator)
 # generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
 # copy (or a description's derivation report, generated/<name>.md) differs, and
 # `cmake --build build --target regenerate` refreshes both.
-set(MECHGEN_MECHANISMS delta delta_balanced five_bar five_bar_balanced point_mass rr rr_balanced rr_masses
+set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balanced point_mass rr rr_balanced rr_masses
     spatial_arm)
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
 # five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free

@@ -2,6 +2,7 @@
 
 #include "delta.hpp"
 #include "delta_balanced.hpp"
+#include "delta_rods.hpp"
 #include "five_bar.hpp"
 #include "five_bar_balanced.hpp"
 #include "five_bar_counter_masses.hpp"
@@ -32,6 +33,7 @@ const std::vector<Entry>& entries() {
   static const std::vector<Entry> all{
       entry<delta::Kernels>(),
       entry<delta_balanced::Kernels>(),
+      entry<delta_rods::Kernels>(),
       entry<five_bar::Kernels>(),
       entry<five_bar_balanced::Kernels>(),
       entry<five_bar_counter_masses::Kernels>(),

@@ -208,7 +208,8 @@ inline std::string numbered(const char* prefix, int i, const char* suffix = "") 
 //     axis at R from the centre, x along the link; com lga along x, diaginertia (Jax, Ja, Ja).
 //   * rod i: a body at the elbow (la along the link) with its x axis along the rod in the pose
 //     (y the link's hinge axis made orthogonal to it), two hinges about its z then its (turned)
-//     y axis: a universal joint, which leaves the rod no spin of its own. Its inertial is the
+//     y axis: a universal joint, which leaves the rod no spin of its own. Its inertial (delta.yaml;
+//     delta_rods_mjcf gives delta_rods.yaml's cylinder instead) is the
 //     dumbbell of two point masses mb/2 at its ends: mass mb at lb/2, inertia mb lb^2/4 across
 //     the rod and rod_spin_inertia along it. Two point masses at the ends have exactly the kinetic
 //     and potential energy of the description's lumped model (mb/2 at the elbow, mb/2 at the
@@ -220,8 +221,11 @@ inline std::string numbered(const char* prefix, int i, const char* suffix = "") 
 //     platform (MuJoCo takes the platform's anchor, site Ai, from this pose), a soft constraint
 //     with time constant 2 timesteps.
 // MJCF joint order: x, y, z, th1, leg1_u1, leg1_u2, th2, leg2_u1, leg2_u2, th3, leg3_u1, leg3_u2.
-inline std::string delta_mjcf(const runtime::Model& m, const Eigen::VectorXd& q, double timestep,
-                              double rod_spin_inertia) {
+// Each rod's central inertia as delta_mjcf gives it to MuJoCo: across the rod and along it.
+struct RodInertia {
+  double across, along;
+};
+inline std::string delta_mjcf(const runtime::Model& m, const Eigen::VectorXd& q, double timestep, RodInertia rod) {
   std::ostringstream xml;
   xml.precision(17);
   const auto p = [&](const char* name) { return m.parameter(name); };
@@ -282,8 +286,8 @@ inline std::string delta_mjcf(const runtime::Model& m, const Eigen::VectorXd& q,
     for (const char* u : {"u1\" axis=\"0 0 1", "u2\" axis=\"0 1 0"})
       xml << "<joint name=\"" << leg << "_" << u << "\" type=\"hinge\" pos=\"0 0 0\" damping=\"0\" armature=\"0\" "
           << "limited=\"false\"/>\n";
-    xml << "<inertial pos=\"" << lb / 2 << " 0 0\" mass=\"" << mb << "\" diaginertia=\"" << rod_spin_inertia << " "
-        << mb * lb * lb / 4 << " " << mb * lb * lb / 4 << "\"/>\n"
+    xml << "<inertial pos=\"" << lb / 2 << " 0 0\" mass=\"" << mb << "\" diaginertia=\"" << rod.along << " "
+        << rod.across << " " << rod.across << "\"/>\n"
         << "<site name=\"" << leg << "_end\" pos=\"" << lb << " 0 0\"/>\n"
         << "</body>\n</body>\n";
   }
@@ -293,6 +297,21 @@ inline std::string delta_mjcf(const runtime::Model& m, const Eigen::VectorXd& q,
         << 2 * timestep << " 1\"/>\n";
   xml << "</equality>\n</mujoco>\n";
   return xml.str();
+}
+
+// delta.yaml's lumped rods: the dumbbell, mb lb^2 / 4 across and a tiny spin inertia along.
+inline std::string delta_mjcf(const runtime::Model& m, const Eigen::VectorXd& q, double timestep,
+                              double rod_spin_inertia) {
+  const double mb = m.parameter("mb"), lb = m.parameter("lb");
+  return delta_mjcf(m, q, timestep, RodInertia{mb * lb * lb / 4, rod_spin_inertia});
+}
+
+// delta_rods.yaml's rods: the solid cylinder of radius rb, mb (lb^2 / 12 + rb^2 / 4) across and
+// mb rb^2 / 2 along. (Its universal joint's axes differ from ours, so the rods' spin differs;
+// the difference is proportional to the spin inertia, which a comparison makes tiny through rb.)
+inline std::string delta_rods_mjcf(const runtime::Model& m, const Eigen::VectorXd& q, double timestep) {
+  const double mb = m.parameter("mb"), lb = m.parameter("lb"), rb = m.parameter("rb");
+  return delta_mjcf(m, q, timestep, RodInertia{mb * (lb * lb / 12 + rb * rb / 4), mb * rb * rb / 2});
 }
 
 // Our Delta state (q, q' over x, y, z, th1, th2, th3, consistent with the constraints) in
@@ -403,8 +422,8 @@ inline double hard_constrained_accelerations(const mjModel* m, mjData* d, const 
   return relative.cwiseAbs().maxCoeff();
 }
 
-// MuJoCo's Delta (delta_mjcf) against ours at one state: our q, q' (x, y, z, th1, th2, th3,
-// consistent with the constraints) and torques u put into MuJoCo's joints (delta_mujoco_state),
+// MuJoCo's Delta (delta_mjcf) against ours at one state: our q, q' (x, y, z, th1, th2, th3 first,
+// then any further coordinates of ours, such as delta_rods' rods; consistent with the constraints) and torques u put into MuJoCo's joints (delta_mujoco_state),
 // then from MuJoCo's own M, qfrc_bias and efc_J:
 //   loop_gap, loop_drift  its loops' opening (efc_pos, m) and J qvel (m/s) at our state;
 //   mass_error            its reduced mass matrix C^T M C (C the null space of efc_J over the
