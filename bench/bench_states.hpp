@@ -11,7 +11,9 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -53,15 +55,17 @@ inline std::vector<State> delta_states(const runtime::Model& m) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> xy(-0.08, 0.08), z(-0.9, -0.76), rate(-0.5, 0.5), torque(-3, 3);
   runtime::AssemblyWorkspace aws(m);
-  const bool fixed[6] = {true, true, true, false, false, false};
-  runtime::RowMatrix C(6, 3);
+  const int n = m.n_coordinates();  // x, y, z, th1, th2, th3 (delta_rods: and the rods')
+  const std::unique_ptr<bool[]> fixed(new bool[static_cast<std::size_t>(n)]());
+  fixed[0] = fixed[1] = fixed[2] = true;
+  runtime::RowMatrix C(n, 3);
   const auto guess = m.assembly_guess();
   std::vector<State> states;
   for (int k = 0; k < kRing; ++k) {
-    State s{Eigen::VectorXd(6), Eigen::VectorXd(6), Eigen::VectorXd(3), Eigen::VectorXd(3)};
-    for (int i = 0; i < 6; ++i) s.q(i) = guess[static_cast<std::size_t>(i)];
+    State s{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::VectorXd(3), Eigen::VectorXd(3)};
+    for (int i = 0; i < n; ++i) s.q(i) = guess[static_cast<std::size_t>(i)];
     s.q.head(3) << xy(rng), xy(rng), z(rng);
-    const auto r = runtime::assemble(m, aws, s.q, fixed);
+    const auto r = runtime::assemble(m, aws, s.q, std::span<const bool>(fixed.get(), static_cast<std::size_t>(n)));
     if (!r.ok) throw std::runtime_error("delta assembly failed: " + r.reason);
     m.complement(s.q.data(), C.data());
     s.qd = C * Eigen::Vector3d(rate(rng), rate(rng), rate(rng));

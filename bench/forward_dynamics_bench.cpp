@@ -9,6 +9,8 @@
 //             by a soft `connect`).
 //   delta:    the kernels at fixed size; MuJoCo's mj_forward on an equivalent Delta (each rod a
 //             dumbbell on a universal joint, three soft `connect`s, 12 dofs for our 3).
+//   delta_rods: the same with the rods as bodies (ours: 21 coordinates, 18 constraints; MuJoCo's
+//             rods given the cylinder's inertia).
 // The MuJoCo mechanisms are built from the models' own parameters (tests/mujoco_models.hpp) and
 // checked against ours in the set-up: mass matrix and bias forces to 1e-10 relative (rr,
 // five_bar); the Delta's reduced mass matrix and hard-constrained accelerations (see delta_mujoco).
@@ -18,6 +20,7 @@
 #include "runtime/fixed_dynamics.hpp"
 
 #include "delta.hpp"
+#include "delta_rods.hpp"
 #include "five_bar.hpp"
 #include "five_bar_folded.hpp"
 #include "rr.hpp"
@@ -26,8 +29,10 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -238,15 +243,16 @@ std::string sci(double x) {
   return text;
 }
 
+// delta (rods lumped) or delta_rods (rods as bodies; every coordinate's acceleration, 21).
+template <class K>
 void delta_fixed(benchmark::State& bench) {
-  using K = mechgen::delta::Kernels;
-  const auto model = mechgen::runtime::make_model("delta");
+  const auto model = mechgen::runtime::make_model(K::mechanism_name);
   const auto P = params_of<K>(*model);
-  double qdd[6];
+  std::array<double, K::n_coordinates> qdd{};
   cycle(bench, mechgen::bench::delta_states(*model), [&](const State& s) {
-    if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+    if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd.data()))
       throw std::runtime_error("M# not positive definite");
-    return qdd;
+    return qdd.data();
   });
 }
 
@@ -280,25 +286,31 @@ constexpr double kDeltaLoopBound = 1e-12;
 // to 4.4e-4 at rest but stays 4.5 % in motion: MuJoCo's constraint model leaves out J' qvel
 // (its qacc is then within 4.6e-4 of a KKT solve without J' qvel). MuJoCo corrects the drift
 // over the following steps; one call's accelerations are an approximation by design.
+// delta_rods: the same MuJoCo Delta with the rods' cylinder inertia (delta_rods_mjcf), the rods
+// thin (rb = 1e-6 m, in ours and MuJoCo's) for the set-up checks: the universal joints' axes
+// differ, and so the rods' spin, whose effect is proportional to the spin inertia (mujoco_delta_test).
+template <class K>
 void delta_mujoco(benchmark::State& bench) {
-  using K = mechgen::delta::Kernels;
-  const auto model = mechgen::runtime::make_model("delta");
+  constexpr bool rods = K::mechanism_name == std::string_view("delta_rods");
+  auto model = mechgen::runtime::make_model(K::mechanism_name);
+  if (rods) model->set_parameter("rb", 1e-6);
   const auto P = params_of<K>(*model);
   const auto states = mechgen::bench::delta_states(*model);
   const double mb = model->parameter("mb"), lb = model->parameter("lb");
   mechgen::mujoco::Instance mj(
-      mechgen::mujoco::delta_mjcf(*model, states[0].q, 1e-4, kDeltaRodSpinFraction * mb * lb * lb / 4));
+      rods ? mechgen::mujoco::delta_rods_mjcf(*model, states[0].q, 1e-4)
+           : mechgen::mujoco::delta_mjcf(*model, states[0].q, 1e-4, kDeltaRodSpinFraction * mb * lb * lb / 4));
   mjModel* m = mj.model();
   mjData* d = mj.data();
   const int nv = m->nv;
   // MuJoCo's inputs per state: qpos, qvel, qfrc_applied (nq = nv: hinges and slides only).
   std::vector<State> inputs;
   try {
-    double qdd[6];
+    std::array<double, K::n_coordinates> qdd{};
     for (const State& s : states) {
-      if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd))
+      if (!mechgen::runtime::FixedDynamics<K>::forward(P, s.q.data(), s.qd.data(), s.u.data(), qdd.data()))
         throw std::runtime_error("M# not positive definite");
-      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> ours(qdd);
+      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> ours(qdd.data());  // x, y, z, th1, th2, th3
       const auto c = mechgen::mujoco::compare_delta(*model, m, d, s.q, s.qd, s.u, ours);
       if (c.loop_gap > kDeltaLoopBound || c.loop_drift > kDeltaLoopBound * std::max(1.0, s.qd.cwiseAbs().maxCoeff()))
         throw std::runtime_error("our state is not closed in MuJoCo's Delta: loop gap " + sci(c.loop_gap) +
@@ -344,7 +356,9 @@ BENCHMARK(five_bar_fixed<mechgen::five_bar_folded::Kernels>)->Name("five_bar/for
 BENCHMARK(five_bar_reduced)->Name("five_bar/forward_dynamics/generated_model_interface");
 BENCHMARK(five_bar_stacked)->Name("five_bar/forward_dynamics/stacked");
 BENCHMARK(five_bar_mujoco)->Name("five_bar/forward_dynamics/mujoco");
-BENCHMARK(delta_fixed)->Name("delta/forward_dynamics/generated");
-BENCHMARK(delta_mujoco)->Name("delta/forward_dynamics/mujoco");
+BENCHMARK(delta_fixed<mechgen::delta::Kernels>)->Name("delta/forward_dynamics/generated");
+BENCHMARK(delta_mujoco<mechgen::delta::Kernels>)->Name("delta/forward_dynamics/mujoco");
+BENCHMARK(delta_fixed<mechgen::delta_rods::Kernels>)->Name("delta_rods/forward_dynamics/generated");
+BENCHMARK(delta_mujoco<mechgen::delta_rods::Kernels>)->Name("delta_rods/forward_dynamics/mujoco");
 
 }  // namespace

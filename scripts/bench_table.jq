@@ -15,6 +15,8 @@ def median(name): [.benchmarks[] | select(.run_name == name and .aggregate_name 
             "\(ratio($r | ns($n); $r | ns("rr/forward_dynamics/closed_form")))× the closed form; MuJoCo \(ratio($r | ns("rr/forward_dynamics/mujoco"); $r | ns($n)))× slower"
           elif $n == "delta/forward_dynamics/generated" then
             "MuJoCo \(ratio($r | ns("delta/forward_dynamics/mujoco"); $r | ns($n)))× slower"
+          elif $n == "delta_rods/forward_dynamics/generated" then
+            "MuJoCo \(ratio($r | ns("delta_rods/forward_dynamics/mujoco"); $r | ns($n)))× slower"
           elif ($n | startswith("five_bar/forward_dynamics/generated")) then
             "MuJoCo \(ratio($r | ns("five_bar/forward_dynamics/mujoco"); $r | ns($n)))× slower"
           elif ($n | test("five_bar/(inverse_dynamics|smc_step|rk4_step)")) then
