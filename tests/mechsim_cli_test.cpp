@@ -680,6 +680,34 @@ TEST(MechsimCliSpatial, SpatialArmEvalIsTheRuntimesAndRoundTrips) {
   EXPECT_NEAR(back["qdd"]["th3"].get<double>(), 3.0, 1e-10);
 }
 
+// delta_rods (rods as bodies, 21 coordinates): it tracks its default circle with the 18 loop
+// equations held, conserves energy in free motion, and carries its rods' own mass: the
+// platform's M# is lighter than with the rods lumped (the rods' inertia is a third across them,
+// not a half at each end).
+TEST(MechsimCliSpatial, DeltaWithRodsAsBodies) {
+  const auto tracked = simulate({"delta_rods", "--controller", "smc"});
+  ASSERT_FALSE(tracked.empty());
+  EXPECT_EQ(tracked["error_unit"], "m");
+  EXPECT_LE(tracked["final_error"].get<double>(), 1e-3);  // measured 1.2e-4
+  EXPECT_LE(tracked["max_constraint_residual"].get<double>(), 1e-12);
+  const auto free = simulate({"delta_rods", "--controller", "none", "--trajectory", "sine:amp=0,offset=0", "--duration",
+                              "0.2", "--integrator", "dp5", "--tol", "1e-12"});
+  ASSERT_FALSE(free.empty());
+  EXPECT_LE(free["energy_drift"].get<double>(), 1e-9);  // measured 8e-13
+  EXPECT_LE(free["max_constraint_residual"].get<double>(), 1e-12);
+  const auto rods = eval_ok({"eval", "delta_rods", "--q", "x=0.05,y=-0.02,z=-0.85"});
+  const auto lumped = eval_ok({"eval", "delta", "--q", "x=0.05,y=-0.02,z=-0.85"});
+  ASSERT_FALSE(rods.empty());
+  ASSERT_FALSE(lumped.empty());
+  EXPECT_EQ(rods["coordinates"].size(), 21u);
+  EXPECT_LE(rods["constraint_residual"].get<double>(), 1e-12);
+  for (int k = 0; k < 3; ++k) {
+    const std::string th = "th" + std::to_string(k + 1);  // the same legs' posture, to Newton's tolerance
+    EXPECT_NEAR(rods["q"][th].get<double>(), lumped["q"][th].get<double>(), 1e-12) << th;
+    EXPECT_LT(rods["M"][k][k].get<double>(), lumped["M"][k][k].get<double>());
+  }
+}
+
 // The Delta tracking a sine in x, y, z (3 cm, 0.5 Hz about its assembly guess), starting 1 cm off
 // it (an effector's default offset): every controller brings the error down, the loops stay
 // closed.
