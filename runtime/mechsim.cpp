@@ -461,16 +461,15 @@ TrajectoryChoice make_point_trajectory(const Model& model, const std::string& sp
       }
     throw InputError("--trajectory point:" + name + "," + shape + " needs " + key);
   };
-  auto take_or = [&](const char* key, double fallback) {
-    for (const Assignment& a : keys)
-      if (a.name == key) return take(key);
-    return fallback;
+  auto has = [&](const char* key) {
+    return std::any_of(keys.begin(), keys.end(), [&](const Assignment& a) { return a.name == key; });
   };
+  auto take_or = [&](const char* key, double fallback) { return has(key) ? take(key) : fallback; };
   // A spatial model's paths take a third coordinate (cz; az, bz): the circle is horizontal, at
   // height cz, the line any segment. A planar model has no third coordinate to give.
   const bool spatial = model.n_dimensions() == 3;
   for (const char* key : {"cz", "az", "bz"})
-    if (!spatial && std::any_of(keys.begin(), keys.end(), [&](const Assignment& a) { return a.name == key; }))
+    if (!spatial && has(key))
       throw InputError("--trajectory point:" + name + "," + shape + ": '" + key + "' is for spatial mechanisms; " +
                        std::string(model.name()) + " is planar");
   const auto point3 = [&](const char* x, const char* y, const char* z) {
@@ -478,7 +477,7 @@ TrajectoryChoice make_point_trajectory(const Model& model, const std::string& sp
     v(0) = take(x);
     v(1) = take(y);
     if (spatial) {
-      if (std::none_of(keys.begin(), keys.end(), [&](const Assignment& a) { return a.name == z; }))
+      if (!has(z))
         throw InputError("--trajectory point:" + name + "," + shape + " needs " + z + ": " +
                          std::string(model.name()) + " is spatial");
       v(2) = take(z);

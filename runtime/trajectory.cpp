@@ -269,7 +269,8 @@ bool PointPath::newton(double t, std::string& why) const {
     point_jacobian_independent();
     lu_.compute(Jr_);
     // An exactly singular J# (a zero pivot) gives Eigen's estimate as NaN: it is rcond 0.
-    const double rcond = std::isnan(lu_.rcond()) ? 0.0 : lu_.rcond();
+    const double estimate = lu_.rcond();
+    const double rcond = std::isnan(estimate) ? 0.0 : estimate;
     if (!(rcond > kSingularRcond)) {
       why = "singular posture: the Jacobian of point '" + name_ + "' with respect to q# is singular (rcond " +
             num_text(rcond) + ") at t = " + num_text(t) + ", r_d = " + vec_text(r_) +

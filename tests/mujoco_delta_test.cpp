@@ -23,6 +23,8 @@
 #include <memory>
 #include <random>
 #include <span>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -67,14 +69,13 @@ VectorXd ours(const mechgen::runtime::Model& m, const DeltaState& s) {
   return qdd.head(6);
 }
 
-TEST(MujocoDelta, ReducedMassMatrixAndHardConstrainedAccelerationsAgree) {
-  const auto model = mechgen::runtime::make_model("delta");
-  const double mb = model->parameter("mb"), lb = model->parameter("lb");
-  const auto ring = states(*model, 12);
-  mechgen::mujoco::Instance mj(mechgen::mujoco::delta_mjcf(*model, ring[0].q, 1e-4, kSpinFraction * mb * lb * lb / 4));
+// MuJoCo's Delta against ours over the ring, to the bounds above: its loops closed at our states,
+// the KKT solve exact, the reduced mass matrix and the accelerations within 1e-10 relative.
+void expect_agreement(const mechgen::runtime::Model& model, const mechgen::mujoco::Instance& mj,
+                      const std::vector<DeltaState>& ring) {
   double worst_mass = 0, worst_acceleration = 0;
   for (const DeltaState& s : ring) {
-    const auto c = mechgen::mujoco::compare_delta(*model, mj.model(), mj.data(), s.q, s.qd, s.u, ours(*model, s));
+    const auto c = mechgen::mujoco::compare_delta(model, mj.model(), mj.data(), s.q, s.qd, s.u, ours(model, s));
     EXPECT_LE(c.loop_gap, 1e-12);
     EXPECT_LE(c.loop_drift, 1e-12);
     EXPECT_LE(c.kkt_residual, 1e-12 * std::max(1.0, c.acceleration_scale));
@@ -83,8 +84,16 @@ TEST(MujocoDelta, ReducedMassMatrixAndHardConstrainedAccelerationsAgree) {
     worst_mass = std::max(worst_mass, c.mass_error);
     worst_acceleration = std::max(worst_acceleration, c.acceleration_error);
   }
-  std::printf("delta vs MuJoCo: M# %.2g, accelerations %.2g (relative, worst of %zu states)\n", worst_mass,
-              worst_acceleration, ring.size());
+  std::printf("%s vs MuJoCo: M# %.2g, accelerations %.2g (relative, worst of %zu states)\n",
+              std::string(model.name()).c_str(), worst_mass, worst_acceleration, ring.size());
+}
+
+TEST(MujocoDelta, ReducedMassMatrixAndHardConstrainedAccelerationsAgree) {
+  const auto model = mechgen::runtime::make_model("delta");
+  const double mb = model->parameter("mb"), lb = model->parameter("lb");
+  const auto ring = states(*model, 12);
+  mechgen::mujoco::Instance mj(mechgen::mujoco::delta_mjcf(*model, ring[0].q, 1e-4, kSpinFraction * mb * lb * lb / 4));
+  expect_agreement(*model, mj, ring);
 }
 
 // The comparison sees a different mechanism: MuJoCo's rods at half their mass.
@@ -117,19 +126,7 @@ TEST(MujocoDelta, RodsAsBodiesAgree) {
   model->set_parameter("rb", 1e-6);
   const auto ring = states(*model, 12);
   mechgen::mujoco::Instance mj(mechgen::mujoco::delta_rods_mjcf(*model, ring[0].q, 1e-4));
-  double worst_mass = 0, worst_acceleration = 0;
-  for (const DeltaState& s : ring) {
-    const auto c = mechgen::mujoco::compare_delta(*model, mj.model(), mj.data(), s.q, s.qd, s.u, ours(*model, s));
-    EXPECT_LE(c.loop_gap, 1e-12);
-    EXPECT_LE(c.loop_drift, 1e-12);
-    EXPECT_LE(c.kkt_residual, 1e-12 * std::max(1.0, c.acceleration_scale));
-    EXPECT_LE(c.mass_error, 1e-10);
-    EXPECT_LE(c.acceleration_error, 1e-10);
-    worst_mass = std::max(worst_mass, c.mass_error);
-    worst_acceleration = std::max(worst_acceleration, c.acceleration_error);
-  }
-  std::printf("delta_rods vs MuJoCo: M# %.2g, accelerations %.2g (relative, worst of %zu states)\n", worst_mass,
-              worst_acceleration, ring.size());
+  expect_agreement(*model, mj, ring);
   // At the description's radius the spin parametrisation shows, small but far above rounding.
   auto thick = mechgen::runtime::make_model("delta_rods");
   mechgen::mujoco::Instance mj_thick(mechgen::mujoco::delta_rods_mjcf(*thick, ring[0].q, 1e-4));
