@@ -107,8 +107,12 @@ int main(int argc, char** argv) {
     }
     if (ok)
       std::printf("wrote %s/study_error.svg, %s/study_torques.svg\n", out_dir.c_str(), out_dir.c_str());
-    else
-      std::fprintf(stderr, "mechgen_study: %s\n", reason.c_str());
+    else if (!mechgen::runtime::gnuplot_available())
+      std::fprintf(stderr, "mechgen_study: %s\n", reason.c_str());  // plots are optional
+    else {
+      std::fprintf(stderr, "mechgen_study: error: %s\n", reason.c_str());
+      return 1;
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mechgen_study: error: %s\n", e.what());
     return 1;

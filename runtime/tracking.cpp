@@ -1,14 +1,13 @@
 // tracking.cpp — see tracking.hpp.
 #include "runtime/tracking.hpp"
 
+#include "runtime/atomic_file.hpp"
+#include "runtime/child_process.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <sys/wait.h>
 
 namespace mechgen::runtime {
 
@@ -57,8 +56,7 @@ TrackingStats TrackingSeries::stats(double t0, double t1) const {
 
 void write_csv(const std::string& path, const TrackingSeries& series, double error_scale,
                std::string_view error_column) {
-  std::ofstream csv(path);
-  if (!csv) throw std::runtime_error("cannot write '" + path + "'");
+  std::ostringstream csv;
   csv << "t," << error_column;
   for (const std::string& a : series.actuators) csv << ',' << a;
   csv << '\n';
@@ -68,21 +66,25 @@ void write_csv(const std::string& path, const TrackingSeries& series, double err
     for (const auto& column : series.effort) csv << ',' << column[i];
     csv << '\n';
   }
-  if (!csv) throw std::runtime_error("cannot write '" + path + "'");
+  AtomicFile file(path);
+  file.write(csv.str());
+  file.commit();
 }
 
-bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+bool gnuplot_available() { return !find_on_path("gnuplot").empty(); }
 
 namespace {
 
-// gnuplot's double-quoted strings: backslash and quote escaped.
+// A gnuplot string constant: single-quoted, so that gnuplot substitutes neither backquoted
+// commands nor @macros in it; a quote is doubled, and a control character (which could end the
+// command line) becomes a space.
 std::string quoted(std::string_view s) {
-  std::string out = "\"";
+  std::string out = "'";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    if (c == '\'') out += '\'';
+    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
   }
-  return out + '"';
+  return out + '\'';
 }
 
 }  // namespace
@@ -118,7 +120,7 @@ bool plot_tracking_svg(const std::string& svg_path, std::span<const TrackingSeri
     gp << "EOD\n";
   }
   gp << "set terminal svg size 900," << 60 + 280 * panels << " dynamic enhanced font 'sans,12'\n";
-  gp << "set output " << quoted(svg_path) << "\n";
+  gp << "set output\n";  // stdout: the file's path never enters the script
   gp << "set grid\nset key outside right top\nset xlabel 'time (s)'\n";
   gp << "set multiplot layout " << panels << ",1 title " << quoted(options.title) << " noenhanced\n";
   auto marker = [&] {
@@ -154,16 +156,16 @@ bool plot_tracking_svg(const std::string& svg_path, std::span<const TrackingSeri
     }
   gp << "unset multiplot\nset output\n";
 
-  FILE* pipe = popen("gnuplot >&2", "w");  // its messages to stderr: stdout may hold JSON
-  if (!pipe) {
-    reason = "cannot start gnuplot";
-    return false;
-  }
-  const std::string script = gp.str();
-  const bool written = std::fwrite(script.data(), 1, script.size(), pipe) == script.size();
-  const int status = pclose(pipe);
-  if (!written || status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    reason = "gnuplot failed writing '" + svg_path + "'";
+  try {
+    AtomicFile svg(svg_path);
+    const int status = run_with_input(find_on_path("gnuplot"), gp.str(), svg.descriptor());
+    if (status != 0) {
+      reason = "gnuplot failed writing '" + svg_path + "' (exit status " + std::to_string(status) + ")";
+      return false;
+    }
+    svg.commit();
+  } catch (const std::exception& e) {
+    reason = e.what();
     return false;
   }
   return true;

@@ -6,9 +6,13 @@
 //                                 independent coordinates: metres for the five-bar's x, y) and u;
 //   stats(t0, t1)                 over the samples with t0 <= t <= t1: RMS / max / final |e#|,
 //                                 peak |u_a| and RMS u_a per actuator;
-//   write_csv                     t, error, one column per actuator (17 digits);
+//   write_csv                     t, error, one column per actuator (17 digits), written whole
+//                                 or not at all (runtime/atomic_file.hpp);
 //   plot_tracking_svg             gnuplot (SVG terminal), data inline: an error panel and/or one
-//                                 panel per actuator, one curve per series. gnuplot_available()
+//                                 panel per actuator, one curve per series. gnuplot runs without a
+//                                 shell and writes the SVG to its stdout, which is the file's
+//                                 temporary: no path enters the script, and every label is a
+//                                 single-quoted string (no command substitution). gnuplot_available()
 //                                 says whether `gnuplot` is on PATH; plotting without it fails with
 //                                 a one-line reason.
 #pragma once

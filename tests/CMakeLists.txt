@@ -210,6 +210,13 @@ target_link_libraries(study_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_compile_options(study_test PRIVATE ${MECHGEN_WARNINGS})
 gtest_discover_tests(study_test)
 
+# What a run writes: no command through gnuplot from a file name or label, whole files or none,
+# no write through a planted symlink (runtime/tracking, runtime/atomic_file).
+add_executable(tracking_output_test tracking_output_test.cpp)
+target_link_libraries(tracking_output_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_compile_options(tracking_output_test PRIVATE ${MECHGEN_WARNINGS})
+gtest_discover_tests(tracking_output_test)
+
 # ---- long run ----------------------------------------------------------------------------
 add_executable(long_run_test long_run_test.cpp)
 target_link_libraries(long_run_test PRIVATE mechgen_builtin GTest::gtest_main)

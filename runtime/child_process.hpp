@@ -1,0 +1,19 @@
+// child_process.hpp — running a helper program (gnuplot) without a shell: the program is found
+// on PATH and started by posix_spawn with a fixed argument list, so no file name or label ever
+// becomes part of a command line.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace mechgen::runtime {
+
+// The first executable `name` in the directories of $PATH, or "" when there is none.
+std::string find_on_path(std::string_view name);
+
+// Runs `program` (a path) with no arguments, `input` on its standard input, its standard output
+// into the descriptor `output` and its standard error shared with this process. Returns its exit
+// status (128 + N when killed by signal N); throws std::runtime_error when it cannot be started.
+int run_with_input(const std::string& program, std::string_view input, int output);
+
+}  // namespace mechgen::runtime
