@@ -1,5 +1,7 @@
 #include "emit.hpp"
 
+#include "c_text.hpp"
+
 #include "nesting.hpp"
 
 #include "trig.hpp"
@@ -43,13 +45,15 @@ std::string read_template(const std::string& dir, const std::string& file) {
 std::string render(const std::string& text, const data& context) {
   mustache tmpl{text};
   if (!tmpl.is_valid()) throw std::runtime_error("template error: " + tmpl.error_message());
-  tmpl.set_custom_escape([](const std::string& s) { return s; });  // C++, not HTML
+  // {{value}} (every value but the pre-quoted lists in {{{value}}}) is C++ text, not HTML: made
+  // safe for a comment, which leaves identifiers, numbers and generated code as they are.
+  tmpl.set_custom_escape([](const std::string& s) { return comment_text(s); });
   return tmpl.render(context);
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
   std::string s;
-  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", \"" : "\"") + names[i] + "\"";
+  for (std::size_t i = 0; i < names.size(); ++i) s += (i ? ", " : "") + string_literal(names[i]);
   return s;
 }
 

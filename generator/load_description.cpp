@@ -642,7 +642,14 @@ Description Reader::read(const YAML::Node& root) {
   const Entry& mechanism = f.get("mechanism");
   d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
   check_name(d_.name, mark(mechanism.value, mechanism.mark), "mechanism");
-  if (const Entry* e = f.find("summary")) d_.summary = scalar(e->value, e->mark, "summary");
+  if (const Entry* e = f.find("summary")) {
+    d_.summary = scalar(e->value, e->mark, "summary");
+    // The summary is copied into the emitted files' comments: one line, no control characters.
+    for (char c : d_.summary)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        fail(mark(e->value, e->mark), "summary must be one line of text; it contains the control character " +
+                                          hex_byte(static_cast<unsigned char>(c)));
+  }
   if (const Entry* e = f.find("dimensions")) {
     const std::string value = scalar(e->value, e->mark, "dimensions");
     if (value != "2" && value != "3")

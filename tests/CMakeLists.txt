@@ -77,6 +77,14 @@ foreach(name IN LISTS MECHGEN_KERNELS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 endforeach()
 
+# Text from a description made safe for emitted C++ (generator/c_text.hpp), and the whole path:
+# a summary and a file name built to inject code, emitted, must compile as the plain kernels do.
+mechgen_generator_test(c_text_test)
+add_test(NAME emitted_text_cannot_inject_code
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DCXX=${CMAKE_CXX_COMPILER}
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/emitted_text
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_emitted_text.cmake)
+
 # The derivation report (mechgen --report): the seed's quantities in its LaTeX, deterministic.
 mechgen_generator_test(report_test)
 
