@@ -136,6 +136,8 @@ std::vector<Token> lex(const std::string& text, const Mark& start) {
 // Powers beyond these are refused: no mechanism needs them, and exact arithmetic on them can
 // exhaust memory (10^(10^9) has a billion digits).
 constexpr int kMaxExponent = 1024;
+// Parentheses (groups and argument lists) nest at most this deep; no mechanism needs more.
+constexpr std::size_t kMaxNesting = 100;
 constexpr long kMaxPowerBits = 1000000;  // size of an exact rational power's result
 struct PowerTooLarge {};
 
@@ -276,6 +278,14 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     bool after_power = false;  // a '^' was seen since the last + - * / or ','
   };
   std::vector<Group> groups{{0, nullptr}};
+  auto open_group = [&](const Token& open, const Token* function) {
+    // GiNaC's parser, and every recursion over the expression after it, descends once per
+    // level: deep nesting would overflow the stack (at about 8000 levels) instead of failing.
+    if (groups.size() > kMaxNesting)
+      fail(start, open.offset,
+           "expression nests parentheses deeper than " + std::to_string(kMaxNesting) + " levels");
+    groups.push_back({open.offset, function});
+  };
   const Token* previous = nullptr;  // null at the start
   bool want_operand = true;
   const auto& known_functions = functions();
@@ -305,7 +315,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
               fail(start, t.offset, "unknown function '" + t.text + "'");
             }
             if (t.primes > 0) fail(start, t.offset, "a function call cannot have a rate");
-            groups.push_back({tokens[k + 1].offset, &t});
+            open_group(tokens[k + 1], &t);
             out += t.text + "(";
             ++k;  // the '(' is consumed with the name
             previous = &tokens[k];
@@ -321,7 +331,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
           break;
         }
         case Token::open:
-          groups.push_back({t.offset, nullptr});
+          open_group(t, nullptr);
           out += "(";
           break;
         case Token::op:

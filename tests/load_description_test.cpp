@@ -678,6 +678,25 @@ TEST_F(Expressions, ErrorsPointAtTheToken) {
   EXPECT_EQ(error("a é"), "x.yaml:3:12: error: unexpected character 'é' in expression");
 }
 
+// GiNaC's parser recurses once per level and overflowed the stack at about 8000 levels; the
+// pre-lexer refuses more than 100, at the first '(' too deep.
+TEST_F(Expressions, NestingIsBounded) {
+  auto nested = [](const std::string& open, int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += open;
+    return s + "a" + std::string(static_cast<std::size_t>(n), ')');
+  };
+  EXPECT_TRUE(same(parse(nested("(", 100)), a));
+  EXPECT_TRUE(same(parse(nested("-(", 100)), a));
+  EXPECT_NO_THROW(parse(nested("sin(", 100)));
+  EXPECT_EQ(error(nested("(", 101)),
+            "x.yaml:3:110: error: expression nests parentheses deeper than 100 levels");
+  EXPECT_EQ(error(nested("cos(", 20000)),
+            "x.yaml:3:413: error: expression nests parentheses deeper than 100 levels");
+  EXPECT_EQ(error(nested("-(", 50000)),
+            "x.yaml:3:211: error: expression nests parentheses deeper than 100 levels");
+}
+
 TEST_F(Expressions, EvaluationErrorsPointAtTheExpression) {
   EXPECT_EQ(error("a + 1/0"),
             "x.yaml:3:10: error: expression cannot be evaluated: division by zero");
