@@ -15,6 +15,7 @@ add_library(mechgen_core STATIC
   shared_expressions.cpp
   emit.cpp
   c_text.cpp
+  model_outputs.cpp
   latex.cpp
   report.cpp
   write_files.cpp

@@ -4,6 +4,7 @@
 
 #include "cse.hpp"
 #include "diagnostic.hpp"
+#include "model_outputs.hpp"
 #include "trig.hpp"
 
 #include <algorithm>
@@ -151,205 +152,227 @@ bool balances(const BalanceSolution& s, const std::string& name) {
   return s.subsystems.empty() || std::find(s.subsystems.begin(), s.subsystems.end(), name) != s.subsystems.end();
 }
 
-BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
-  const Balance& balance = *d.balance;
-  BalanceSolution out;
-  std::vector<symbol> unknowns;
-  for (const std::string& name : balance.unknowns) {
-    auto it = std::find_if(d.parameters.begin(), d.parameters.end(), [&](const Parameter& p) { return p.name == name; });
-    out.unknowns.push_back(&*it);
-    unknowns.push_back(it->symbol);
-  }
+namespace {
 
-  // F = Ep - sum lambda_j phi_j, reduced modulo sin^2 + cos^2 = 1.
-  std::vector<symbol> coordinates, multipliers;
-  for (const Coordinate* c : m.coordinates) coordinates.push_back(c->symbol);
+// What solve_balance works on, built up step by step.
+struct BalanceProblem {
+  const Description& d;
+  const MechanismModel& m;
+  const Balance& balance;
+  BalanceSolution out;
+  std::vector<symbol> unknowns, multipliers, vars;  // vars: unknowns and multipliers
+  std::vector<ex> conditions;                      // = 0, linear in vars once peeled
+  std::vector<std::string> condition_text;         // for the monomial conditions (not balance.fix)
+  exmap known;                                     // vars determined so far
+
+  std::string shown(const ex& e) const { return text(e, d, nullptr, &multipliers); }
+  [[noreturn]] void fail(const std::string& message) const { throw DescriptionError(balance.mark, message); }
+};
+
+// F = Ep - sum lambda_j phi_j (one multiplier per constraint row; balancing chosen subsystems:
+// their own Ep, no multipliers), with every unknown shown to matter.
+ex balanced_energy(BalanceProblem& p) {
+  for (const std::string& name : p.balance.unknowns) {
+    auto it = std::find_if(p.d.parameters.begin(), p.d.parameters.end(), [&](const Parameter& q) { return q.name == name; });
+    p.out.unknowns.push_back(&*it);
+    p.unknowns.push_back(it->symbol);
+  }
+  p.out.subsystems = p.balance.subsystems;
   ex F = 0;
-  out.subsystems = balance.subsystems;
-  const bool whole = balance.subsystems.empty();
-  for (const SubsystemModel& s : m.subsystems)
-    if (balances(out, s.subsystem->name)) F += s.Ep_joint;
-  for (unsigned j = 0; whole && j < m.phi.rows(); ++j) {
-    multipliers.emplace_back("lambda" + std::to_string(j + 1));
-    F -= multipliers.back() * m.phi(j, 0);
+  for (const SubsystemModel& s : p.m.subsystems)
+    if (balances(p.out, s.subsystem->name)) F += s.Ep_joint;
+  for (unsigned j = 0; p.out.subsystems.empty() && j < p.m.phi.rows(); ++j) {
+    p.multipliers.emplace_back("lambda" + std::to_string(j + 1));
+    F -= p.multipliers.back() * p.m.phi(j, 0);
   }
   // An unknown that neither the potential energy, the constraints nor balance.fix mention cannot
   // be solved for: say so at its name rather than as a condition it "does not involve".
-  for (std::size_t i = 0; i < unknowns.size(); ++i) {
+  for (std::size_t i = 0; i < p.unknowns.size(); ++i) {
     bool in_fix = false;
-    for (const Expr& f : balance.fix) in_fix = in_fix || f.value.has(unknowns[i]);
-    if (!F.has(unknowns[i]) && !in_fix)
-      throw DescriptionError(i < balance.unknown_marks.size() ? balance.unknown_marks[i] : balance.mark,
-                             "cannot balance for '" + balance.unknowns[i] +
+    for (const Expr& f : p.balance.fix) in_fix = in_fix || f.value.has(p.unknowns[i]);
+    if (!F.has(p.unknowns[i]) && !in_fix)
+      throw DescriptionError(i < p.balance.unknown_marks.size() ? p.balance.unknown_marks[i] : p.balance.mark,
+                             "cannot balance for '" + p.balance.unknowns[i] +
                                  "': neither the potential energy nor the constraints depend on it");
   }
+  p.vars = p.unknowns;
+  p.vars.insert(p.vars.end(), p.multipliers.begin(), p.multipliers.end());
+  return F;
+}
+
+// One condition per non-constant monomial of F reduced modulo sin^2 + cos^2 = 1, in a
+// deterministic order (the monomials come in GiNaC's run-dependent order): simplest first, and
+// among those the coordinates' own terms (a point mass's weight against its multiplier) before
+// sines and cosines, so that a contradiction shows up in the posture-dependent condition that
+// cannot be met. Then the description's balance.fix equations.
+void monomial_conditions(BalanceProblem& p, const ex& F) {
+  std::vector<symbol> coordinates;
+  for (const Coordinate* c : p.m.coordinates) coordinates.push_back(c->symbol);
   const TrigBasis basis = make_trig_basis(coordinates);
-  const ex reduced = trig_reduce(F, basis);
-  std::vector<symbol> functions = coordinates;
+  std::vector<symbol> functions = coordinates, trig = basis.s;
   functions.insert(functions.end(), basis.s.begin(), basis.s.end());
   functions.insert(functions.end(), basis.c.begin(), basis.c.end());
-  const ex numerator = GiNaC::numer(GiNaC::normal(reduced));
-
-  // One condition per non-constant monomial.
-  std::vector<ex> conditions;
-  std::vector<std::string> condition_text;
-  std::vector<ex> condition_monomial;
-  std::vector<bool> trig_monomial;  // a sine/cosine monomial (else a coordinate's own power)
-  std::vector<symbol> vars = unknowns;
-  vars.insert(vars.end(), multipliers.begin(), multipliers.end());
-  for (const auto& [monomial, coefficient] : coefficients(numerator, functions)) {
+  trig.insert(trig.end(), basis.c.begin(), basis.c.end());
+  struct Found {
+    BalanceSolution::Condition condition;
+    std::string text;
+    long involved;  // how many of the vars
+    bool trig;      // a sine/cosine monomial (else a coordinate's own power)
+  };
+  std::vector<Found> found;
+  for (const auto& [monomial, coefficient] : coefficients(GiNaC::numer(GiNaC::normal(trig_reduce(F, basis))), functions)) {
     if (!depends_on_any(monomial, functions)) continue;  // the constant: Ep may be any constant
     const ex c = GiNaC::normal(coefficient);
     if (c.is_zero()) continue;
-    const std::string what = "the coefficient of " + text(monomial, d, &basis) + " in the potential energy, " +
-                             text(c, d, nullptr, &multipliers) + ", must vanish";
+    const std::string what = "the coefficient of " + text(monomial, p.d, &basis) + " in the potential energy, " +
+                             p.shown(c) + ", must vanish";
     if (depends_on_any(c, functions))
-      throw DescriptionError(balance.mark, "cannot balance: the potential energy has terms that are not "
-                                           "sines and cosines of sums of coordinates (" + what + ")");
-    if (!depends_on_any(c, vars))
-      throw DescriptionError(balance.mark, "cannot balance with unknowns [" + names(unknowns) + "]: " + what +
-                                               ", and it does not involve them");
-    conditions.push_back(c);
-    condition_text.push_back(what);
-    condition_monomial.push_back(monomial);
-    std::vector<symbol> trig = basis.s;
-    trig.insert(trig.end(), basis.c.begin(), basis.c.end());
-    trig_monomial.push_back(depends_on_any(monomial, trig));
+      p.fail("cannot balance: the potential energy has terms that are not sines and cosines of sums of coordinates (" +
+             what + ")");
+    if (!depends_on_any(c, p.vars))
+      p.fail("cannot balance with unknowns [" + names(p.unknowns) + "]: " + what + ", and it does not involve them");
+    const long involved = std::count_if(p.vars.begin(), p.vars.end(), [&](const symbol& v) { return c.has(v); });
+    found.push_back({{monomial, c}, what, involved, depends_on_any(monomial, trig)});
   }
-  {
-    // A deterministic order (the monomials came in GiNaC's run-dependent order), simplest
-    // first, and among those the coordinates' own terms (a point mass's weight against its
-    // multiplier) before sines and cosines: the multipliers are fixed by what they carry, so a
-    // contradiction shows up in the posture-dependent condition that cannot be met.
-    std::vector<std::size_t> order(conditions.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    auto count = [&](std::size_t i) {
-      return std::count_if(vars.begin(), vars.end(), [&](const symbol& v) { return conditions[i].has(v); });
-    };
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      if (count(a) != count(b)) return count(a) < count(b);
-      if (trig_monomial[a] != trig_monomial[b]) return !trig_monomial[a];
-      return condition_text[a] < condition_text[b];
-    });
-    std::vector<ex> c2, m2;
-    std::vector<std::string> t2;
-    for (std::size_t i : order) {
-      c2.push_back(conditions[i]);
-      t2.push_back(condition_text[i]);
-      m2.push_back(condition_monomial[i]);
-    }
-    conditions = c2;
-    condition_text = t2;
-    condition_monomial = m2;
+  std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) {
+    if (a.involved != b.involved) return a.involved < b.involved;
+    if (a.trig != b.trig) return !a.trig;
+    return a.text < b.text;
+  });
+  for (const Found& f : found) {
+    p.out.conditions.push_back(f.condition);
+    p.conditions.push_back(f.condition.coefficient);
+    p.condition_text.push_back(f.text);
   }
-  for (std::size_t i = 0; i < conditions.size(); ++i) out.conditions.push_back({condition_monomial[i], conditions[i]});
-  out.multipliers = multipliers;
-  out.basis = basis;
-  for (const Expr& f : balance.fix) conditions.push_back(f.value);
-  if (!balance.fix.empty()) out.fixed_by.push_back("the description's balance.fix equations");
+  p.out.multipliers = p.multipliers;
+  p.out.basis = basis;
+  for (const Expr& f : p.balance.fix) p.conditions.push_back(f.value);
+  if (!p.balance.fix.empty()) p.out.fixed_by.push_back("the description's balance.fix equations");
+}
 
-  // The conditions are linear in the unknowns once the multipliers are known, but a counter-
-  // mass coupled as a subsystem at an unknown place puts products lambda * L in them. So peel:
-  // solve what is linear, put in what that determines, repeat.
-  exmap known;
+std::string condition_name(const BalanceProblem& p, std::size_t i) {
+  return i < p.condition_text.size() ? p.condition_text[i] : "a balance.fix equation";
+}
+
+// The conditions are linear in the unknowns once the multipliers are known, but a counter-mass
+// coupled as a subsystem at an unknown place puts products lambda * L in them. So peel: solve
+// what is linear, put in what that determines, repeat. Then keep what is still open.
+void peel_linear_conditions(BalanceProblem& p) {
   for (bool progress = true; progress;) {
     progress = false;
     std::vector<ex> linear;
     std::vector<symbol> open;
-    for (const symbol& v : vars)
-      if (!known.count(v)) open.push_back(v);
+    for (const symbol& v : p.vars)
+      if (!p.known.count(v)) open.push_back(v);
     std::optional<exmap> partial = exmap{};
-    for (std::size_t i = 0; i < conditions.size(); ++i) {
-      const ex e = GiNaC::normal(conditions[i].subs(known));
+    for (std::size_t i = 0; i < p.conditions.size(); ++i) {
+      const ex e = GiNaC::normal(p.conditions[i].subs(p.known));
       if (e.is_zero() || !linear_in(e, open)) continue;
       linear.push_back(e);
       partial = solve(linear, open);
       if (!partial) {  // this condition contradicts those before it: name it, in what they fixed
         linear.pop_back();
         const std::optional<exmap> before = solve(linear, open);
-        const ex unmet = GiNaC::normal(e.subs(before ? *before : exmap{}));
-        throw DescriptionError(balance.mark, "cannot balance with unknowns [" + names(unknowns) + "]: the condition " +
-                                                 text(unmet, d, nullptr, &multipliers) + " = 0 (" +
-                                                 (i < condition_text.size() ? condition_text[i] : "a balance.fix equation") +
-                                                 ") cannot be met");
+        p.fail("cannot balance with unknowns [" + names(p.unknowns) + "]: the condition " +
+               p.shown(GiNaC::normal(e.subs(before ? *before : exmap{}))) + " = 0 (" + condition_name(p, i) +
+               ") cannot be met");
       }
     }
-    const std::vector<symbol> still_free = free_variables(*partial, open);
     for (const symbol& v : open) {
       const ex value = partial->at(v);
       if (depends_on_any(value, open)) continue;  // not determined yet
-      known[v] = value;
+      p.known[v] = value;
       progress = true;
     }
   }
   std::vector<ex> remaining;
   std::vector<symbol> open_vars;
-  for (const symbol& v : vars)
-    if (!known.count(v)) open_vars.push_back(v);
-  for (std::size_t i = 0; i < conditions.size(); ++i) {
-    const ex e = GiNaC::normal(conditions[i].subs(known));
+  for (const symbol& v : p.vars)
+    if (!p.known.count(v)) open_vars.push_back(v);
+  for (std::size_t i = 0; i < p.conditions.size(); ++i) {
+    const ex e = GiNaC::normal(p.conditions[i].subs(p.known));
     if (e.is_zero()) continue;
     if (!linear_in(e, open_vars))
-      throw DescriptionError(balance.mark, "cannot balance: the conditions are not linear in the unknowns (" +
-                                               (i < condition_text.size() ? condition_text[i] : text(e, d)) + ")");
+      p.fail("cannot balance: the conditions are not linear in the unknowns (" +
+             (i < p.condition_text.size() ? p.condition_text[i] : text(e, p.d)) + ")");
     remaining.push_back(e);
   }
-  conditions = remaining;
-  vars = open_vars;
+  p.conditions = remaining;
+  p.vars = open_vars;
+}
 
-  std::optional<exmap> solution = solve(conditions, vars);
-  if (!solution)
-    throw DescriptionError(balance.mark, "cannot balance with unknowns [" + names(unknowns) +
-                                             "]: the conditions contradict each other (" + condition_text.front() + ", ...)");
-
-  // A family left free in the multipliers: share the load of each point equally between the
-  // couplings that carry it (the seed's five-bar: the payload split between the legs).
-  std::vector<symbol> free = free_variables(*solution, vars);
-  if (!free.empty()) {
-    std::map<std::string, std::vector<std::size_t>> by_point;
-    for (std::size_t c = 0; c < d.couplings.size(); ++c) by_point[d.couplings[c].point_a].push_back(c);
-    const unsigned dims = m.dimensions;
-    bool added = false;
-    for (const auto& [point, list] : by_point) {
-      if (list.size() < 2) continue;
-      for (std::size_t k = 1; k < list.size(); ++k)
-        for (unsigned axis = 0; axis < dims; ++axis)
-          conditions.push_back(
-              GiNaC::normal((multipliers[list[k - 1] * dims + axis] - multipliers[list[k] * dims + axis]).subs(known)));
-      std::string carriers;
-      for (std::size_t k = 0; k < list.size(); ++k) carriers += (k ? " and " : "") + d.couplings[list[k]].point_b;
-      out.fixed_by.push_back("the load at " + point + " is shared equally by " + carriers);
-      added = true;
-    }
-    if (added) {
-      solution = solve(conditions, vars);
-      if (!solution)
-        throw DescriptionError(balance.mark, "cannot balance with the load shared equally: give balance.fix");
-      free = free_variables(*solution, vars);
-    }
+// The multiplier of the row of `coupling` along `axis`.
+const symbol& coupling_multiplier(const BalanceProblem& p, std::size_t coupling, unsigned axis) {
+  for (std::size_t r = 0; r < p.m.constraints.size(); ++r) {
+    const ConstraintRow& row = p.m.constraints[r];
+    if (row.origin == ConstraintRow::Origin::coupling && row.source == coupling && row.axis == axis)
+      return p.multipliers.at(r);
   }
+  throw std::logic_error("coupling " + std::to_string(coupling) + " has no constraint row");
+}
+
+// A family left free in the multipliers: share the load of each point equally between the
+// couplings that carry it (the five-bar of the paper: the payload split between the legs).
+std::vector<symbol> share_loads(BalanceProblem& p, std::optional<exmap>& solution) {
+  std::vector<symbol> free = free_variables(*solution, p.vars);
+  if (free.empty()) return free;
+  std::map<std::string, std::vector<std::size_t>> by_point;
+  for (std::size_t c = 0; c < p.d.couplings.size(); ++c) by_point[p.d.couplings[c].point_a].push_back(c);
+  bool added = false;
+  for (const auto& [point, carriers] : by_point) {
+    if (carriers.size() < 2) continue;
+    for (std::size_t k = 1; k < carriers.size(); ++k)
+      for (unsigned axis = 0; axis < p.m.dimensions; ++axis)
+        p.conditions.push_back(GiNaC::normal(
+            (coupling_multiplier(p, carriers[k - 1], axis) - coupling_multiplier(p, carriers[k], axis)).subs(p.known)));
+    std::string list;
+    for (std::size_t k = 0; k < carriers.size(); ++k) list += (k ? " and " : "") + p.d.couplings[carriers[k]].point_b;
+    p.out.fixed_by.push_back("the load at " + point + " is shared equally by " + list);
+    added = true;
+  }
+  if (!added) return free;
+  solution = solve(p.conditions, p.vars);
+  if (!solution) p.fail("cannot balance with the load shared equally: give balance.fix");
+  return free_variables(*solution, p.vars);
+}
+
+// Each unknown's closed form in the other parameters; a family still free in them is an error.
+void closed_forms(BalanceProblem& p, exmap& solution, const std::vector<symbol>& free) {
   std::vector<symbol> free_unknowns;
   for (const symbol& v : free)
-    if (std::find(unknowns.begin(), unknowns.end(), v) != unknowns.end()) free_unknowns.push_back(v);
+    if (std::find(p.unknowns.begin(), p.unknowns.end(), v) != p.unknowns.end()) free_unknowns.push_back(v);
   if (!free_unknowns.empty())
-    throw DescriptionError(balance.mark, "balancing leaves a family of solutions: " + names(free_unknowns) +
-                                             " free; fix them with balance.fix");
-
-  for (const auto& [v, value] : known) (*solution)[v] = value;
-  for (std::size_t i = 0; i < unknowns.size(); ++i) {
-    ex value = GiNaC::normal(solution->at(unknowns[i]).subs(*solution));
-    if (depends_on_any(value, multipliers)) {
+    p.fail("balancing leaves a family of solutions: " + names(free_unknowns) + " free; fix them with balance.fix");
+  for (const auto& [v, value] : p.known) solution[v] = value;
+  for (const symbol& u : p.unknowns) {
+    ex value = GiNaC::normal(solution.at(u).subs(solution));
+    if (depends_on_any(value, p.multipliers)) {
       exmap zero_free;
       for (const symbol& f : free) zero_free[f] = 0;
       value = GiNaC::normal(value.subs(zero_free));
     }
-    out.closed_forms.push_back(value);
+    p.out.closed_forms.push_back(value);
   }
+}
 
+}  // namespace
+
+BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
+  BalanceProblem p{d, m, *d.balance, {}, {}, {}, {}, {}, {}, {}};
+  monomial_conditions(p, balanced_energy(p));
+  peel_linear_conditions(p);
+  std::optional<exmap> solution = solve(p.conditions, p.vars);
+  if (!solution)
+    p.fail("cannot balance with unknowns [" + names(p.unknowns) + "]: the conditions contradict each other (" +
+           p.condition_text.front() + ", ...)");
+  const std::vector<symbol> free = share_loads(p, solution);
+  closed_forms(p, *solution, free);
+
+  BalanceSolution& out = p.out;
   const MechanismModel b = balanced_model(m, out);
   out.mass_matrix_constant = posture_free(b.Mr, b);
   out.velocity_terms_vanish = vanishes(b.vr, b);
-  out.gravity_vanishes = whole ? std::optional<bool>(true) : vanishes(b.gr, b);  // whole: by construction
+  out.gravity_vanishes = out.subsystems.empty() ? std::optional<bool>(true) : vanishes(b.gr, b);  // by construction
   return out;
 }
 
@@ -359,33 +382,19 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
   const CoordinateFunctions f = coordinate_functions(m);
   // Entries that reduce to something free of the coordinates (the balanced rr's constant M#,
   // its zero v# and g#) are emitted in that reduced, exact form: zero is then 0, not a sum that
-  // cancels to 1e-17.
-  // Reduction is tried where it can decide: the stacked subsystem model (polynomial in sines
-  // and cosines) and reduced entries in independent coordinates only (a closed chain's reduced
-  // model is rational in its dependent coordinates: costly to reduce, and undecidable here).
-  enum class Reduce { no, always, if_independent };
-  auto apply = [&](const matrix& x, Reduce reduce) {
+  // cancels to 1e-17. Each output's rule (model_outputs.hpp) says where reduction can decide.
+  auto apply = [&](const matrix& x, BalanceRule rule) {
     matrix r(x.rows(), x.cols());
     for (unsigned i = 0; i < x.rows(); ++i)
       for (unsigned j = 0; j < x.cols(); ++j) {
         r(i, j) = x(i, j).subs(put_in);
-        if (reduce == Reduce::no || !depends_on_any(r(i, j), f.all)) continue;
-        if (reduce == Reduce::if_independent && depends_on_any(r(i, j), f.dependent)) continue;
+        if (rule == BalanceRule::substitute || !depends_on_any(r(i, j), f.all)) continue;
+        if (rule == BalanceRule::reduce_independent && depends_on_any(r(i, j), f.dependent)) continue;
         const ex reduced = GiNaC::normal(trig_reduce(r(i, j), f.basis));
         if (!depends_on_any(reduced, f.functions)) r(i, j) = reduced;
       }
     return r;
   };
-  MechanismModel b = m;
-  for (matrix* x : {&b.M, &b.v, &b.g}) *x = apply(*x, Reduce::always);
-  for (matrix* x : {&b.Mr, &b.vr}) *x = apply(*x, Reduce::if_independent);
-  for (matrix* x : {&b.phi, &b.A, &b.b, &b.C, &b.D, &b.Q, &b.points, &b.point_jacobian, &b.point_bias})
-    *x = apply(*x, Reduce::no);
-  // Ep - lambda^T phi is constant, so g = dEp/dq = A^T lambda and g# = C^T g = (A C)^T lambda = 0:
-  // exactly zero by construction, serial or closed. Balancing some subsystems only zeroes their
-  // entries of g; g# = C^T g keeps the others' weight.
-  const bool whole = s.subsystems.empty();
-  b.gr = whole ? matrix(m.gr.rows(), m.gr.cols()) : b.C.transpose().mul(b.g);
   // The evaluation forms: an entry the reduction made free of the coordinates is taken as it is
   // (exact zeros and constants); the others get the closed forms put in.
   auto evaluation = [&](const matrix& nested, const matrix& exact) {
@@ -395,13 +404,22 @@ MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s)
         r(i, j) = depends_on_any(exact(i, j), f.all) ? substitute_shared(nested(i, j), put_in) : exact(i, j);
     return r;
   };
-  MechanismModel::Evaluation& e = b.evaluation;
-  e.M = evaluation(m.evaluation.M, b.M);
-  e.v = evaluation(m.evaluation.v, b.v);
-  e.g = evaluation(m.evaluation.g, b.g);
-  e.Mr = evaluation(m.evaluation.Mr, b.Mr);
-  e.vr = evaluation(m.evaluation.vr, b.vr);
-  e.gr = whole ? b.gr : b.C.transpose().mul(e.g);
+  MechanismModel b = m;
+  for (const ModelOutput& o : model_outputs()) {
+    if (o.balance == BalanceRule::reduced_gravity) continue;  // from g and C, below
+    b.*o.exact = apply(m.*o.exact, o.balance);
+    if (o.nested) b.evaluation.*o.nested = evaluation(m.evaluation.*o.nested, b.*o.exact);
+  }
+  // Ep - lambda^T phi is constant, so g = dEp/dq = A^T lambda and g# = C^T g = (A C)^T lambda = 0:
+  // exactly zero by construction, serial or closed. Balancing some subsystems only zeroes their
+  // entries of g; g# = C^T g keeps the others' weight.
+  const bool whole = s.subsystems.empty();
+  for (const ModelOutput& o : model_outputs()) {
+    if (o.balance != BalanceRule::reduced_gravity) continue;
+    const matrix& gravity = m.*o.exact;
+    b.*o.exact = whole ? matrix(gravity.rows(), gravity.cols()) : b.C.transpose().mul(b.g);
+    if (o.nested) b.evaluation.*o.nested = whole ? b.*o.exact : b.C.transpose().mul(b.evaluation.g);
+  }
   return b;
 }
 

@@ -206,7 +206,9 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   ctx.set("parameter_names", quoted_list(names));
   ctx.set("parameters", params);
   ctx.set("point_names", quoted_list(m.point_names));
-  ctx.set("constraint_names", quoted_list(m.constraint_names));
+  names.clear();
+  for (const ConstraintRow& row : m.constraints) names.push_back(row.name);
+  ctx.set("constraint_names", quoted_list(names));
   std::string guess;
   for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
     auto it = d.assembly.find(m.coordinates[i]->name);

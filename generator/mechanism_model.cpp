@@ -65,28 +65,19 @@ std::vector<DependentBlock> dependent_blocks(const matrix& a) {
   return blocks;
 }
 
-}  // namespace
+// ---- the steps of derive_mechanism, in order --------------------------------------------
 
-MechanismModel derive_mechanism(const Description& d) {
-  MechanismModel m;
-  m.description = &d;
+// The subsystems' joint-space models stacked (block-diagonal M), expanded and for evaluation.
+void stack_subsystems(MechanismModel& m, const Description& d) {
   m.dimensions = d.planar ? 2 : 3;
   for (const Subsystem& s : d.subsystems) {
     m.subsystems.push_back(derive_subsystem(s, d.gravity, d.planar));
     for (const Coordinate& c : s.coordinates) m.coordinates.push_back(&c);
   }
   const unsigned nq = static_cast<unsigned>(m.coordinates.size());
-  std::map<std::string, int> index;
-  for (unsigned i = 0; i < nq; ++i) index[m.coordinates[i]->name] = static_cast<int>(i);
-
-  // Stacked joint-space subsystems (block diagonal M).
-  m.M = matrix(nq, nq);
-  m.v = matrix(nq, 1);
-  m.g = matrix(nq, 1);
   MechanismModel::Evaluation& e = m.evaluation;
-  e.M = matrix(nq, nq);
-  e.v = matrix(nq, 1);
-  e.g = matrix(nq, 1);
+  for (matrix* x : {&m.M, &e.M}) *x = matrix(nq, nq);
+  for (matrix* x : {&m.v, &m.g, &e.v, &e.g}) *x = matrix(nq, 1);
   unsigned offset = 0;
   for (std::size_t si = 0; si < m.subsystems.size(); ++si) {
     const SubsystemModel& s = m.subsystems[si];
@@ -105,95 +96,119 @@ MechanismModel derive_mechanism(const Description& d) {
     }
     offset += n;
   }
+}
 
-  // Independent coordinates. Without constraints every coordinate is independent.
-  if (d.independent.empty()) {
-    for (unsigned i = 0; i < nq; ++i) m.independent.push_back(static_cast<int>(i));
-  } else {
-    for (const std::string& name : d.independent) m.independent.push_back(index.at(name));
-  }
-  const unsigned ni = static_cast<unsigned>(m.independent.size());
-
-  // Constraints phi(q) = 0 (METHOD.md §6.3): each coupling equates two points, then the
-  // free-form expressions. A = dphi/dq, b = A' q'.
-  std::map<std::string, matrix> point_position;
+// Every point of every subsystem, by its qualified name "subsystem.point".
+std::map<std::string, matrix> point_positions(const MechanismModel& m, const Description& d) {
+  std::map<std::string, matrix> out;
   for (std::size_t si = 0; si < d.subsystems.size(); ++si)
     for (std::size_t pi = 0; pi < d.subsystems[si].points.size(); ++pi)
-      point_position[d.subsystems[si].name + "." + d.subsystems[si].points[pi].name] =
-          m.subsystems[si].points[pi];
-  std::vector<ex> phi;
-  for (const Coupling& c : d.couplings) {
-    for (const std::string* name : {&c.point_a, &c.point_b})
-      if (!point_position.count(*name))
-        throw DescriptionError(c.mark, "coupling names unknown point '" + *name + "'");
-    const matrix& ra = point_position.at(c.point_a);
-    const matrix& rb = point_position.at(c.point_b);
-    for (unsigned k = 0; k < m.dimensions; ++k) {
-      phi.push_back(ra(k, 0) - rb(k, 0));
-      m.constraint_names.push_back(c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")");
-    }
+      out[d.subsystems[si].name + "." + d.subsystems[si].points[pi].name] = m.subsystems[si].points[pi];
+  return out;
+}
+
+// The rows of phi (METHOD.md §6.3): each coupling equates two points (one row per dimension),
+// each distance fixes one, then the free-form expressions.
+std::vector<ConstraintRow> constraint_rows(const MechanismModel& m, const Description& d) {
+  const std::map<std::string, matrix> position = point_positions(m, d);
+  auto point = [&](const std::string& name, const Mark& mark, const char* what) -> const matrix& {
+    auto it = position.find(name);
+    if (it == position.end()) throw DescriptionError(mark, std::string(what) + " names unknown point '" + name + "'");
+    return it->second;
+  };
+  using Origin = ConstraintRow::Origin;
+  std::vector<ConstraintRow> rows;
+  for (std::size_t i = 0; i < d.couplings.size(); ++i) {
+    const Coupling& c = d.couplings[i];
+    const matrix& ra = point(c.point_a, c.mark, "coupling");
+    const matrix& rb = point(c.point_b, c.mark, "coupling");
+    for (unsigned k = 0; k < m.dimensions; ++k)
+      rows.push_back({ra(k, 0) - rb(k, 0), c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")", c.mark,
+                      Origin::coupling, i, k});
   }
-  for (const Distance& c : d.distances) {
-    for (const std::string* name : {&c.point_a, &c.point_b})
-      if (!point_position.count(*name))
-        throw DescriptionError(c.mark, "distance names unknown point '" + *name + "'");
-    const matrix ab = point_position.at(c.point_a).sub(point_position.at(c.point_b));
+  for (std::size_t i = 0; i < d.distances.size(); ++i) {
+    const Distance& c = d.distances[i];
+    const matrix ab = point(c.point_a, c.mark, "distance").sub(point(c.point_b, c.mark, "distance"));
     ex squared = 0;
     for (unsigned k = 0; k < m.dimensions; ++k) squared += ab(k, 0) * ab(k, 0);
-    phi.push_back(squared - c.length.value * c.length.value);
-    m.constraint_names.push_back("|" + c.point_a + " - " + c.point_b + "| = length");
+    rows.push_back({squared - c.length.value * c.length.value, "|" + c.point_a + " - " + c.point_b + "| = length",
+                    c.mark, Origin::distance, i, 0});
   }
-  for (std::size_t k = 0; k < d.constraints.size(); ++k) {
-    phi.push_back(d.constraints[k].value);
-    m.constraint_names.push_back("constraint " + std::to_string(k + 1) + " (line " +
-                                 std::to_string(d.constraints[k].mark.line) + ")");
-  }
-  const unsigned nc = static_cast<unsigned>(phi.size());
-  // Where each constraint equation was written (a coupling gives one per dimension).
-  std::vector<Mark> phi_mark;
-  for (const Coupling& c : d.couplings)
-    for (unsigned k = 0; k < m.dimensions; ++k) phi_mark.push_back(c.mark);
-  for (const Distance& c : d.distances) phi_mark.push_back(c.mark);
-  for (const Expr& c : d.constraints) phi_mark.push_back(c.mark);
-  auto count = [](unsigned n, const std::string& what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-  };
-  const bool independent_written = d.independent_mark.line > 0;
-  if (nc >= nq) {
-    // Point at the first equation too many (or, with as many equations as coordinates, the last).
-    throw DescriptionError(phi_mark[std::min(nc - 1, nq)],
+  for (std::size_t i = 0; i < d.constraints.size(); ++i)
+    rows.push_back({d.constraints[i].value,
+                    "constraint " + std::to_string(i + 1) + " (line " + std::to_string(d.constraints[i].mark.line) + ")",
+                    d.constraints[i].mark, Origin::expression, i, 0});
+  return rows;
+}
+
+std::string count(unsigned n, const std::string& what) { return std::to_string(n) + " " + what + (n == 1 ? "" : "s"); }
+
+// As many independent coordinates as the constraints leave free, or a positioned error.
+void check_independent_count(const MechanismModel& m, const Description& d) {
+  const unsigned nq = static_cast<unsigned>(m.coordinates.size());
+  const unsigned nc = static_cast<unsigned>(m.constraints.size());
+  const unsigned ni = static_cast<unsigned>(m.independent.size());
+  if (nc > 0 && nc >= nq)  // point at the first equation too many (or, with as many as coordinates, the last)
+    throw DescriptionError(m.constraints[std::min(nc - 1, nq)].mark,
                            count(nc, "constraint equation") + " for " + count(nq, "coordinate") +
                                ": the constraints leave no coordinate independent");
-  }
-  if (ni + nc != nq) {
-    const std::string need = "the " + count(nc, "constraint equation") + (nc == 1 ? " leaves " : " leave ") +
-                             std::to_string(nq - nc) + " of the " + count(nq, "coordinate") + " free";
-    if (independent_written)
-      throw DescriptionError(d.independent_mark,
-                             "independent lists " + count(ni, "coordinate") + ", but " + need +
-                                 ": list " + std::to_string(nq - nc) + " independent coordinate" +
-                                 (nq - nc == 1 ? "" : "s"));
-    throw DescriptionError(phi_mark.front(), need + ": list " + std::to_string(nq - nc) +
-                                                 " of them in independent");
-  }
+  if (ni + nc == nq) return;
+  const std::string need = "the " + count(nc, "constraint equation") + (nc == 1 ? " leaves " : " leave ") +
+                           std::to_string(nq - nc) + " of the " + count(nq, "coordinate") + " free";
+  if (d.independent_mark.line > 0)
+    throw DescriptionError(d.independent_mark, "independent lists " + count(ni, "coordinate") + ", but " + need +
+                                                   ": list " + std::to_string(nq - nc) + " independent coordinate" +
+                                                   (nq - nc == 1 ? "" : "s"));
+  throw DescriptionError(m.constraints.front().mark,
+                         need + ": list " + std::to_string(nq - nc) + " of them in independent");
+}
+
+// phi, A = dphi/dq and b = A' q' (so that A q'' + b = 0).
+void constraint_matrices(MechanismModel& m) {
+  const unsigned nq = static_cast<unsigned>(m.coordinates.size());
+  const unsigned nc = static_cast<unsigned>(m.constraints.size());
   m.phi = matrix(nc, 1);
   m.A = matrix(nc, nq);
   m.b = matrix(nc, 1);
   for (unsigned i = 0; i < nc; ++i) {
-    m.phi(i, 0) = phi[i];
+    const ex& phi = m.constraints[i].equation;
+    m.phi(i, 0) = phi;
     ex A_qd = 0;
     for (unsigned k = 0; k < nq; ++k) {
-      m.A(i, k) = phi[i].diff(m.coordinates[k]->symbol);
+      m.A(i, k) = phi.diff(m.coordinates[k]->symbol);
       A_qd += m.A(i, k) * m.coordinates[k]->rate;
     }
     ex b = 0;
     for (unsigned k = 0; k < nq; ++k) b += A_qd.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
     m.b(i, 0) = b.expand();
   }
+}
 
-  // C = [I; -A°^-1 A#] and D = [0; -A°^-1 b] (rows in coordinate order), from the dependent
-  // block A° of A. Symbolic: the inverse of A° is a rational expression (for the five-bar, the
-  // inverse leg Jacobians of METHOD.md §8).
+// Values of the parameters, coordinates and rates at which a fraction's sign is fixed.
+GiNaC::exmap sample_point(const MechanismModel& m, const Description& d) {
+  GiNaC::exmap sample;
+  for (const Parameter& p : d.parameters) sample[p.symbol] = p.default_value;
+  for (unsigned k = 0; k < m.coordinates.size(); ++k) {
+    const auto guess = d.assembly.find(m.coordinates[k]->name);
+    sample[m.coordinates[k]->symbol] = guess != d.assembly.end() ? guess->second.value : ex(GiNaC::numeric(k + 1, 7));
+    sample[m.coordinates[k]->rate] = GiNaC::numeric(k + 2, 5);
+  }
+  return sample;
+}
+
+std::string coordinate_list(const MechanismModel& m, const std::vector<int>& indices) {
+  std::string text;
+  for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[static_cast<std::size_t>(k)]->name;
+  return "[" + text + "]";
+}
+
+// C = [I; -A°^-1 A#] and D = [0; -A°^-1 b] (rows in coordinate order), from the dependent block
+// A° of A. Symbolic: the inverse of A° is a rational expression (for the five-bar, the inverse
+// leg Jacobians of METHOD.md §8).
+void orthogonal_complement(MechanismModel& m, const Description& d) {
+  const unsigned nq = static_cast<unsigned>(m.coordinates.size());
+  const unsigned nc = static_cast<unsigned>(m.constraints.size());
+  const unsigned ni = static_cast<unsigned>(m.independent.size());
   std::vector<int> dependent;
   for (unsigned k = 0; k < nq; ++k)
     if (std::find(m.independent.begin(), m.independent.end(), static_cast<int>(k)) == m.independent.end())
@@ -201,69 +216,60 @@ MechanismModel derive_mechanism(const Description& d) {
   m.C = matrix(nq, ni);
   m.D = matrix(nq, 1);
   for (unsigned j = 0; j < ni; ++j) m.C(m.independent[j], j) = 1;
-  if (nc > 0) {
-    matrix A_dep(nc, nc), A_ind(nc, ni);
-    for (unsigned i = 0; i < nc; ++i) {
-      for (unsigned j = 0; j < nc; ++j) A_dep(i, j) = m.A(i, dependent[j]);
-      for (unsigned j = 0; j < ni; ++j) A_ind(i, j) = m.A(i, m.independent[j]);
+  if (nc == 0) return;
+  matrix A_dep(nc, nc), A_ind(nc, ni);
+  for (unsigned i = 0; i < nc; ++i) {
+    for (unsigned j = 0; j < nc; ++j) A_dep(i, j) = m.A(i, dependent[j]);
+    for (unsigned j = 0; j < ni; ++j) A_ind(i, j) = m.A(i, m.independent[j]);
+  }
+  auto singular = [&]() {
+    return DescriptionError(d.independent_mark.line > 0 ? d.independent_mark : m.constraints.front().mark,
+                            "the constraints do not determine the dependent coordinates " +
+                                coordinate_list(m, dependent) + " from the independent ones " +
+                                coordinate_list(m, m.independent) + ": their Jacobian with respect to " +
+                                coordinate_list(m, dependent) + " is singular; choose other independent coordinates");
+  };
+  // A° block by block: the connected components of its sparsity (constraints and the dependent
+  // coordinates they involve) are separate loops, each solved on its own. A symbolic inverse
+  // grows fast with its size, and a mechanism of several loops (the Delta's legs, rods as
+  // bodies) would otherwise invert them all as one matrix.
+  matrix C_dep(nc, ni), D_dep(nc, 1);
+  const std::vector<DependentBlock> blocks = dependent_blocks(A_dep);
+  std::size_t covered = 0;
+  for (const DependentBlock& block : blocks) covered += block.columns.size();
+  if (covered != nc) throw singular();  // a dependent coordinate no constraint involves
+  for (const DependentBlock& block : blocks) {
+    if (block.rows.size() != block.columns.size()) throw singular();
+    const unsigned n = static_cast<unsigned>(block.rows.size());
+    matrix sub(n, n), sub_ind(n, ni), sub_b(n, 1);
+    for (unsigned i = 0; i < n; ++i) {
+      for (unsigned j = 0; j < n; ++j) sub(i, j) = A_dep(block.rows[i], block.columns[j]);
+      for (unsigned j = 0; j < ni; ++j) sub_ind(i, j) = A_ind(block.rows[i], j);
+      sub_b(i, 0) = m.b(block.rows[i], 0);
     }
-    auto list = [&](const std::vector<int>& indices) {
-      std::string text;
-      for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[k]->name;
-      return "[" + text + "]";
-    };
-    auto singular = [&]() {
-      return DescriptionError(independent_written ? d.independent_mark : phi_mark.front(),
-                              "the constraints do not determine the dependent coordinates " +
-                                  list(dependent) + " from the independent ones " +
-                                  list(m.independent) + ": their Jacobian with respect to " +
-                                  list(dependent) + " is singular; choose other independent coordinates");
-    };
-    // A° block by block: the connected components of its sparsity (constraints and the dependent
-    // coordinates they involve) are separate loops, each solved on its own. A symbolic inverse
-    // grows fast with its size, and a mechanism of several loops (the Delta's legs, rods as
-    // bodies) would otherwise invert them all as one matrix.
-    matrix C_dep(nc, ni), D_dep(nc, 1);
-    const std::vector<DependentBlock> blocks = dependent_blocks(A_dep);
-    std::size_t covered = 0;
-    for (const DependentBlock& block : blocks) covered += block.columns.size();
-    if (covered != nc) throw singular();  // a dependent coordinate no constraint involves
-    for (const DependentBlock& block : blocks) {
-      if (block.rows.size() != block.columns.size()) throw singular();
-      const unsigned n = static_cast<unsigned>(block.rows.size());
-      matrix sub(n, n), sub_ind(n, ni), sub_b(n, 1);
-      for (unsigned i = 0; i < n; ++i) {
-        for (unsigned j = 0; j < n; ++j) sub(i, j) = A_dep(block.rows[i], block.columns[j]);
-        for (unsigned j = 0; j < ni; ++j) sub_ind(i, j) = A_ind(block.rows[i], j);
-        sub_b(i, 0) = m.b(block.rows[i], 0);
-      }
-      if (GiNaC::normal(sub.determinant()).is_zero()) throw singular();
-      const matrix sub_inv = sub.inverse();
-      const matrix C_block = sub_inv.mul(sub_ind).mul_scalar(-1);
-      const matrix D_block = sub_inv.mul(sub_b).mul_scalar(-1);
-      for (unsigned i = 0; i < n; ++i) {
-        for (unsigned j = 0; j < ni; ++j) C_dep(block.columns[i], j) = C_block(i, j);
-        D_dep(block.columns[i], 0) = D_block(i, 0);
-      }
-    }
-    // Planar: GiNaC's normal form (the committed planar kernels and reports are made from it).
-    // Spatial: one canonical fraction, since normal() of the same entry factors it differently
-    // from run to run (a Delta's l_a (R sin - ...) or R l_a sin - ...) and reports print forms.
-    GiNaC::exmap sample;
-    for (const Parameter& p : d.parameters) sample[p.symbol] = p.default_value;
-    for (unsigned k = 0; k < nq; ++k) {
-      const auto guess = d.assembly.find(m.coordinates[k]->name);
-      sample[m.coordinates[k]->symbol] = guess != d.assembly.end() ? guess->second.value : ex(GiNaC::numeric(k + 1, 7));
-      sample[m.coordinates[k]->rate] = GiNaC::numeric(k + 2, 5);
-    }
-    auto simplified = [&](const ex& x) { return d.planar ? GiNaC::normal(x) : canonical_fraction(x, sample); };
-    for (unsigned i = 0; i < nc; ++i) {
-      for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = simplified(C_dep(i, j));
-      m.D(dependent[i], 0) = simplified(D_dep(i, 0));
+    if (GiNaC::normal(sub.determinant()).is_zero()) throw singular();
+    const matrix sub_inv = sub.inverse();
+    const matrix C_block = sub_inv.mul(sub_ind).mul_scalar(-1);
+    const matrix D_block = sub_inv.mul(sub_b).mul_scalar(-1);
+    for (unsigned i = 0; i < n; ++i) {
+      for (unsigned j = 0; j < ni; ++j) C_dep(block.columns[i], j) = C_block(i, j);
+      D_dep(block.columns[i], 0) = D_block(i, 0);
     }
   }
+  // Planar: GiNaC's normal form (the committed planar kernels and reports are made from it).
+  // Spatial: one canonical fraction, since normal() of the same entry factors it differently
+  // from run to run (a Delta's l_a (R sin - ...) or R l_a sin - ...) and reports print forms.
+  const GiNaC::exmap sample = sample_point(m, d);
+  auto simplified = [&](const ex& x) { return d.planar ? GiNaC::normal(x) : canonical_fraction(x, sample); };
+  for (unsigned i = 0; i < nc; ++i) {
+    for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = simplified(C_dep(i, j));
+    m.D(dependent[i], 0) = simplified(D_dep(i, 0));
+  }
+}
 
-  // Actuation: E selects the coordinate each actuator drives; Q = C^T E.
+// Actuation Q = C^T E (E selects the coordinate each actuator drives) and the reduced model.
+void reduce(MechanismModel& m, const Description& d, const std::map<std::string, int>& index) {
+  const unsigned nq = static_cast<unsigned>(m.coordinates.size());
   matrix E(nq, static_cast<unsigned>(d.actuators.size()));
   for (unsigned a = 0; a < d.actuators.size(); ++a) {
     const int qi = index.at(d.actuators[a].coordinate);
@@ -271,6 +277,7 @@ MechanismModel derive_mechanism(const Description& d) {
     E(qi, a) = 1;
   }
   const matrix CT = m.C.transpose();
+  MechanismModel::Evaluation& e = m.evaluation;
   m.Q = CT.mul(E);
   m.Mr = CT.mul(m.M).mul(m.C);
   m.vr = CT.mul(m.M.mul(m.D).add(m.v));
@@ -278,8 +285,10 @@ MechanismModel derive_mechanism(const Description& d) {
   e.Mr = CT.mul(e.M).mul(m.C);
   e.vr = CT.mul(e.M.mul(m.D).add(e.v));
   e.gr = CT.mul(e.g);
+}
 
-  // Named points; qualified by subsystem when a name repeats.
+// Named points (qualified by subsystem when a name repeats), their Jacobian J and bias c.
+void named_points(MechanismModel& m, const Description& d) {
   std::map<std::string, int> name_count;
   for (const Subsystem& s : d.subsystems)
     for (const Point& p : s.points) ++name_count[p.name];
@@ -292,6 +301,7 @@ MechanismModel derive_mechanism(const Description& d) {
       rows.push_back(m.subsystems[si].points[pi]);
     }
   }
+  const unsigned nq = static_cast<unsigned>(m.coordinates.size());
   m.points = matrix(static_cast<unsigned>(rows.size()), m.dimensions);
   for (unsigned i = 0; i < rows.size(); ++i)
     for (unsigned j = 0; j < m.dimensions; ++j) m.points(i, j) = rows[i](j, 0);
@@ -309,6 +319,26 @@ MechanismModel derive_mechanism(const Description& d) {
     for (unsigned k = 0; k < nq; ++k) bias += velocity.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
     m.point_bias(r, 0) = bias;
   }
+}
+
+}  // namespace
+
+MechanismModel derive_mechanism(const Description& d) {
+  MechanismModel m;
+  m.description = &d;
+  stack_subsystems(m, d);
+  std::map<std::string, int> index;
+  for (unsigned i = 0; i < m.coordinates.size(); ++i) index[m.coordinates[i]->name] = static_cast<int>(i);
+  // Without constraints every coordinate is independent.
+  if (d.independent.empty())
+    for (unsigned i = 0; i < m.coordinates.size(); ++i) m.independent.push_back(static_cast<int>(i));
+  for (const std::string& name : d.independent) m.independent.push_back(index.at(name));
+  m.constraints = constraint_rows(m, d);
+  check_independent_count(m, d);
+  constraint_matrices(m);
+  orthogonal_complement(m, d);
+  reduce(m, d, index);
+  named_points(m, d);
   return m;
 }
 

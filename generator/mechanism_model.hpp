@@ -13,6 +13,18 @@
 
 namespace mechgen {
 
+// One row of phi(q) = 0: the equation, its name, where it was written and what made it, so that
+// balancing finds a coupling's multipliers by origin rather than by counting rows.
+struct ConstraintRow {
+  enum class Origin { coupling, distance, expression };
+  GiNaC::ex equation;
+  std::string name;  // "leg1.tip = effector.P (x)", "|a - b| = length", "constraint 1 (line 30)"
+  Mark mark;
+  Origin origin = Origin::expression;
+  std::size_t source = 0;  // index into the description's couplings, distances or constraints
+  unsigned axis = 0;       // a coupling's component: 0 x, 1 y, 2 z
+};
+
 struct MechanismModel {
   const Description* description = nullptr;
   std::vector<SubsystemModel> subsystems;
@@ -21,7 +33,7 @@ struct MechanismModel {
   std::vector<int> independent;                // indices into q of q#
   std::vector<int> actuator_coordinate;        // index into q per actuator
   std::vector<std::string> point_names;        // "tip", or "leg1.tip" when subsystems share names
-  std::vector<std::string> constraint_names;   // "leg1.tip = effector.P (x)", "constraint 1 (line 30)"
+  std::vector<ConstraintRow> constraints;       // the rows of phi, in order
 
   // M q'' + v + g = E u;  phi = 0, A q'' + b = 0;  q' = C q#', q'' = C q#'' + D
   GiNaC::matrix M, v, g;

@@ -508,8 +508,8 @@ class Report {
       return;
     }
     std::string list;
-    for (std::size_t i = 0; i < m_.constraint_names.size(); ++i)
-      list += (i ? "\n" : "") + std::to_string(i + 1) + ". " + code(m_.constraint_names[i]);
+    for (std::size_t i = 0; i < m_.constraints.size(); ++i)
+      list += (i ? "\n" : "") + std::to_string(i + 1) + ". " + code(m_.constraints[i].name);
     line("Constraints $\\phi(q) = 0$:\n\n" + list);
     show("\\phi", m_.phi);
     line("Their Jacobian and bias, $A = \\partial \\phi / \\partial q$ and $b = \\dot{A} \\dot{q}$ "

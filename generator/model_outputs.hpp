@@ -1,0 +1,40 @@
+// model_outputs.hpp — the one list of the matrices a derived mechanism hands to the kernels.
+//
+// Balancing (balancing.cpp), folding (fold_parameters.cpp) and emission (emit.cpp) all walk this
+// list, so an output cannot be emitted and forgotten by one of them. A new output is a field of
+// MechanismModel (and of its Evaluation when a recursion gives a cheaper form), its derivation,
+// and one entry here.
+#pragma once
+
+#include "mechanism_model.hpp"
+
+#include <ginac/ginac.h>
+
+#include <string_view>
+#include <vector>
+
+namespace mechgen {
+
+// What balancing does with an output once the solution is put in.
+enum class BalanceRule {
+  substitute,        // the closed forms put in, nothing more
+  reduce,            // and every entry reduced modulo sin^2 + cos^2 = 1 where that frees it of q
+  reduce_independent,  // the same, only for entries free of the dependent coordinates (a closed
+                       // chain's reduced model is rational in them: costly, and undecidable here)
+  reduced_gravity,   // g# = C^T g: exactly 0 when the whole mechanism is balanced
+};
+
+struct ModelOutput {
+  std::string_view array;  // its name in the kernels: "M", "vr", "point_jacobian" as "J"
+  GiNaC::matrix MechanismModel::*exact;
+  GiNaC::matrix MechanismModel::Evaluation::*nested;  // a cheaper equal form, or nullptr
+  BalanceRule balance;
+};
+
+const std::vector<ModelOutput>& model_outputs();
+
+// The output named `array` (std::logic_error when there is none: a kernel naming an output
+// that is not in the list).
+const ModelOutput& model_output(std::string_view array);
+
+}  // namespace mechgen
