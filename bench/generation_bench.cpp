@@ -3,28 +3,18 @@
 // every seed mechanism. Counters: the operations of the emitted model kernel (M, v and g
 // together, after CSE: add + mul + div + trig calls) and, where the issue gives it, the same count
 // of SymPy's Kane's-method C code (CSE'd) and our ratio to it.
-#include "balancing.hpp"
-#include "emit.hpp"
+#include "generate.hpp"
 #include "load_description.hpp"
-#include "mechanism_model.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <map>
-#include <optional>
 #include <string>
 
 namespace {
 
 mechgen::EmittedKernels generate(const std::string& path) {
-  const mechgen::Description d = mechgen::load_description(path);
-  mechgen::MechanismModel model = mechgen::derive_mechanism(d);
-  std::optional<mechgen::BalanceSolution> balance;
-  if (d.balance) {
-    balance = mechgen::solve_balance(d, model);
-    model = mechgen::balanced_model(model, *balance);
-  }
-  return mechgen::emit_kernels(model, {MECHGEN_TEMPLATE_DIR, path}, balance ? &*balance : nullptr);
+  return mechgen::generate(mechgen::load_description(path), {MECHGEN_TEMPLATE_DIR, path}).kernels;
 }
 
 int model_operations(const mechgen::EmittedKernels& k) {

@@ -16,6 +16,7 @@ add_library(mechgen_core STATIC
   emit.cpp
   c_text.cpp
   model_outputs.cpp
+  generate.cpp
   latex.cpp
   report.cpp
   write_files.cpp

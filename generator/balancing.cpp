@@ -357,7 +357,7 @@ void closed_forms(BalanceProblem& p, exmap& solution, const std::vector<symbol>&
 
 }  // namespace
 
-BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
+BalancedMechanism balance_mechanism(const Description& d, const MechanismModel& m) {
   BalanceProblem p{d, m, *d.balance, {}, {}, {}, {}, {}, {}, {}};
   monomial_conditions(p, balanced_energy(p));
   peel_linear_conditions(p);
@@ -368,13 +368,16 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m) {
   const std::vector<symbol> free = share_loads(p, solution);
   closed_forms(p, *solution, free);
 
-  BalanceSolution& out = p.out;
-  const MechanismModel b = balanced_model(m, out);
-  out.mass_matrix_constant = posture_free(b.Mr, b);
-  out.velocity_terms_vanish = vanishes(b.vr, b);
-  out.gravity_vanishes = out.subsystems.empty() ? std::optional<bool>(true) : vanishes(b.gr, b);  // by construction
+  BalancedMechanism out{p.out, balanced_model(m, p.out)};
+  BalanceSolution& s = out.solution;
+  const MechanismModel& b = out.model;
+  s.mass_matrix_constant = posture_free(b.Mr, b);
+  s.velocity_terms_vanish = vanishes(b.vr, b);
+  s.gravity_vanishes = s.subsystems.empty() ? std::optional<bool>(true) : vanishes(b.gr, b);  // by construction
   return out;
 }
+
+BalanceSolution solve_balance(const Description& d, const MechanismModel& m) { return balance_mechanism(d, m).solution; }
 
 MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s) {
   exmap put_in;

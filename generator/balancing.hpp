@@ -59,4 +59,12 @@ BalanceSolution solve_balance(const Description& d, const MechanismModel& m);
 // The model with the solution put in (what the kernels of a balanced mechanism compute).
 MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s);
 
+// solve_balance and balanced_model in one: the solution's consequences (mass_matrix_constant,
+// ...) are read off the balanced model, which is built once.
+struct BalancedMechanism {
+  BalanceSolution solution;
+  MechanismModel model;
+};
+BalancedMechanism balance_mechanism(const Description& d, const MechanismModel& m);
+
 }  // namespace mechgen

@@ -2,12 +2,8 @@
 //   mechgen DESCRIPTION.yaml [-o DIR] [--report FILE.md] [--check] [--templates DIR] [--stats] [--no-balance]
 //           [--fold-parameters] [--name NAME]
 #include "diagnostic.hpp"
-#include "balancing.hpp"
-#include "emit.hpp"
-#include "fold_parameters.hpp"
+#include "generate.hpp"
 #include "load_description.hpp"
-#include "mechanism_model.hpp"
-#include "report.hpp"
 #include "template_dir.hpp"
 #include "write_files.hpp"
 
@@ -16,7 +12,6 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <optional>
 
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
@@ -43,44 +38,25 @@ int main(int argc, char** argv) {
   const auto t0 = clock::now();
   try {
     mechgen::Description d = mechgen::load_description(description_path);
-    if (no_balance) d.balance.reset();
     if (!name_override.empty()) {
       if (!mechgen::is_valid_mechanism_name(name_override))
         throw std::runtime_error("--name '" + name_override + "' is not a C++ identifier");
       d.name = name_override;
     }
     const auto t1 = clock::now();
-    mechgen::MechanismModel model = mechgen::derive_mechanism(d);
-    std::optional<mechgen::BalanceSolution> balance;
-    std::optional<mechgen::MechanismModel> derived;  // before balancing, for the report
-    if (d.balance) {
-      balance = mechgen::solve_balance(d, model);
-      if (!report_path.empty()) derived = model;
-      model = mechgen::balanced_model(model, *balance);
-    }
-    // The report shows the derivation with the parameters as symbols: made before any folding.
     const std::string source_name = std::filesystem::path(description_path).filename().string();
-    std::optional<std::string> report;
-    double report_ms = 0;
-    if (!report_path.empty()) {
-      const auto r0 = clock::now();
-      report = derived ? mechgen::derivation_report(*derived, &*balance, &model, source_name)
-                       : mechgen::derivation_report(model, nullptr, nullptr, source_name);
-      report_ms = std::chrono::duration<double, std::milli>(clock::now() - r0).count();
-    }
-    if (fold) mechgen::fold_parameters(model, d);
-    const auto t2 = clock::now();
-    mechgen::EmitOptions options{template_dir, source_name, fold};
-    const mechgen::EmittedKernels k = mechgen::emit_kernels(model, options, balance ? &*balance : nullptr);
+    const mechgen::Generated g = mechgen::generate(
+        d, {template_dir, source_name, !no_balance, fold, !report_path.empty()});
+    const mechgen::EmittedKernels& k = g.kernels;
     std::vector<mechgen::OutputFile> files = {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
         {(std::filesystem::path(out_dir) / k.source_name).string(), k.source}};
-    if (report) files.push_back({report_path, *report});
+    if (g.report) files.push_back({report_path, *g.report});
     if (stats) {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-      std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << ms(t1, t2) - report_ms
+      std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << g.derive_ms
                 << " ms, cse " << k.cse_ms << " ms, emit " << k.render_ms << " ms";
-      if (report) std::cerr << ", report " << report_ms << " ms";
+      if (g.report) std::cerr << ", report " << g.report_ms << " ms";
       std::cerr << "\n";
       for (const auto& f : k.stats) std::cerr << "  " << f.name << ": " << f.counts.text() << "\n";
     }

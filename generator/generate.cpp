@@ -1,0 +1,42 @@
+// generate.cpp — see generate.hpp.
+#include "generate.hpp"
+
+#include "balancing.hpp"
+#include "fold_parameters.hpp"
+#include "mechanism_model.hpp"
+#include "report.hpp"
+
+#include <chrono>
+
+namespace mechgen {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Generated generate(const Description& d, const GenerateOptions& options) {
+  Generated out;
+  const auto started = std::chrono::steady_clock::now();
+  MechanismModel model = derive_mechanism(d);
+  std::optional<BalancedMechanism> balanced;
+  if (d.balance && options.balance) balanced = balance_mechanism(d, model);
+  // The report shows the derivation with the parameters as symbols: made before any folding.
+  if (options.report) {
+    const auto r0 = std::chrono::steady_clock::now();
+    out.report = balanced ? derivation_report(model, &balanced->solution, &balanced->model, options.source_name)
+                          : derivation_report(model, nullptr, nullptr, options.source_name);
+    out.report_ms = ms_since(r0);
+  }
+  MechanismModel& emitted = balanced ? balanced->model : model;
+  if (options.fold_parameters) fold_parameters(emitted, d);
+  out.derive_ms = ms_since(started) - out.report_ms;
+  out.kernels = emit_kernels(emitted, {options.template_dir, options.source_name, options.fold_parameters},
+                             balanced ? &balanced->solution : nullptr);
+  return out;
+}
+
+}  // namespace mechgen

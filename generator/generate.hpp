@@ -1,0 +1,31 @@
+// generate.hpp — the whole generation of a description, each step once: derive, balance (when
+// asked), report (when asked, from the model before folding), fold (when asked), emit. mechgen,
+// the generation benchmarks and the tests all call this.
+#pragma once
+
+#include "description.hpp"
+#include "emit.hpp"
+
+#include <optional>
+#include <string>
+
+namespace mechgen {
+
+struct GenerateOptions {
+  std::string template_dir;
+  std::string source_name;  // how the emitted files and the report name the description
+  bool balance = true;      // false: ignore a balance: section (--no-balance)
+  bool fold_parameters = false;
+  bool report = false;
+};
+
+struct Generated {
+  EmittedKernels kernels;
+  std::optional<std::string> report;
+  double derive_ms = 0, report_ms = 0;  // derive: derivation, balancing and folding
+};
+
+// Throws DescriptionError for an error the derivation or the balancing finds.
+Generated generate(const Description& description, const GenerateOptions& options);
+
+}  // namespace mechgen
