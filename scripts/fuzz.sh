@@ -2,10 +2,14 @@
 # libFuzzer over the description loader and the expression parser, SECONDS in all (default 60),
 # split equally between the two harnesses. Builds with clang into build-fuzz
 # (-fsanitize=fuzzer,address,undefined). Seeds: mechanisms/*.yaml and tests/data/**/*.yaml (for
-# the expression harness, the expressions of those files' lines). Corpora grow in
-# build-fuzz/corpus/; a crash, a leak, a hang (-timeout=5) or -rss_limit_mb=4096 exceeded fails
-# the run and leaves the input as build-fuzz/artifacts/<kind>-<hash>: fix the loader or the parser
-# and keep the input as a regression case in tests/data/bad/ (or as a good case).
+# the expression harness, the expressions of those files' lines), and the committed regression
+# corpus fuzz/regressions/<harness>/, always replayed first. Corpora grow in build-fuzz/corpus/.
+#
+# A crash, a leak, a hang (-timeout=5) or -rss_limit_mb=4096 exceeded fails the run. The input
+# is left in build-fuzz/artifacts/ (emptied at the start of each run) and copied into
+# fuzz/regressions/<harness>/; the script prints what to do with it: fix the loader or the
+# parser, check with the replay test (ctest -R fuzz_replay), and commit the input with the fix.
+# fuzz/found/ holds inputs found and not fixed yet: neither this script nor ctest replays them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -14,8 +18,10 @@ cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=R
 cmake --build build-fuzz -j"$(nproc)"
 
 root=$(pwd)
+rm -rf build-fuzz/seeds build-fuzz/artifacts
 mkdir -p build-fuzz/seeds/description build-fuzz/seeds/expression build-fuzz/artifacts \
-         build-fuzz/corpus/description build-fuzz/corpus/expression
+         build-fuzz/corpus/description build-fuzz/corpus/expression \
+         fuzz/regressions/description fuzz/regressions/expression
 shopt -s globstar nullglob
 i=0
 for f in mechanisms/*.yaml mechanisms/**/*.yaml tests/data/**/*.yaml; do
@@ -40,12 +46,27 @@ half=$(( (seconds + 1) / 2 ))
 status=0
 for h in description expression; do
   echo "fuzz: $h for ${half} s" >&2
-  ./build-fuzz/fuzz_$h build-fuzz/corpus/$h build-fuzz/seeds/$h \
+  # The committed regression inputs are replayed with the seeds (libFuzzer writes new inputs
+  # only into the first folder, build-fuzz/corpus/<harness>).
+  ./build-fuzz/fuzz_$h build-fuzz/corpus/$h build-fuzz/seeds/$h fuzz/regressions/$h \
     -max_total_time="$half" -timeout=5 -rss_limit_mb=4096 -max_len=8192 \
     -artifact_prefix=build-fuzz/artifacts/$h- -print_final_stats=1 2>build-fuzz/$h.log || {
       status=1
       tail -n 60 build-fuzz/$h.log >&2
     }
   grep -E '^(#[0-9]+.*DONE|stat::number_of_executed_units|stat::peak_rss_mb)' build-fuzz/$h.log >&2 || true
+  # Keep what it found: into the regression corpus, named as libFuzzer named it.
+  for a in build-fuzz/artifacts/$h-{crash,leak,timeout,oom}-*; do
+    kept=fuzz/regressions/$h/${a#build-fuzz/artifacts/$h-}
+    cp "$a" "$kept"
+    cat >&2 <<EOF
+fuzz: $h found $(basename "$kept" | cut -d- -f1): the input is now $kept (log: build-fuzz/$h.log).
+  Reproduce it:  ./build-fuzz/fuzz_$h $kept
+  Then fix the loader or the parser, check that ctest -R fuzz_replay passes (it replays every
+  input of fuzz/regressions/), and commit the fix with $kept. Until it is fixed, every run of
+  this script fails on it at once; to park it, move it to fuzz/found/$h/ and describe it in
+  fuzz/found/README.md.
+EOF
+  done
 done
 exit $status

@@ -193,6 +193,22 @@ add_test(NAME pipeline_special.directory
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
 
+# ---- reliability: the fuzzers' regression inputs --------------------------------------------
+# Every input kept in fuzz/regressions/ (what libFuzzer found once, and fixed; see scripts/fuzz.sh)
+# through the loader and the parser as built here: it loads or is a positioned DescriptionError,
+# as fuzz/fuzz_targets.hpp judges it for the harnesses. fuzz/found/ (found, not yet fixed) is
+# not replayed.
+add_executable(fuzz_replay fuzz_replay.cpp)
+target_include_directories(fuzz_replay PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
+target_link_libraries(fuzz_replay PRIVATE mechgen_core)
+target_compile_options(fuzz_replay PRIVATE ${MECHGEN_WARNINGS})
+foreach(harness description expression)
+  add_test(NAME fuzz_replay.${harness}
+           COMMAND fuzz_replay ${harness} ${CMAKE_SOURCE_DIR}/fuzz/regressions/${harness}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(fuzz_replay.${harness} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # ---- simulation and control (runtime/simulation, runtime/control, runtime/trajectory) -----
 
 # The controllers at one state: the seed's law against CASES §5, the model-based laws' identities;
