@@ -129,11 +129,13 @@ for h in description expression; do
     kept=fuzz/regressions/$h/${a#build-fuzz/artifacts/$h-}
     cp "$a" "$kept"
     cat >&2 <<EOF
-fuzz: $h found $(basename "$kept" | cut -d- -f1): the input is now $kept (log: build-fuzz/$h.log).
-  Reproduce it:  ./build-fuzz/fuzz_$h $kept
-  Then fix the loader or the parser, check that ctest -R fuzz_replay passes (it replays every
-  input of fuzz/regressions/), and commit the fix with $kept. Until it is fixed, every run of
-  this script fails on it at once; to park it, move it to fuzz/found/$h/ and describe it in
+fuzz: fuzz_$h found an input (kind: $(basename "$kept" | cut -d- -f1)), kept as
+    $kept
+  (log: build-fuzz/$h.log). Reproduce it:
+    ./build-fuzz/fuzz_$h $kept
+  Fix the loader or the parser, check that ctest -R fuzz_replay passes (it replays every input
+  of fuzz/regressions/), and commit the input with the fix. Until then every run of this script
+  fails on it at once; to park it, move it to fuzz/found/$h/ and describe it in
   fuzz/found/README.md.
 EOF
   done
