@@ -25,6 +25,10 @@ inline constexpr int n_parameters = 19;
 inline constexpr int n_points = 3;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
+// A hash of this header and its source, checked by the source: a header and a source of
+// different runs of mechgen do not compile together.
+inline constexpr unsigned long long generation_stamp = 0x6427594859271b1dull;
+
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "th11", "th12", "th21", "th22" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };

@@ -6,6 +6,10 @@
 
 namespace mechgen::five_bar_folded {
 
+// mechgen writes this file and the header one at a time: an interrupted run must not compile.
+static_assert(generation_stamp == 0xeb6110be824d5da9ull,
+              "five_bar_folded.hpp and five_bar_folded.cpp are from different runs of mechgen: regenerate both");
+
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
   switch (index) {
     case 0: return P.l1;

@@ -6,6 +6,10 @@
 
 namespace mechgen::rr_balanced {
 
+// mechgen writes this file and the header one at a time: an interrupted run must not compile.
+static_assert(generation_stamp == 0x6723f02f52649f96ull,
+              "rr_balanced.hpp and rr_balanced.cpp are from different runs of mechgen: regenerate both");
+
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
   switch (index) {
     case 0: return P.l1;

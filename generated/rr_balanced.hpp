@@ -25,6 +25,10 @@ inline constexpr int n_parameters = 13;
 inline constexpr int n_points = 5;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
+// A hash of this header and its source, checked by the source: a header and a source of
+// different runs of mechgen do not compile together.
+inline constexpr unsigned long long generation_stamp = 0x6723f02f52649f96ull;
+
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "x1", "y1", "x2", "y2" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };

@@ -14,6 +14,7 @@ add_library(mechgen_core STATIC
   spatial_recursive_dynamics.cpp
   shared_expressions.cpp
   emit.cpp
+  generation_stamp.cpp
   latex.cpp
   report.cpp
   write_files.cpp

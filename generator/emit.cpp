@@ -1,5 +1,6 @@
 #include "emit.hpp"
 
+#include "generation_stamp.hpp"
 #include "nesting.hpp"
 
 #include "trig.hpp"
@@ -289,8 +290,14 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   ctx.set("balance_operations", balance_operations);
 
   const auto rendering = std::chrono::steady_clock::now();
-  out.header = render(read_template(options.template_dir, "kernel.hpp.mustache"), ctx);
-  out.source = render(read_template(options.template_dir, "kernel.cpp.mustache"), ctx);
+  // Rendered twice: with an empty stamp, to hash the two texts, then with that hash (the header
+  // defines it, the source checks it: see generation_stamp.hpp).
+  const std::string header_template = read_template(options.template_dir, "kernel.hpp.mustache");
+  const std::string source_template = read_template(options.template_dir, "kernel.cpp.mustache");
+  ctx.set("generation_stamp", "");
+  ctx.set("generation_stamp", generation_stamp(render(header_template, ctx), render(source_template, ctx)));
+  out.header = render(header_template, ctx);
+  out.source = render(source_template, ctx);
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   out.cse_ms = ms(started, rendering);
   out.render_ms = ms(rendering, std::chrono::steady_clock::now());
