@@ -17,6 +17,8 @@ add_library(mechgen_core STATIC
   generation_stamp.cpp
   latex.cpp
   report.cpp
+  remove_on_signal.cpp
+  temporary_file.cpp
   write_files.cpp
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

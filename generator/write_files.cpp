@@ -1,11 +1,17 @@
 #include "write_files.hpp"
 
+#include "temporary_file.hpp"
+
 #include <cerrno>
-#include <cstring>
+#include <cstdio>
+#include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <memory>
+#include <optional>
+#include <set>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mechgen {
@@ -14,12 +20,55 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool same_content(const OutputFile& f) {
-  std::ifstream in(f.path, std::ios::binary);
-  if (!in) return false;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str() == f.content;
+// Whether `path` is a regular file holding exactly `content`. A symbolic link is never the same
+// (it is replaced), and O_NONBLOCK keeps a FIFO planted at the path from hanging the read.
+bool same_content(const std::string& path, const std::string& content) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat st;
+  bool same = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+              static_cast<std::size_t>(st.st_size) == content.size();
+  std::size_t at = 0;
+  char buffer[65536];
+  while (same) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    same = at + static_cast<std::size_t>(n) <= content.size() &&
+           content.compare(at, static_cast<std::size_t>(n), buffer, static_cast<std::size_t>(n)) == 0;
+    at += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  return same && at == content.size();
+}
+
+// The command-line tests' hook (tests/mechgen_output_test.cpp): with
+// MECHGEN_TEST_PAUSE_BEFORE_RENAME=N the process says so on stderr and sleeps for a minute before
+// the N-th rename, every temporary written, so that a test can signal or kill it there.
+void pause_before_rename(std::size_t n) {
+  const char* hook = std::getenv("MECHGEN_TEST_PAUSE_BEFORE_RENAME");
+  if (!hook || std::strtoul(hook, nullptr, 10) != n) return;
+  std::fprintf(stderr, "mechgen: test pause before rename %zu\n", n);
+  ::sleep(60);
+}
+
+// After the renames: the new directory entries survive a crash too.
+void sync_folders(const std::vector<const OutputFile*>& written) {
+  std::set<std::string> folders;
+  for (const OutputFile* f : written) folders.insert(fs::path(f->path).parent_path().string());
+  for (const std::string& folder : folders) {
+    const int fd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) continue;
+    ::fsync(fd);  // best effort: the files are in place already
+    ::close(fd);
+  }
+}
+
+void create_folder(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  std::error_code ec;
+  if (!folder.empty()) fs::create_directories(folder, ec);
+  if (ec) throw std::runtime_error("cannot write " + path + ": " + ec.message());
 }
 
 }  // namespace
@@ -27,44 +76,26 @@ bool same_content(const OutputFile& f) {
 std::vector<std::string> stale_files(const std::vector<OutputFile>& files) {
   std::vector<std::string> stale;
   for (const OutputFile& f : files)
-    if (!same_content(f)) stale.push_back(f.path);
+    if (!same_content(f.path, f.content)) stale.push_back(f.path);
   return stale;
 }
 
 void write_files(const std::vector<OutputFile>& files) {
-  // Write every temporary first, then rename them all: a failure while writing leaves every
-  // target as it was.
-  std::vector<std::pair<std::string, std::string>> renames;
-  auto discard = [&] {
-    std::error_code ignored;
-    for (const auto& r : renames) fs::remove(r.first, ignored);
-  };
-  for (const OutputFile& f : files) {
-    if (same_content(f)) continue;
-    const fs::path target(f.path);
-    std::error_code ec;
-    if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
-    const std::string tmp = f.path + ".tmp." + std::to_string(::getpid());
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << f.content;
-    out.close();
-    if (!out) {
-      const std::string reason = std::strerror(errno);
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      discard();
-      throw std::runtime_error("cannot write " + f.path + ": " + reason);
-    }
-    renames.emplace_back(tmp, f.path);
+  std::vector<const OutputFile*> changed;
+  for (const OutputFile& f : files)
+    if (!same_content(f.path, f.content)) changed.push_back(&f);
+  // Every temporary complete before the first rename; whatever throws, the destructors remove
+  // the temporaries not renamed yet.
+  std::vector<std::unique_ptr<TemporaryFile>> temporaries;
+  for (const OutputFile* f : changed) {
+    create_folder(f->path);
+    temporaries.push_back(std::make_unique<TemporaryFile>(f->path, f->content));
   }
-  for (const auto& [tmp, path] : renames) {
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-      discard();
-      throw std::runtime_error("cannot write " + path + ": " + ec.message());
-    }
+  for (std::size_t i = 0; i < temporaries.size(); ++i) {
+    pause_before_rename(i + 1);
+    temporaries[i]->commit();
   }
+  sync_folders(changed);
 }
 
 }  // namespace mechgen
