@@ -17,9 +17,11 @@ add_library(mechgen_core STATIC
   generation_stamp.cpp
   latex.cpp
   report.cpp
+  output_targets.cpp
   remove_on_signal.cpp
   temporary_file.cpp
   write_files.cpp
+  input_files.cpp
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mechgen_core PUBLIC PkgConfig::GINAC yaml-cpp kainjow_mustache nlohmann_json::nlohmann_json)

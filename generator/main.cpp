@@ -5,6 +5,7 @@
 #include "balancing.hpp"
 #include "emit.hpp"
 #include "fold_parameters.hpp"
+#include "input_files.hpp"
 #include "load_description.hpp"
 #include "mechanism_model.hpp"
 #include "report.hpp"
@@ -89,7 +90,10 @@ int main(int argc, char** argv) {
       for (const auto& path : stale) std::cerr << path << ": stale (regenerate with mechgen)\n";
       return stale.empty() ? 0 : 1;
     }
-    mechgen::write_files(files);
+    // No output may replace what was read: the description, its parts, the templates.
+    std::vector<std::string> inputs = mechgen::input_files(d);
+    for (const char* t : {"kernel.hpp.mustache", "kernel.cpp.mustache"}) inputs.push_back(template_dir + "/" + t);
+    mechgen::write_files(files, inputs);
   } catch (const mechgen::DescriptionError& e) {
     std::cerr << e.formatted() << "\n";
     return 1;

@@ -1,5 +1,6 @@
 #include "write_files.hpp"
 
+#include "output_targets.hpp"
 #include "temporary_file.hpp"
 
 #include <cerrno>
@@ -80,7 +81,10 @@ std::vector<std::string> stale_files(const std::vector<OutputFile>& files) {
   return stale;
 }
 
-void write_files(const std::vector<OutputFile>& files) {
+void write_files(const std::vector<OutputFile>& files, const std::vector<std::string>& inputs) {
+  std::vector<std::string> targets;
+  for (const OutputFile& f : files) targets.push_back(f.path);
+  check_output_targets(targets, inputs);
   std::vector<const OutputFile*> changed;
   for (const OutputFile& f : files)
     if (!same_content(f.path, f.content)) changed.push_back(&f);
