@@ -46,13 +46,15 @@ gtest_discover_tests(mechsim_cli_test)
 
 
 # Generator tests link the GiNaC program's library and read the project's descriptions.
+#   mechgen_generator_test(name [TEST_PREFIX prefix])   prefix: put before every test's name
 function(mechgen_generator_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TEST_PREFIX" "")
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE mechgen_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_compile_options(${name} PRIVATE ${MECHGEN_WARNINGS})
-  gtest_discover_tests(${name})
+  gtest_discover_tests(${name} TEST_PREFIX "${arg_TEST_PREFIX}")
 endfunction()
 
 # The seed's equations, exactly, from the generator's derivation.
@@ -83,6 +85,10 @@ mechgen_generator_test(report_test)
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
+
+# mechgen's output set, written whole or not at all (write_files and its temporaries), named
+# write_files.* for ctest -R.
+mechgen_generator_test(write_files_test TEST_PREFIX write_files.)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
