@@ -86,9 +86,16 @@ mechgen_generator_test(report_test)
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
 
-# mechgen's output set, written whole or not at all (write_files and its temporaries), named
-# write_files.* for ctest -R.
+# mechgen's output set, written whole or not at all (write_files and its temporaries): the library
+# here, the command line in mechgen_output_test; both named write_files.* for ctest -R.
 mechgen_generator_test(write_files_test TEST_PREFIX write_files.)
+add_executable(mechgen_output_test mechgen_output_test.cpp)
+target_link_libraries(mechgen_output_test PRIVATE GTest::gtest_main)
+target_compile_definitions(mechgen_output_test PRIVATE MECHGEN_PATH="$<TARGET_FILE:mechgen>"
+                           MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MECHGEN_CXX="${CMAKE_CXX_COMPILER}")
+target_compile_options(mechgen_output_test PRIVATE ${MECHGEN_WARNINGS})
+add_dependencies(mechgen_output_test mechgen)
+gtest_discover_tests(mechgen_output_test TEST_PREFIX write_files.)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
