@@ -44,13 +44,15 @@ bool same_content(const std::string& path, const std::string& content) {
 }
 
 // The command-line tests' hook (tests/mechgen_output_test.cpp): with
-// MECHGEN_TEST_PAUSE_BEFORE_RENAME=N the process says so on stderr and sleeps for a minute before
-// the N-th rename, every temporary written, so that a test can signal or kill it there.
+// MECHGEN_TEST_PAUSE_BEFORE_RENAME=N[,SECONDS] the process says so on stderr and sleeps (60 s by
+// default) before the N-th rename, every temporary written, so that a test can signal it there.
 void pause_before_rename(std::size_t n) {
   const char* hook = std::getenv("MECHGEN_TEST_PAUSE_BEFORE_RENAME");
-  if (!hook || std::strtoul(hook, nullptr, 10) != n) return;
+  char* rest = nullptr;
+  if (!hook || std::strtoul(hook, &rest, 10) != n) return;
+  const unsigned long seconds = *rest == ',' ? std::strtoul(rest + 1, nullptr, 10) : 60;
   std::fprintf(stderr, "mechgen: test pause before rename %zu\n", n);
-  ::sleep(60);
+  ::sleep(static_cast<unsigned>(seconds));
 }
 
 // After the renames: the new directory entries survive a crash too.
@@ -95,9 +97,15 @@ void write_files(const std::vector<OutputFile>& files, const std::vector<std::st
     create_folder(f->path);
     temporaries.push_back(std::make_unique<TemporaryFile>(f->path, f->content));
   }
-  for (std::size_t i = 0; i < temporaries.size(); ++i) {
-    pause_before_rename(i + 1);
-    temporaries[i]->commit();
+  pause_before_rename(1);
+  {
+    // A SIGINT, SIGTERM or SIGHUP from here waits until every file is renamed: only what cannot
+    // be caught (SIGKILL, a crash) can leave the set mixed.
+    BlockCleanupSignals blocked;
+    for (std::size_t i = 0; i < temporaries.size(); ++i) {
+      if (i > 0) pause_before_rename(i + 1);
+      temporaries[i]->commit();
+    }
   }
   sync_folders(changed);
 }

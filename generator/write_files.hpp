@@ -3,10 +3,11 @@
 // Every target is checked first (output_targets.hpp); then every file whose content changes is
 // written to a temporary beside its target (temporary_file.hpp) and only when all are complete
 // are they renamed over their targets, in the order given. A failure, or SIGINT, SIGTERM or
-// SIGHUP, before the renames leaves every target as it was and no temporary behind. A kill
-// between two renames (SIGKILL, a power cut) can leave a new file beside an old one: mechgen's
-// header and source carry one generation stamp (generation_stamp.hpp), so such a pair does not
-// compile, and `mechgen --check` calls the set stale.
+// SIGHUP, before the renames leaves every target as it was and no temporary behind; during them
+// those signals wait until the set is whole. A kill between two renames (SIGKILL, a power cut)
+// can leave a new file beside an old one: mechgen's header and source carry one generation stamp
+// (generation_stamp.hpp), so such a pair does not compile, and `mechgen --check` calls the set
+// stale.
 #pragma once
 
 #include <string>

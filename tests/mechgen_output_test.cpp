@@ -1,8 +1,9 @@
 // mechgen_output_test — the built mechgen writing its output set, as users (often root) run it:
 // a refused set (a folder at a target, --report naming the description, a part file, a template
-// or the header) exits 1 with one line and touches nothing; planted symbolic links are never written
-// through; SIGINT, SIGTERM and SIGHUP before the renames leave the old set and no temporary; and
-// a set left mixed by a kill between two renames does not compile (the generation stamp).
+// or the header) exits 1 with one line and touches nothing; planted symbolic links are never
+// written through; SIGINT, SIGTERM and SIGHUP before the renames leave the old set and no
+// temporary, and during them wait for the new set to be whole; a set left mixed by a kill between
+// two renames does not compile (the generation stamp).
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -239,6 +240,19 @@ TEST_F(MechgenOutput, ASignalBeforeTheRenamesLeavesTheOldSetAndNoTemporary) {
     EXPECT_TRUE(temporaries(work_).empty()) << strsignal(signal);
     expect_old_set();
   }
+}
+
+TEST_F(MechgenOutput, ASignalDuringTheRenamesWaitsForTheWholeSet) {
+  put_old_set();
+  Mechgen run({rr_, "-o", out_.string()}, "2,3");  // 3 s between the two renames
+  run.go();
+  ASSERT_TRUE(run.wait_for("mechgen: test pause before rename 2\n"));
+  ::kill(run.pid(), SIGTERM);
+  const Outcome r = run.finish();
+  EXPECT_EQ(r.signal, SIGTERM) << r.err;
+  EXPECT_NE(slurp(out_ / "rr.cpp"), "// old source\n");
+  EXPECT_EQ(compile_errors(out_), "");
+  EXPECT_TRUE(temporaries(work_).empty());
 }
 
 TEST_F(MechgenOutput, HeaderAndSourceOfDifferentRunsDoNotCompile) {
