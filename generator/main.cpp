@@ -3,6 +3,7 @@
 //           [--fold-parameters] [--name NAME]
 #include "diagnostic.hpp"
 #include "generate.hpp"
+#include "input_files.hpp"
 #include "load_description.hpp"
 #include "template_dir.hpp"
 #include "write_files.hpp"
@@ -65,7 +66,10 @@ int main(int argc, char** argv) {
       for (const auto& path : stale) std::cerr << path << ": stale (regenerate with mechgen)\n";
       return stale.empty() ? 0 : 1;
     }
-    mechgen::write_files(files);
+    // No output may replace what was read: the description, its parts, the templates.
+    std::vector<std::string> inputs = mechgen::input_files(d);
+    for (const char* t : {"kernel.hpp.mustache", "kernel.cpp.mustache"}) inputs.push_back(template_dir + "/" + t);
+    mechgen::write_files(files, inputs);
   } catch (const mechgen::DescriptionError& e) {
     std::cerr << e.formatted() << "\n";
     return 1;
