@@ -11,7 +11,6 @@ add_library(mechgen_core STATIC
   nesting.cpp
   fold_parameters.cpp
   recursive_dynamics.cpp
-  spatial_recursive_dynamics.cpp
   shared_expressions.cpp
   emit.cpp
   c_text.cpp

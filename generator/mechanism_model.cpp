@@ -90,8 +90,7 @@ MechanismModel derive_mechanism(const Description& d) {
   unsigned offset = 0;
   for (std::size_t si = 0; si < m.subsystems.size(); ++si) {
     const SubsystemModel& s = m.subsystems[si];
-    const std::optional<RecursiveDynamics> r = d.planar ? recursive_dynamics(d.subsystems[si], d.gravity)
-                                                        : spatial_recursive_dynamics(d.subsystems[si], d.gravity);
+    const std::optional<RecursiveDynamics> r = recursive_dynamics(d.subsystems[si], d.gravity, m.dimensions);
     const unsigned n = s.Mr.rows();
     for (unsigned i = 0; i < n; ++i) {
       m.v(offset + i, 0) = s.vr(i, 0);

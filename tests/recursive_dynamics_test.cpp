@@ -66,7 +66,7 @@ TEST(RecursiveDynamics, PrismaticJointAndOffsetAngle) {
   expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/slider_pendulum.yaml", true);
 }
 
-// Spatial subsystems (spatial_recursive_dynamics.cpp): omega x I omega, tilted tensors, axes
+// Spatial subsystems (spatial_algebra.hpp): omega x I omega, tilted tensors, axes
 // that are not x, y or z, a prismatic rail in space.
 TEST(RecursiveDynamics, SpatialArm) { expect_recursion_matches(MECHGEN_SOURCE_DIR "/mechanisms/spatial_arm.yaml", true); }
 
