@@ -3,8 +3,12 @@
 // Gibbs-Appell ones,
 // exactly (every entry's difference vanishes modulo sin^2 + cos^2 = 1): the seed's arms, the
 // five-bar's legs, a four-link chain, and a prismatic joint along a slanted direction carrying a
-// pendulum whose angle is offset by a parameter (frames given by any expressions).
+// pendulum whose angle is offset by a parameter (frames given by any expressions). The recursion
+// is written once over two algebras: the spatial one run on a planar subsystem gives the planar
+// one's M, v and g, and the planar algebra's products build what the planar recursion built.
 #include "exam_support.hpp"
+#include "planar_algebra.hpp"
+#include "recursive_dynamics.hpp"
 #include "shared_expressions.hpp"
 
 #include <gtest/gtest.h>
@@ -87,6 +91,44 @@ TEST(RecursiveDynamics, SpatialAxisGivenInParameters) {
 // expanded derivation slow.
 TEST(RecursiveDynamics, ParameterAnglesCompounding) {
   expect_recursion_matches(MECHGEN_TEST_DATA_DIR "/recursion/compound_angles.yaml", true);
+}
+
+// A planar subsystem is a spatial one with every axis z and tensors with only zz: the spatial
+// algebra's recursion (3-vector angular velocities, omega x I omega, 3x3 composite inertias) gives
+// the planar algebra's M, v and g.
+void expect_algebras_agree(const std::string& file) {
+  const Derived x(file);
+  ASSERT_TRUE(x.d.planar) << file;
+  for (const mechgen::Subsystem& s : x.d.subsystems) {
+    const auto planar = mechgen::recursive_dynamics(s, x.d.gravity, 2);
+    const auto spatial = mechgen::recursive_dynamics(s, x.d.gravity, 3);
+    ASSERT_TRUE(planar && spatial) << file << ": " << s.name;
+    EXPECT_TRUE(same(unshared(spatial->M), unshared(planar->M), x.angles())) << file << ": " << s.name << ": M";
+    EXPECT_TRUE(same(unshared(spatial->v), unshared(planar->v), x.angles())) << file << ": " << s.name << ": v";
+    EXPECT_TRUE(same(unshared(spatial->g), unshared(planar->g), x.angles())) << file << ": " << s.name << ": g";
+  }
+}
+
+TEST(RecursiveDynamics, SpatialAlgebraOnPlanarSubsystems) {
+  expect_algebras_agree(MECHGEN_SOURCE_DIR "/mechanisms/rr_masses.yaml");
+  expect_algebras_agree(MECHGEN_SOURCE_DIR "/mechanisms/five_bar.yaml");
+  expect_algebras_agree(MECHGEN_SOURCE_DIR "/mechanisms/bench/chain_4.yaml");
+  expect_algebras_agree(MECHGEN_TEST_DATA_DIR "/recursion/slider_pendulum.yaml");
+}
+
+// The planar kernels are committed byte for byte, and the recursion's w x (w x r) in the plane,
+// (w z) x ((w z) x r), must be exactly the expression the planar recursion built, -w^2 r: for a
+// shared rate, a sum, a scaled rate, a zero one, and points with sums and numbers in them.
+TEST(RecursiveDynamics, PlanarCentripetalIsMinusOmegaSquaredR) {
+  using mechgen::recursion::Planar;
+  using mechgen::recursion::V2;
+  const GiNaC::symbol a("a"), b("b"), q("q"), x("x"), y("y");
+  for (const GiNaC::ex& w : {GiNaC::ex(q), mechgen::shared(q + a), -2 * q, a * q, GiNaC::ex(0)})
+    for (const V2& r : {V2{x, y}, V2{x + a, 3}, V2{a * b / 2, 0}, V2{-x, 2 * (y - b)}}) {
+      const V2 c = Planar::cross(w, Planar::cross(w, r));
+      EXPECT_TRUE(c.x.is_equal(-(w * w * r.x))) << w << ", " << r.x;
+      EXPECT_TRUE(c.y.is_equal(-(w * w * r.y))) << w << ", " << r.y;
+    }
 }
 
 // The nested forms are not a copy of the expanded ones: something to compare.
