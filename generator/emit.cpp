@@ -1,6 +1,7 @@
 #include "emit.hpp"
 
 #include "c_text.hpp"
+#include "model_outputs.hpp"
 #include "generation_stamp.hpp"
 #include "nesting.hpp"
 
@@ -27,12 +28,61 @@ using kainjow::mustache::mustache;
 
 namespace {
 
-// One emitted function: its outputs are row-major arrays named after the matrices.
+// One emitted function: its outputs are row-major arrays named after the model's outputs
+// (model_outputs.hpp).
 struct KernelSpec {
   std::string name, doc;
   bool uses_rates = false;
-  std::vector<std::pair<std::string, const matrix*>> outputs;
+  std::vector<std::string_view> arrays;
 };
+
+// Every emitted function, in the order of the files. An output alone has its own kernel; the
+// combined kernels compute several outputs with their shared subexpressions once.
+const std::vector<KernelSpec>& kernel_specs() {
+  static const std::vector<KernelSpec> specs = {
+      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {"M"}},
+      {"velocity_terms", "v(q, q'), n_coordinates", true, {"v"}},
+      {"gravity", "g(q), n_coordinates", false, {"g"}},
+      {"model", "M, v and g together", true, {"M", "v", "g"}},
+      {"constraints", "phi(q), n_constraints", false, {"phi"}},
+      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {"A"}},
+      {"constraint_system", "phi and A together (one evaluation of the sines and cosines: Newton's method on phi)", false,
+       {"phi", "A"}},
+      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {"b"}},
+      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {"C"}},
+      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {"D"}},
+      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {"Q"}},
+      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {"Mr"}},
+      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {"vr"}},
+      {"reduced_gravity", "g# = C^T g, n_independent", false, {"gr"}},
+      {"reduced_model", "M#, v# and g# together", true, {"Mr", "vr", "gr"}},
+      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
+       true, {"Mr", "vr", "gr", "Q", "C", "D"}},
+      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {"r"}},
+      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {"J"}},
+      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {"c"}},
+  };
+  return specs;
+}
+
+// Outputs whose evaluation form is chosen together (one choice per group: the combined kernels
+// compute the group's members from one form).
+const std::vector<std::vector<std::string_view>>& evaluated_together() {
+  static const std::vector<std::vector<std::string_view>> groups = {{"M", "v", "g"}, {"Mr", "vr", "gr"}};
+  return groups;
+}
+
+// Every output of the list is emitted by some kernel, and every kernel names outputs of the list.
+void check_kernel_specs() {
+  for (const ModelOutput& o : model_outputs()) {
+    bool emitted = false;
+    for (const KernelSpec& s : kernel_specs())
+      emitted = emitted || std::find(s.arrays.begin(), s.arrays.end(), o.array) != s.arrays.end();
+    if (!emitted) throw std::logic_error("no kernel emits the model output '" + std::string(o.array) + "'");
+  }
+  for (const KernelSpec& s : kernel_specs())
+    for (std::string_view array : s.arrays) model_output(array);
+}
 
 std::string read_template(const std::string& dir, const std::string& file) {
   std::ifstream in(dir + "/" + file, std::ios::binary);
@@ -63,118 +113,9 @@ std::string int_list(const std::vector<int>& v) {
   return s;
 }
 
-}  // namespace
-
-EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options, const BalanceSolution* balance) {
-  const auto started = std::chrono::steady_clock::now();
+// The header's constants: sizes, names, parameters and their defaults, the assembly guess.
+void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& options) {
   const Description& d = *m.description;
-
-  // One graph over every distinct output matrix: one common-subexpression pass for all.
-  std::vector<GiNaC::symbol> angles;
-  ExpressionGraph graph;
-  for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-    angles.push_back(m.coordinates[i]->symbol);
-    graph.bind(m.coordinates[i]->symbol, "q[" + std::to_string(i) + "]");
-    graph.bind(m.coordinates[i]->rate, "qd[" + std::to_string(i) + "]");
-  }
-  for (const Parameter& p : d.parameters) graph.bind(p.symbol, "P." + p.name);
-
-  ExpressionGraph keys = graph;  // same spellings; its structural hashes order factors deterministically
-  std::set<std::string> parameter_names;
-  for (const Parameter& p : d.parameters) parameter_names.insert(p.name);
-  const NestingRules rules{
-      [&](const GiNaC::symbol& s) { return parameter_names.count(s.get_name()) > 0; },
-      [&](const ex& atom) {
-        char key[17];
-        std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys.node(keys.add(atom)).hash));
-        return std::string(key);
-      }};
-  // Entries as they are emitted: sums nested, sines of sums through the angle-sum identities.
-  auto prepare = [&](std::vector<ex> entries) {
-    for (ex& e : entries) e = nest(e, rules);
-    return share_angle_sums(entries, angles);
-  };
-  // Operations of straight-line code computing every entry of the matrices together.
-  auto cost = [&](const std::vector<const matrix*>& mats) {
-    std::vector<ex> entries;
-    for (const matrix* mat : mats)
-      for (unsigned i = 0; i < mat->rows(); ++i)
-        for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
-    entries = prepare(entries);
-    ExpressionGraph g = graph;
-    std::vector<std::pair<std::string, int>> targets;
-    for (std::size_t k = 0; k < entries.size(); ++k) targets.emplace_back("x[" + std::to_string(k) + "]", g.add(entries[k]));
-    OperationCounts counts;
-    g.emit(targets, counts);
-    return counts.add + counts.mul + counts.div + counts.trig + counts.call;
-  };
-  // M, v, g (and M#, v#, g#) in whichever form is cheaper: the nested recursive one
-  // (m.evaluation) or the expanded one. The expanded form wins for two-link arms (rr: 47
-  // operations against 60); it is not tried when it is large (it then loses by far and costs
-  // time to nest).
-  auto small = [](const std::vector<const matrix*>& mats) {
-    std::size_t nodes = 0;
-    std::function<void(const ex&)> count = [&](const ex& e) {
-      if (++nodes > 4000) return;
-      for (std::size_t i = 0; i < e.nops() && nodes <= 4000; ++i) count(e.op(i));
-    };
-    for (const matrix* mat : mats)
-      for (unsigned i = 0; i < mat->rows(); ++i)
-        for (unsigned j = 0; j < mat->cols(); ++j) count((*mat)(i, j));
-    return nodes <= 4000;
-  };
-  auto choose = [&](std::vector<const matrix*> nested, std::vector<const matrix*> expanded) {
-    return small(expanded) && cost(expanded) < cost(nested) ? expanded : nested;
-  };
-  const auto joint = choose({&m.evaluation.M, &m.evaluation.v, &m.evaluation.g}, {&m.M, &m.v, &m.g});
-  const auto reduced = choose({&m.evaluation.Mr, &m.evaluation.vr, &m.evaluation.gr}, {&m.Mr, &m.vr, &m.gr});
-  const matrix *M = joint[0], *v = joint[1], *g = joint[2], *Mr = reduced[0], *vr = reduced[1], *gr = reduced[2];
-
-  const std::vector<KernelSpec> specs = {
-      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {{"M", M}}},
-      {"velocity_terms", "v(q, q'), n_coordinates", true, {{"v", v}}},
-      {"gravity", "g(q), n_coordinates", false, {{"g", g}}},
-      {"model", "M, v and g together", true, {{"M", M}, {"v", v}, {"g", g}}},
-      {"constraints", "phi(q), n_constraints", false, {{"phi", &m.phi}}},
-      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {{"A", &m.A}}},
-      {"constraint_system", "phi and A together (one evaluation of the sines and cosines: Newton's method on phi)", false,
-       {{"phi", &m.phi}, {"A", &m.A}}},
-      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {{"b", &m.b}}},
-      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {{"C", &m.C}}},
-      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {{"D", &m.D}}},
-      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {{"Q", &m.Q}}},
-      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {{"Mr", Mr}}},
-      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {{"vr", vr}}},
-      {"reduced_gravity", "g# = C^T g, n_independent", false, {{"gr", gr}}},
-      {"reduced_model", "M#, v# and g# together", true, {{"Mr", Mr}, {"vr", vr}, {"gr", gr}}},
-      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
-       true, {{"Mr", Mr}, {"vr", vr}, {"gr", gr}, {"Q", &m.Q}, {"C", &m.C}, {"D", &m.D}}},
-      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {{"r", &m.points}}},
-      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {{"J", &m.point_jacobian}}},
-      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {{"c", &m.point_bias}}},
-  };
-
-  std::vector<const matrix*> matrices;
-  for (const KernelSpec& s : specs)
-    for (const auto& o : s.outputs)
-      if (std::find(matrices.begin(), matrices.end(), o.second) == matrices.end()) matrices.push_back(o.second);
-  std::vector<ex> entries;
-  for (const matrix* mat : matrices)
-    for (unsigned i = 0; i < mat->rows(); ++i)
-      for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
-  entries = prepare(entries);
-  std::map<const matrix*, std::vector<int>> nodes;
-  std::size_t next = 0;
-  for (const matrix* mat : matrices) {
-    std::vector<int>& ids = nodes[mat];
-    for (unsigned k = 0; k < mat->rows() * mat->cols(); ++k) ids.push_back(graph.add(entries[next++]));
-  }
-
-  EmittedKernels out;
-  out.header_name = d.name + ".hpp";
-  out.source_name = d.name + ".cpp";
-
-  data ctx;
   ctx.set("mechanism", d.name);
   ctx.set("source", options.source_name);
   ctx.set("summary", d.summary.empty() ? d.name : d.summary);
@@ -217,8 +158,13 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   }
   ctx.set("assembly_guess", guess);
 
+}
+
+// Each kernel's signature and straight-line body, and its operation counts.
+data emit_functions(const ExpressionGraph& graph, const std::map<std::string_view, const matrix*>& form,
+                    const std::map<const matrix*, std::vector<int>>& nodes, std::vector<FunctionStats>& stats) {
   data functions{data::type::list};
-  for (const KernelSpec& s : specs) {
+  for (const KernelSpec& s : kernel_specs()) {
     std::string signature = "const Params& P, const double* q";
     std::string definition = "[[maybe_unused]] const Params& P, [[maybe_unused]] const double* q";
     std::string arguments = "P, q";
@@ -228,13 +174,14 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
       arguments += ", qd";
     }
     std::vector<std::pair<std::string, int>> targets;
-    for (const auto& [array, mat] : s.outputs) {
+    for (std::string_view array_name : s.arrays) {
+      const std::string array(array_name);
       signature += ", double* " + array;
       // Outputs never overlap the inputs or each other: with __restrict the compiler keeps q and
       // P in registers across the stores (and can fuse sin and cos of one angle into sincos).
       definition += ", [[maybe_unused]] double* __restrict " + array;
       arguments += ", " + array;
-      const std::vector<int>& ids = nodes.at(mat);
+      const std::vector<int>& ids = nodes.at(form.at(array_name));
       for (std::size_t k = 0; k < ids.size(); ++k)
         targets.emplace_back(array + "[" + std::to_string(k) + "]", ids[k]);
     }
@@ -255,11 +202,15 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
     f.set("operations", counts.text());
     f.set("body", body);
     functions << f;
-    out.stats.push_back({s.name, counts});
+    stats.push_back({s.name, counts});
   }
-  ctx.set("functions", functions);
+  return functions;
+}
 
-  // Static balancing: the unknowns' closed forms, as text and as the body of balance(Params&).
+// Static balancing: the unknowns' closed forms, as text and as the body of balance(Params&).
+void describe_balance(data& ctx, ExpressionGraph& graph, const MechanismModel& m, const EmitOptions& options,
+                      const BalanceSolution* balance) {
+  const Description& d = *m.description;
   std::vector<std::string> unknown_names, closed_forms, fixed_by;
   data balance_body{data::type::list};
   std::string balance_operations = "none";
@@ -294,15 +245,149 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   ctx.set("balance_body", balance_body);
   ctx.set("balance_operations", balance_operations);
 
-  const auto rendering = std::chrono::steady_clock::now();
-  // Rendered twice: with an empty stamp, to hash the two texts, then with that hash (the header
-  // defines it, the source checks it: see generation_stamp.hpp).
-  const std::string header_template = read_template(options.template_dir, "kernel.hpp.mustache");
-  const std::string source_template = read_template(options.template_dir, "kernel.cpp.mustache");
+}
+
+// The common-subexpression graph of one mechanism's kernels (one pass for all), and how an
+// entry is prepared for it.
+class KernelGraph {
+ public:
+  explicit KernelGraph(const MechanismModel& m) {
+    for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
+      angles_.push_back(m.coordinates[i]->symbol);
+      graph.bind(m.coordinates[i]->symbol, "q[" + std::to_string(i) + "]");
+      graph.bind(m.coordinates[i]->rate, "qd[" + std::to_string(i) + "]");
+    }
+    for (const Parameter& p : m.description->parameters) {
+      graph.bind(p.symbol, "P." + p.name);
+      parameter_names_.insert(p.name);
+    }
+    keys_ = graph;  // same spellings; its structural hashes order factors deterministically
+  }
+  KernelGraph(const KernelGraph&) = delete;
+  KernelGraph& operator=(const KernelGraph&) = delete;
+
+  // Entries as they are emitted: sums nested, sines of sums through the angle-sum identities.
+  std::vector<ex> prepare(std::vector<ex> entries) {
+    const NestingRules rules{
+        [&](const GiNaC::symbol& s) { return parameter_names_.count(s.get_name()) > 0; },
+        [&](const ex& atom) {
+          char key[17];
+          std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys_.node(keys_.add(atom)).hash));
+          return std::string(key);
+        }};
+    for (ex& e : entries) e = nest(e, rules);
+    return share_angle_sums(entries, angles_);
+  }
+
+  // Operations of straight-line code computing every entry of the matrices together.
+  int cost(const std::vector<const matrix*>& mats) {
+    std::vector<ex> entries = prepare(entries_of(mats));
+    ExpressionGraph g = graph;
+    std::vector<std::pair<std::string, int>> targets;
+    for (std::size_t k = 0; k < entries.size(); ++k) targets.emplace_back("x[" + std::to_string(k) + "]", g.add(entries[k]));
+    OperationCounts counts;
+    g.emit(targets, counts);
+    return counts.add + counts.mul + counts.div + counts.trig + counts.call;
+  }
+
+  static std::vector<ex> entries_of(const std::vector<const matrix*>& mats) {
+    std::vector<ex> entries;
+    for (const matrix* mat : mats)
+      for (unsigned i = 0; i < mat->rows(); ++i)
+        for (unsigned j = 0; j < mat->cols(); ++j) entries.push_back((*mat)(i, j));
+    return entries;
+  }
+
+  ExpressionGraph graph;
+
+ private:
+  std::vector<GiNaC::symbol> angles_;
+  ExpressionGraph keys_;
+  std::set<std::string> parameter_names_;
+};
+
+// Whether the matrices hold at most 4000 expression nodes in all.
+bool small(const std::vector<const matrix*>& mats) {
+  std::size_t nodes = 0;
+  std::function<void(const ex&)> count = [&](const ex& e) {
+    if (++nodes > 4000) return;
+    for (std::size_t i = 0; i < e.nops() && nodes <= 4000; ++i) count(e.op(i));
+  };
+  for (const matrix* mat : mats)
+    for (unsigned i = 0; i < mat->rows(); ++i)
+      for (unsigned j = 0; j < mat->cols(); ++j) count((*mat)(i, j));
+  return nodes <= 4000;
+}
+
+// Each output in the form emitted: the exact one, or, for a group with nested forms (M, v, g and
+// M#, v#, g#), whichever of the two is cheaper: the nested recursive one (m.evaluation) or the
+// expanded one. The expanded form wins for two-link arms (rr: 47 operations against 60); it is
+// not tried when it is large (it then loses by far and costs time to nest).
+std::map<std::string_view, const matrix*> chosen_forms(const MechanismModel& m, KernelGraph& kernels) {
+  std::map<std::string_view, const matrix*> form;
+  for (const ModelOutput& o : model_outputs()) form[o.array] = &(m.*o.exact);
+  for (const auto& group : evaluated_together()) {
+    std::vector<const matrix*> nested, expanded;
+    for (std::string_view array : group) {
+      const ModelOutput& o = model_output(array);
+      nested.push_back(&(m.evaluation.*o.nested));
+      expanded.push_back(&(m.*o.exact));
+    }
+    const bool take_expanded = small(expanded) && kernels.cost(expanded) < kernels.cost(nested);
+    for (std::size_t i = 0; i < group.size(); ++i) form[group[i]] = take_expanded ? expanded[i] : nested[i];
+  }
+  return form;
+}
+
+// Every matrix the kernels name, in the order they first name it, entered into the graph: the
+// node of each entry, row-major.
+std::map<const matrix*, std::vector<int>> output_nodes(KernelGraph& kernels,
+                                                       const std::map<std::string_view, const matrix*>& form) {
+  std::vector<const matrix*> matrices;
+  for (const KernelSpec& s : kernel_specs())
+    for (std::string_view array : s.arrays)
+      if (std::find(matrices.begin(), matrices.end(), form.at(array)) == matrices.end())
+        matrices.push_back(form.at(array));
+  const std::vector<ex> entries = kernels.prepare(KernelGraph::entries_of(matrices));
+  std::map<const matrix*, std::vector<int>> nodes;
+  std::size_t next = 0;
+  for (const matrix* mat : matrices) {
+    std::vector<int>& ids = nodes[mat];
+    for (unsigned k = 0; k < mat->rows() * mat->cols(); ++k) ids.push_back(kernels.graph.add(entries[next++]));
+  }
+  return nodes;
+}
+
+// The header and the source, rendered twice: with an empty stamp, to hash the two texts, then
+// with that hash (the header defines it, the source checks it: see generation_stamp.hpp).
+void render_files(EmittedKernels& out, data& ctx, const std::string& template_dir) {
+  const std::string header_template = read_template(template_dir, "kernel.hpp.mustache");
+  const std::string source_template = read_template(template_dir, "kernel.cpp.mustache");
   ctx.set("generation_stamp", "");
   ctx.set("generation_stamp", generation_stamp(render(header_template, ctx), render(source_template, ctx)));
   out.header = render(header_template, ctx);
   out.source = render(source_template, ctx);
+}
+
+}  // namespace
+
+EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options, const BalanceSolution* balance) {
+  const auto started = std::chrono::steady_clock::now();
+  check_kernel_specs();
+  KernelGraph kernels(m);
+  const std::map<std::string_view, const matrix*> form = chosen_forms(m, kernels);
+  const std::map<const matrix*, std::vector<int>> nodes = output_nodes(kernels, form);
+
+  EmittedKernels out;
+  out.header_name = m.description->name + ".hpp";
+  out.source_name = m.description->name + ".cpp";
+  data ctx;
+  describe_mechanism(ctx, m, options);
+  ctx.set("functions", emit_functions(kernels.graph, form, nodes, out.stats));
+  describe_balance(ctx, kernels.graph, m, options, balance);
+
+  const auto rendering = std::chrono::steady_clock::now();
+  render_files(out, ctx, options.template_dir);
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
   out.cse_ms = ms(started, rendering);
   out.render_ms = ms(rendering, std::chrono::steady_clock::now());
