@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -132,11 +133,72 @@ void Simulator::observe(double t, const Trajectory* trajectory,
   observer(Sample{t, q_, qd_, u_, q_ref_, qd_ref_, kinetic, x_[static_cast<std::size_t>(2 * ni_)]});
 }
 
+namespace {
+
+// Refuses, before the first step, a run that asks for more events than runtime/work_bound.hpp
+// allows (counted in double: the long counters below could not hold 1e300).
+void check_work(const RunEvents& e) {
+  if (within_work_bound(e)) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the run asks for %.3g samples (duration / dt) and %.3g control updates (duration / "
+                "control period); at most %.3g of each",
+                e.samples, e.control_updates, max_run_events);
+  throw std::invalid_argument(text);
+}
+
+// RK4 from t to t_next in equal steps of at most dt.
+template <class Stepper, class System>
+void advance_rk4(Stepper& rk4, System& system, State& x, double t, double t_next, double dt, long& steps) {
+  const long n = std::max(1L, static_cast<long>(std::ceil((t_next - t) / dt - 1e-9)));
+  const double h = (t_next - t) / static_cast<double>(n);
+  for (long k = 0; k < n; ++k) {
+    rk4.do_step(system, x, t + static_cast<double>(k) * h, h);
+    ++steps;
+  }
+}
+
+// DP5 from t to exactly t_next; `h` carries the step size from one interval to the next. At most
+// `budget` attempted steps in the whole run, and no rejected step below 1e-14 max(1, t).
+template <class Stepper, class System>
+void advance_dp5(Stepper& dp5, System& system, State& x, double t, double t_next, double& h_adaptive,
+                 SimulationStats& stats, double budget) {
+  double tt = t;
+  while (t_next - tt > 1e-15 * std::max(1.0, std::abs(t_next))) {
+    if (static_cast<double>(stats.steps + stats.rejected_steps) >= budget) {
+      char text[160];
+      std::snprintf(text, sizeof text, "the DP5 integrator took %.3g steps by t = %.6g: the tolerance asks "
+                    "for steps too short for this motion", budget, tt);
+      throw std::runtime_error(text);
+    }
+    const bool clamped = h_adaptive >= t_next - tt;
+    double h = clamped ? t_next - tt : h_adaptive;
+    const double t_before = tt;
+    if (dp5.try_step(system, x, tt, h) == odeint::success) {
+      ++stats.steps;
+      if (clamped) tt = t_next;            // exactly on the event
+      if (!clamped || h > h_adaptive) h_adaptive = h;
+    } else {
+      ++stats.rejected_steps;
+      h_adaptive = h;
+      if (!(h > 1e-14 * std::max(1.0, t_before)))
+        throw std::runtime_error("the DP5 step size underflowed at t = " + std::to_string(tt));
+    }
+  }
+}
+
+}  // namespace
+
 SimulationStats Simulator::run(Controller* controller, const Trajectory* trajectory,
                                const std::function<void(const Sample&)>& observer) {
   if (controller && !trajectory) throw std::invalid_argument("a controller needs a trajectory");
   if (trajectory && trajectory->size() != ni_)
     throw std::invalid_argument("the trajectory must have n_independent entries");
+  const double T = options_.duration, dt = options_.dt, Tc = options_.control_period;
+  const bool sampled = controller && !options_.continuous_control;
+  const RunEvents events = run_events(T, dt, sampled ? Tc : 0.0);
+  check_work(events);
+  const double dp5_budget = options_.max_adaptive_steps + events.samples + events.control_updates + 1;
   stats_ = SimulationStats{};
   controller_ = controller;
   trajectory_ = trajectory;
@@ -145,7 +207,6 @@ SimulationStats Simulator::run(Controller* controller, const Trajectory* traject
   qdd_ref_.setZero();
   u_.setZero();
 
-  const double T = options_.duration, dt = options_.dt, Tc = options_.control_period;
   // Event times by index (no accumulated rounding): samples i dt, controls j Tc, and T.
   const long n_samples = std::max(1L, static_cast<long>(std::ceil(T / dt - 1e-9)));
   long i_sample = 0, j_control = 0;  // the next sample and control events
@@ -160,7 +221,6 @@ SimulationStats Simulator::run(Controller* controller, const Trajectory* traject
   double t = 0;
   while (true) {
     const double close = 1e-9 * dt;  // events this close are one
-    const bool sampled = controller && !options_.continuous_control;
     const bool control_now = (sampled && t < T && control_time(j_control) <= t + close) ||
                              (controller && options_.continuous_control && t == 0);
     if (control_now) {
@@ -177,31 +237,10 @@ SimulationStats Simulator::run(Controller* controller, const Trajectory* traject
     double t_next = sample_time(i_sample);
     if (sampled) t_next = std::min(t_next, control_time(j_control));
     if (t_next <= t) t_next = std::min(T, t + dt);  // guard: always advance
-    if (options_.integrator == Integrator::rk4) {
-      const long n = std::max(1L, static_cast<long>(std::ceil((t_next - t) / dt - 1e-9)));
-      const double h = (t_next - t) / static_cast<double>(n);
-      for (long k = 0; k < n; ++k) {
-        rk4.do_step(system, x_, t + static_cast<double>(k) * h, h);
-        ++stats_.steps;
-      }
-    } else {
-      double tt = t;
-      while (t_next - tt > 1e-15 * std::max(1.0, std::abs(t_next))) {
-        const bool clamped = h_adaptive >= t_next - tt;
-        double h = clamped ? t_next - tt : h_adaptive;
-        const double t_before = tt;
-        if (dp5.try_step(system, x_, tt, h) == odeint::success) {
-          ++stats_.steps;
-          if (clamped) tt = t_next;            // exactly on the event
-          if (!clamped || h > h_adaptive) h_adaptive = h;
-        } else {
-          ++stats_.rejected_steps;
-          h_adaptive = h;
-          if (!(h > 1e-14 * std::max(1.0, t_before)))
-            throw std::runtime_error("the DP5 step size underflowed at t = " + std::to_string(tt));
-        }
-      }
-    }
+    if (options_.integrator == Integrator::rk4)
+      advance_rk4(rk4, system, x_, t, t_next, dt, stats_.steps);
+    else
+      advance_dp5(dp5, system, x_, t, t_next, h_adaptive, stats_, dp5_budget);
     t = t_next;
     for (double xi : x_)
       if (!std::isfinite(xi)) throw std::runtime_error("the state is not finite at t = " + std::to_string(t));

@@ -32,6 +32,7 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/model.hpp"
 #include "runtime/trajectory.hpp"
+#include "runtime/work_bound.hpp"
 
 #include <Eigen/Core>
 
@@ -54,6 +55,9 @@ struct SimulationOptions {
   double abs_tol = 1e-10;        // DP5
   double rel_tol = 1e-10;        // DP5
   double assembly_tolerance = 1e-13;
+  // DP5: the most steps (accepted and rejected) beyond one per sample and control time; run()
+  // throws past it (runtime/work_bound.hpp).
+  double max_adaptive_steps = max_run_events;
 };
 
 // What the observer sees at t = 0, at every sample time and at the end (references into the
@@ -90,8 +94,10 @@ class Simulator {
 
   // Integrates over [0, duration] (time restarts at 0) from the current state (set_initial_state,
   // or where the last run ended). controller == nullptr: u = 0 (free motion); trajectory may be
-  // nullptr only then. The observer (optional) sees every sample. Throws std::runtime_error when
-  // the assembly, the dynamics or the controller fail, or the state stops being finite.
+  // nullptr only then. The observer (optional) sees every sample. Throws std::invalid_argument
+  // before the first step when the run asks for more than max_run_events samples or control
+  // updates (runtime/work_bound.hpp), and std::runtime_error when the assembly, the dynamics or
+  // the controller fail, DP5 exceeds its bounds, or the state stops being finite.
   SimulationStats run(Controller* controller, const Trajectory* trajectory,
                       const std::function<void(const Sample&)>& observer = {});
 

@@ -332,4 +332,55 @@ TEST(Simulator, RejectsBadOptions) {
   EXPECT_THROW(mechgen::runtime::Simulator(*model, opt), std::invalid_argument);
 }
 
+// The work bound (runtime/work_bound.hpp) is checked before the first step, in double: 1e12
+// samples, or 1e300 control updates, are refused at once instead of overflowing a long (undefined
+// behaviour) or stepping for ever. Were the bound broken, the observer's first call (t = 0)
+// would end the run: the test fails instead of hanging.
+TEST(Simulator, RefusesMoreWorkThanItsBoundBeforeTheFirstStep) {
+  struct Started {};
+  const auto fail_if_started = [](const mechgen::runtime::Sample&) { throw Started{}; };
+  auto model = mechgen::runtime::make_model("rr");
+  mechgen::runtime::SimulationOptions opt;
+  opt.duration = 1e9;
+  mechgen::runtime::Simulator many_samples(*model, opt);
+  many_samples.set_initial_state(VectorXd::Zero(2), VectorXd::Zero(2));
+  EXPECT_THROW(many_samples.run(nullptr, nullptr, fail_if_started), std::invalid_argument);
+  opt.duration = 1;
+  opt.control_period = 1e-300;
+  mechgen::runtime::Simulator many_updates(*model, opt);
+  many_updates.set_initial_state(VectorXd::Zero(2), VectorXd::Zero(2));
+  mechgen::runtime::ComputedTorque ctc(*model, mechgen::runtime::ControlGains{});
+  const mechgen::runtime::JointSine sine(VectorXd::Zero(2), VectorXd::Constant(2, 0.1), VectorXd::Ones(2),
+                                         VectorXd::Zero(2));
+  EXPECT_THROW(many_updates.run(&ctc, &sine, fail_if_started), std::invalid_argument);
+  // Free motion has no control updates: the same period asks for nothing.
+  EXPECT_THROW(many_updates.run(nullptr, nullptr, fail_if_started), Started);
+}
+
+// DP5 stops at its budget of attempted steps beyond one per event: a swing of rr at 1e-13 takes
+// some hundreds of steps in 1 s, which 20 beyond its 3 events (samples at 0, 0.5 and 1 s) do
+// not allow: 23 in all.
+TEST(Simulator, Dp5StopsAtItsStepBudget) {
+  auto model = mechgen::runtime::make_model("rr");
+  mechgen::runtime::SimulationOptions opt;
+  opt.integrator = mechgen::runtime::Integrator::dopri5;
+  opt.duration = 1;
+  opt.dt = 0.5;
+  opt.abs_tol = opt.rel_tol = 1e-13;
+  const VectorXd q0 = (VectorXd(2) << 0.3, -0.7).finished();
+  mechgen::runtime::Simulator unbounded(*model, opt);
+  unbounded.set_initial_state(q0, VectorXd::Zero(2));
+  const auto stats = unbounded.run(nullptr, nullptr);
+  EXPECT_GT(stats.steps, 100);
+  opt.max_adaptive_steps = 20;
+  mechgen::runtime::Simulator bounded(*model, opt);
+  bounded.set_initial_state(q0, VectorXd::Zero(2));
+  try {
+    bounded.run(nullptr, nullptr);
+    ADD_FAILURE() << "no error after " << stats.steps << " steps";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("the DP5 integrator took 23 steps by t = ", 0), 0u) << e.what();
+  }
+}
+
 }  // namespace
