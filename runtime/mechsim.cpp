@@ -22,10 +22,11 @@
 // constraint_residual.
 //
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
-// one-line reason ("mechsim: error: ...").
+// one-line reason ("mechsim: error: ...": report_error).
 #include "runtime/assembly.hpp"
 #include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
+#include "runtime/message_text.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/singularity.hpp"
 #include "runtime/simulation.hpp"
@@ -60,6 +61,14 @@ using Json = nlohmann::ordered_json;  // keys in the order written: names stay i
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The one way mechsim reports an error: "mechsim: error: " and the message on one line, with
+// every stretch copied from the command line longer than 60 characters cut short and control
+// characters escaped (runtime/message_text.hpp), so that no throw needs to take care. Exit 1.
+int report_error(std::string_view message, std::span<const std::string_view> command_line) {
+  std::cerr << "mechsim: error: " << mechgen::runtime::one_line(message, command_line) << '\n';
+  return 1;
+}
 
 std::string join(std::span<const std::string_view> names) {
   std::string out;
@@ -819,6 +828,7 @@ int main(int argc, char** argv) {
   sim_cmd->add_option("--plot", sim_opt.plot,
                       "Draw the tracking error and the efforts over time to FILE.svg (needs gnuplot)");
 
+  const std::vector<std::string_view> command_line(argv, argv + argc);
   try {
     app.parse(argc, argv);
     if (*list_cmd) {
@@ -830,21 +840,16 @@ int main(int argc, char** argv) {
     } else if (*sim_cmd) {
       const Json summary = simulate(sim_opt);
       std::cout << summary.dump(2) << '\n';
-      if (summary.contains("stopped")) {
-        std::cerr << "mechsim: error: " << summary["stopped"].get<std::string>() << '\n';
-        return 1;
-      }
+      if (summary.contains("stopped")) return report_error(summary["stopped"].get<std::string>(), command_line);
     }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "mechsim: error: " << e.what() << '\n';
-    return 1;
+    return report_error(e.what(), command_line);
   } catch (const InputError& e) {
-    std::cerr << "mechsim: error: " << e.what() << '\n';
-    return 1;
+    return report_error(e.what(), command_line);
   }
   return 0;
 }

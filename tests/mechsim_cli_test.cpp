@@ -1,6 +1,7 @@
 // mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
 #include "runtime/dynamics.hpp"
+#include "runtime/message_text.hpp"
 #include "runtime/model.hpp"
 #include "runtime/registry.hpp"
 
@@ -56,16 +57,16 @@ RunResult mechsim(const std::vector<std::string>& args) {
 
 // Bad input: exit 1, nothing on stdout, one line "mechsim: error: ..." on stderr.
 void expect_rejected(const std::vector<std::string>& args, const std::string& reason_part) {
-  std::string shown;
-  for (const auto& a : args) shown += a + " ";
+  std::string shown;  // for a failure's message: arguments to 200 characters, as the output to 500
+  for (const auto& a : args) shown += a.substr(0, 200) + " ";
   const RunResult r = mechsim(args);
   EXPECT_EQ(r.exit_code, 1) << shown;
   EXPECT_EQ(r.out, "") << shown;
-  EXPECT_EQ(r.err.rfind("mechsim: error: ", 0), 0u) << shown << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("mechsim: error: ", 0), 0u) << shown << "\n" << r.err.substr(0, 500);
   ASSERT_FALSE(r.err.empty()) << shown;
   EXPECT_EQ(r.err.back(), '\n') << shown;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << shown << "\n" << r.err;
-  EXPECT_NE(r.err.find(reason_part), std::string::npos) << shown << "\n" << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << shown << "\n" << r.err.substr(0, 500);
+  EXPECT_NE(r.err.find(reason_part), std::string::npos) << shown << "\n" << r.err.substr(0, 500);
 }
 
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
@@ -791,6 +792,43 @@ TEST(MechsimCliSpatial, PointsFollowPathsInSpace) {
   // Out of reach (the arm reaches 0.65 m from its shoulder): refused before the run.
   expect_rejected({"simulate", "spatial_arm", "--trajectory", "point:tip,circle:cx=0.9,cy=0.1,cz=0,r=0.05"},
                   "singular posture: the Jacobian of point 'tip' with respect to q# is singular (rcond 0)");
+}
+
+// ---- hostile input: numbers that overflow, work without end, files, long and odd values -------
+
+// A value echoed in a message is shown to 60 characters and its length; a control character in
+// it is escaped, so that the message stays one line (runtime/message_text.hpp), whoever made it:
+// mechsim's checks or CLI11's.
+TEST(MechsimCliHostile, MessagesShowLongValuesShortAndEscapeControlCharacters) {
+  // 100 000 characters: near the kernel's limit for one argument (128 KiB, with the shell's -c).
+  const std::string digits(100000, '1'), name(100000, 'a');
+  expect_rejected({"eval", "rr", "--q", "th1=0.3,th2=x" + digits},
+                  "value 'x" + digits.substr(0, 59) + "\u2026 (100001 characters)' of 'th2' in --q is not a number");
+  expect_rejected({"info", name}, "unknown mechanism '" + name.substr(0, 60) + "\u2026 (100000 characters)' (mechanisms: ");
+  expect_rejected({"list", name}, name.substr(0, 60) + "\u2026 (100000 characters)");
+  const RunResult r = mechsim({"info", name});
+  EXPECT_LT(r.err.size(), 400u);  // the message without the value is about 250 characters
+  expect_rejected({"info", "no\npe"}, "unknown mechanism 'no\\npe'");
+  expect_rejected({"info", "a\x1b[31mred\r"}, "unknown mechanism 'a\\x1b[31mred\\r'");
+  expect_rejected({"simulate", "rr", "--controller", "p\tid"}, "p\\tid");
+}
+
+// The escaping itself, on what a command line cannot carry (a NUL) and on UTF-8.
+TEST(MechsimCliHostile, MessageTextEscapesEveryControlCharacterAndCutsWholeCharacters) {
+  using mechgen::runtime::escape_control_characters;
+  EXPECT_EQ(escape_control_characters(std::string("a\0b\x7f\x01", 5)), "a\\0b\\x7f\\x01");
+  EXPECT_EQ(escape_control_characters("C1 \xc2\x85 kept: \xc3\xa9 \xe2\x80\xa6"), "C1 \\u0085 kept: \xc3\xa9 \xe2\x80\xa6");
+  // 61 two-byte characters from the command line: the first 60 kept whole, the count in characters.
+  std::string e_acute;
+  for (int i = 0; i < 61; ++i) e_acute += "\xc3\xa9";
+  const std::string_view inputs[] = {e_acute};
+  std::string message = "'", expected = "'";  // append: GCC 12's -Wrestrict misfires on +
+  message.append(e_acute).append("'");
+  expected.append(e_acute.substr(0, 120)).append("\u2026 (61 characters)'");
+  EXPECT_EQ(mechgen::runtime::shorten_echoes(message, inputs), expected);
+  // Text that is not from the command line is never cut, however long.
+  const std::string own(200, 'x');
+  EXPECT_EQ(mechgen::runtime::shorten_echoes(own, inputs), own);
 }
 
 TEST(MechsimCli, HelpExitsZero) {
