@@ -22,7 +22,8 @@
 // constraint_residual.
 //
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
-// one-line reason ("mechsim: error: ...": report_error).
+// one-line reason ("mechsim: error: ...": report_error), and on a result with a number that is
+// not finite (require_finite: NaN and inf are never printed, as JSON's null or in a CSV).
 #include "runtime/assembly.hpp"
 #include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
@@ -55,7 +56,6 @@
 namespace {
 
 using mechgen::runtime::Model;
-using Json = nlohmann::ordered_json;  // keys in the order written: names stay in model order
 
 // Bad input: reported on one line, exit 1.
 struct InputError : std::runtime_error {
@@ -68,6 +68,62 @@ struct InputError : std::runtime_error {
 int report_error(std::string_view message, std::span<const std::string_view> command_line) {
   std::cerr << "mechsim: error: " << mechgen::runtime::one_line(message, command_line) << '\n';
   return 1;
+}
+
+using Json = nlohmann::ordered_json;  // keys in the order written: names stay in model order
+
+// The first number in `value` (in printing order) that is not finite, as its path from `path`
+// ("v[1]", "tau.tau1") with the number in `bad`; "" when every number is finite.
+std::string non_finite_at(const Json& value, const std::string& path, double& bad) {
+  if (value.is_number_float()) {
+    bad = value.get<double>();
+    return std::isfinite(bad) ? std::string() : path;
+  }
+  std::string found;
+  if (value.is_array())
+    for (std::size_t i = 0; i < value.size() && found.empty(); ++i)
+      found = non_finite_at(value[i], path + "[" + std::to_string(i) + "]", bad);
+  if (value.is_object())
+    for (auto it = value.begin(); it != value.end() && found.empty(); ++it)
+      found = non_finite_at(it.value(), path + "." + it.key(), bad);
+  return found;
+}
+
+// What a result's key holds, for a message (falls back to the key).
+std::string quantity(const std::string& key) {
+  static const std::pair<const char*, const char*> names[] = {
+      {"params", "the parameters are"}, {"balance", "the balancing unknowns are"},
+      {"constraint_residual", "the constraint residual is"}, {"q", "the coordinates q are"},
+      {"qd", "the rates qd are"}, {"qdd", "the accelerations qdd are"},
+      {"M", "the reduced mass matrix M# is"}, {"v", "the velocity terms v# are"},
+      {"g", "the gravity terms g# are"}, {"tau", "the actuator efforts tau are"},
+      {"rms_error", "the RMS tracking error is"}, {"max_error", "the largest tracking error is"},
+      {"final_error", "the final tracking error is"}, {"peak_torque", "the peak torques are"},
+      {"rms_torque", "the RMS torques are"}, {"max_constraint_residual", "the constraint residual is"},
+      {"energy_drift", "the energy drift is"}, {"realtime_factor", "the realtime factor is"}};
+  for (const auto& [k, name] : names)
+    if (key == k) return name;
+  return "'" + key + "' is";
+}
+
+// A result is printed only when every number in it is finite: nlohmann would print NaN or inf as
+// null, which reads as "not computed". The one check, on the whole result, for every command;
+// `where` is "at this state" (eval) or "in this run" (simulate).
+void require_finite(const Json& result, const char* where) {
+  for (auto it = result.begin(); it != result.end(); ++it) {
+    double bad = 0;
+    const std::string path = non_finite_at(it.value(), it.key(), bad);
+    if (path.empty()) continue;
+    throw InputError(quantity(it.key()) + " not finite (" + (std::isnan(bad) ? "not a number" : "overflow") +
+                     ") " + where + ": " + path + " = " + (std::isnan(bad) ? "nan" : bad > 0 ? "inf" : "-inf"));
+  }
+}
+
+// stdout: the result, checked; a string that is not UTF-8 (a file name) is printed with U+FFFD
+// in place of its bad bytes instead of ending mechsim with an exception.
+void print_result(const Json& result, const char* where) {
+  require_finite(result, where);
+  std::cout << result.dump(2, ' ', false, Json::error_handler_t::replace) << '\n';
 }
 
 std::string join(std::span<const std::string_view> names) {
@@ -710,8 +766,6 @@ Json simulate(const SimulateOptions& opt) {
     stopped.append(r).append(" at the last sample)");
   }
   const mechgen::runtime::TrackingStats summary = series.stats();
-  if (!std::isfinite(summary.rms_error) || !summary.rms_effort.allFinite())
-    throw InputError("simulation failed: the result is not finite");
 
   const bool metres = ref.point != nullptr || effector_position(*plant);
   Json out;
@@ -741,6 +795,7 @@ Json simulate(const SimulateOptions& opt) {
     out["max_constraint_residual"] = nullptr;  // not known: the run did not finish
     if (!controller) out["energy_drift"] = nullptr;
   }
+  require_finite(out, "in this run");  // before any file is written
   if (!opt.plot.empty()) {
     mechgen::runtime::PlotOptions po;
     po.title = std::string(plant->name()) + ", " + opt.controller + ", " + ref.spec;
@@ -834,12 +889,12 @@ int main(int argc, char** argv) {
     if (*list_cmd) {
       for (std::string_view name : mechgen::runtime::model_names()) std::cout << name << '\n';
     } else if (*info_cmd) {
-      std::cout << info(*find_model(info_name)).dump(2) << '\n';
+      print_result(info(*find_model(info_name)), "among the defaults");
     } else if (*eval_cmd) {
-      std::cout << eval(eval_opt).dump(2) << '\n';
+      print_result(eval(eval_opt), "at this state");
     } else if (*sim_cmd) {
       const Json summary = simulate(sim_opt);
-      std::cout << summary.dump(2) << '\n';
+      print_result(summary, "in this run");
       if (summary.contains("stopped")) return report_error(summary["stopped"].get<std::string>(), command_line);
     }
   } catch (const CLI::CallForHelp& e) {

@@ -796,6 +796,34 @@ TEST(MechsimCliSpatial, PointsFollowPathsInSpace) {
 
 // ---- hostile input: numbers that overflow, work without end, files, long and odd values -------
 
+// NaN and inf are never printed (nlohmann would print them as null, exit 0): the result is an
+// error naming the quantity, checked once on the whole result before printing.
+TEST(MechsimCliHostile, NonFiniteResultsAreErrorsNamingTheQuantity) {
+  const std::vector<std::string> rr = {"eval", "rr", "--q", "th1=0.3,th2=-0.7"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = rr;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  // v# is quadratic in the rates: (1e200)^2 overflows.
+  expect_rejected(with({"--qd", "th1=1e200,th2=1e200"}),
+                  "the velocity terms v# are not finite (overflow) at this state: v[0] = inf");
+  // g# sums m1 and m2 terms: 1e308 each overflows (M# holds m l^2 ~ 1e307: finite).
+  expect_rejected(with({"--param", "m1=1e308,m2=1e308"}),
+                  "the gravity terms g# are not finite (overflow) at this state: g[0] = inf");
+  expect_rejected(with({"--param", "m1=1e308,m2=1e308", "--tau", "tau1=1"}),
+                  "the accelerations qdd are not finite (not a number) at this state: qdd.th1 = nan");
+  // simulate: a sine reference at t = 1e308 is sin(inf) = NaN, so is the tracking error.
+  expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "sine:amp=0,offset=0",
+                   "--duration", "1e308", "--dt", "1e308"},
+                  "the RMS tracking error is not finite (not a number) in this run: rms_error = nan");
+  // A run at rest of 1.79e308 s in one step: duration / wall time overflows unless that one RK4
+  // step of rr (microseconds) took a whole second. The old check missed it (null, exit 0).
+  expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "quintic:delta=0",
+                   "--duration", "1.79e308", "--dt", "1.79e308"},
+                  "the realtime factor is not finite (overflow) in this run: realtime_factor = inf");
+}
+
 // A value echoed in a message is shown to 60 characters and its length; a control character in
 // it is escaped, so that the message stays one line (runtime/message_text.hpp), whoever made it:
 // mechsim's checks or CLI11's.
