@@ -29,6 +29,7 @@
 #include "runtime/dynamics.hpp"
 #include "runtime/message_text.hpp"
 #include "runtime/registry.hpp"
+#include "runtime/sample_csv.hpp"
 #include "runtime/singularity.hpp"
 #include "runtime/simulation.hpp"
 #include "runtime/tracking.hpp"
@@ -43,7 +44,6 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -655,16 +655,9 @@ std::unique_ptr<mechgen::runtime::Controller> make_controller(const SimulateOpti
   return nullptr;  // none
 }
 
-// Summary keys: rms_error, max_error, final_error (the norm of e# = q#_d - q#: metres when q# is
-// the effector point x, y, else radians; error_unit says which), peak_torque and rms_torque (per
-// actuator), max_constraint_residual (max |phi| over every evaluation), energy_drift (only with
-// --controller none: max |T + W - T(0)| / max T, W the work of gravity), steps, wall_time_s and
-// realtime_factor (duration / wall time of the integration), cpu_time_s (its processor time: what
-// a loaded machine does not inflate). The initial state is the reference
-// at t = 0 with `offset` added to the first independent coordinate, and the reference's rates.
-Json simulate(const SimulateOptions& opt) {
-  auto plant = find_model(opt.mechanism);
-  auto controller_model = find_model(opt.mechanism);
+// ---- simulate: the checks before a run, what it records, its summary and files ---------------
+
+void check_simulate_options(const SimulateOptions& opt) {
   if (!(opt.duration > 0) || !std::isfinite(opt.duration))
     throw InputError("--duration must be positive and finite");
   if (!(opt.dt > 0) || !std::isfinite(opt.dt)) throw InputError("--dt must be positive and finite");
@@ -675,7 +668,176 @@ Json simulate(const SimulateOptions& opt) {
     if (!std::isfinite(g) || g < 0) throw InputError("gains and limits must be finite and non-negative");
   if (!opt.plot.empty() && !mechgen::runtime::gnuplot_available())
     throw InputError("--plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
+}
 
+// What a run records at every sample: the tracking series (the summary's statistics, --plot),
+// the energy balance of free motion, where it last was, and the --csv rows.
+class Recording {
+ public:
+  Recording(const Model& plant, const TrajectoryChoice& ref, const SimulateOptions& opt)
+      : series(std::string(plant.name()) + " (" + opt.controller + ")", plant), last_q(plant.n_coordinates()),
+        plant_(plant), ref_(ref), r_all_(plant.n_points() * plant.n_dimensions()) {
+    if (ref.point) r_d_ = rd_d_ = rdd_d_ = Eigen::VectorXd(plant.n_dimensions());
+    // Every sample's place taken at once, no copies as the series grows: at most the work bound
+    // (checked before the run; min() keeps the cast defined regardless).
+    const double samples = std::min(std::ceil(opt.duration / opt.dt), mechgen::runtime::max_run_events);
+    series.reserve(static_cast<std::size_t>(samples) + 2);
+    if (!opt.csv.empty()) {
+      try {
+        csv.emplace(opt.csv, plant);
+      } catch (const std::runtime_error& e) {
+        throw InputError(std::string("--csv: ") + e.what());
+      }
+    }
+  }
+
+  void add(const mechgen::runtime::Sample& s) {
+    if (series.t.empty()) kinetic0 = s.kinetic_energy;
+    last_q = s.q;
+    series.add(s);
+    if (ref_.point) {  // the point's position error |r(q) - r_d(t)| (m) instead of |e#|
+      plant_.point_positions(s.q.data(), r_all_.data());
+      ref_.point->target().evaluate(s.t, r_d_, rd_d_, rdd_d_);
+      const int nd = plant_.n_dimensions();
+      series.error.back() = (r_all_.segment(ref_.point->point_index() * nd, nd) - r_d_).norm();
+    }
+    max_kinetic = std::max(max_kinetic, s.kinetic_energy);
+    max_energy_gap = std::max(max_energy_gap, std::abs(s.kinetic_energy + s.gravity_work - kinetic0));
+    if (!csv) return;
+    try {
+      csv->add(s, series.error.back());
+    } catch (const std::runtime_error& e) {  // a full disk: not a failure of the simulation
+      throw InputError(std::string("--csv: ") + e.what());
+    }
+  }
+
+  mechgen::runtime::TrackingSeries series;
+  double max_kinetic = 0, max_energy_gap = 0, kinetic0 = 0;
+  Eigen::VectorXd last_q;  // where a failed run last was
+  std::optional<mechgen::runtime::SampleCsv> csv;
+
+ private:
+  const Model& plant_;
+  const TrajectoryChoice& ref_;
+  Eigen::VectorXd r_all_, r_d_, rd_d_, rdd_d_;
+};
+
+struct RunOutcome {
+  mechgen::runtime::SimulationStats stats;
+  double wall = 0, cpu = 0;
+  std::string stopped;  // a singular posture ended the run: the summary says where, exit 1
+};
+
+// Singular, or Newton failing as the posture nears one: A° conditioning below 1e-2 at the last
+// sample (the five-bar's: about |sin th_i2| / 2, a leg within a degree of stretched or folded;
+// its working postures are above 0.1). Then the run stops with a summary; else it failed.
+std::string stop_or_fail(const Model& plant, const Recording& rec, const std::string& why) {
+  const double near = rec.series.t.empty() ? 1.0 : mechgen::runtime::constraint_rcond(plant, rec.last_q);
+  if (rec.series.t.empty() || (why.find("singular") == std::string::npos && near >= 1e-2))
+    throw InputError("simulation failed: " + why);
+  char t[32], r[32];
+  std::snprintf(t, sizeof t, "%.6g", rec.series.t.back());
+  std::snprintf(r, sizeof r, "%.2g", near);
+  std::string stopped = "singular posture at t=";
+  stopped.append(t).append(" (").append(why).append("; constraint Jacobian reciprocal condition number ");
+  return stopped.append(r).append(" at the last sample)");
+}
+
+// The initial state is the reference at t = 0 with `offset` added to the first independent
+// coordinate, and the reference's rates.
+RunOutcome run_simulation(const Model& plant, const mechgen::runtime::SimulationOptions& sopt,
+                          mechgen::runtime::Controller* controller, const TrajectoryChoice& ref, Recording& rec) {
+  const int ni = plant.n_independent();
+  Eigen::VectorXd q0(ni), qd0(ni), qdd0(ni);
+  ref.trajectory->evaluate(0.0, q0, qd0, qdd0);
+  q0(0) += ref.offset;
+  RunOutcome out;
+  try {
+    mechgen::runtime::Simulator sim(plant, sopt);
+    sim.set_initial_state(q0, qd0);
+    const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
+    out.stats = sim.run(controller, ref.trajectory.get(), [&rec](const mechgen::runtime::Sample& s) { rec.add(s); });
+    out.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  } catch (const InputError&) {
+    throw;  // the CSV's, not the simulation's
+  } catch (const std::exception& e) {
+    out.stopped = stop_or_fail(plant, rec, ref.point && !ref.point->failure().empty() ? ref.point->failure() : e.what());
+  }
+  return out;
+}
+
+// Summary keys: rms_error, max_error, final_error (the norm of e# = q#_d - q#: metres when q# is
+// the effector point x, y, else radians; error_unit says which), peak_torque and rms_torque (per
+// actuator), max_constraint_residual (max |phi| over every evaluation), energy_drift (only with
+// --controller none: max |T + W - T(0)| / max T, W the work of gravity), steps, wall_time_s and
+// realtime_factor (duration / wall time of the integration), cpu_time_s (its processor time: what
+// a loaded machine does not inflate).
+Json summary_json(const SimulateOptions& opt, const Model& plant, bool controlled, const TrajectoryChoice& ref,
+                  const Recording& rec, const RunOutcome& run) {
+  const mechgen::runtime::TrackingStats summary = rec.series.stats();
+  Json out;
+  out["mechanism"] = std::string(plant.name());
+  out["controller"] = opt.controller;
+  out["trajectory"] = ref.spec;
+  out["integrator"] = opt.integrator;
+  out["duration"] = opt.duration;
+  out["dt"] = opt.dt;
+  out["control_rate"] = controlled ? Json(opt.control_rate) : Json(nullptr);
+  out["error_unit"] = ref.point != nullptr || effector_position(plant) ? "m" : "rad";
+  out["rms_error"] = summary.rms_error;
+  out["max_error"] = summary.max_error;
+  out["final_error"] = summary.final_error;
+  out["peak_torque"] = named_values_json(plant.actuator_names(), summary.peak_effort);
+  out["rms_torque"] = named_values_json(plant.actuator_names(), summary.rms_effort);
+  out["max_constraint_residual"] = run.stats.max_constraint_residual;
+  if (!controlled)
+    out["energy_drift"] = rec.max_kinetic > 0 ? rec.max_energy_gap / rec.max_kinetic : rec.max_energy_gap;
+  out["steps"] = run.stats.steps;
+  out["control_updates"] = run.stats.control_updates;
+  out["wall_time_s"] = run.wall;
+  out["cpu_time_s"] = run.cpu;
+  out["realtime_factor"] = run.wall > 0 ? Json(opt.duration / run.wall) : Json(nullptr);
+  if (!run.stopped.empty()) {
+    out["stopped"] = run.stopped;  // the tracking statistics above cover the samples before it
+    out["steps"] = static_cast<long>(rec.series.t.size()) - 1;
+    out["max_constraint_residual"] = nullptr;  // not known: the run did not finish
+    if (!controlled) out["energy_drift"] = nullptr;
+  }
+  return out;
+}
+
+// The files, once the summary is known to be printable: the plot, then the CSV, committed last
+// so that a run failing anywhere before leaves no CSV (and the file at its path as it was). A
+// singular stop writes both: its samples up to the stop are valid, and the plot shows the way
+// there.
+void write_outputs(const SimulateOptions& opt, const Model& plant, const TrajectoryChoice& ref, Recording& rec,
+                   Json& out) {
+  require_finite(out, "in this run");
+  if (!opt.plot.empty()) {
+    const bool metres = out["error_unit"] == "m";
+    mechgen::runtime::PlotOptions po;
+    po.title = std::string(plant.name()) + ", " + opt.controller + ", " + ref.spec;
+    po.error_scale = metres ? 1000.0 : 1.0;
+    po.error_label = metres ? "tracking error |e#| (mm)" : "tracking error |e#| (rad)";
+    const mechgen::runtime::TrackingSeries* one[] = {&rec.series};
+    std::string reason;
+    if (!mechgen::runtime::plot_tracking_svg(opt.plot, one, po, reason)) throw InputError("--plot: " + reason);
+    out["plot"] = opt.plot;
+  }
+  if (!rec.csv) return;
+  try {
+    rec.csv->commit();
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("--csv: ") + e.what());
+  }
+}
+
+Json simulate(const SimulateOptions& opt) {
+  auto plant = find_model(opt.mechanism);
+  auto controller_model = find_model(opt.mechanism);
+  check_simulate_options(opt);
   const auto shared = parse_assignments(opt.param, "--param");
   set_parameters(*plant, shared, "--param");
   set_parameters(*controller_model, shared, "--param");
@@ -683,7 +845,7 @@ Json simulate(const SimulateOptions& opt) {
   plant->balance();  // balanced mechanisms: the unknowns follow the parameters just set
   controller_model->balance();
 
-  TrajectoryChoice ref = make_trajectory(*plant, opt.trajectory);
+  const TrajectoryChoice ref = make_trajectory(*plant, opt.trajectory);
   auto controller = make_controller(opt, *controller_model);
 
   mechgen::runtime::SimulationOptions sopt;
@@ -693,119 +855,10 @@ Json simulate(const SimulateOptions& opt) {
   sopt.control_period = 1.0 / opt.control_rate;
   sopt.abs_tol = sopt.rel_tol = opt.tol;
 
-  const int ni = plant->n_independent();
-  Eigen::VectorXd q0(ni), qd0(ni), qdd0(ni);
-  ref.trajectory->evaluate(0.0, q0, qd0, qdd0);
-  q0(0) += ref.offset;
-
-  std::ofstream csv;
-  if (!opt.csv.empty()) {
-    csv.open(opt.csv);
-    if (!csv) throw InputError("--csv: cannot write '" + opt.csv + "'");
-    csv << "t";
-    for (std::string_view c : plant->coordinate_names()) csv << ',' << c;
-    for (std::string_view c : plant->coordinate_names()) csv << ",d_" << c;
-    for (std::string_view a : plant->actuator_names()) csv << ',' << a;
-    for (std::string_view c : independent_names(*plant)) csv << ",ref_" << c;
-    csv << ",error\n";
-    csv.precision(17);
-  }
-
-  double max_kinetic = 0, max_energy_gap = 0, kinetic0 = 0;
-  mechgen::runtime::TrackingSeries series(std::string(plant->name()) + " (" + opt.controller + ")", *plant);
-  Eigen::VectorXd r_all(plant->n_points() * plant->n_dimensions()), r_d, rd_d, rdd_d;
-  if (ref.point) r_d = rd_d = rdd_d = Eigen::VectorXd(plant->n_dimensions());
-  Eigen::VectorXd last_q(plant->n_coordinates());  // where a failed run last was
-  auto observer = [&](const mechgen::runtime::Sample& s) {
-    if (series.t.empty()) kinetic0 = s.kinetic_energy;
-    last_q = s.q;
-    series.add(s);
-    if (ref.point) {  // the point's position error |r(q) - r_d(t)| (m) instead of |e#|
-      plant->point_positions(s.q.data(), r_all.data());
-      ref.point->target().evaluate(s.t, r_d, rd_d, rdd_d);
-      const int nd = plant->n_dimensions();
-      series.error.back() = (r_all.segment(ref.point->point_index() * nd, nd) - r_d).norm();
-    }
-    const double e = series.error.back();
-    max_kinetic = std::max(max_kinetic, s.kinetic_energy);
-    max_energy_gap = std::max(max_energy_gap, std::abs(s.kinetic_energy + s.gravity_work - kinetic0));
-    if (csv.is_open()) {
-      csv << s.t;
-      for (Eigen::Index k = 0; k < s.q.size(); ++k) csv << ',' << s.q(k);
-      for (Eigen::Index k = 0; k < s.qd.size(); ++k) csv << ',' << s.qd(k);
-      for (Eigen::Index a = 0; a < s.u.size(); ++a) csv << ',' << s.u(a);
-      for (Eigen::Index i = 0; i < s.q_ref.size(); ++i) csv << ',' << s.q_ref(i);
-      csv << ',' << e << '\n';
-    }
-  };
-
-  mechgen::runtime::SimulationStats stats;
-  double wall = 0, cpu = 0;
-  std::string stopped;  // a singular posture ends the run: the summary says where, exit 1
-  try {
-    mechgen::runtime::Simulator sim(*plant, sopt);
-    sim.set_initial_state(q0, qd0);
-    const auto start = std::chrono::steady_clock::now();
-    const std::clock_t cpu_start = std::clock();
-    stats = sim.run(controller.get(), ref.trajectory.get(), observer);
-    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  } catch (const std::exception& e) {
-    const std::string why = ref.point && !ref.point->failure().empty() ? ref.point->failure() : e.what();
-    // Singular, or Newton failing as the posture nears one: A° conditioning below 1e-2 at the
-    // last sample (the five-bar's: about |sin th_i2| / 2, a leg within a degree of stretched or
-    // folded; its working postures are above 0.1). Stop with a summary.
-    const double near = series.t.empty() ? 1.0 : mechgen::runtime::constraint_rcond(*plant, last_q);
-    if (series.t.empty() || (why.find("singular") == std::string::npos && near >= 1e-2))
-      throw InputError("simulation failed: " + why);
-    char t[32], r[32];
-    std::snprintf(t, sizeof t, "%.6g", series.t.back());
-    std::snprintf(r, sizeof r, "%.2g", near);
-    stopped = "singular posture at t=";
-    stopped.append(t).append(" (").append(why).append("; constraint Jacobian reciprocal condition number ");
-    stopped.append(r).append(" at the last sample)");
-  }
-  const mechgen::runtime::TrackingStats summary = series.stats();
-
-  const bool metres = ref.point != nullptr || effector_position(*plant);
-  Json out;
-  out["mechanism"] = std::string(plant->name());
-  out["controller"] = opt.controller;
-  out["trajectory"] = ref.spec;
-  out["integrator"] = opt.integrator;
-  out["duration"] = opt.duration;
-  out["dt"] = opt.dt;
-  out["control_rate"] = controller ? Json(opt.control_rate) : Json(nullptr);
-  out["error_unit"] = metres ? "m" : "rad";
-  out["rms_error"] = summary.rms_error;
-  out["max_error"] = summary.max_error;
-  out["final_error"] = summary.final_error;
-  out["peak_torque"] = named_values_json(plant->actuator_names(), summary.peak_effort);
-  out["rms_torque"] = named_values_json(plant->actuator_names(), summary.rms_effort);
-  out["max_constraint_residual"] = stats.max_constraint_residual;
-  if (!controller) out["energy_drift"] = max_kinetic > 0 ? max_energy_gap / max_kinetic : max_energy_gap;
-  out["steps"] = stats.steps;
-  out["control_updates"] = stats.control_updates;
-  out["wall_time_s"] = wall;
-  out["cpu_time_s"] = cpu;
-  out["realtime_factor"] = wall > 0 ? Json(opt.duration / wall) : Json(nullptr);
-  if (!stopped.empty()) {
-    out["stopped"] = stopped;  // the tracking statistics above cover the samples before it
-    out["steps"] = static_cast<long>(series.t.size()) - 1;
-    out["max_constraint_residual"] = nullptr;  // not known: the run did not finish
-    if (!controller) out["energy_drift"] = nullptr;
-  }
-  require_finite(out, "in this run");  // before any file is written
-  if (!opt.plot.empty()) {
-    mechgen::runtime::PlotOptions po;
-    po.title = std::string(plant->name()) + ", " + opt.controller + ", " + ref.spec;
-    po.error_scale = metres ? 1000.0 : 1.0;
-    po.error_label = metres ? "tracking error |e#| (mm)" : "tracking error |e#| (rad)";
-    const mechgen::runtime::TrackingSeries* one[] = {&series};
-    std::string reason;
-    if (!mechgen::runtime::plot_tracking_svg(opt.plot, one, po, reason)) throw InputError("--plot: " + reason);
-    out["plot"] = opt.plot;
-  }
+  Recording rec(*plant, ref, opt);
+  const RunOutcome run = run_simulation(*plant, sopt, controller.get(), ref, rec);
+  Json out = summary_json(opt, *plant, controller != nullptr, ref, rec, run);
+  write_outputs(opt, *plant, ref, rec, out);
   return out;
 }
 

@@ -28,6 +28,12 @@ void TrackingSeries::add(const Sample& s, double time_offset) {
   for (std::size_t a = 0; a < effort.size(); ++a) effort[a].push_back(s.u(static_cast<Eigen::Index>(a)));
 }
 
+void TrackingSeries::reserve(std::size_t samples) {
+  t.reserve(samples);
+  error.reserve(samples);
+  for (auto& column : effort) column.reserve(samples);
+}
+
 TrackingStats TrackingSeries::stats(double t0, double t1) const {
   TrackingStats out;
   const auto na = static_cast<Eigen::Index>(effort.size());

@@ -47,6 +47,8 @@ struct TrackingSeries {
 
   // Appends the sample at s.t + time_offset.
   void add(const Sample& s, double time_offset = 0.0);
+  // Room for `samples` samples in every column at once (a long run: no copies as they grow).
+  void reserve(std::size_t samples);
   TrackingStats stats(double t0 = -std::numeric_limits<double>::infinity(),
                       double t1 = std::numeric_limits<double>::infinity()) const;
 };

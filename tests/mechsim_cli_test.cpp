@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <span>
 #include <sstream>
@@ -822,6 +823,92 @@ TEST(MechsimCliHostile, NonFiniteResultsAreErrorsNamingTheQuantity) {
   expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "quintic:delta=0",
                    "--duration", "1.79e308", "--dt", "1.79e308"},
                   "the realtime factor is not finite (overflow) in this run: realtime_factor = inf");
+}
+
+// A fresh folder for the files of one test, removed afterwards.
+class MechsimCliFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "mechsim_cli_files_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::vector<std::string> names() const {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) found.push_back(e.path().filename());
+    std::sort(found.begin(), found.end());
+    return found;
+  }
+  std::filesystem::path dir;
+};
+
+TEST_F(MechsimCliFiles, CsvOrPlotOnADeviceOrADirectoryIsOneLine) {
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--csv", "/dev/full"},
+                  "--csv: cannot write '/dev/full': it is not a regular file");
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--csv", dir.string()},
+                  "--csv: cannot write '" + dir.string() + "': it is a directory");
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--plot", dir.string()},
+                  "--plot: cannot write '" + dir.string() + "': it is a directory");
+}
+
+// A run that fails (exit 1) leaves the file at its --csv path as it was, and no temporary: the
+// rows go to a temporary beside it, renamed over it only when the run and its plot are done.
+TEST_F(MechsimCliFiles, AFailedRunLeavesTheFileAtTheCsvPathAsItWas) {
+  const std::string victim = (dir / "victim.csv").string(), before = "the user's data\n1,2,3\n";
+  std::ofstream(victim) << before;
+  // The simulation fails (the circle is out of reach) after the CSV was opened.
+  expect_rejected({"simulate", "five_bar", "--trajectory", "circle:cy=0.6", "--csv", victim}, "simulation failed");
+  EXPECT_EQ(slurp(victim), before);
+  // Every row is written, then the plot fails (its path is a folder).
+  std::filesystem::create_directory(dir / "taken.svg");
+  expect_rejected({"simulate", "rr", "--duration", "0.2", "--csv", victim, "--plot", (dir / "taken.svg").string()},
+                  "--plot: cannot write");
+  EXPECT_EQ(slurp(victim), before);
+  EXPECT_EQ(names(), (std::vector<std::string>{"taken.svg", "victim.csv"}));
+}
+
+// A singular posture stops the run with its summary and exit 1, by design: the samples up to the
+// stop are valid (the summary's statistics are theirs), so the CSV is written with them.
+TEST_F(MechsimCliFiles, ASingularStopWritesTheSamplesUpToIt) {
+  const std::string csv = (dir / "run.csv").string();
+  const RunResult r = mechsim({"simulate", "five_bar", "--controller", "none", "--duration", "1", "--csv", csv});
+  EXPECT_EQ(r.exit_code, 1);
+  ASSERT_FALSE(r.out.empty()) << r.err;  // the summary
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("stopped"));
+  std::istringstream lines(slurp(csv));
+  std::string line;
+  long rows = -1;  // the header
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, j.at("steps").get<long>() + 1);  // t = 0 and every step up to the stop
+  EXPECT_EQ(names(), std::vector<std::string>{"run.csv"});
+}
+
+// Two runs on one --csv path at once: the file is one run's output, whole, never rows of both.
+// Each run alone gives the reference; 3 s of the five-bar (3001 rows, 1 MB) takes long enough
+// that two started together overlap (written in place, they mixed in 8 tries of 8).
+TEST_F(MechsimCliFiles, TwoRunsOnOneCsvLeaveOneRunsOutput) {
+  const std::vector<std::string> a = {"simulate", "five_bar", "--duration", "3", "--csv"};
+  std::vector<std::string> b = a;
+  b.insert(b.begin() + 2, {"--param", "m1=1.2"});
+  auto command = [&](std::vector<std::string> args, const std::filesystem::path& csv) {
+    std::string c = quoted(MECHSIM_PATH);
+    args.push_back(csv.string());
+    for (const auto& arg : args) c.append(" ").append(quoted(arg));
+    return c.append(" >/dev/null");
+  };
+  ASSERT_EQ(std::system(command(a, dir / "a.csv").c_str()), 0);
+  ASSERT_EQ(std::system(command(b, dir / "b.csv").c_str()), 0);
+  const std::string only_a = slurp(dir / "a.csv"), only_b = slurp(dir / "b.csv");
+  ASSERT_NE(only_a, only_b);
+  for (int round = 0; round < 2; ++round) {
+    const std::string both = command(a, dir / "same.csv") + " & " + command(b, dir / "same.csv") + " & wait";
+    ASSERT_EQ(std::system(both.c_str()), 0);
+    const std::string same = slurp(dir / "same.csv");
+    EXPECT_TRUE(same == only_a || same == only_b) << "round " << round << ": " << same.size() << " bytes";
+  }
+  EXPECT_EQ(names(), (std::vector<std::string>{"a.csv", "b.csv", "same.csv"}));
 }
 
 // A value echoed in a message is shown to 60 characters and its length; a control character in
