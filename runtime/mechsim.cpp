@@ -34,6 +34,7 @@
 #include "runtime/simulation.hpp"
 #include "runtime/tracking.hpp"
 #include "runtime/trajectory.hpp"
+#include "runtime/work_bound.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -657,6 +658,39 @@ std::unique_ptr<mechgen::runtime::Controller> make_controller(const SimulateOpti
 
 // ---- simulate: the checks before a run, what it records, its summary and files ---------------
 
+// A number as a person writes it: 3 significant digits, "1e12" rather than "1e+12".
+std::string short_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", v);
+  std::string s = text;
+  const auto e = s.find('e');
+  if (e == std::string::npos) return s;
+  std::size_t digits = e + 1;
+  if (s[digits] == '+') s.erase(digits, 1);
+  else if (s[digits] == '-') ++digits;
+  while (digits + 1 < s.size() && s[digits] == '0') s.erase(digits, 1);
+  return s;
+}
+
+// The work a run may start (runtime/work_bound.hpp: at most 1e7 steps and 1e7 controller
+// updates), refused before anything runs and named by the options that ask for it. Counted as
+// the simulator counts, in double.
+void check_work_bound(const SimulateOptions& opt) {
+  using mechgen::runtime::max_run_events;
+  const bool controlled = opt.controller != "none";
+  const auto events =
+      mechgen::runtime::run_events(opt.duration, opt.dt, controlled ? 1.0 / opt.control_rate : 0.0);
+  const std::string asks = "--duration " + short_number(opt.duration) + " ";
+  if (!(events.samples <= max_run_events))
+    throw InputError(asks + "--dt " + short_number(opt.dt) + " asks for " + short_number(events.samples) +
+                     " steps; at most " + short_number(max_run_events) +
+                     " (every sample is kept for the summary and --plot: 400 MB at the bound)");
+  if (!(events.control_updates <= max_run_events))
+    throw InputError(asks + "--control-rate " + short_number(opt.control_rate) + " asks for " +
+                     short_number(events.control_updates) + " controller updates; at most " +
+                     short_number(max_run_events) + " (each one is a stop of the integrator)");
+}
+
 void check_simulate_options(const SimulateOptions& opt) {
   if (!(opt.duration > 0) || !std::isfinite(opt.duration))
     throw InputError("--duration must be positive and finite");
@@ -666,6 +700,7 @@ void check_simulate_options(const SimulateOptions& opt) {
   if (!(opt.tol > 0) || !std::isfinite(opt.tol)) throw InputError("--tol must be positive and finite");
   for (double g : {opt.lambda, opt.k, opt.phi, opt.kp, opt.kd, opt.torque_limit})
     if (!std::isfinite(g) || g < 0) throw InputError("gains and limits must be finite and non-negative");
+  check_work_bound(opt);
   if (!opt.plot.empty() && !mechgen::runtime::gnuplot_available())
     throw InputError("--plot: gnuplot is not installed (Debian: apt-get install gnuplot-nox)");
 }

@@ -44,9 +44,12 @@ std::string quoted(const std::string& arg) {
   return q + "'";
 }
 
-RunResult mechsim(const std::vector<std::string>& args) {
+// timeout_s > 0: the call is killed after that many seconds (exit 124), so that a test of a bound
+// on work fails instead of hanging when the bound breaks.
+RunResult mechsim(const std::vector<std::string>& args, int timeout_s = 0) {
   const std::string base = "/tmp/mechsim_cli_test_" + std::to_string(getpid());
-  std::string command = quoted(MECHSIM_PATH);
+  std::string command = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+  command.append(quoted(MECHSIM_PATH));
   for (const auto& a : args) command.append(" ").append(quoted(a));  // append: GCC 12's -Wrestrict
   command.append(" >").append(base).append(".out 2>").append(base).append(".err");  // misfires on +
   const int status = std::system(command.c_str());
@@ -57,10 +60,10 @@ RunResult mechsim(const std::vector<std::string>& args) {
 }
 
 // Bad input: exit 1, nothing on stdout, one line "mechsim: error: ..." on stderr.
-void expect_rejected(const std::vector<std::string>& args, const std::string& reason_part) {
+void expect_rejected(const std::vector<std::string>& args, const std::string& reason_part, int timeout_s = 0) {
   std::string shown;  // for a failure's message: arguments to 200 characters, as the output to 500
   for (const auto& a : args) shown += a.substr(0, 200) + " ";
-  const RunResult r = mechsim(args);
+  const RunResult r = mechsim(args, timeout_s);
   EXPECT_EQ(r.exit_code, 1) << shown;
   EXPECT_EQ(r.out, "") << shown;
   EXPECT_EQ(r.err.rfind("mechsim: error: ", 0), 0u) << shown << "\n" << r.err.substr(0, 500);
@@ -823,6 +826,27 @@ TEST(MechsimCliHostile, NonFiniteResultsAreErrorsNamingTheQuantity) {
   expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "quintic:delta=0",
                    "--duration", "1.79e308", "--dt", "1.79e308"},
                   "the realtime factor is not finite (overflow) in this run: realtime_factor = inf");
+}
+
+// The work a command may start is bounded before anything runs (runtime/work_bound.hpp: 1e7 steps,
+// 1e7 controller updates). Each call is killed after 20 s: a rejection takes milliseconds (no
+// step is taken), even under the sanitizers, while a broken bound would run for hours or until
+// the memory is gone (--duration 1e9 grew 27 MB/s).
+TEST(MechsimCliHostile, WorkIsBoundedBeforeTheRunStarts) {
+  expect_rejected({"simulate", "rr", "--dt", "1e-300"},
+                  "--duration 2 --dt 1e-300 asks for 2e300 steps; at most 1e7 (", 20);
+  expect_rejected({"simulate", "rr", "--duration", "1e9"},
+                  "--duration 1e9 --dt 0.001 asks for 1e12 steps; at most 1e7 (", 20);
+  expect_rejected({"simulate", "rr", "--control-rate", "1e300"},
+                  "--duration 2 --control-rate 1e300 asks for 2e300 controller updates; at most 1e7 (", 20);
+  // Without a controller the control rate asks for nothing.
+  const RunResult free = mechsim({"simulate", "rr", "--controller", "none", "--control-rate", "1e300",
+                                  "--duration", "0.01"}, 20);
+  EXPECT_EQ(free.exit_code, 0) << free.err;
+  // DP5 at a tolerance below rounding rejects every step: it stops at its minimum step (1e-14 of
+  // max(1, t)) instead of shrinking forever.
+  expect_rejected({"simulate", "rr", "--integrator", "dp5", "--tol", "1e-300"},
+                  "simulation failed: the DP5 step size underflowed at t = 0", 20);
 }
 
 // A fresh folder for the files of one test, removed afterwards.
