@@ -1,6 +1,7 @@
 // mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
 #include "runtime/dynamics.hpp"
+#include "runtime/message_text.hpp"
 #include "runtime/model.hpp"
 #include "runtime/registry.hpp"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <span>
 #include <sstream>
@@ -42,9 +44,12 @@ std::string quoted(const std::string& arg) {
   return q + "'";
 }
 
-RunResult mechsim(const std::vector<std::string>& args) {
+// timeout_s > 0: the call is killed after that many seconds (exit 124), so that a test of a bound
+// on work fails instead of hanging when the bound breaks.
+RunResult mechsim(const std::vector<std::string>& args, int timeout_s = 0) {
   const std::string base = "/tmp/mechsim_cli_test_" + std::to_string(getpid());
-  std::string command = quoted(MECHSIM_PATH);
+  std::string command = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+  command.append(quoted(MECHSIM_PATH));
   for (const auto& a : args) command.append(" ").append(quoted(a));  // append: GCC 12's -Wrestrict
   command.append(" >").append(base).append(".out 2>").append(base).append(".err");  // misfires on +
   const int status = std::system(command.c_str());
@@ -55,17 +60,17 @@ RunResult mechsim(const std::vector<std::string>& args) {
 }
 
 // Bad input: exit 1, nothing on stdout, one line "mechsim: error: ..." on stderr.
-void expect_rejected(const std::vector<std::string>& args, const std::string& reason_part) {
-  std::string shown;
-  for (const auto& a : args) shown += a + " ";
-  const RunResult r = mechsim(args);
+void expect_rejected(const std::vector<std::string>& args, const std::string& reason_part, int timeout_s = 0) {
+  std::string shown;  // for a failure's message: arguments to 200 characters, as the output to 500
+  for (const auto& a : args) shown += a.substr(0, 200) + " ";
+  const RunResult r = mechsim(args, timeout_s);
   EXPECT_EQ(r.exit_code, 1) << shown;
   EXPECT_EQ(r.out, "") << shown;
-  EXPECT_EQ(r.err.rfind("mechsim: error: ", 0), 0u) << shown << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("mechsim: error: ", 0), 0u) << shown << "\n" << r.err.substr(0, 500);
   ASSERT_FALSE(r.err.empty()) << shown;
   EXPECT_EQ(r.err.back(), '\n') << shown;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << shown << "\n" << r.err;
-  EXPECT_NE(r.err.find(reason_part), std::string::npos) << shown << "\n" << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << shown << "\n" << r.err.substr(0, 500);
+  EXPECT_NE(r.err.find(reason_part), std::string::npos) << shown << "\n" << r.err.substr(0, 500);
 }
 
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
@@ -791,6 +796,178 @@ TEST(MechsimCliSpatial, PointsFollowPathsInSpace) {
   // Out of reach (the arm reaches 0.65 m from its shoulder): refused before the run.
   expect_rejected({"simulate", "spatial_arm", "--trajectory", "point:tip,circle:cx=0.9,cy=0.1,cz=0,r=0.05"},
                   "singular posture: the Jacobian of point 'tip' with respect to q# is singular (rcond 0)");
+}
+
+// ---- hostile input: numbers that overflow, work without end, files, long and odd values -------
+
+// NaN and inf are never printed (nlohmann would print them as null, exit 0): the result is an
+// error naming the quantity, checked once on the whole result before printing.
+TEST(MechsimCliHostile, NonFiniteResultsAreErrorsNamingTheQuantity) {
+  const std::vector<std::string> rr = {"eval", "rr", "--q", "th1=0.3,th2=-0.7"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = rr;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  // v# is quadratic in the rates: (1e200)^2 overflows.
+  expect_rejected(with({"--qd", "th1=1e200,th2=1e200"}),
+                  "the velocity terms v# are not finite (overflow) at this state: v[0] = inf");
+  // g# sums m1 and m2 terms: 1e308 each overflows (M# holds m l^2 ~ 1e307: finite).
+  expect_rejected(with({"--param", "m1=1e308,m2=1e308"}),
+                  "the gravity terms g# are not finite (overflow) at this state: g[0] = inf");
+  expect_rejected(with({"--param", "m1=1e308,m2=1e308", "--tau", "tau1=1"}),
+                  "the accelerations qdd are not finite (not a number) at this state: qdd.th1 = nan");
+  // simulate: a sine reference at t = 1e308 is sin(inf) = NaN, so is the tracking error.
+  expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "sine:amp=0,offset=0",
+                   "--duration", "1e308", "--dt", "1e308"},
+                  "the RMS tracking error is not finite (not a number) in this run: rms_error = nan");
+  // A run at rest of 1.79e308 s in one step: duration / wall time overflows unless that one RK4
+  // step of rr (microseconds) took a whole second. The old check missed it (null, exit 0).
+  expect_rejected({"simulate", "rr", "--controller", "none", "--param", "g=0", "--trajectory", "quintic:delta=0",
+                   "--duration", "1.79e308", "--dt", "1.79e308"},
+                  "the realtime factor is not finite (overflow) in this run: realtime_factor = inf");
+}
+
+// The work a command may start is bounded before anything runs (runtime/work_bound.hpp: 1e7 steps,
+// 1e7 controller updates). Each call is killed after 20 s: a rejection takes milliseconds (no
+// step is taken), even under the sanitizers, while a broken bound would run for hours or until
+// the memory is gone (--duration 1e9 grew 27 MB/s).
+TEST(MechsimCliHostile, WorkIsBoundedBeforeTheRunStarts) {
+  expect_rejected({"simulate", "rr", "--dt", "1e-300"},
+                  "--duration 2 --dt 1e-300 asks for 2e300 steps; at most 1e7 (", 20);
+  expect_rejected({"simulate", "rr", "--duration", "1e9"},
+                  "--duration 1e9 --dt 0.001 asks for 1e12 steps; at most 1e7 (", 20);
+  expect_rejected({"simulate", "rr", "--control-rate", "1e300"},
+                  "--duration 2 --control-rate 1e300 asks for 2e300 controller updates; at most 1e7 (", 20);
+  // Without a controller the control rate asks for nothing.
+  const RunResult free = mechsim({"simulate", "rr", "--controller", "none", "--control-rate", "1e300",
+                                  "--duration", "0.01"}, 20);
+  EXPECT_EQ(free.exit_code, 0) << free.err;
+  // DP5 at a tolerance below rounding rejects every step: it stops at its minimum step (1e-14 of
+  // max(1, t)) instead of shrinking forever.
+  expect_rejected({"simulate", "rr", "--integrator", "dp5", "--tol", "1e-300"},
+                  "simulation failed: the DP5 step size underflowed at t = 0", 20);
+}
+
+// A fresh folder for the files of one test, removed afterwards.
+class MechsimCliFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (std::filesystem::temp_directory_path() / "mechsim_cli_files_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir = pattern;
+  }
+  void TearDown() override { std::filesystem::remove_all(dir); }
+  std::vector<std::string> names() const {
+    std::vector<std::string> found;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) found.push_back(e.path().filename());
+    std::sort(found.begin(), found.end());
+    return found;
+  }
+  std::filesystem::path dir;
+};
+
+TEST_F(MechsimCliFiles, CsvOrPlotOnADeviceOrADirectoryIsOneLine) {
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--csv", "/dev/full"},
+                  "--csv: cannot write '/dev/full': it is not a regular file");
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--csv", dir.string()},
+                  "--csv: cannot write '" + dir.string() + "': it is a directory");
+  expect_rejected({"simulate", "rr", "--duration", "0.1", "--plot", dir.string()},
+                  "--plot: cannot write '" + dir.string() + "': it is a directory");
+}
+
+// A run that fails (exit 1) leaves the file at its --csv path as it was, and no temporary: the
+// rows go to a temporary beside it, renamed over it only when the run and its plot are done.
+TEST_F(MechsimCliFiles, AFailedRunLeavesTheFileAtTheCsvPathAsItWas) {
+  const std::string victim = (dir / "victim.csv").string(), before = "the user's data\n1,2,3\n";
+  std::ofstream(victim) << before;
+  // The simulation fails (the circle is out of reach) after the CSV was opened.
+  expect_rejected({"simulate", "five_bar", "--trajectory", "circle:cy=0.6", "--csv", victim}, "simulation failed");
+  EXPECT_EQ(slurp(victim), before);
+  // Every row is written, then the plot fails (its path is a folder).
+  std::filesystem::create_directory(dir / "taken.svg");
+  expect_rejected({"simulate", "rr", "--duration", "0.2", "--csv", victim, "--plot", (dir / "taken.svg").string()},
+                  "--plot: cannot write");
+  EXPECT_EQ(slurp(victim), before);
+  EXPECT_EQ(names(), (std::vector<std::string>{"taken.svg", "victim.csv"}));
+}
+
+// A singular posture stops the run with its summary and exit 1, by design: the samples up to the
+// stop are valid (the summary's statistics are theirs), so the CSV is written with them.
+TEST_F(MechsimCliFiles, ASingularStopWritesTheSamplesUpToIt) {
+  const std::string csv = (dir / "run.csv").string();
+  const RunResult r = mechsim({"simulate", "five_bar", "--controller", "none", "--duration", "1", "--csv", csv});
+  EXPECT_EQ(r.exit_code, 1);
+  ASSERT_FALSE(r.out.empty()) << r.err;  // the summary
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("stopped"));
+  std::istringstream lines(slurp(csv));
+  std::string line;
+  long rows = -1;  // the header
+  while (std::getline(lines, line)) ++rows;
+  EXPECT_EQ(rows, j.at("steps").get<long>() + 1);  // t = 0 and every step up to the stop
+  EXPECT_EQ(names(), std::vector<std::string>{"run.csv"});
+}
+
+// Two runs on one --csv path at once: the file is one run's output, whole, never rows of both.
+// Each run alone gives the reference; 3 s of the five-bar (3001 rows, 1 MB) takes long enough
+// that two started together overlap (written in place, they mixed in 8 tries of 8).
+TEST_F(MechsimCliFiles, TwoRunsOnOneCsvLeaveOneRunsOutput) {
+  const std::vector<std::string> a = {"simulate", "five_bar", "--duration", "3", "--csv"};
+  std::vector<std::string> b = a;
+  b.insert(b.begin() + 2, {"--param", "m1=1.2"});
+  auto command = [&](std::vector<std::string> args, const std::filesystem::path& csv) {
+    std::string c = quoted(MECHSIM_PATH);
+    args.push_back(csv.string());
+    for (const auto& arg : args) c.append(" ").append(quoted(arg));
+    return c.append(" >/dev/null");
+  };
+  ASSERT_EQ(std::system(command(a, dir / "a.csv").c_str()), 0);
+  ASSERT_EQ(std::system(command(b, dir / "b.csv").c_str()), 0);
+  const std::string only_a = slurp(dir / "a.csv"), only_b = slurp(dir / "b.csv");
+  ASSERT_NE(only_a, only_b);
+  for (int round = 0; round < 2; ++round) {
+    const std::string both = command(a, dir / "same.csv") + " & " + command(b, dir / "same.csv") + " & wait";
+    ASSERT_EQ(std::system(both.c_str()), 0);
+    const std::string same = slurp(dir / "same.csv");
+    EXPECT_TRUE(same == only_a || same == only_b) << "round " << round << ": " << same.size() << " bytes";
+  }
+  EXPECT_EQ(names(), (std::vector<std::string>{"a.csv", "b.csv", "same.csv"}));
+}
+
+// A value echoed in a message is shown to 60 characters and its length; a control character in
+// it is escaped, so that the message stays one line (runtime/message_text.hpp), whoever made it:
+// mechsim's checks or CLI11's.
+TEST(MechsimCliHostile, MessagesShowLongValuesShortAndEscapeControlCharacters) {
+  // 100 000 characters: near the kernel's limit for one argument (128 KiB, with the shell's -c).
+  const std::string digits(100000, '1'), name(100000, 'a');
+  expect_rejected({"eval", "rr", "--q", "th1=0.3,th2=x" + digits},
+                  "value 'x" + digits.substr(0, 59) + "\u2026 (100001 characters)' of 'th2' in --q is not a number");
+  expect_rejected({"info", name}, "unknown mechanism '" + name.substr(0, 60) + "\u2026 (100000 characters)' (mechanisms: ");
+  expect_rejected({"list", name}, name.substr(0, 60) + "\u2026 (100000 characters)");
+  const RunResult r = mechsim({"info", name});
+  EXPECT_LT(r.err.size(), 400u);  // the message without the value is about 250 characters
+  expect_rejected({"info", "no\npe"}, "unknown mechanism 'no\\npe'");
+  expect_rejected({"info", "a\x1b[31mred\r"}, "unknown mechanism 'a\\x1b[31mred\\r'");
+  expect_rejected({"simulate", "rr", "--controller", "p\tid"}, "p\\tid");
+}
+
+// The escaping itself, on what a command line cannot carry (a NUL) and on UTF-8.
+TEST(MechsimCliHostile, MessageTextEscapesEveryControlCharacterAndCutsWholeCharacters) {
+  using mechgen::runtime::escape_control_characters;
+  EXPECT_EQ(escape_control_characters(std::string("a\0b\x7f\x01", 5)), "a\\0b\\x7f\\x01");
+  EXPECT_EQ(escape_control_characters("C1 \xc2\x85 kept: \xc3\xa9 \xe2\x80\xa6"), "C1 \\u0085 kept: \xc3\xa9 \xe2\x80\xa6");
+  // 61 two-byte characters from the command line: the first 60 kept whole, the count in characters.
+  std::string e_acute;
+  for (int i = 0; i < 61; ++i) e_acute += "\xc3\xa9";
+  const std::string_view inputs[] = {e_acute};
+  std::string message = "'", expected = "'";  // append: GCC 12's -Wrestrict misfires on +
+  message.append(e_acute).append("'");
+  expected.append(e_acute.substr(0, 120)).append("\u2026 (61 characters)'");
+  EXPECT_EQ(mechgen::runtime::shorten_echoes(message, inputs), expected);
+  // Text that is not from the command line is never cut, however long.
+  const std::string own(200, 'x');
+  EXPECT_EQ(mechgen::runtime::shorten_echoes(own, inputs), own);
 }
 
 TEST(MechsimCli, HelpExitsZero) {
