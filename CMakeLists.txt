@@ -11,7 +11,19 @@ endif()
 option(MECHGEN_BUILD_TESTS "Build the test suites" ON)
 
 # The project's own code is warning-free; so is the code it emits (compiled with the same flags).
-set(MECHGEN_WARNINGS -Wall -Wextra -Werror)
+# Every target of the project links mechgen_warnings PRIVATE: the flags apply to its own sources
+# and never reach a target linking it (nor, through the installed package, a user's).
+add_library(mechgen_warnings INTERFACE)
+target_compile_options(mechgen_warnings INTERFACE -Wall -Wextra -Werror)
+# The flags were the variable MECHGEN_WARNINGS once; a target still passing it would build
+# without them, silently: reading it stops the configure instead.
+function(mechgen_warnings_variable_is_gone variable access)
+  if(access MATCHES "READ")
+    message(FATAL_ERROR "${variable} is gone: link the target with mechgen_warnings instead "
+                        "(target_link_libraries(<target> PRIVATE mechgen_warnings))")
+  endif()
+endfunction()
+variable_watch(MECHGEN_WARNINGS mechgen_warnings_variable_is_gone)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
@@ -82,7 +94,7 @@ foreach(name IN LISTS MECHGEN_KERNELS)
 endforeach()
 add_library(mechgen_models STATIC ${MECHGEN_GENERATED_SOURCES})
 target_include_directories(mechgen_models PUBLIC ${MECHGEN_BUILD_GENERATED})
-target_compile_options(mechgen_models PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechgen_models PRIVATE mechgen_warnings)
 
 add_custom_target(regenerate
   COMMENT "refresh the committed kernels and derivation reports in generated/")

@@ -23,7 +23,7 @@ add_library(mechgen_core STATIC
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mechgen_core PUBLIC PkgConfig::GINAC yaml-cpp kainjow_mustache nlohmann_json::nlohmann_json)
-target_compile_options(mechgen_core PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechgen_core PRIVATE mechgen_warnings)
 target_compile_definitions(mechgen_core PUBLIC MECHGEN_TEMPLATE_DIR="${CMAKE_SOURCE_DIR}/templates")
 # mechgen's default templates: the installed ones (share/mechgen/templates, found relative to the
 # executable), else the source tree's (a mechgen run from the build folder). See template_dir.hpp.
@@ -33,5 +33,4 @@ set_property(SOURCE template_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              MECHGEN_INSTALLED_TEMPLATE_DIR="${MECHGEN_INSTALLED_TEMPLATE_DIR}")
 
 add_executable(mechgen main.cpp)
-target_link_libraries(mechgen PRIVATE mechgen_core CLI11::CLI11)
-target_compile_options(mechgen PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechgen PRIVATE mechgen_core CLI11::CLI11 mechgen_warnings)

@@ -7,7 +7,7 @@
 #                    mechgen_models) and the balancing study; used by mechsim, mechgen_study, the
 #                    tests and the benchmarks, never installed.
 # Needs from the including project: mechgen_models, Eigen3::Eigen, Boost::headers, CLI11::CLI11,
-# nlohmann_json::nlohmann_json, and ${MECHGEN_WARNINGS}.
+# nlohmann_json::nlohmann_json, and mechgen_warnings.
 #
 # Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder;
 # installed: <prefix>/include/mechgen) so that they can never collide with a generated
@@ -31,12 +31,13 @@ target_include_directories(mechgen_runtime PUBLIC $<BUILD_INTERFACE:${MECHGEN_RU
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mechgen>)
 target_link_libraries(mechgen_runtime PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 target_compile_features(mechgen_runtime PUBLIC cxx_std_20)
-target_compile_options(mechgen_runtime PRIVATE ${MECHGEN_WARNINGS})
+# BUILD_INTERFACE: the installed mechgen::runtime must not carry the warnings target along (a
+# static library's private links are part of its exported link interface).
+target_link_libraries(mechgen_runtime PRIVATE $<BUILD_INTERFACE:mechgen_warnings>)
 set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
 
 add_library(mechgen_builtin STATIC ${MECHGEN_BUILTIN_SOURCES})
-target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models)
-target_compile_options(mechgen_builtin PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIVATE mechgen_warnings)
 
 # The same library with Eigen's allocation guard armed, for the tests that prove the hot paths
 # never allocate: EIGEN_RUNTIME_NO_MALLOC makes Eigen check every heap allocation, but the check
@@ -45,16 +46,14 @@ target_compile_options(mechgen_builtin PRIVATE ${MECHGEN_WARNINGS})
 # when a test links it; it holds the built-in mechanisms too.
 add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
 target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
-target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers)
+target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers mechgen_warnings)
 target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)
 target_compile_definitions(mechgen_runtime_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
-target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG PRIVATE ${MECHGEN_WARNINGS})
+target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG)
 
 add_executable(mechsim mechsim.cpp)
-target_link_libraries(mechsim PRIVATE mechgen_builtin CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_options(mechsim PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechsim PRIVATE mechgen_builtin CLI11::CLI11 nlohmann_json::nlohmann_json mechgen_warnings)
 
 # The adaptive-balancing study (runtime/study): a table on stdout, CSV and SVG plots in out/.
 add_executable(mechgen_study balancing_study.cpp)
-target_link_libraries(mechgen_study PRIVATE mechgen_builtin)
-target_compile_options(mechgen_study PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechgen_study PRIVATE mechgen_builtin mechgen_warnings)

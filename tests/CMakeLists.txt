@@ -11,7 +11,7 @@ target_link_libraries(runtime_dynamics_test PRIVATE mechgen_runtime_checked nloh
                       GTest::gtest_main)
 target_compile_definitions(runtime_dynamics_test PRIVATE
                            MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_compile_options(runtime_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(runtime_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(runtime_dynamics_test)
 
 # MuJoCo as an independent engine. Its Debian CMake config is broken (it lists a missing
@@ -19,26 +19,26 @@ gtest_discover_tests(runtime_dynamics_test)
 add_executable(mujoco_rr_test mujoco_rr_test.cpp)
 target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_rr_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
-target_compile_options(mujoco_rr_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mujoco_rr_test PRIVATE mechgen_warnings)
 gtest_discover_tests(mujoco_rr_test)
 add_executable(mujoco_delta_test mujoco_delta_test.cpp)
 target_include_directories(mujoco_delta_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_delta_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
-target_compile_options(mujoco_delta_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mujoco_delta_test PRIVATE mechgen_warnings)
 gtest_discover_tests(mujoco_delta_test)
 
 # The spatial arm (full inertia tensors, the forearm's turned) against MuJoCo, the same way.
 add_executable(mujoco_spatial_arm_test mujoco_spatial_arm_test.cpp)
 target_include_directories(mujoco_spatial_arm_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_spatial_arm_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
-target_compile_options(mujoco_spatial_arm_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mujoco_spatial_arm_test PRIVATE mechgen_warnings)
 gtest_discover_tests(mujoco_spatial_arm_test)
 
 # mechsim as users call it: the built binary, its stdout, stderr and exit code.
 add_executable(mechsim_cli_test mechsim_cli_test.cpp)
 target_link_libraries(mechsim_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(mechsim_cli_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
-target_compile_options(mechsim_cli_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mechsim_cli_test PRIVATE mechgen_warnings)
 add_dependencies(mechsim_cli_test mechsim)
 gtest_discover_tests(mechsim_cli_test)
 
@@ -51,7 +51,7 @@ function(mechgen_generator_test name)
   target_link_libraries(${name} PRIVATE mechgen_core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  target_compile_options(${name} PRIVATE ${MECHGEN_WARNINGS})
+  target_link_libraries(${name} PRIVATE mechgen_warnings)
   gtest_discover_tests(${name})
 endfunction()
 
@@ -100,7 +100,7 @@ add_executable(assembly_test assembly_test.cpp)
 target_link_libraries(assembly_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(assembly_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_compile_options(assembly_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(assembly_test PRIVATE mechgen_warnings)
 gtest_discover_tests(assembly_test)
 
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
@@ -112,7 +112,7 @@ target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_builtin nlohmann_js
                       GTest::gtest_main)
 target_compile_definitions(five_bar_dynamics_test PRIVATE
                            MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_compile_options(five_bar_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(five_bar_dynamics_test)
 
 # The Delta robot (delta, delta_balanced) against routes computed in the test from its
@@ -120,14 +120,14 @@ gtest_discover_tests(five_bar_dynamics_test)
 # energy in free motion (RK4), and static balancing of the legs (g# = the platform's weight).
 add_executable(delta_dynamics_test delta_dynamics_test.cpp)
 target_link_libraries(delta_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(delta_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(delta_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(delta_dynamics_test)
 
 # The five_bar released under gravity, ours against MuJoCo (a connect equality closes its loop).
 add_executable(mujoco_five_bar_test mujoco_five_bar_test.cpp)
 target_include_directories(mujoco_five_bar_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_five_bar_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
-target_compile_options(mujoco_five_bar_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(mujoco_five_bar_test PRIVATE mechgen_warnings)
 gtest_discover_tests(mujoco_five_bar_test)
 
 # ---- mechsim on closed chains -------------------------------------------------------------
@@ -138,7 +138,7 @@ target_link_libraries(mechsim_cli_test PRIVATE mechgen_builtin)
 # ---- balancing at run time ---------------------------------------------------------------
 add_executable(balancing_test balancing_test.cpp)
 target_link_libraries(balancing_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(balancing_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(balancing_test PRIVATE mechgen_warnings)
 gtest_discover_tests(balancing_test)
 
 # ---- reliability: bad descriptions through the whole pipeline ------------------------------
@@ -201,7 +201,7 @@ add_test(NAME pipeline_special.directory
 add_executable(fuzz_replay fuzz_replay.cpp)
 target_include_directories(fuzz_replay PRIVATE ${CMAKE_SOURCE_DIR}/fuzz)
 target_link_libraries(fuzz_replay PRIVATE mechgen_core)
-target_compile_options(fuzz_replay PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(fuzz_replay PRIVATE mechgen_warnings)
 foreach(harness description expression)
   add_test(NAME fuzz_replay.${harness}
            COMMAND fuzz_replay ${harness} ${CMAKE_SOURCE_DIR}/fuzz/regressions/${harness}
@@ -215,14 +215,14 @@ endforeach()
 # linked against the checked runtime (no allocation in compute()).
 add_executable(control_test control_test.cpp)
 target_link_libraries(control_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
-target_compile_options(control_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(control_test PRIVATE mechgen_warnings)
 gtest_discover_tests(control_test)
 
 # Free motion conserves energy, loops stay closed, and the controllers track (closed loop); the
 # checked runtime, so that a closed-loop run is shown not to allocate.
 add_executable(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
-target_compile_options(simulation_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(simulation_test PRIVATE mechgen_warnings)
 gtest_discover_tests(simulation_test)
 
 # ---- the adaptive-balancing study (runtime/study, runtime/tracking) -------------------------
@@ -231,26 +231,26 @@ gtest_discover_tests(simulation_test)
 # with +-20 % mass errors, and the study's three cases (shortened) with the payload step.
 add_executable(study_test study_test.cpp)
 target_link_libraries(study_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(study_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(study_test PRIVATE mechgen_warnings)
 gtest_discover_tests(study_test)
 
 # What a run writes: no command through gnuplot from a file name or label, whole files or none,
 # no write through a planted symlink (runtime/tracking, runtime/atomic_file).
 add_executable(tracking_output_test tracking_output_test.cpp)
 target_link_libraries(tracking_output_test PRIVATE mechgen_runtime GTest::gtest_main)
-target_compile_options(tracking_output_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(tracking_output_test PRIVATE mechgen_warnings)
 gtest_discover_tests(tracking_output_test)
 
 # ---- long run ----------------------------------------------------------------------------
 add_executable(long_run_test long_run_test.cpp)
 target_link_libraries(long_run_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(long_run_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(long_run_test PRIVATE mechgen_warnings)
 gtest_discover_tests(long_run_test PROPERTIES TIMEOUT 600)
 
 # ---- singular postures -------------------------------------------------------------------
 add_executable(singularity_test singularity_test.cpp)
 target_link_libraries(singularity_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(singularity_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(singularity_test PRIVATE mechgen_warnings)
 gtest_discover_tests(singularity_test)
 
 # ---- task-space trajectories (runtime/trajectory PointPath) --------------------------------
@@ -260,12 +260,12 @@ gtest_discover_tests(singularity_test)
 # circle to 1e-8 m, and the errors (dimension mismatch, unknown point, unreachable circle).
 add_executable(trajectory_test trajectory_test.cpp)
 target_link_libraries(trajectory_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(trajectory_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(trajectory_test PRIVATE mechgen_warnings)
 gtest_discover_tests(trajectory_test)
 
 add_executable(fixed_dynamics_test fixed_dynamics_test.cpp)
 target_link_libraries(fixed_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)
-target_compile_options(fixed_dynamics_test PRIVATE ${MECHGEN_WARNINGS})
+target_link_libraries(fixed_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(fixed_dynamics_test)
 
 # ---- the installed package (cmake/, examples/) ----------------------------------------------
