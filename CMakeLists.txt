@@ -8,7 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(MECHGEN_BUILD_TESTS "Build the test suites" ON)
+# The tests (GoogleTest, MuJoCo) and the benchmarks (Google Benchmark, MuJoCo) are the only users
+# of those packages: with both OFF, the generator and the runtime build and install without them.
+option(MECHGEN_BUILD_TESTS "Build the test suites (tests/: GoogleTest, MuJoCo)" ON)
+option(MECHGEN_BUILD_BENCHMARKS "Build the benchmarks (bench/: Google Benchmark, MuJoCo)" ON)
+# find_package(MuJoCo MODULE), in tests/ and bench/ only, reads cmake/FindMuJoCo.cmake.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 # The project's own code is warning-free; so is the code it emits (compiled with the same flags).
 # Every target of the project links mechgen_warnings PRIVATE: the flags apply to its own sources
@@ -109,10 +114,9 @@ endforeach()
 add_dependencies(regenerate mechgen)
 
 add_subdirectory(runtime)
-# MuJoCo: the independent engine of the comparison tests and the benchmarks' reference.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
-add_subdirectory(bench)
+if(MECHGEN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 include(cmake/install.cmake)
 
 if(MECHGEN_BUILD_TESTS)

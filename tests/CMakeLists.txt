@@ -14,8 +14,9 @@ target_compile_definitions(runtime_dynamics_test PRIVATE
 target_link_libraries(runtime_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(runtime_dynamics_test)
 
-# MuJoCo as an independent engine. Its Debian CMake config is broken (it lists a missing
-# libqhull_r include folder): find the header and the library directly.
+# MuJoCo as an independent engine: MUJOCO_INCLUDE_DIR and MUJOCO_LIBRARY (cmake/FindMuJoCo.cmake,
+# which finds the header and the library directly: Debian's own CMake config of it is broken).
+find_package(MuJoCo MODULE REQUIRED)
 add_executable(mujoco_rr_test mujoco_rr_test.cpp)
 target_include_directories(mujoco_rr_test SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mujoco_rr_test PRIVATE mechgen_builtin ${MUJOCO_LIBRARY} GTest::gtest_main)
