@@ -48,12 +48,12 @@ set(MECHGEN_INSTALL_TEMPLATEDIR ${CMAKE_INSTALL_DATADIR}/mechgen/templates)
 
 add_subdirectory(generator)
 
-# ---- generated kernels -------------------------------------------------------------------
+# ---- the built-in kernel sets -----------------------------------------------------------
 # Every description in mechanisms/ has its kernels committed in generated/. The build emits
-# them afresh into the build folder (again whenever the description, a template or the
-# generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
-# copy (or a description's derivation report, generated/<name>.md) differs, and
-# `cmake --build build --target regenerate` refreshes both.
+# them afresh into the build folder (again whenever the description, a part it includes, a
+# template or the generator changes) and compiles those; the test generated_is_fresh.* fails
+# when the committed copy (or a description's derivation report, generated/<name>.md) differs,
+# and `cmake --build build --target regenerate` refreshes both.
 set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balanced point_mass rr rr_balanced rr_masses
     spatial_arm)
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
@@ -81,25 +81,30 @@ foreach(name IN LISTS MECHGEN_KERNELS)
   endif()
 endforeach()
 
-file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
-file(GLOB_RECURSE MECHGEN_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mechanisms/parts/*.yaml)
-set(MECHGEN_BUILD_GENERATED ${CMAKE_BINARY_DIR}/generated)
-set(MECHGEN_GENERATED_SOURCES)
+# Before the kernels: mechgen_add_model() below links the runtime (mechgen::runtime).
+add_subdirectory(runtime)
+
+# Each kernel set is the library mechgen_model_<name>, made by the function users call
+# (cmake/mechgen_add_model.cmake) with the in-tree generator and runtime under the installed
+# package's names (ALIAS targets) and the source tree's templates.
+include(cmake/mechgen_add_model.cmake)
+set(MECHGEN_MODEL_TARGETS)
 foreach(name IN LISTS MECHGEN_KERNELS)
-  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml)
-  add_custom_command(
-    OUTPUT ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
-    COMMAND mechgen ${desc} -o ${MECHGEN_BUILD_GENERATED} --templates ${CMAKE_SOURCE_DIR}/templates
-            ${MECHGEN_KERNEL_${name}_OPTIONS}
-    COMMAND ${CMAKE_COMMAND} -E touch ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
-    DEPENDS mechgen ${desc} ${MECHGEN_PARTS} ${MECHGEN_TEMPLATES}
-    COMMENT "mechgen ${name}"
-    VERBATIM)
-  list(APPEND MECHGEN_GENERATED_SOURCES ${MECHGEN_BUILD_GENERATED}/${name}.cpp)
+  # A variant's name goes to NAME, which passes it as --name.
+  set(name_argument)
+  set(options ${MECHGEN_KERNEL_${name}_OPTIONS})
+  if(NOT name STREQUAL MECHGEN_KERNEL_${name}_DESCRIPTION)
+    set(name_argument NAME ${name})
+    list(REMOVE_ITEM options --name ${name})
+  endif()
+  mechgen_add_model(mechgen_model_${name} mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml ${name_argument}
+                    OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates ${options})
+  target_link_libraries(mechgen_model_${name} PRIVATE mechgen_warnings)
+  list(APPEND MECHGEN_MODEL_TARGETS mechgen_model_${name})
 endforeach()
-add_library(mechgen_models STATIC ${MECHGEN_GENERATED_SOURCES})
-target_include_directories(mechgen_models PUBLIC ${MECHGEN_BUILD_GENERATED})
-target_link_libraries(mechgen_models PRIVATE mechgen_warnings)
+# Every built-in kernel set, for the registry (runtime/), the tests and the benchmarks.
+add_library(mechgen_models INTERFACE)
+target_link_libraries(mechgen_models INTERFACE ${MECHGEN_MODEL_TARGETS})
 
 add_custom_target(regenerate
   COMMENT "refresh the committed kernels and derivation reports in generated/")
@@ -113,7 +118,6 @@ foreach(name IN LISTS MECHGEN_KERNELS)
 endforeach()
 add_dependencies(regenerate mechgen)
 
-add_subdirectory(runtime)
 if(MECHGEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -10,7 +10,8 @@
 #
 #   NAME     the mechanism's name (mechgen --name: namespace and file names); default: the
 #            description's `mechanism:` key.
-#   OPTIONS  further mechgen options, e.g. --no-balance (not -o, --check or --name).
+#   OPTIONS  further mechgen options, e.g. --no-balance (not -o, --check or --name). With
+#            --templates DIR, the templates in DIR instead of mechgen_TEMPLATE_DIR's.
 #
 # The target's properties MECHGEN_MECHANISM and MECHGEN_HEADER give the name and the header's path.
 #
@@ -73,16 +74,28 @@ function(mechgen_add_model target description)
     endif()  # a missing one: mechgen reports it, with its line
   endforeach()
 
+  # The templates: the package's, or those of a `--templates DIR` in OPTIONS (resolved as mechgen
+  # resolves it, from the folder the command runs in); either way a template edit reruns mechgen.
   set(template_option)
-  if(NOT "--templates" IN_LIST arg_OPTIONS)
+  list(FIND arg_OPTIONS --templates i)
+  if(i EQUAL -1)
     if(NOT IS_DIRECTORY "${mechgen_TEMPLATE_DIR}")
       message(FATAL_ERROR "mechgen_add_model(${target}): mechgen_TEMPLATE_DIR ('${mechgen_TEMPLATE_DIR}') "
                           "is not a folder; find_package(mechgen) sets it")
     endif()
-    set(template_option --templates "${mechgen_TEMPLATE_DIR}")
-    file(GLOB templates "${mechgen_TEMPLATE_DIR}/*.mustache")
-    list(APPEND depends ${templates})
+    set(template_dir "${mechgen_TEMPLATE_DIR}")
+    set(template_option --templates "${template_dir}")
+  else()
+    math(EXPR i "${i} + 1")
+    list(LENGTH arg_OPTIONS n)
+    if(i EQUAL n)
+      message(FATAL_ERROR "mechgen_add_model(${target}): OPTIONS ends with --templates, without its folder")
+    endif()
+    list(GET arg_OPTIONS ${i} template_dir)
+    get_filename_component(template_dir "${template_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
   endif()
+  file(GLOB templates "${template_dir}/*.mustache")
+  list(APPEND depends ${templates})
 
   set(out "${CMAKE_CURRENT_BINARY_DIR}/mechgen/${target}")
   set(header "${out}/${name}.hpp")

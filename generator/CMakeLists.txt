@@ -34,3 +34,6 @@ set_property(SOURCE template_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 
 add_executable(mechgen main.cpp)
 target_link_libraries(mechgen PRIVATE mechgen_core CLI11::CLI11 mechgen_warnings)
+# The installed package's name for it, so that mechgen_add_model() works in this tree too (the
+# built-in kernel sets, top CMakeLists.txt).
+add_executable(mechgen::mechgen ALIAS mechgen)

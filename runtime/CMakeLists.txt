@@ -35,6 +35,8 @@ target_compile_features(mechgen_runtime PUBLIC cxx_std_20)
 # static library's private links are part of its exported link interface).
 target_link_libraries(mechgen_runtime PRIVATE $<BUILD_INTERFACE:mechgen_warnings>)
 set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
+# The installed package's name, for mechgen_add_model() in this tree (top CMakeLists.txt).
+add_library(mechgen::runtime ALIAS mechgen_runtime)
 
 add_library(mechgen_builtin STATIC ${MECHGEN_BUILTIN_SOURCES})
 target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIVATE mechgen_warnings)
@@ -43,7 +45,9 @@ target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIV
 # never allocate: EIGEN_RUNTIME_NO_MALLOC makes Eigen check every heap allocation, but the check
 # is an eigen_assert, which NDEBUG (Release) compiles out, hence -UNDEBUG. Both are PUBLIC: every
 # translation unit that shares Eigen's inline functions must see the same definitions. Built only
-# when a test links it; it holds the built-in mechanisms too.
+# when a test links it; it holds the built-in mechanisms too. (Their libraries link mechgen_runtime,
+# as mechgen_add_model's do, so it comes last on a test's link line; every symbol it defines is
+# found in this library first, so none of its members is linked.)
 add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
 target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
 target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers mechgen_warnings)
