@@ -62,6 +62,9 @@ set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balance
 # rr_folded, five_bar_folded: the kernels with the parameters folded in (--fold-parameters), for
 # the benchmarks (README: Performance); not registered with the runtime by name.
 set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses rr_folded five_bar_folded)
+# The kernel sets the runtime's registry knows by name (`mechsim list`): the one list of them, which
+# runtime/CMakeLists.txt writes into the header runtime/registry.cpp includes.
+set(MECHGEN_REGISTERED ${MECHGEN_MECHANISMS} five_bar_counter_masses)
 foreach(name IN LISTS MECHGEN_MECHANISMS)
   set(MECHGEN_KERNEL_${name}_DESCRIPTION ${name})
   set(MECHGEN_KERNEL_${name}_OPTIONS "")

@@ -6,7 +6,8 @@
 #   mechgen_builtin  the mechanisms built in (registry: the generated kernels of mechanisms/, target
 #                    mechgen_models) and the balancing study; used by mechsim, mechgen_study, the
 #                    tests and the benchmarks, never installed.
-# Needs from the including project: mechgen_models, Eigen3::Eigen, Boost::headers, CLI11::CLI11,
+# Needs from the including project: mechgen_models, MECHGEN_REGISTERED (the names of the kernel
+# sets the registry knows), Eigen3::Eigen, Boost::headers, CLI11::CLI11,
 # nlohmann_json::nlohmann_json, and mechgen_warnings.
 #
 # Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder;
@@ -38,7 +39,25 @@ set_target_properties(mechgen_runtime PROPERTIES EXPORT_NAME runtime)
 # The installed package's name, for mechgen_add_model() in this tree (top CMakeLists.txt).
 add_library(mechgen::runtime ALIAS mechgen_runtime)
 
+# registry.cpp's list of mechanisms, from MECHGEN_REGISTERED: their headers and their kernel sets
+# (runtime/registered_mechanisms.hpp.in), so that a mechanism is added in one place.
+set(MECHGEN_REGISTERED_INCLUDES)
+set(MECHGEN_REGISTERED_KERNELS)
+foreach(name IN LISTS MECHGEN_REGISTERED)
+  if(NOT name IN_LIST MECHGEN_KERNELS)
+    message(FATAL_ERROR "MECHGEN_REGISTERED names '${name}', which is not a kernel set (MECHGEN_KERNELS)")
+  endif()
+  string(APPEND MECHGEN_REGISTERED_INCLUDES "#include \"${name}.hpp\"\n")
+  list(APPEND MECHGEN_REGISTERED_KERNELS "mechgen::${name}::Kernels")
+endforeach()
+string(STRIP "${MECHGEN_REGISTERED_INCLUDES}" MECHGEN_REGISTERED_INCLUDES)
+# One a line, aligned after "KernelList<".
+list(JOIN MECHGEN_REGISTERED_KERNELS ",\n                                     " MECHGEN_REGISTERED_KERNELS)
+set(MECHGEN_REGISTRY_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/include)
+configure_file(registered_mechanisms.hpp.in ${MECHGEN_REGISTRY_INCLUDE_ROOT}/runtime/registered_mechanisms.hpp @ONLY)
+
 add_library(mechgen_builtin STATIC ${MECHGEN_BUILTIN_SOURCES})
+target_include_directories(mechgen_builtin PRIVATE ${MECHGEN_REGISTRY_INCLUDE_ROOT})
 target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIVATE mechgen_warnings)
 
 # The same library with Eigen's allocation guard armed, for the tests that prove the hot paths
@@ -49,7 +68,8 @@ target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIV
 # as mechgen_add_model's do, so it comes last on a test's link line; every symbol it defines is
 # found in this library first, so none of its members is linked.)
 add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
-target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT})
+target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT}
+                           PRIVATE ${MECHGEN_REGISTRY_INCLUDE_ROOT})
 target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers mechgen_warnings)
 target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)
 target_compile_definitions(mechgen_runtime_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)

@@ -1,16 +1,8 @@
 #include "runtime/registry.hpp"
 
-#include "delta.hpp"
-#include "delta_balanced.hpp"
-#include "delta_rods.hpp"
-#include "five_bar.hpp"
-#include "five_bar_balanced.hpp"
-#include "five_bar_counter_masses.hpp"
-#include "point_mass.hpp"
-#include "rr.hpp"
-#include "rr_balanced.hpp"
-#include "rr_masses.hpp"
-#include "spatial_arm.hpp"
+// The registered mechanisms' headers and their kernel sets (RegisteredKernels), written by CMake
+// from the list in the top CMakeLists.txt.
+#include "runtime/registered_mechanisms.hpp"
 
 #include <algorithm>
 
@@ -28,21 +20,14 @@ Entry entry() {
           []() -> std::unique_ptr<Model> { return std::make_unique<GeneratedModel<K>>(); }};
 }
 
-// One line per mechanism in generated/.
+template <class... K>
+std::vector<Entry> entries_of(KernelList<K...>) {
+  return {entry<K>()...};
+}
+
+// One entry per registered mechanism.
 const std::vector<Entry>& entries() {
-  static const std::vector<Entry> all{
-      entry<delta::Kernels>(),
-      entry<delta_balanced::Kernels>(),
-      entry<delta_rods::Kernels>(),
-      entry<five_bar::Kernels>(),
-      entry<five_bar_balanced::Kernels>(),
-      entry<five_bar_counter_masses::Kernels>(),
-      entry<point_mass::Kernels>(),
-      entry<rr::Kernels>(),
-      entry<rr_balanced::Kernels>(),
-      entry<rr_masses::Kernels>(),
-      entry<spatial_arm::Kernels>(),
-  };
+  static const std::vector<Entry> all = entries_of(RegisteredKernels{});
   return all;
 }
 
