@@ -8,10 +8,27 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-option(MECHGEN_BUILD_TESTS "Build the test suites" ON)
+# The tests (GoogleTest, MuJoCo) and the benchmarks (Google Benchmark, MuJoCo) are the only users
+# of those packages: with both OFF, the generator and the runtime build and install without them.
+option(MECHGEN_BUILD_TESTS "Build the test suites (tests/: GoogleTest, MuJoCo)" ON)
+option(MECHGEN_BUILD_BENCHMARKS "Build the benchmarks (bench/: Google Benchmark, MuJoCo)" ON)
+# find_package(MuJoCo MODULE), in tests/ and bench/ only, reads cmake/FindMuJoCo.cmake.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 
 # The project's own code is warning-free; so is the code it emits (compiled with the same flags).
-set(MECHGEN_WARNINGS -Wall -Wextra -Werror)
+# Every target of the project links mechgen_warnings PRIVATE: the flags apply to its own sources
+# and never reach a target linking it (nor, through the installed package, a user's).
+add_library(mechgen_warnings INTERFACE)
+target_compile_options(mechgen_warnings INTERFACE -Wall -Wextra -Werror)
+# The flags were the variable MECHGEN_WARNINGS once; a target still passing it would build
+# without them, silently: reading it stops the configure instead.
+function(mechgen_warnings_variable_is_gone variable access)
+  if(access MATCHES "READ")
+    message(FATAL_ERROR "${variable} is gone: link the target with mechgen_warnings instead "
+                        "(target_link_libraries(<target> PRIVATE mechgen_warnings))")
+  endif()
+endfunction()
+variable_watch(MECHGEN_WARNINGS mechgen_warnings_variable_is_gone)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
@@ -31,12 +48,12 @@ set(MECHGEN_INSTALL_TEMPLATEDIR ${CMAKE_INSTALL_DATADIR}/mechgen/templates)
 
 add_subdirectory(generator)
 
-# ---- generated kernels -------------------------------------------------------------------
+# ---- the built-in kernel sets -----------------------------------------------------------
 # Every description in mechanisms/ has its kernels committed in generated/. The build emits
-# them afresh into the build folder (again whenever the description, a template or the
-# generator changes) and compiles those; the test generated_is_fresh.* fails when the committed
-# copy (or a description's derivation report, generated/<name>.md) differs, and
-# `cmake --build build --target regenerate` refreshes both.
+# them afresh into the build folder (again whenever the description, a part it includes, a
+# template or the generator changes) and compiles those; the test generated_is_fresh.* fails
+# when the committed copy (or a description's derivation report, generated/<name>.md) differs,
+# and `cmake --build build --target regenerate` refreshes both.
 set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balanced point_mass rr rr_balanced rr_masses
     spatial_arm)
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
@@ -45,6 +62,9 @@ set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balance
 # rr_folded, five_bar_folded: the kernels with the parameters folded in (--fold-parameters), for
 # the benchmarks (README: Performance); not registered with the runtime by name.
 set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses rr_folded five_bar_folded)
+# The kernel sets the runtime's registry knows by name (`mechsim list`): the one list of them, which
+# runtime/CMakeLists.txt writes into the header runtime/registry.cpp includes.
+set(MECHGEN_REGISTERED ${MECHGEN_MECHANISMS} five_bar_counter_masses)
 foreach(name IN LISTS MECHGEN_MECHANISMS)
   set(MECHGEN_KERNEL_${name}_DESCRIPTION ${name})
   set(MECHGEN_KERNEL_${name}_OPTIONS "")
@@ -64,25 +84,30 @@ foreach(name IN LISTS MECHGEN_KERNELS)
   endif()
 endforeach()
 
-file(GLOB MECHGEN_TEMPLATES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/templates/*.mustache)
-file(GLOB_RECURSE MECHGEN_PARTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/mechanisms/parts/*.yaml)
-set(MECHGEN_BUILD_GENERATED ${CMAKE_BINARY_DIR}/generated)
-set(MECHGEN_GENERATED_SOURCES)
+# Before the kernels: mechgen_add_model() below links the runtime (mechgen::runtime).
+add_subdirectory(runtime)
+
+# Each kernel set is the library mechgen_model_<name>, made by the function users call
+# (cmake/mechgen_add_model.cmake) with the in-tree generator and runtime under the installed
+# package's names (ALIAS targets) and the source tree's templates.
+include(cmake/mechgen_add_model.cmake)
+set(MECHGEN_MODEL_TARGETS)
 foreach(name IN LISTS MECHGEN_KERNELS)
-  set(desc ${CMAKE_SOURCE_DIR}/mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml)
-  add_custom_command(
-    OUTPUT ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
-    COMMAND mechgen ${desc} -o ${MECHGEN_BUILD_GENERATED} --templates ${CMAKE_SOURCE_DIR}/templates
-            ${MECHGEN_KERNEL_${name}_OPTIONS}
-    COMMAND ${CMAKE_COMMAND} -E touch ${MECHGEN_BUILD_GENERATED}/${name}.hpp ${MECHGEN_BUILD_GENERATED}/${name}.cpp
-    DEPENDS mechgen ${desc} ${MECHGEN_PARTS} ${MECHGEN_TEMPLATES}
-    COMMENT "mechgen ${name}"
-    VERBATIM)
-  list(APPEND MECHGEN_GENERATED_SOURCES ${MECHGEN_BUILD_GENERATED}/${name}.cpp)
+  # A variant's name goes to NAME, which passes it as --name.
+  set(name_argument)
+  set(options ${MECHGEN_KERNEL_${name}_OPTIONS})
+  if(NOT name STREQUAL MECHGEN_KERNEL_${name}_DESCRIPTION)
+    set(name_argument NAME ${name})
+    list(REMOVE_ITEM options --name ${name})
+  endif()
+  mechgen_add_model(mechgen_model_${name} mechanisms/${MECHGEN_KERNEL_${name}_DESCRIPTION}.yaml ${name_argument}
+                    OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates ${options})
+  target_link_libraries(mechgen_model_${name} PRIVATE mechgen_warnings)
+  list(APPEND MECHGEN_MODEL_TARGETS mechgen_model_${name})
 endforeach()
-add_library(mechgen_models STATIC ${MECHGEN_GENERATED_SOURCES})
-target_include_directories(mechgen_models PUBLIC ${MECHGEN_BUILD_GENERATED})
-target_compile_options(mechgen_models PRIVATE ${MECHGEN_WARNINGS})
+# Every built-in kernel set, for the registry (runtime/), the tests and the benchmarks.
+add_library(mechgen_models INTERFACE)
+target_link_libraries(mechgen_models INTERFACE ${MECHGEN_MODEL_TARGETS})
 
 add_custom_target(regenerate
   COMMENT "refresh the committed kernels and derivation reports in generated/")
@@ -96,11 +121,9 @@ foreach(name IN LISTS MECHGEN_KERNELS)
 endforeach()
 add_dependencies(regenerate mechgen)
 
-add_subdirectory(runtime)
-# MuJoCo: the independent engine of the comparison tests and the benchmarks' reference.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
-add_subdirectory(bench)
+if(MECHGEN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 include(cmake/install.cmake)
 
 if(MECHGEN_BUILD_TESTS)
