@@ -92,6 +92,12 @@ mechgen_generator_test(report_test)
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
 
+# The generator's own algebra, apart from any mechanism: the expression graph and its emitted
+# statements (cse.hpp), the trigonometric identities (trig.hpp), the nested form (nesting.hpp)
+# and the shared wrapper (shared_expressions.hpp). exam_ cases worked out by hand, check_ cases
+# on pseudo-random expressions from a fixed seed (algebra_support.hpp).
+mechgen_generator_test(cse_test)
+
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
 # Closing five_bar's loops: CASES 5R positions, rates, accelerations; errors; no allocation
