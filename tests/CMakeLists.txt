@@ -97,6 +97,7 @@ mechgen_generator_test(load_description_test)
 # and the shared wrapper (shared_expressions.hpp). exam_ cases worked out by hand, check_ cases
 # on pseudo-random expressions from a fixed seed (algebra_support.hpp).
 mechgen_generator_test(cse_test)
+mechgen_generator_test(trig_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
