@@ -98,6 +98,7 @@ mechgen_generator_test(load_description_test)
 # on pseudo-random expressions from a fixed seed (algebra_support.hpp).
 mechgen_generator_test(cse_test)
 mechgen_generator_test(trig_test)
+mechgen_generator_test(nesting_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
