@@ -99,6 +99,7 @@ mechgen_generator_test(load_description_test)
 mechgen_generator_test(cse_test)
 mechgen_generator_test(trig_test)
 mechgen_generator_test(nesting_test)
+mechgen_generator_test(shared_expressions_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
