@@ -224,17 +224,20 @@ TEST(OperationCounts, TextNamesEachCount) {
 
 // ---- structural hashing ---------------------------------------------------------------------
 
-// Equal expressions are one node, also when GiNaC holds them as different objects: the sum
-// inside -(sin(q0) l1 + l2) q1 (GiNaC distributes the sign over it) is the node of sin(q0) l1 + l2.
+// Equal expressions are one node, also when GiNaC holds them as different objects: -(sin(q0) l1
+// + l2) is a sum of its own in GiNaC (the sign distributed over the terms); in the graph it is
+// -1 times the node of sin(q0) l1 + l2.
 TEST(ExpressionGraph, EqualExpressionsAreOneNode) {
   Exam x;
   const ex sum = GiNaC::sin(x.q0) * x.l1 + x.l2;
   const int a = x.g.add(sum);
   EXPECT_EQ(x.g.add(x.l2 + x.l1 * GiNaC::sin(x.q0)), a);
-  const Node& product = x.g.node(x.g.add(-sum * x.q1));
-  EXPECT_EQ(product.op, mechgen::Op::mul);
-  EXPECT_EQ(product.coefficient, -1.0);
-  EXPECT_NE(std::find(product.args.begin(), product.args.end(), a), product.args.end());
+  const ex negative = -sum;
+  ASSERT_TRUE(GiNaC::is_a<GiNaC::add>(negative));  // another GiNaC object, not -1 * sum
+  const Node& n = x.g.node(x.g.add(negative));
+  EXPECT_EQ(n.op, mechgen::Op::mul);
+  EXPECT_EQ(n.coefficient, -1.0);
+  EXPECT_EQ(n.args, std::vector<int>{a});
   EXPECT_NE(x.g.add(GiNaC::cos(x.q0) * x.l1 + x.l2), a);
 }
 
