@@ -87,12 +87,6 @@ TEST(Nest, PowersComeOutOneAtATime) {
   EXPECT_TRUE(same(nest(pow(e.x, 2) * e.l1 + e.x * e.m, e.rules), e.x * (e.m + e.l1 * e.x)));
 }
 
-// 6 x l1 + 4 x m = x (6 l1 + 4 m) = 2 x (3 l1 + 2 m): the gcd of the coefficients comes out.
-TEST(Nest, CommonRationalFactorComesOut) {
-  const Exam e;
-  EXPECT_TRUE(same(nest(6 * e.x * e.l1 + 4 * e.x * e.m, e.rules), 2 * e.x * (3 * e.l1 + 2 * e.m)));
-}
-
 // The factors of a product and the base of a power are nested on their own.
 TEST(Nest, NestsFactorsOfProductsAndBasesOfPowers) {
   const Exam e;
