@@ -106,6 +106,15 @@ target_link_libraries(mechgen_output_test PRIVATE mechgen_warnings)
 add_dependencies(mechgen_output_test mechgen)
 gtest_discover_tests(mechgen_output_test TEST_PREFIX write_files.)
 
+# The generator's own algebra, apart from any mechanism: the expression graph and its emitted
+# statements (cse.hpp), the trigonometric identities (trig.hpp), the nested form (nesting.hpp)
+# and the shared wrapper (shared_expressions.hpp). exam_ cases worked out by hand, check_ cases
+# on pseudo-random expressions from a fixed seed (algebra_support.hpp).
+mechgen_generator_test(cse_test)
+mechgen_generator_test(trig_test)
+mechgen_generator_test(nesting_test)
+mechgen_generator_test(shared_expressions_test)
+
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
 # Closing five_bar's loops: CASES 5R positions, rates, accelerations; errors; no allocation
