@@ -2,6 +2,7 @@
 #pragma once
 
 #include "description.hpp"
+#include "message_text.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -10,13 +11,15 @@ namespace mechgen {
 
 class DescriptionError : public std::runtime_error {
  public:
+  // Control characters in the message (from user text that reached it unescaped) are written
+  // escaped: the message stays one line and is never cut short by a NUL.
   DescriptionError(Mark mark, const std::string& message)
-      : std::runtime_error(message), mark_(std::move(mark)) {}
+      : std::runtime_error(shown(message, std::string::npos)), mark_(std::move(mark)) {}
   const Mark& mark() const { return mark_; }
   // "FILE:LINE:COL: error: message" — the one line a user sees.
   std::string formatted() const {
-    return mark_.file + ":" + std::to_string(mark_.line) + ":" + std::to_string(mark_.column) +
-           ": error: " + what();
+    return shown(mark_.file, std::string::npos) + ":" + std::to_string(mark_.line) + ":" +
+           std::to_string(mark_.column) + ": error: " + what();
   }
 
  private:

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "message_text.hpp"
+
 namespace mechgen {
 
 namespace {
@@ -244,7 +246,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   auto resolve = [&](const Token& t) -> GiNaC::ex {
     if (t.text == "pi" && t.primes == 0) return GiNaC::Pi;
     auto it = names_.find(t.text);
-    if (it == names_.end()) fail(start, t.offset, "unknown symbol '" + t.text + "' in expression");
+    if (it == names_.end()) fail(start, t.offset, "unknown symbol " + quote(t.text) + " in expression");
     const Name& n = it->second;
     if (n.kind == Kind::parameter) {
       if (t.primes > 0)
@@ -299,7 +301,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
       switch (t.kind) {
         case Token::number: {
           auto value = exact_decimal(t.text);
-          if (!value) fail(start, t.offset, "number '" + t.text + "' is out of range");
+          if (!value) fail(start, t.offset, "number " + quote(t.text) + " is out of range");
           GiNaC::symbol placeholder;
           numbers[placeholder] = *value;
           out += bind(placeholder);
@@ -312,7 +314,7 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
             if (f == known_functions.end()) {
               if (names_.count(t.text) || t.text == "pi")
                 fail(start, t.offset, "'" + t.text + "' is not a function");
-              fail(start, t.offset, "unknown function '" + t.text + "'");
+              fail(start, t.offset, "unknown function " + quote(t.text));
             }
             if (t.primes > 0) fail(start, t.offset, "a function call cannot have a rate");
             open_group(tokens[k + 1], &t);

@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "expression_parser.hpp"
+#include "message_text.hpp"
 
 namespace mechgen {
 
@@ -442,7 +443,7 @@ Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
         auto dist = edit_distance(key, k);
         if (dist < best_distance && dist < k.size()) best = k, best_distance = dist;
       }
-      r.fail(m, "unknown key '" + key + "' in " + owner +
+      r.fail(m, "unknown key " + quote(key) + " in " + owner +
                     (best.empty() ? "" : " (did you mean '" + best + "'?)"));
     }
     if (const Entry* first = find(key))
@@ -466,7 +467,7 @@ std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
     std::string key = it->first.Scalar();
     for (const auto& e : entries)
       if (e.key == key)
-        fail(m, "duplicate " + item + " '" + key + "' (first at " + at(e.mark) + ")");
+        fail(m, "duplicate " + item + " " + quote(key) + " (first at " + at(e.mark) + ")");
     entries.push_back({key, m, it->second});
   }
   return entries;
@@ -480,11 +481,11 @@ std::string Reader::scalar(const YAML::Node& n, const Mark& where, const std::st
 
 void Reader::check_name(const std::string& name, const Mark& m, const std::string& kind) {
   if (!is_identifier(name))
-    fail(m, "'" + name + "' is not a valid " + kind +
+    fail(m, quote(name) + " is not a valid " + kind +
                 " name (letters, digits and '_', not starting with a digit)");
-  if (is_cpp_keyword(name)) fail(m, "'" + name + "' is a C++ keyword and cannot name a " + kind);
+  if (is_cpp_keyword(name)) fail(m, quote(name) + " is a C++ keyword and cannot name a " + kind);
   if (name.rfind("mg_", 0) == 0)
-    fail(m, "'" + name + "' is reserved: names starting with 'mg_' belong to mechgen");
+    fail(m, quote(name) + " is reserved: names starting with 'mg_' belong to mechgen");
 }
 
 // Parameters, coordinates and speeds share one namespace, free of the expression language's
@@ -552,7 +553,7 @@ Vec3 Reader::unit_vector(const Entry& e, const std::string& what, const Expressi
     const std::string name = e.value.Scalar();
     const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
     if (axis < 0)
-      fail(m, what + " must be x, y, z or a vector, got '" + name + "'");
+      fail(m, what + " must be x, y, z or a vector, got " + quote(name));
     if (d_.planar && axis == 2)
       fail(m, what + " is z, but the description is planar; write 'dimensions: 3' at the top "
                      "for a spatial mechanism");
@@ -623,8 +624,8 @@ void Reader::read_orientation(const Entry& e, const std::string& owner, RigidBod
 void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
   if (!is_constant(e.value)) return;
   auto v = finite_value(e.value);
-  if (!v) fail(e.mark, what + " must be a finite real number, got '" + n.Scalar() + "'");
-  if (*v <= 0) fail(e.mark, what + " must be positive, got '" + n.Scalar() + "'");
+  if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
+  if (*v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
 }
 
 // ---- the description -----------------------------------------------------------------------
@@ -653,7 +654,7 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("dimensions")) {
     const std::string value = scalar(e->value, e->mark, "dimensions");
     if (value != "2" && value != "3")
-      fail(mark(e->value, e->mark), "dimensions must be 2 (planar) or 3 (spatial), got '" + value + "'");
+      fail(mark(e->value, e->mark), "dimensions must be 2 (planar) or 3 (spatial), got " + quote(value));
     d_.planar = value == "2";
   }
 
@@ -871,7 +872,7 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
     const Frame& fr = frames[i];
     if (fr.parent == fr.name) fail(parent_marks[i], "frame '" + fr.name + "' is its own parent");
     if (fr.parent != "ground" && !index.count(fr.parent))
-      fail(parent_marks[i], "frame '" + fr.name + "' has unknown parent '" + fr.parent + "'");
+      fail(parent_marks[i], "frame '" + fr.name + "' has unknown parent " + quote(fr.parent));
   }
   // A frame is on a cycle when following its parents leads back to it.
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -921,7 +922,7 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
     }
     bool known = std::any_of(s.frames.begin(), s.frames.end(),
                              [&](const Frame& fr) { return fr.name == frame; });
-    if (!known) fail(m, owner + " is on unknown frame '" + frame + "'");
+    if (!known) fail(m, owner + " is on unknown frame " + quote(frame));
     return frame;
   };
 
@@ -989,7 +990,7 @@ void Reader::read_actuators(const Entry& e) {
     std::string coordinate = scalar(entry.value, entry.mark, "the coordinate of " + owner);
     Mark m = mark(entry.value, entry.mark);
     if (!owner_of_.count(coordinate))
-      fail(m, owner + " acts on unknown coordinate '" + coordinate + "'");
+      fail(m, owner + " acts on unknown coordinate " + quote(coordinate));
     d_.actuators.push_back({entry.key, coordinate, entry.mark});
   }
   for (const auto& a : d_.actuators) {
@@ -1011,7 +1012,7 @@ void Reader::read_independent(const Entry& e) {
   for (const auto& item : list) {
     Mark m = mark(item, e.mark);
     std::string name = scalar(item, m, "an independent coordinate");
-    if (!owner_of_.count(name)) fail(m, "unknown coordinate '" + name + "' in independent");
+    if (!owner_of_.count(name)) fail(m, "unknown coordinate " + quote(name) + " in independent");
     auto [it, inserted] = seen.emplace(name, m);
     if (!inserted)
       fail(m, "coordinate '" + name + "' is listed twice in independent (first at " +
@@ -1056,7 +1057,7 @@ void Reader::read_parts(const Entry& e) {
       if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
       std::string why;
       auto text = read_file(path.string(), why);
-      if (!text) fail(m, "cannot open include '" + name + "': " + why);
+      if (!text) fail(m, "cannot open include " + quote(name) + ": " + why);
       part.file = path.string();
       body = load_yaml(*text, part.file, part.source, "a part (one subsystem body)", "a part file");
       body_mark = {part.file, 1, 1};
@@ -1103,7 +1104,7 @@ void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s
     std::vector<std::string> known;
     for (const auto& p : parts_) known.push_back(p.name);
     fail(mark(pe.value, pe.mark),
-         "unknown part '" + name + "'" +
+         "unknown part " + quote(name) +
              (known.empty() ? " (the description has no parts:)" : " (parts: " + names_list(known) + ")"));
   }
   src.part = &*part;
@@ -1116,7 +1117,7 @@ void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s
                                                             "' (part coordinate: new name)",
                                      "coordinate")) {
       if (std::find(part_names.begin(), part_names.end(), r.key) == part_names.end())
-        fail(r.mark, "part '" + part->name + "' has no coordinate '" + r.key + "' (coordinates of " +
+        fail(r.mark, "part '" + part->name + "' has no coordinate " + quote(r.key) + " (coordinates of " +
                          part->name + ": " + names_list(part_names) + ")");
       std::string to = scalar(r.value, r.mark, "the new name of coordinate '" + r.key + "'");
       renamed[r.key] = {to, mark(r.value, r.mark)};
@@ -1245,20 +1246,20 @@ std::string Reader::point_name(const YAML::Node& item, const Mark& where, const 
   std::string name = scalar(item, nm, "a " + what + "'s point");
   auto dot = name.find('.');
   if (dot == std::string::npos)
-    fail(nm, what + " names point '" + name +
-                 "' without its subsystem; write subsystem.point, as in leg1.tip");
+    fail(nm, what + " names point " + quote(name) +
+                 " without its subsystem; write subsystem.point, as in leg1.tip");
   std::string sub = name.substr(0, dot), point = name.substr(dot + 1);
   auto s = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
                         [&](const Subsystem& x) { return x.name == sub; });
   if (s == d_.subsystems.end()) {
     std::vector<std::string> known;
     for (const auto& x : d_.subsystems) known.push_back(x.name);
-    fail(nm, what + " names unknown subsystem '" + sub + "' (subsystems: " + names_list(known) + ")");
+    fail(nm, what + " names unknown subsystem " + quote(sub) + " (subsystems: " + names_list(known) + ")");
   }
   std::vector<std::string> points;
   for (const auto& p : s->points) points.push_back(p.name);
   if (std::find(points.begin(), points.end(), point) == points.end())
-    fail(nm, what + " names unknown point '" + name + "' (" +
+    fail(nm, what + " names unknown point " + quote(name) + " (" +
                  (points.empty() ? "subsystem " + sub + " has no points"
                                  : "points of " + sub + ": " + names_list(points)) +
                  ")");
@@ -1310,8 +1311,8 @@ void Reader::read_constraints(const Entry& e, const ExpressionParser& parser) {
           owner_of_.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
         has_coordinate = true;
     if (!has_coordinate)
-      fail(c.mark, "constraint '" + item.Scalar() +
-                       "' does not depend on any coordinate (a constraint is phi(q) = 0)");
+      fail(c.mark, "constraint " + quote(item.Scalar()) +
+                       " does not depend on any coordinate (a constraint is phi(q) = 0)");
     d_.constraints.push_back(std::move(c));
   }
 }
@@ -1321,7 +1322,7 @@ void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
   for (const auto& p : d_.parameters) defaults[p.symbol] = p.default_value;
   for (const auto& entry : map_entries(e.value, e.mark, "assembly", "assembly guess")) {
     if (!owner_of_.count(entry.key))
-      fail(entry.mark, "unknown coordinate '" + entry.key + "' in assembly");
+      fail(entry.mark, "unknown coordinate " + quote(entry.key) + " in assembly");
     std::string what = "the assembly guess of '" + entry.key + "'";
     Expr guess = expression(entry.value, entry.mark, what, Allowed::parameters, parser);
     GiNaC::ex value = guess.value.subs(defaults);
@@ -1366,7 +1367,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
     if (p == d_.parameters.end()) {
       auto declared = symbols_.find(name);
       if (declared != symbols_.end())
-        fail(m, "balance unknown '" + name + "' is a " + declared->second.kind +
+        fail(m, "balance unknown " + quote(name) + " is a " + declared->second.kind +
                     ", not a parameter; balance solves for parameters");
       std::string best;
       std::size_t best_distance = 3;
@@ -1374,7 +1375,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
         auto dist = edit_distance(name, x.name);
         if (dist < best_distance && dist < x.name.size()) best = x.name, best_distance = dist;
       }
-      fail(m, "balance unknown '" + name + "' is not a parameter" +
+      fail(m, "balance unknown " + quote(name) + " is not a parameter" +
                   (best.empty() ? "" : " (did you mean '" + best + "'?)"));
     }
     for (std::size_t i = 0; i < b.unknowns.size(); ++i)
@@ -1399,8 +1400,8 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
             unknown_names.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
           has_unknown = true;
       if (!has_unknown)
-        fail(x.mark, "balance fix '" + item.Scalar() +
-                         "' does not depend on any balance unknown (" + names_list(b.unknowns) +
+        fail(x.mark, "balance fix " + quote(item.Scalar()) +
+                         " does not depend on any balance unknown (" + names_list(b.unknowns) +
                          ")");
       b.fix.push_back(std::move(x));
     }
@@ -1414,7 +1415,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
       std::string name = scalar(item, m, "a balanced subsystem");
       if (std::none_of(d_.subsystems.begin(), d_.subsystems.end(),
                        [&](const Subsystem& x) { return x.name == name; }))
-        fail(m, "balance names unknown subsystem '" + name + "'");
+        fail(m, "balance names unknown subsystem " + quote(name));
       if (std::find(b.subsystems.begin(), b.subsystems.end(), name) != b.subsystems.end())
         fail(m, "subsystem '" + name + "' is listed twice in balance");
       b.subsystems.push_back(name);

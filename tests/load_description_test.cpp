@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "expression_parser.hpp"
+#include "message_text.hpp"
 
 namespace mechgen {
 namespace {
@@ -732,6 +733,50 @@ TEST_F(Expressions, ScopeRestrictsCoordinates) {
                  "coordinate 'q' belongs to subsystem 'arm'; the angle of frame 'F' may only use "
                  "coordinates of subsystem 'other'");
   }
+}
+
+// ---- user text in messages ----------------------------------------------------------------
+
+// The first error of a description given as text.
+std::string load_error(const std::string& text) {
+  try {
+    parse_description(text, "m.yaml");
+  } catch (const DescriptionError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+TEST(MessageText, ControlCharactersAreEscaped) {
+  EXPECT_EQ(shown(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(shown("x\ny\tz\r"), "x\\ny\\tz\\r");
+  EXPECT_EQ(shown("\x1b[2J\x7f"), "\\x1b[2J\\x7f");
+  EXPECT_EQ(shown("\xc2\x85 \xe2\x80\xa8"), "\\u0085 \\u2028");  // NEL, line separator
+  EXPECT_EQ(shown("\xff\xc3"), "\\xff\\xc3");                       // not UTF-8
+  EXPECT_EQ(shown("φ ∈ [0, π]"), "φ ∈ [0, π]");
+}
+
+TEST(MessageText, LongTextIsCutAtACharacter) {
+  EXPECT_EQ(shown(std::string(60, 'a')), std::string(60, 'a'));
+  EXPECT_EQ(shown(std::string(61, 'a')), std::string(60, 'a') + "…");
+  std::string pis;
+  for (int i = 0; i < 100; ++i) pis += "π";
+  EXPECT_EQ(shown(pis), pis.substr(0, 120) + "…");
+  EXPECT_EQ(quote("th1"), "'th1'");
+}
+
+// A YAML escape puts any control character into a name; the message shows it escaped, whole.
+TEST(LoadDescription, NamesWithControlCharactersAreShownEscaped) {
+  EXPECT_EQ(load_error("mechanism: \"a\\0b\"\nsubsystems: {s: {coordinates: [q]}}\n"),
+            "m.yaml:1:12: error: 'a\\x00b' is not a valid mechanism name (letters, digits and "
+            "'_', not starting with a digit)");
+  EXPECT_EQ(load_error("mechanism: m\nsubsystems: {s: {coordinates: [q]}}\n\"x\\ey\": 1\n"),
+            "m.yaml:3:1: error: unknown key 'x\\x1by' in the description");
+  EXPECT_EQ(load_error("mechanism: m\nsubsystems: {s: {coordinates: [q]}}\n" +
+                       std::string(100, 'k') + ": 1\n"),
+            "m.yaml:3:1: error: unknown key '" + std::string(60, 'k') + "…' in the description");
+  DescriptionError e(Mark{"a\nb.yaml", 1, 2}, std::string("x\0y", 3));
+  EXPECT_EQ(e.formatted(), "a\\nb.yaml:1:2: error: x\\x00y");
 }
 
 // ---- the bad-description catalogue --------------------------------------------------------
