@@ -182,24 +182,30 @@ Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
 
 // ---- one YAML file ---------------------------------------------------------------------------
 
-// yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
-// level of a document (",", "[a],", "\"x\","): the token is never consumed and LoadAll collects
-// empty documents until memory runs out (found by fuzz_description). This pass reads the
-// documents as events first and stops where a document starts where the one before started.
-class StuckDocumentFinder : public YAML::EventHandler {
+// Collections nest at most this deep; a description needs fewer than ten levels.
+constexpr int kMaxYamlDepth = 100;
+
+// Reads the documents as events before YAML::LoadAll builds them, to refuse what it handles badly:
+// - yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
+//   level of a document (",", "[a],", "\"x\","): the token is never consumed and LoadAll
+//   collects empty documents until memory runs out (found by fuzz_description). The pass stops
+//   where a document starts where the one before started.
+// - yaml-cpp's own depth guard (about 500 levels) throws an exception whose message reads
+//   "bad file"; collections nested deeper than kMaxYamlDepth are refused here first, at the
+//   first one too deep.
+class EventCheck : public YAML::EventHandler {
  public:
-  // The position of the document that does not advance, if any.
-  static std::optional<YAML::Mark> find(const std::string& source) {
+  static void check(const std::string& source, const std::string& file) {
     std::istringstream in(source);
     YAML::Parser parser(in);
-    StuckDocumentFinder finder;
+    EventCheck events(file);
     std::optional<YAML::Mark> previous;
     while (true) {
-      finder.start_.reset();
-      if (!parser.HandleNextDocument(finder)) return std::nullopt;
-      if (!finder.start_) continue;
-      if (previous && previous->pos == finder.start_->pos) return finder.start_;
-      previous = finder.start_;
+      events.start_.reset();
+      if (!parser.HandleNextDocument(events)) return;
+      if (!events.start_) continue;
+      if (previous && previous->pos == events.start_->pos) events.stuck(source);
+      previous = events.start_;
     }
   }
   void OnDocumentStart(const YAML::Mark&) override {}
@@ -211,20 +217,36 @@ class StuckDocumentFinder : public YAML::EventHandler {
   }
   void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
-    first(m);
+    open(m);
   }
-  void OnSequenceEnd() override {}
+  void OnSequenceEnd() override { --depth_; }
   void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
-    first(m);
+    open(m);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { --depth_; }
 
  private:
+  explicit EventCheck(const std::string& file) : file_(file) {}
+  Mark at(const YAML::Mark& m) const { return {file_, m.line + 1, m.column + 1}; }
   void first(const YAML::Mark& m) {
     if (!start_) start_ = m;
   }
-  std::optional<YAML::Mark> start_;
+  void open(const YAML::Mark& m) {
+    first(m);
+    if (++depth_ > kMaxYamlDepth)
+      throw DescriptionError(at(m), "YAML nests deeper than " + std::to_string(kMaxYamlDepth) +
+                                        " levels");
+  }
+  [[noreturn]] void stuck(const std::string& source) const {
+    const auto pos = static_cast<std::size_t>(std::max(start_->pos, 0));
+    throw DescriptionError(at(*start_), pos < source.size() && source[pos] == ','
+                                            ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
+                                            : "invalid YAML: the parser cannot go on from here");
+  }
+  const std::string& file_;
+  std::optional<YAML::Mark> start_;  // of the current document's first node
+  int depth_ = 0;                    // collections open
 };
 
 // The one YAML document of a file (a description or a part), checked as text first. `source`
@@ -236,13 +258,7 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   std::vector<YAML::Node> documents;
   try {
-    if (const std::optional<YAML::Mark> stuck = StuckDocumentFinder::find(source)) {
-      const bool comma = stuck->pos >= 0 && static_cast<std::size_t>(stuck->pos) < source.size() &&
-                         source[static_cast<std::size_t>(stuck->pos)] == ',';
-      throw DescriptionError({file, stuck->line + 1, stuck->column + 1},
-                             comma ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
-                                   : "invalid YAML: the parser cannot go on from here");
-    }
+    EventCheck::check(source, file);
     documents = YAML::LoadAll(source);
   } catch (const YAML::Exception& e) {
     Mark m{file, 1, 1};

@@ -779,6 +779,23 @@ TEST(LoadDescription, NamesWithControlCharactersAreShownEscaped) {
   EXPECT_EQ(e.formatted(), "a\\nb.yaml:1:2: error: x\\x00y");
 }
 
+// ---- limits on hostile input -------------------------------------------------------------
+
+// yaml-cpp's own guard (about 500 levels) surfaced as "invalid YAML: bad file"; the loader
+// refuses 100 levels first, at the first collection too deep.
+TEST(LoadDescription, YamlNestingIsBounded) {
+  auto flow = [](int n) {
+    return "mechanism: m\nx: " + std::string(static_cast<std::size_t>(n), '[') +
+           std::string(static_cast<std::size_t>(n), ']') + "\n";
+  };
+  EXPECT_EQ(load_error(flow(99)), "m.yaml:2:1: error: unknown key 'x' in the description");
+  EXPECT_EQ(load_error(flow(100)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
+  EXPECT_EQ(load_error(flow(5000)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
+  std::string block = "mechanism: m\nx:\n";
+  for (int i = 1; i <= 600; ++i) block += std::string(2 * static_cast<std::size_t>(i), ' ') + "a:\n";
+  EXPECT_EQ(load_error(block), "m.yaml:102:201: error: YAML nests deeper than 100 levels");
+}
+
 // ---- the bad-description catalogue --------------------------------------------------------
 
 std::vector<std::string> bad_files() {
