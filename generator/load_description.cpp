@@ -14,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -184,6 +185,11 @@ Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
 
 // Collections nest at most this deep; a description needs fewer than ten levels.
 constexpr int kMaxYamlDepth = 100;
+// What the aliases of one file may repeat in all, in bytes of scalar text (an alias counts the
+// whole of what it repeats, aliases in it included). yaml-cpp shares an aliased node, but the
+// reader reads it once per alias: 2000 aliases of one 2000-character expression took 12 s, and
+// aliases of aliases grow exponentially.
+constexpr std::size_t kMaxAliasExpansion = std::size_t{1} << 20;
 
 // Reads the documents as events before YAML::LoadAll builds them, to refuse what it handles badly:
 // - yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
@@ -193,6 +199,7 @@ constexpr int kMaxYamlDepth = 100;
 // - yaml-cpp's own depth guard (about 500 levels) throws an exception whose message reads
 //   "bad file"; collections nested deeper than kMaxYamlDepth are refused here first, at the
 //   first one too deep.
+// - aliases that repeat more than kMaxAliasExpansion bytes, at the alias that goes beyond.
 class EventCheck : public YAML::EventHandler {
  public:
   static void check(const std::string& source, const std::string& file) {
@@ -208,23 +215,24 @@ class EventCheck : public YAML::EventHandler {
       previous = events.start_;
     }
   }
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark&) override { anchored_.clear(); }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
-    first(m);
+  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { node(m, anchor, 1); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) override;
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(m, anchor, value.size() + 1);
   }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    open(m);
+    open(m, anchor);
   }
-  void OnSequenceEnd() override { --depth_; }
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    open(m);
+    open(m, anchor);
   }
-  void OnMapEnd() override { --depth_; }
+  void OnMapEnd() override { close(); }
 
  private:
   explicit EventCheck(const std::string& file) : file_(file) {}
@@ -232,11 +240,23 @@ class EventCheck : public YAML::EventHandler {
   void first(const YAML::Mark& m) {
     if (!start_) start_ = m;
   }
-  void open(const YAML::Mark& m) {
+  // A scalar, a null or an alias of `size` bytes: counted in the collection it is in.
+  void node(const YAML::Mark& m, YAML::anchor_t anchor, std::size_t size) {
     first(m);
-    if (++depth_ > kMaxYamlDepth)
+    if (anchor) anchored_[anchor] = size;
+    if (!open_.empty()) open_.back().size += size;
+  }
+  void open(const YAML::Mark& m, YAML::anchor_t anchor) {
+    first(m);
+    if (open_.size() >= static_cast<std::size_t>(kMaxYamlDepth))
       throw DescriptionError(at(m), "YAML nests deeper than " + std::to_string(kMaxYamlDepth) +
                                         " levels");
+    open_.push_back({anchor, 1});
+  }
+  void close() {
+    const Collection c = open_.back();
+    open_.pop_back();
+    node(YAML::Mark(), c.anchor, c.size);
   }
   [[noreturn]] void stuck(const std::string& source) const {
     const auto pos = static_cast<std::size_t>(std::max(start_->pos, 0));
@@ -244,10 +264,27 @@ class EventCheck : public YAML::EventHandler {
                                             ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
                                             : "invalid YAML: the parser cannot go on from here");
   }
+  struct Collection {
+    YAML::anchor_t anchor;  // 0: none
+    std::size_t size;       // of the scalars in it so far, aliases expanded
+  };
   const std::string& file_;
   std::optional<YAML::Mark> start_;  // of the current document's first node
-  int depth_ = 0;                    // collections open
+  std::vector<Collection> open_;     // the collections open, outermost first
+  std::map<YAML::anchor_t, std::size_t> anchored_;  // anchor -> size of its node
+  std::size_t repeated_ = 0;                        // what the aliases repeat, in all
 };
+
+void EventCheck::OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) {
+  auto it = anchored_.find(anchor);
+  const std::size_t size = it == anchored_.end() ? 1 : it->second;
+  repeated_ += size;
+  if (repeated_ > kMaxAliasExpansion)
+    throw DescriptionError(at(m), "YAML aliases repeat more than " +
+                                      std::to_string(kMaxAliasExpansion >> 20) +
+                                      " MiB of text in all");
+  node(m, 0, size);
+}
 
 // The one YAML document of a file (a description or a part), checked as text first. `source`
 // receives the text yaml-cpp read (without a byte order mark), for column checks.

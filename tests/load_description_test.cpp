@@ -796,6 +796,24 @@ TEST(LoadDescription, YamlNestingIsBounded) {
   EXPECT_EQ(load_error(block), "m.yaml:102:201: error: YAML nests deeper than 100 levels");
 }
 
+// yaml-cpp shares an aliased node, but the loader reads it once per alias: 2000 aliases of one
+// 2000-character expression took 12 s. What aliases repeat is bounded (1 MiB in all).
+TEST(LoadDescription, AliasExpansionIsBounded) {
+  const std::string expression = "1" + std::string(999, ' ') + "+ 1";  // 1003 bytes
+  std::string text = "mechanism: m\nparameters:\n  p0: &a " + expression + "\n";
+  for (int i = 1; i < 2000; ++i) text += "  p" + std::to_string(i) + ": *a\n";
+  text += "subsystems: {s: {coordinates: [q]}}\n";
+  // Each alias repeats 1004 bytes (the scalar and its end): the 1045th goes beyond 1 MiB.
+  const int line = 3 + 1045;
+  EXPECT_EQ(load_error(text), "m.yaml:" + std::to_string(line) +
+                                  ":10: error: YAML aliases repeat more than 1 MiB of text in all");
+  // A few aliases are fine.
+  EXPECT_EQ(load_error("mechanism: m\nparameters: {a: &x 0.5, b: *x}\nsubsystems:\n"
+                       "  s: {coordinates: [q], bodies: {B: {frame: F, mass: *x, inertia: b}},\n"
+                       "      frames: {F: {parent: ground, angle: q}}}\n"),
+            "no error");
+}
+
 // ---- the bad-description catalogue --------------------------------------------------------
 
 std::vector<std::string> bad_files() {
