@@ -5,6 +5,9 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -13,7 +16,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <set>
@@ -325,25 +327,72 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   return documents[0];
 }
 
-// The whole text of a file; null when it cannot be opened or read.
-std::optional<std::string> read_file(const std::string& path, std::string& why) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    why = "it is a directory";
-    return std::nullopt;
+// Descriptions and part files are at most this large, checked before they are read: a thousand
+// times the project's largest description, and a bound on what a file can make the loader do.
+constexpr std::size_t kMaxFileSize = std::size_t{16} << 20;
+
+// A file's whole text, or why it has none. `opened` tells a file that could not be opened
+// (`problem` is strerror's text) from one that is not a regular file or too large (`problem`
+// says so after "it" or "include 'x'": "is a directory").
+struct FileText {
+  std::optional<std::string> text;
+  bool opened = false;
+  std::string problem;
+};
+
+std::string file_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "of an unknown kind";
+}
+
+std::string too_large(std::uintmax_t size) {
+  return "is larger than the limit of " + std::to_string(kMaxFileSize >> 20) + " MiB (" +
+         std::to_string(size) + " bytes)";
+}
+
+// A description or a part file must be a regular file: a FIFO would wait for a writer and
+// /dev/zero never ends. Its size is checked with fstat before reading, and at most one byte more
+// than the limit is read (it may grow meanwhile). O_NONBLOCK: opening a FIFO would block too.
+FileText read_text_file(const std::string& path) {
+  FileText r;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    r.problem = std::strerror(errno);
+    return r;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = std::strerror(errno);
-    return std::nullopt;
+  r.opened = true;
+  const struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    r.problem = std::string("cannot be examined (") + std::strerror(errno) + ")";
+  } else if (S_ISDIR(st.st_mode)) {
+    r.problem = "is a directory";
+  } else if (!S_ISREG(st.st_mode)) {
+    r.problem = "is not a regular file (it is " + file_kind(st.st_mode) + ")";
+  } else if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileSize) {
+    r.problem = too_large(static_cast<std::uintmax_t>(st.st_size));
+  } else {
+    std::string text;
+    char buffer[1 << 16];
+    while (text.size() <= kMaxFileSize) {
+      const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, kMaxFileSize + 1 - text.size()));
+      if (n == 0) return {std::move(text), true, ""};
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        r.problem = std::string("cannot be read (") + std::strerror(errno) + ")";
+        return r;
+      }
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+    r.problem = too_large(text.size());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    why = "read error";
-    return std::nullopt;
-  }
-  return text.str();
+  return r;
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -1108,11 +1157,12 @@ void Reader::read_parts(const Entry& e) {
       if (name.empty()) fail(m, "the include of " + owner + " is empty");
       std::filesystem::path path = std::filesystem::path(name);
       if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
-      std::string why;
-      auto text = read_file(path.string(), why);
-      if (!text) fail(m, "cannot open include " + quote(name) + ": " + why);
+      FileText file = read_text_file(path.string());
+      if (!file.opened) fail(m, "cannot open include " + quote(name) + ": " + file.problem);
+      if (!file.text) fail(m, "include " + quote(name) + " " + file.problem);
+      const std::string& text = *file.text;
       part.file = path.string();
-      body = load_yaml(*text, part.file, part.source, "a part (one subsystem body)", "a part file");
+      body = load_yaml(text, part.file, part.source, "a part (one subsystem body)", "a part file");
       body_mark = {part.file, 1, 1};
     }
     InFile in(*this, part.file, part.source);
@@ -1490,17 +1540,10 @@ Description parse_description(const std::string& text, const std::string& file) 
 }
 
 Description load_description(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw DescriptionError({path, 1, 1}, "cannot read the file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw DescriptionError({path, 1, 1},
-                           std::string("cannot open the file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw DescriptionError({path, 1, 1}, "cannot read the file");
-  return parse_description(text.str(), path);
+  FileText file = read_text_file(path);
+  if (!file.opened) throw DescriptionError({path, 1, 1}, "cannot open the file: " + file.problem);
+  if (!file.text) throw DescriptionError({path, 1, 1}, "cannot read the file: it " + file.problem);
+  return parse_description(*file.text, path);
 }
 
 bool is_valid_mechanism_name(const std::string& name) { return is_identifier(name) && !is_cpp_keyword(name); }

@@ -192,6 +192,36 @@ add_test(NAME pipeline_special.directory
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/directory
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+# Files that are not regular: reading /dev/zero never ends, opening a FIFO waits for a writer.
+# The FIFO is made at test time (a fixture); a broken check fails by the timeout, not by hanging.
+add_test(NAME pipeline_special.dev_zero
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=/dev/zero
+                 "-DEXPECT=1:1: error: cannot read the file: it is not a regular file (it is a character device)"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/dev_zero
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+add_test(NAME pipeline_special.make_fifo
+         COMMAND sh -c "rm -f fifo.yaml && mkfifo fifo.yaml"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pipeline/include_fifo.yaml
+     "mechanism: m\nparts:\n  arm: {include: fifo.yaml}\nsubsystems:\n  leg: {part: arm}\n")
+add_test(NAME pipeline_special.fifo
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=fifo.yaml
+                 "-DEXPECT=1:1: error: cannot read the file: it is not a regular file (it is a FIFO)"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/fifo
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+add_test(NAME pipeline_special.include_fifo
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=include_fifo.yaml
+                 "-DEXPECT=3:18: error: include 'fifo.yaml' is not a regular file (it is a FIFO)"
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/include_fifo
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+set_tests_properties(pipeline_special.make_fifo PROPERTIES FIXTURES_SETUP pipeline_fifo)
+set_tests_properties(pipeline_special.dev_zero pipeline_special.fifo pipeline_special.include_fifo
+                     PROPERTIES TIMEOUT 60)
+set_tests_properties(pipeline_special.fifo pipeline_special.include_fifo
+                     PROPERTIES FIXTURES_REQUIRED pipeline_fifo)
 
 # ---- simulation and control (runtime/simulation, runtime/control, runtime/trajectory) -----
 

@@ -6,11 +6,16 @@
 #   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."] [-DREPORT=ON]
 #         -DWORK=folder -P check_bad_description.cmake      (run from the folder FILE is relative to)
 # Without EXPECT the expectation is read from FILE's first line. With REPORT, mechgen is also
-# asked for `--report DIR/report.md`, which must not appear either.
+# asked for `--report DIR/report.md`, which must not appear either. A FILE given with EXPECT is
+# never read here: it may be a FIFO (reading would wait for a writer) or /dev/zero (no end).
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/out)
 
+set(readable ON)
+if(DEFINED EXPECT)
+  set(readable OFF)
+endif()
 if(NOT DEFINED EXPECT)
   # file(READ), not file(STRINGS): the latter would split the message at ';'.
   file(READ ${FILE} head LIMIT 4096)
@@ -32,7 +37,7 @@ endif()
 # (named after the file and after its `mechanism:`, when it has one).
 get_filename_component(stem ${FILE} NAME_WE)
 set(names keep.txt ${stem}.hpp ${stem}.cpp)
-if(EXISTS ${FILE} AND NOT IS_DIRECTORY ${FILE})
+if(readable AND EXISTS ${FILE} AND NOT IS_DIRECTORY ${FILE})
   file(STRINGS ${FILE} mechanism_lines REGEX "^mechanism: *[A-Za-z_][A-Za-z0-9_]*")
   foreach(line IN LISTS mechanism_lines)
     if(line MATCHES "^mechanism: *([A-Za-z_][A-Za-z0-9_]*)")

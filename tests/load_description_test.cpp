@@ -5,13 +5,18 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "expression_parser.hpp"
 #include "message_text.hpp"
@@ -812,6 +817,70 @@ TEST(LoadDescription, AliasExpansionIsBounded) {
                        "  s: {coordinates: [q], bodies: {B: {frame: F, mass: *x, inertia: b}},\n"
                        "      frames: {F: {parent: ground, angle: q}}}\n"),
             "no error");
+}
+
+// The first error of a description file.
+std::string load_file_error(const std::string& path) {
+  try {
+    load_description(path);
+  } catch (const DescriptionError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+// Descriptions and part files are at most 16 MiB, checked (fstat) before reading: a 1 GiB
+// include was read whole. Sparse files, made here, hold NUL bytes.
+TEST(LoadDescription, FileSizeIsBounded) {
+  const std::uintmax_t limit = std::uintmax_t{16} << 20;
+  const std::string edge = write_temp("edge.yaml", "");
+  fs::resize_file(edge, limit);  // at the limit: read, and refused for its text
+  EXPECT_EQ(load_file_error(edge),
+            edge + ":1:1: error: file contains the control character 0x00; is it a binary file?");
+  fs::resize_file(edge, limit + 1);
+  EXPECT_EQ(load_file_error(edge), edge + ":1:1: error: cannot read the file: it is larger than "
+                                          "the limit of 16 MiB (16777217 bytes)");
+  const std::string big = write_temp("big.yaml", "");
+  fs::resize_file(big, std::uintmax_t{1} << 30);
+  const std::string main = write_temp(
+      "includes_big.yaml",
+      "mechanism: m\nparts:\n  arm: {include: big.yaml}\nsubsystems:\n  leg: {part: arm}\n");
+  // The size fstat gives, not what a read stopped at: nothing was read.
+  EXPECT_EQ(load_file_error(main), main + ":3:18: error: include 'big.yaml' is larger than the "
+                                          "limit of 16 MiB (1073741824 bytes)");
+  fs::remove(edge);
+  fs::remove(big);
+}
+
+// /dev/zero never ends; a FIFO blocks its reader until a writer comes. Both are refused before
+// reading, as a description and as an include.
+TEST(LoadDescription, OnlyRegularFilesAreRead) {
+  EXPECT_EQ(load_file_error("/dev/zero"), "/dev/zero:1:1: error: cannot read the file: it is not "
+                                          "a regular file (it is a character device)");
+  const std::string fifo = (fs::path(write_temp("fifo.yaml", "")).parent_path() / "f.yaml").string();
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A loader waiting on the FIFO (the check broken) is released by a writer, so that the test
+  // fails instead of hanging. Opening the writer succeeds only while a reader waits.
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (int i = 0; i < 50 && !done; ++i) {
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  EXPECT_EQ(load_file_error(fifo),
+            fifo + ":1:1: error: cannot read the file: it is not a regular file (it is a FIFO)");
+  const std::string main = write_temp(
+      "includes_special.yaml",
+      "mechanism: m\nparts:\n  a: {include: f.yaml}\n  b: {include: /dev/zero}\n"
+      "subsystems:\n  leg: {part: a}\n");
+  EXPECT_EQ(load_file_error(main),
+            main + ":3:16: error: include 'f.yaml' is not a regular file (it is a FIFO)");
+  done = true;
+  writer.join();
+  fs::remove(fifo);
 }
 
 // ---- the bad-description catalogue --------------------------------------------------------
