@@ -562,14 +562,16 @@ std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
   std::vector<Entry> entries;
   if (map.IsNull()) return entries;
   if (!map.IsMap()) fail(mark(map, where), what + " must be a map, got " + kind_of(map));
+  std::map<std::string, std::size_t> index;  // key -> entry: O(n log n), for 1.25 M parameters
   for (auto it = map.begin(); it != map.end(); ++it) {
     Mark m = mark(it->first, where);
     if (!it->first.IsScalar())
       fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
-    std::string key = it->first.Scalar();
-    for (const auto& e : entries)
-      if (e.key == key)
-        fail(m, "duplicate " + item + " " + quote(key) + " (first at " + at(e.mark) + ")");
+    const std::string& key = it->first.Scalar();
+    auto [first, inserted] = index.emplace(key, entries.size());
+    if (!inserted)
+      fail(m, "duplicate " + item + " " + quote(key) + " (first at " +
+                  at(entries[first->second].mark) + ")");
     entries.push_back({key, m, it->second});
   }
   return entries;

@@ -883,6 +883,22 @@ TEST(LoadDescription, OnlyRegularFilesAreRead) {
   fs::remove(fifo);
 }
 
+// Duplicate names are found through an index: comparing every key with every other one took
+// hours for 1.25 M parameters. 300 000 keys with a duplicate last take a few seconds through
+// the index (mostly yaml-cpp's) and minutes by pairs; the budget leaves room for slow
+// (sanitized) builds.
+TEST(LoadDescription, DuplicateKeysAreFoundInNLogN) {
+  const int n = 300000;
+  std::string text = "mechanism: m\nsubsystems: {s: {coordinates: [q]}}\nparameters:\n";
+  for (int i = 0; i < n; ++i) text += "  p" + std::to_string(i) + ": 1\n";
+  text += "  p17: 2\n";
+  const auto started = std::chrono::steady_clock::now();
+  EXPECT_EQ(load_error(text), "m.yaml:" + std::to_string(n + 4) +
+                                  ":3: error: duplicate parameter 'p17' (first at 21:3)");
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
+  EXPECT_LT(elapsed.count(), 60.0);
+}
+
 // ---- the bad-description catalogue --------------------------------------------------------
 
 std::vector<std::string> bad_files() {
