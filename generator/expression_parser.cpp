@@ -246,7 +246,8 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   auto resolve = [&](const Token& t) -> GiNaC::ex {
     if (t.text == "pi" && t.primes == 0) return GiNaC::Pi;
     auto it = names_.find(t.text);
-    if (it == names_.end()) fail(start, t.offset, "unknown symbol " + quote(t.text) + " in expression");
+    if (it == names_.end())
+      fail(start, t.offset, "unknown symbol " + quote(t.text) + " in expression");
     const Name& n = it->second;
     if (n.kind == Kind::parameter) {
       if (t.primes > 0)

@@ -22,6 +22,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cpp_names.hpp"
 #include "expression_parser.hpp"
 #include "message_text.hpp"
 
@@ -76,48 +77,6 @@ void check_text(const std::string& file, const std::string& text) {
 }
 
 // ---- names ---------------------------------------------------------------------------------
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
-
-bool is_cpp_keyword(const std::string& s) {
-  static const std::set<std::string> keywords = {"alignas",       "alignof",     "and",
-                                                 "and_eq",        "asm",         "auto",
-                                                 "bitand",        "bitor",       "bool",
-                                                 "break",         "case",        "catch",
-                                                 "char",          "char8_t",     "char16_t",
-                                                 "char32_t",      "class",       "compl",
-                                                 "concept",       "const",       "consteval",
-                                                 "constexpr",     "constinit",   "const_cast",
-                                                 "continue",      "co_await",    "co_return",
-                                                 "co_yield",      "decltype",    "default",
-                                                 "delete",        "do",          "double",
-                                                 "dynamic_cast",  "else",        "enum",
-                                                 "explicit",      "export",      "extern",
-                                                 "false",         "float",       "for",
-                                                 "friend",        "goto",        "if",
-                                                 "inline",        "int",         "long",
-                                                 "mutable",       "namespace",   "new",
-                                                 "noexcept",      "not",         "not_eq",
-                                                 "nullptr",       "operator",    "or",
-                                                 "or_eq",         "private",     "protected",
-                                                 "public",        "register",    "reinterpret_cast",
-                                                 "requires",      "return",      "short",
-                                                 "signed",        "sizeof",      "static",
-                                                 "static_assert", "static_cast", "struct",
-                                                 "switch",        "template",    "this",
-                                                 "thread_local",  "throw",       "true",
-                                                 "try",           "typedef",     "typeid",
-                                                 "typename",      "union",       "unsigned",
-                                                 "using",         "virtual",     "void",
-                                                 "volatile",      "wchar_t",     "while",
-                                                 "xor",           "xor_eq"};
-  return keywords.count(s) != 0;
-}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -262,9 +221,10 @@ class EventCheck : public YAML::EventHandler {
   }
   [[noreturn]] void stuck(const std::string& source) const {
     const auto pos = static_cast<std::size_t>(std::max(start_->pos, 0));
-    throw DescriptionError(at(*start_), pos < source.size() && source[pos] == ','
-                                            ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
-                                            : "invalid YAML: the parser cannot go on from here");
+    const bool comma = pos < source.size() && source[pos] == ',';
+    throw DescriptionError(at(*start_),
+                           comma ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
+                                 : "invalid YAML: the parser cannot go on from here");
   }
   struct Collection {
     YAML::anchor_t anchor;  // 0: none
@@ -584,12 +544,7 @@ std::string Reader::scalar(const YAML::Node& n, const Mark& where, const std::st
 }
 
 void Reader::check_name(const std::string& name, const Mark& m, const std::string& kind) {
-  if (!is_identifier(name))
-    fail(m, quote(name) + " is not a valid " + kind +
-                " name (letters, digits and '_', not starting with a digit)");
-  if (is_cpp_keyword(name)) fail(m, quote(name) + " is a C++ keyword and cannot name a " + kind);
-  if (name.rfind("mg_", 0) == 0)
-    fail(m, quote(name) + " is reserved: names starting with 'mg_' belong to mechgen");
+  if (const std::string problem = name_problem(name, kind); !problem.empty()) fail(m, problem);
 }
 
 // Parameters, coordinates and speeds share one namespace, free of the expression language's
@@ -758,7 +713,8 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("dimensions")) {
     const std::string value = scalar(e->value, e->mark, "dimensions");
     if (value != "2" && value != "3")
-      fail(mark(e->value, e->mark), "dimensions must be 2 (planar) or 3 (spatial), got " + quote(value));
+      fail(mark(e->value, e->mark),
+           "dimensions must be 2 (planar) or 3 (spatial), got " + quote(value));
     d_.planar = value == "2";
   }
 
@@ -1222,7 +1178,8 @@ void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s
                                                             "' (part coordinate: new name)",
                                      "coordinate")) {
       if (std::find(part_names.begin(), part_names.end(), r.key) == part_names.end())
-        fail(r.mark, "part '" + part->name + "' has no coordinate " + quote(r.key) + " (coordinates of " +
+        fail(r.mark, "part '" + part->name + "' has no coordinate " + quote(r.key) +
+                         " (coordinates of " +
                          part->name + ": " + names_list(part_names) + ")");
       std::string to = scalar(r.value, r.mark, "the new name of coordinate '" + r.key + "'");
       renamed[r.key] = {to, mark(r.value, r.mark)};
@@ -1359,7 +1316,8 @@ std::string Reader::point_name(const YAML::Node& item, const Mark& where, const 
   if (s == d_.subsystems.end()) {
     std::vector<std::string> known;
     for (const auto& x : d_.subsystems) known.push_back(x.name);
-    fail(nm, what + " names unknown subsystem " + quote(sub) + " (subsystems: " + names_list(known) + ")");
+    fail(nm, what + " names unknown subsystem " + quote(sub) + " (subsystems: " +
+                 names_list(known) + ")");
   }
   std::vector<std::string> points;
   for (const auto& p : s->points) points.push_back(p.name);
@@ -1547,7 +1505,5 @@ Description load_description(const std::string& path) {
   if (!file.text) throw DescriptionError({path, 1, 1}, "cannot read the file: it " + file.problem);
   return parse_description(*file.text, path);
 }
-
-bool is_valid_mechanism_name(const std::string& name) { return is_identifier(name) && !is_cpp_keyword(name); }
 
 }  // namespace mechgen

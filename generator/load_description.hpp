@@ -15,7 +15,4 @@ Description load_description(const std::string& path);
 // The same from text already in memory (`file` only names it in marks).
 Description parse_description(const std::string& text, const std::string& file);
 
-// Can `name` name a mechanism (its kernels' namespace): an identifier and no C++ keyword.
-bool is_valid_mechanism_name(const std::string& name);
-
 }  // namespace mechgen

@@ -3,6 +3,7 @@
 //           [--fold-parameters] [--name NAME]
 #include "diagnostic.hpp"
 #include "balancing.hpp"
+#include "cpp_names.hpp"
 #include "emit.hpp"
 #include "fold_parameters.hpp"
 #include "load_description.hpp"
@@ -36,7 +37,8 @@ int main(int argc, char** argv) {
   app.add_flag("--fold-parameters", fold,
                "compute with the description's parameter values, folded at generation time (kernels "
                "that ignore Params, for a controller whose mechanism is known)");
-  app.add_option("--name", name_override, "mechanism name (namespace and file names) instead of the description's");
+  CLI::Option* name_option =
+      app.add_option("--name", name_override, "mechanism name (namespace and file names) instead of the description's");
   CLI11_PARSE(app, argc, argv);
 
   using clock = std::chrono::steady_clock;
@@ -44,9 +46,9 @@ int main(int argc, char** argv) {
   try {
     mechgen::Description d = mechgen::load_description(description_path);
     if (no_balance) d.balance.reset();
-    if (!name_override.empty()) {
-      if (!mechgen::is_valid_mechanism_name(name_override))
-        throw std::runtime_error("--name '" + name_override + "' is not a C++ identifier");
+    if (name_option->count() > 0) {  // given, even empty: checked as `mechanism:` is
+      if (const std::string problem = mechgen::name_problem(name_override, "mechanism"); !problem.empty())
+        throw std::runtime_error("--name: " + problem);
       d.name = name_override;
     }
     const auto t1 = clock::now();

@@ -192,6 +192,23 @@ add_test(NAME pipeline_special.directory
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/directory
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
+# --name goes through the check of `mechanism:`: a keyword is named one, mechgen's prefix and the
+# emitted code's names are refused, and an empty name is not ignored.
+foreach(case IN ITEMS "keyword|class|'class' is a C++ keyword and cannot name a mechanism"
+                      "reserved|mg_x|'mg_x' is reserved: names starting with 'mg_' belong to mechgen"
+                      "emitted|Kernels|'Kernels' is a name of the emitted code (struct Kernels in the mechanism's namespace) and cannot name a mechanism"
+                      "empty||'' is not a valid mechanism name (letters, digits and '_', not starting with a digit)")
+  string(REPLACE "|" ";" case "${case}")
+  list(GET case 0 label)
+  list(GET case 1 name)
+  list(GET case 2 message)
+  add_test(NAME pipeline_special.name_${label}
+           COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=mechanisms/rr.yaml
+                   "-DNAME=${name}" "-DEXPECT=1:1: error: --name: ${message}"
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/name_${label}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
 # Files that are not regular: reading /dev/zero never ends, opening a FIFO waits for a writer.
 # The FIFO is made at test time (a fixture); a broken check fails by the timeout, not by hanging.
 add_test(NAME pipeline_special.dev_zero

@@ -4,7 +4,8 @@
 # FILE's folder), and leave DIR as it was: no new file, the files already there byte-identical,
 # no temporary (*.tmp.*) left.
 #   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."] [-DREPORT=ON]
-#         -DWORK=folder -P check_bad_description.cmake      (run from the folder FILE is relative to)
+#         [-DNAME=...] -DWORK=folder -P check_bad_description.cmake
+#   (run from the folder FILE is relative to; NAME, even empty, is passed as --name NAME)
 # Without EXPECT the expectation is read from FILE's first line. With REPORT, mechgen is also
 # asked for `--report DIR/report.md`, which must not appear either. A FILE given with EXPECT is
 # never read here: it may be a FIFO (reading would wait for a writer) or /dev/zero (no end).
@@ -58,8 +59,13 @@ set(report_option)
 if(REPORT)
   set(report_option --report ${WORK}/out/report.md)
 endif()
-execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(DEFINED NAME)  # quoted: an empty NAME stays an argument
+  execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option} --name "${NAME}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 set(problems "")
 if(NOT rc STREQUAL "1")
   string(APPEND problems "\n  exit code ${rc}, expected 1")

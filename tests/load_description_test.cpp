@@ -18,6 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cpp_names.hpp"
 #include "expression_parser.hpp"
 #include "message_text.hpp"
 
@@ -797,7 +798,7 @@ TEST(LoadDescription, YamlNestingIsBounded) {
   EXPECT_EQ(load_error(flow(100)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
   EXPECT_EQ(load_error(flow(5000)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
   std::string block = "mechanism: m\nx:\n";
-  for (int i = 1; i <= 600; ++i) block += std::string(2 * static_cast<std::size_t>(i), ' ') + "a:\n";
+  for (std::size_t i = 1; i <= 600; ++i) block += std::string(2 * i, ' ') + "a:\n";
   EXPECT_EQ(load_error(block), "m.yaml:102:201: error: YAML nests deeper than 100 levels");
 }
 
@@ -857,7 +858,8 @@ TEST(LoadDescription, FileSizeIsBounded) {
 TEST(LoadDescription, OnlyRegularFilesAreRead) {
   EXPECT_EQ(load_file_error("/dev/zero"), "/dev/zero:1:1: error: cannot read the file: it is not "
                                           "a regular file (it is a character device)");
-  const std::string fifo = (fs::path(write_temp("fifo.yaml", "")).parent_path() / "f.yaml").string();
+  const std::string fifo =
+      (fs::path(write_temp("fifo.yaml", "")).parent_path() / "f.yaml").string();
   fs::remove(fifo);
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // A loader waiting on the FIFO (the check broken) is released by a writer, so that the test
@@ -897,6 +899,42 @@ TEST(LoadDescription, DuplicateKeysAreFoundInNLogN) {
                                   ":3: error: duplicate parameter 'p17' (first at 21:3)");
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
   EXPECT_LT(elapsed.count(), 60.0);
+}
+
+// ---- names the emitted C++ cannot use ------------------------------------------------------
+
+// Macros of the headers the kernels (and their users) include, names C++ reserves and the
+// emitted code's own names broke the build of the emitted files.
+TEST(Names, RefusedWithTheReason) {
+  EXPECT_EQ(name_problem("NAN", "parameter"),
+            "'NAN' is a macro of <cmath> and cannot name a parameter");
+  EXPECT_EQ(name_problem("M_PI", "coordinate"),
+            "'M_PI' is a macro of <cmath> and cannot name a coordinate");
+  EXPECT_EQ(name_problem("RAND_MAX", "parameter"),
+            "'RAND_MAX' is a macro of <cstdlib> and cannot name a parameter");
+  EXPECT_EQ(name_problem("INT8_MAX", "parameter"),
+            "'INT8_MAX' is a macro of <cstdint> and cannot name a parameter");
+  EXPECT_EQ(name_problem("errno", "parameter"),
+            "'errno' is a macro of <cerrno> and cannot name a parameter");
+  for (const char* macro : {"INFINITY", "HUGE_VAL", "FP_NAN", "math_errhandling", "NULL", "EOF",
+                            "DBL_MAX", "INT_MAX", "EDOM", "WEOF", "unix"})
+    EXPECT_NE(name_problem(macro, "parameter").find("is a macro of"), std::string::npos) << macro;
+  const std::string reserved =
+      " is reserved in C++ (names with '__' or starting with '_' and a capital letter) and cannot "
+      "name a parameter";
+  for (const char* name : {"__LINE__", "__x", "_X", "a__b", "x__"})
+    EXPECT_EQ(name_problem(name, "parameter"), std::string("'") + name + "'" + reserved);
+  EXPECT_EQ(name_problem("class", "mechanism"),
+            "'class' is a C++ keyword and cannot name a mechanism");
+  EXPECT_EQ(name_problem("std", "mechanism"),
+            "'std' would hide namespace std inside the mechanism's namespace and cannot name a "
+            "mechanism");
+  // Fine: names near the refused ones, and the emitted code's names where they are not in the
+  // way (parameters are fields P.name of Params).
+  for (const char* name : {"_x", "x_", "a_b", "M_PI2", "Nan", "nan", "l1", "P", "q", "Kernels",
+                           "Params", "std", "M", "value"})
+    EXPECT_EQ(name_problem(name, "parameter"), "") << name;
+  EXPECT_EQ(name_problem("rr", "mechanism"), "");
 }
 
 // ---- the bad-description catalogue --------------------------------------------------------
