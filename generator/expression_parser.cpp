@@ -8,8 +8,10 @@
 #include "expression_parser.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -189,6 +191,139 @@ struct PutNumbersBack : GiNaC::map_function {
   const GiNaC::exmap& numbers;
 };
 
+// ---- values a double can hold ---------------------------------------------------------------
+// The emitted code computes every part of an expression in doubles: a constant beyond double's
+// range is printed as inf, a nonzero one below it as 0 (or a denormal that has lost its digits),
+// and sqrt(-1) (GiNaC's I), acos(2) or exp(exp(1000)) compute NaN or inf at run time.
+
+// A part of an expression whose value no double holds.
+struct BadValue {
+  enum Kind { complex, too_large, too_small, division_by_zero, undefined } kind;
+  GiNaC::ex part;
+};
+
+// Double's largest value and its smallest normal one, exactly.
+const GiNaC::numeric& largest_double() {
+  static const GiNaC::numeric v = (GiNaC::numeric(2).power(53) - 1) * GiNaC::numeric(2).power(971);
+  return v;
+}
+const GiNaC::numeric& smallest_double() {
+  static const GiNaC::numeric v = GiNaC::numeric(2).power(-1022);
+  return v;
+}
+
+// Whether a double holds the number (a nonzero one rounding to neither 0 nor inf).
+bool fits_double(const GiNaC::numeric& v) {
+  const GiNaC::numeric magnitude = GiNaC::abs(v);
+  return magnitude.is_zero() || (magnitude >= smallest_double() && magnitude <= largest_double());
+}
+
+// Throws BadValue when no double holds v (the value of `part`).
+void check_double(const GiNaC::numeric& v, const GiNaC::ex& part) {
+  if (!v.is_real()) throw BadValue{BadValue::complex, part};
+  const GiNaC::numeric magnitude = GiNaC::abs(v);
+  if (magnitude > largest_double()) throw BadValue{BadValue::too_large, part};
+  if (!magnitude.is_zero() && magnitude < smallest_double())
+    throw BadValue{BadValue::too_small, part};
+}
+
+// Parts whose value would overflow or underflow by far are refused before CLN computes them
+// (exp(1e300) would take its time): ln of their magnitude, when it is that large.
+std::optional<double> log_magnitude(const GiNaC::ex& e, const std::vector<GiNaC::numeric>& args) {
+  if (GiNaC::is_a<GiNaC::power>(e)) {
+    if (args[0].is_zero()) return std::nullopt;
+    return args[1].to_double() * std::log(std::fabs(args[0].to_double()));
+  }
+  if (!GiNaC::is_a<GiNaC::function>(e)) return std::nullopt;
+  const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+  if (name == "exp") return args[0].to_double();
+  if (name == "sinh" || name == "cosh") return std::fabs(args[0].to_double());
+  return std::nullopt;
+}
+
+// The value of e from its operands' values, as the emitted code computes it.
+GiNaC::numeric combine(const GiNaC::ex& e, const std::vector<GiNaC::numeric>& args) {
+  if (auto m = log_magnitude(e, args); m && std::fabs(*m) > 750)
+    throw BadValue{*m > 0 ? BadValue::too_large : BadValue::too_small, e};
+  GiNaC::numeric v = GiNaC::is_a<GiNaC::mul>(e) ? 1 : 0;
+  if (GiNaC::is_a<GiNaC::add>(e)) {
+    for (const auto& a : args) v += a;
+  } else if (GiNaC::is_a<GiNaC::mul>(e)) {
+    for (const auto& a : args) v *= a;
+  } else {
+    GiNaC::ex value;
+    try {
+      if (GiNaC::is_a<GiNaC::power>(e)) {
+        // 0^x with x <= 0 (a division by zero) throws in GiNaC after allocating: refuse it first.
+        if (args[0].is_zero() && !args[1].is_positive())
+          throw BadValue{args[1].is_zero() ? BadValue::undefined : BadValue::division_by_zero, e};
+        value = GiNaC::pow(args[0], args[1]).evalf();
+      } else if (GiNaC::is_a<GiNaC::function>(e)) {
+        // Built on the stack, as in PutNumbersBack: a throwing evaluation unwinds cleanly.
+        const GiNaC::exvector arguments(args.begin(), args.end());
+        value = GiNaC::ex(GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), arguments))
+                    .evalf();
+      }
+    } catch (const std::exception&) {  // log(0), atan2(0, 0): poles and undefined values
+      throw BadValue{BadValue::undefined, e};
+    }
+    if (!GiNaC::is_a<GiNaC::numeric>(value)) throw BadValue{BadValue::undefined, e};
+    v = GiNaC::ex_to<GiNaC::numeric>(value);
+  }
+  return v;
+}
+
+// The value of e, part by part, when it depends on no symbol but those of `values`; throws
+// BadValue at the first part (innermost first) whose value no double holds. Every operand is
+// visited, so that a bad constant part is found also beside a coordinate.
+std::optional<GiNaC::numeric> evaluate(const GiNaC::ex& e, const GiNaC::exmap& values) {
+  std::optional<GiNaC::numeric> v;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    v = GiNaC::ex_to<GiNaC::numeric>(e);
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    auto it = values.find(e);
+    if (it == values.end() || !GiNaC::is_a<GiNaC::numeric>(it->second)) return std::nullopt;
+    v = GiNaC::ex_to<GiNaC::numeric>(it->second);
+  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+    v = GiNaC::ex_to<GiNaC::numeric>(e.evalf());
+  } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e) ||
+             GiNaC::is_a<GiNaC::power>(e) || GiNaC::is_a<GiNaC::function>(e)) {
+    std::vector<GiNaC::numeric> args;
+    for (std::size_t i = 0; i < e.nops(); ++i)
+      if (auto a = evaluate(e.op(i), values)) args.push_back(*a);
+    if (args.size() != e.nops()) return std::nullopt;
+    v = combine(e, args);
+  } else {
+    return std::nullopt;
+  }
+  check_double(*v, e);
+  return v;
+}
+
+std::string bad_value_message(const BadValue& bad, const std::string& when) {
+  std::ostringstream part;
+  part << bad.part;
+  const std::string shown_part = quote(part.str());
+  switch (bad.kind) {
+    case BadValue::complex:
+      if (GiNaC::is_a<GiNaC::numeric>(bad.part))  // GiNaC's I: sqrt(-1), log(-1) = I*pi
+        return "expression is not real" + when + ": it holds the imaginary number " + shown_part +
+               " (a square root or a logarithm of a negative number)";
+      return "expression is not real" + when + ": " + shown_part + " has an imaginary part";
+    case BadValue::too_large:
+      return "expression is out of double's range" + when + ": " + shown_part +
+             " is larger than 1.8e308";
+    case BadValue::too_small:
+      return "expression is out of double's range" + when + ": " + shown_part +
+             " is not 0 but smaller than 2.2e-308";
+    case BadValue::division_by_zero:
+      return "expression cannot be evaluated" + when + ": " + shown_part + " divides by zero";
+    case BadValue::undefined:
+      break;
+  }
+  return "expression cannot be evaluated" + when + ": " + shown_part + " is undefined";
+}
+
 }  // namespace
 
 const std::map<std::string, int>& ExpressionParser::functions() {
@@ -198,6 +333,15 @@ const std::map<std::string, int>& ExpressionParser::functions() {
       {"sinh", 1}, {"cosh", 1}, {"tanh", 1}, {"sqrt", 1}, {"exp", 1},  {"log", 1},
   };
   return table;
+}
+
+void check_values(const GiNaC::ex& e, const GiNaC::exmap& values, const Mark& start,
+                  const std::string& when) {
+  try {
+    evaluate(e, values);
+  } catch (const BadValue& bad) {
+    throw DescriptionError(start, bad_value_message(bad, when));
+  }
 }
 
 ExpressionParser::ExpressionParser(const Description& d) {
@@ -302,7 +446,10 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
       switch (t.kind) {
         case Token::number: {
           auto value = exact_decimal(t.text);
-          if (!value) fail(start, t.offset, "number " + quote(t.text) + " is out of range");
+          if (!value || !fits_double(*value))
+            fail(start, t.offset,
+                 "number " + quote(t.text) +
+                     " is out of double's range (nonzero magnitudes 2.2e-308 to 1.8e308)");
           GiNaC::symbol placeholder;
           numbers[placeholder] = *value;
           out += bind(placeholder);
@@ -428,10 +575,11 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     auto colon = m.find("): ");
     return colon == std::string::npos ? m : m.substr(colon + 3);
   };
+  GiNaC::ex result;
   try {
     GiNaC::parser reader(table, true);
     PutNumbersBack put_back(numbers);
-    return put_back(reader(out));
+    result = put_back(reader(out));
   } catch (const PowerTooLarge&) {
     fail(start, 0, "expression has a power too large to compute exactly");
   } catch (const std::domain_error& e) {  // includes GiNaC::pole_error
@@ -441,7 +589,8 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   } catch (...) {
     fail(start, 0, "invalid expression");
   }
-  return {};  // not reached: fail() throws
+  check_values(result, {}, start);
+  return result;
 }
 
 }  // namespace mechgen

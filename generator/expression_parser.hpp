@@ -25,6 +25,14 @@ enum class Allowed {
   rates,        // + coordinate rates q' (written th1')
 };
 
+// Throws a DescriptionError at `start` when a number in e, or the value of a part of e that
+// depends on no symbol but those `values` gives numbers for, is not one a double holds: not
+// real (sqrt(-1), acos(2)), beyond double's range, or not 0 but rounding to 0 (an underflow).
+// The emitted code would compute NaN, inf or a wrong 0 there. `when` qualifies the message
+// (" at the parameters' defaults").
+void check_values(const GiNaC::ex& e, const GiNaC::exmap& values, const Mark& start,
+                  const std::string& when = "");
+
 class ExpressionParser {
  public:
   // Every name of d.symbols is known: a coordinate if some subsystem declares it, a parameter
@@ -35,7 +43,8 @@ class ExpressionParser {
 
   // `start` is the mark of the text's first character; errors point at the offending token
   // (column = start.column + byte offset in text). `what` names the value in messages, as in
-  // "mass of body 'link1' must not depend on coordinate 'th1'". Throws DescriptionError.
+  // "mass of body 'link1' must not depend on coordinate 'th1'". Throws DescriptionError, also
+  // when a constant in the expression is no double's value (check_values).
   GiNaC::ex parse(const std::string& text, const Mark& start, Allowed allowed,
                   const std::string& what = "expression") const;
 

@@ -681,7 +681,8 @@ TEST_F(Expressions, ErrorsPointAtTheToken) {
   EXPECT_EQ(error("cos"),
             "x.yaml:3:10: error: function 'cos' needs an argument list, as in cos(x)");
   EXPECT_EQ(error("a, b"), "x.yaml:3:11: error: ',' outside a function's argument list");
-  EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of range");
+  EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of double's range "
+                               "(nonzero magnitudes 2.2e-308 to 1.8e308)");
   EXPECT_EQ(error("a é"), "x.yaml:3:12: error: unexpected character 'é' in expression");
 }
 
@@ -711,6 +712,66 @@ TEST_F(Expressions, EvaluationErrorsPointAtTheExpression) {
             "x.yaml:3:10: error: expression cannot be evaluated: pow(0,0) is undefined");
   EXPECT_EQ(error("log(0)"), "x.yaml:3:10: error: expression cannot be evaluated: log(0)");
   EXPECT_EQ(error("tan(pi/2)"), "x.yaml:3:10: error: expression cannot be evaluated: simple pole");
+}
+
+// Constants reach the kernels as doubles: one beyond double's range was printed as inf, a
+// nonzero one below it as 0, and sqrt(-1) (GiNaC's I), acos(2) or exp(exp(1000)) computed NaN
+// or inf at run time.
+TEST_F(Expressions, ConstantsAreDoubles) {
+  const std::string range = " is out of double's range (nonzero magnitudes 2.2e-308 to 1.8e308)";
+  EXPECT_EQ(error("a + 1e309"), "x.yaml:3:14: error: number '1e309'" + range);
+  EXPECT_EQ(error("a*1e-320"), "x.yaml:3:12: error: number '1e-320'" + range);  // denormal
+  EXPECT_NO_THROW(parse("1.7e308 + 2.3e-308*a + 0e-999"));
+  EXPECT_EQ(error("2^1024*a"), "x.yaml:3:10: error: expression is out of double's range: "
+                               "'179769313486231590772930519078902473361797697894230657273430…' "
+                               "is larger than 1.8e308");
+  EXPECT_NO_THROW(parse("2^1023*a"));
+  EXPECT_EQ(error("a*exp(-800)"), "x.yaml:3:10: error: expression is out of double's range: "
+                                  "'exp(-800)' is not 0 but smaller than 2.2e-308");
+  EXPECT_EQ(error("q + exp(exp(1000))"), "x.yaml:3:10: error: expression is out of double's "
+                                         "range: 'exp(1000)' is larger than 1.8e308");
+  const std::string imaginary =
+      " (a square root or a logarithm of a negative number)";
+  EXPECT_EQ(error("q + sqrt(-4)"),
+            "x.yaml:3:10: error: expression is not real: it holds the imaginary number '2*I'" +
+                imaginary);
+  EXPECT_EQ(error("log(-1)*a"),
+            "x.yaml:3:10: error: expression is not real: it holds the imaginary number 'I'" +
+                imaginary);
+  // acos(2)^2 is real, but the kernels compute acos(2) first: NaN.
+  EXPECT_EQ(error("acos(2)^2 + q"),
+            "x.yaml:3:10: error: expression is not real: 'acos(2)' has an imaginary part");
+  EXPECT_EQ(error("(-8)^(1/3)"),
+            "x.yaml:3:10: error: expression is not real: '(-8)^(1/3)' has an imaginary part");
+  EXPECT_NO_THROW(parse("sqrt(2)*exp(700)*a + acos(1/2) + atan2(1, 0) + log(2)*q"));
+}
+
+// What depends on parameters is checked at given values (the loader gives the defaults).
+TEST_F(Expressions, ValuesAtGivenParameters) {
+  const Mark m{"x.yaml", 3, 10};
+  const std::string when = " at the parameters' defaults";
+  auto problem = [&](const std::string& text, const GiNaC::exmap& values) -> std::string {
+    try {
+      check_values(parse(text), values, m, when);
+    } catch (const DescriptionError& e) {
+      return e.formatted();
+    }
+    return "no error";
+  };
+  const std::string not_real =
+      "x.yaml:3:10: error: expression is not real at the parameters' defaults: 'acos(a)' has an "
+      "imaginary part";
+  EXPECT_EQ(problem("acos(a)", {{a, 2}}), not_real);
+  EXPECT_EQ(problem("q*acos(a) + b", {{a, 2}}), not_real);  // beside a coordinate, a parameter
+  EXPECT_EQ(problem("acos(a)", {{a, GiNaC::numeric(1, 2)}}), "no error");
+  EXPECT_EQ(problem("acos(a)", {}), "no error");  // no value: not checked
+  // (One symbol per shown part: GiNaC orders a product's factors by the symbols' serials.)
+  EXPECT_EQ(problem("b + exp(1000*a)", {{a, 1}, {b, 1}}),
+            "x.yaml:3:10: error: expression is out of double's range at the parameters' "
+            "defaults: 'exp(1000*a)' is larger than 1.8e308");
+  EXPECT_EQ(problem("b/(a^2 - 4)", {{a, 2}, {b, 1}}),
+            "x.yaml:3:10: error: expression cannot be evaluated at the parameters' defaults: "
+            "'(-4+a^2)^(-1)' divides by zero");
 }
 
 TEST_F(Expressions, AllowedLevels) {

@@ -1,0 +1,13 @@
+# expect: 10:45: error: expression is out of double's range: '179769313486231590772930519078902473361797697894230657273430…' is larger than 1.8e308
+mechanism: rr
+parameters: {l1: 0.25, m1: 1.0, Jz1: 0.006, g: 9.81}
+gravity: [0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2]
+    frames:
+      B1: {parent: ground, angle: th1}
+      B2: {parent: B1, angle: th2, origin: [2^1024, 0]}
+    bodies:
+      link1: {frame: B1, mass: m1, com: [l1, 0], inertia: Jz1}
+      link2: {frame: B2, mass: m1, com: [l1, 0], inertia: Jz1}
