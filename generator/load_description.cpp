@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "cpp_names.hpp"
 #include "expression_parser.hpp"
@@ -135,6 +137,36 @@ std::optional<GiNaC::numeric> finite_value(const GiNaC::ex& e) {
   } catch (const std::exception&) {
     return std::nullopt;
   }
+}
+
+// A value for a message, as a double prints it ("-1", "0.25").
+std::string number_text(const GiNaC::numeric& v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v.to_double());
+  return buf;
+}
+
+// Whether a symmetric 3x3 matrix of numbers is positive semidefinite: no principal minor
+// negative beyond rounding (relative to the trace's scale). Null when an entry is no number.
+std::optional<bool> positive_semidefinite(const GiNaC::matrix& m) {
+  const auto trace = finite_value(m(0, 0) + m(1, 1) + m(2, 2));
+  if (!trace) return std::nullopt;
+  const double scale = std::max(1.0, std::fabs(trace->to_double()));
+  // Each principal minor with its order (the power of the scale it goes with).
+  const std::vector<std::pair<GiNaC::ex, int>> minors = {
+      {m(0, 0), 1},
+      {m(1, 1), 1},
+      {m(2, 2), 1},
+      {m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1), 2},
+      {m(0, 0) * m(2, 2) - m(0, 2) * m(0, 2), 2},
+      {m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2), 2},
+      {m.determinant(), 3}};
+  for (const auto& [minor, order] : minors) {
+    const auto v = finite_value(minor);
+    if (!v) return std::nullopt;
+    if (v->to_double() < -1e-12 * std::pow(scale, order)) return false;
+  }
+  return true;
 }
 
 Expr zero(const Mark& m) { return {0, m}; }
@@ -488,6 +520,7 @@ class Reader {
   std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
   std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem
   std::vector<Part> parts_;  // stable: reserved before filling (Sources point into it)
+  GiNaC::exmap defaults_;    // parameter -> default value, once pass 2 has read them
 };
 
 Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
@@ -575,7 +608,11 @@ Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::strin
                   source_.compare(text_pos, text.size(), text) == 0;
   if (verbatim && quoted) ++start.column;
   try {
-    return {parser.parse(text, start, allowed, what), start};
+    GiNaC::ex value = parser.parse(text, start, allowed, what);
+    // What depends on parameters only is computed at their defaults too: acos(l1) with l1 = 2
+    // would make the kernels compute NaN with the description's own values.
+    if (!defaults_.empty()) check_values(value, defaults_, start, " at the parameters' defaults");
+    return {value, start};
   } catch (const DescriptionError& e) {
     if (verbatim) throw;
     throw DescriptionError(mark(n, where), e.what());
@@ -658,7 +695,13 @@ void Reader::read_inertia(const Entry& e, const std::string& owner, RigidBody& b
   b.tensor = {entry("xx"), entry("yy"), entry("zz"), entry("xy"), entry("xz"), entry("yz")};
   b.inertia = b.tensor.zz;
   const GiNaC::matrix I = inertia_matrix(b.tensor);
-  if (!is_constant(I.determinant())) return;
+  if (!is_constant(I.determinant())) {
+    // Written with parameters: at their defaults, no principal minor may be negative.
+    const auto at_defaults = GiNaC::ex_to<GiNaC::matrix>(I.subs(defaults_));
+    if (positive_semidefinite(at_defaults) == false)
+      fail(mark(e.value, e.mark), what + " is not positive semidefinite at the parameters' defaults");
+    return;
+  }
   auto minor2 = finite_value(I(0, 0) * I(1, 1) - I(0, 1) * I(0, 1));
   auto minor3 = finite_value(I.determinant());
   if (!minor2 || !minor3 || *minor2 <= 0 || *minor3 <= 0)
@@ -679,9 +722,16 @@ void Reader::read_orientation(const Entry& e, const std::string& owner, RigidBod
                                    Allowed::parameters, parser);
 }
 
-// A mass or an inertia that is a plain number must be positive.
+// A mass or an inertia that is a plain number must be positive; one written with parameters
+// must not be negative at their defaults (a default of -1 for a mass made M indefinite).
 void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
-  if (!is_constant(e.value)) return;
+  if (!is_constant(e.value)) {
+    auto v = finite_value(e.value.subs(defaults_));
+    if (v && v->is_negative())
+      fail(e.mark, what + " must not be negative, but is " + number_text(*v) +
+                       " at the parameters' defaults");
+    return;
+  }
   auto v = finite_value(e.value);
   if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
   if (*v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
@@ -768,6 +818,7 @@ Description Reader::read(const YAML::Node& root) {
   ExpressionParser everywhere(d_);
   for (std::size_t i = 0; i < parameters.size(); ++i)
     read_parameter_default(parameters[i], d_.parameters[i], everywhere);
+  for (const auto& p : d_.parameters) defaults_[p.symbol] = p.default_value;
 
   if (const Entry* e = f.find("gravity"))
     d_.gravity = vector(e, e->mark, "gravity", Allowed::parameters, everywhere);
@@ -1381,14 +1432,12 @@ void Reader::read_constraints(const Entry& e, const ExpressionParser& parser) {
 }
 
 void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
-  GiNaC::exmap defaults;
-  for (const auto& p : d_.parameters) defaults[p.symbol] = p.default_value;
   for (const auto& entry : map_entries(e.value, e.mark, "assembly", "assembly guess")) {
     if (!owner_of_.count(entry.key))
       fail(entry.mark, "unknown coordinate " + quote(entry.key) + " in assembly");
     std::string what = "the assembly guess of '" + entry.key + "'";
     Expr guess = expression(entry.value, entry.mark, what, Allowed::parameters, parser);
-    GiNaC::ex value = guess.value.subs(defaults);
+    GiNaC::ex value = guess.value.subs(defaults_);
     auto v = finite_value(value);
     if (!v) fail(guess.mark, what + " is not a finite real number");
     bool rational = GiNaC::is_a<GiNaC::numeric>(value) &&

@@ -962,6 +962,61 @@ TEST(LoadDescription, DuplicateKeysAreFoundInNLogN) {
   EXPECT_LT(elapsed.count(), 60.0);
 }
 
+// ---- values at the parameters' defaults -----------------------------------------------------
+
+// A one-link arm with a point mass and an assembly guess, its parameters' defaults and the
+// expressions of the origin, the masses and the inertia given.
+std::string arm_with(const std::string& parameters, const std::string& origin,
+                     const std::string& mass, const std::string& inertia) {
+  return "mechanism: m\nparameters: {g: 9.81, " + parameters +
+         "}\ngravity: [0, -g]\nsubsystems:\n  arm:\n    coordinates: [th1]\n    frames:\n"
+         "      B1: {parent: ground, angle: th1, origin: [" + origin + ", 0]}\n"
+         "    bodies:\n      link: {frame: B1, mass: " + mass + ", inertia: " + inertia + "}\n"
+         "    masses:\n      tip: {frame: B1, mass: " + mass + ", at: [1, 0]}\n"
+         "assembly: {th1: " + origin + "}\n";
+}
+
+// Parameters keep their symbols in the kernels, but the description's defaults are the values
+// they run with first: acos(c) with c = 2 computed NaN, a mass of default -1 made M indefinite.
+TEST(LoadDescription, ValuesAtTheDefaults) {
+  EXPECT_EQ(load_error(arm_with("c: 0.5, m: 1, J: 0.01", "acos(c)", "m", "J")), "no error");
+  EXPECT_EQ(load_error(arm_with("c: 2, m: 1, J: 0.01", "acos(c)", "m", "J")),
+            "m.yaml:8:49: error: expression is not real at the parameters' defaults: 'acos(c)' "
+            "has an imaginary part");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, J: 0.01", "exp(1000 - c)", "m", "J")),
+            "m.yaml:8:49: error: expression is out of double's range at the parameters' defaults: "
+            "'exp(1000-c)' is larger than 1.8e308");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: -1, J: 0.01", "c", "m", "J")),
+            "m.yaml:10:31: error: the mass of body 'link' must not be negative, but is -1 at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, n: 2, J: 0.01", "c", "m - n", "J")),
+            "m.yaml:10:31: error: the mass of body 'link' must not be negative, but is -1 at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, J: -0.25", "c", "m", "J")),
+            "m.yaml:10:43: error: the inertia of body 'link' must not be negative, but is -0.25 "
+            "at the parameters' defaults");
+  // A mass of default 0 (a payload not yet there) is fine.
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 0, J: 0", "c", "m", "J")), "no error");
+}
+
+// A tensor written with parameters: positive semidefinite at the defaults.
+TEST(LoadDescription, SpatialInertiaAtTheDefaults) {
+  auto arm = [](const std::string& parameters) {
+    return "mechanism: m\ndimensions: 3\nparameters: {" + parameters +
+           "}\nsubsystems:\n  arm:\n    coordinates: [th1]\n"
+           "    frames: {B1: {parent: ground, axis: z, angle: th1}}\n"
+           "    bodies: {link: {frame: B1, mass: 1, inertia: {xx: J, yy: J, zz: K, xy: P}}}\n";
+  };
+  EXPECT_EQ(load_error(arm("J: 1, K: 1, P: 0.5")), "no error");
+  EXPECT_EQ(load_error(arm("J: 1, K: 0, P: 1")), "no error");  // singular: semidefinite
+  EXPECT_EQ(load_error(arm("J: 1, K: 1, P: 2")),
+            "m.yaml:8:50: error: the inertia of body 'link' is not positive semidefinite at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm("J: 1, K: -1, P: 0")),
+            "m.yaml:8:69: error: the inertia of body 'link' (zz) must not be negative, but is -1 "
+            "at the parameters' defaults");
+}
+
 // ---- names the emitted C++ cannot use ------------------------------------------------------
 
 // Macros of the headers the kernels (and their users) include, names C++ reserves and the

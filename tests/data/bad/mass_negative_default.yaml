@@ -1,0 +1,13 @@
+# expect: 13:32: error: the mass of body 'link2' must not be negative, but is -0.8 at the parameters' defaults
+mechanism: rr
+parameters: {l1: 0.25, m1: 1.0, m2: -0.8, Jz1: 0.006, g: 9.81}
+gravity: [0, -g]
+subsystems:
+  arm:
+    coordinates: [th1, th2]
+    frames:
+      B1: {parent: ground, angle: th1}
+      B2: {parent: B1, angle: th2, origin: [l1, 0]}
+    bodies:
+      link1: {frame: B1, mass: m1, com: [l1, 0], inertia: Jz1}
+      link2: {frame: B2, mass: m2, com: [l1, 0], inertia: Jz1}
