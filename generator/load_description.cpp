@@ -319,8 +319,9 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   return documents[0];
 }
 
-// Descriptions and part files are at most this large, checked before they are read: a thousand
-// times the project's largest description, and a bound on what a file can make the loader do.
+// Descriptions and part files are at most this large, checked before they are read: about 5000
+// times the project's largest description (3.3 kB), and a bound on what a file can make the
+// loader do.
 constexpr std::size_t kMaxFileSize = std::size_t{16} << 20;
 
 // A file's whole text, or why it has none. `opened` tells a file that could not be opened
@@ -699,7 +700,8 @@ void Reader::read_inertia(const Entry& e, const std::string& owner, RigidBody& b
     // Written with parameters: at their defaults, no principal minor may be negative.
     const auto at_defaults = GiNaC::ex_to<GiNaC::matrix>(I.subs(defaults_));
     if (positive_semidefinite(at_defaults) == false)
-      fail(mark(e.value, e.mark), what + " is not positive semidefinite at the parameters' defaults");
+      fail(mark(e.value, e.mark),
+           what + " is not positive semidefinite at the parameters' defaults");
     return;
   }
   auto minor2 = finite_value(I(0, 0) * I(1, 1) - I(0, 1) * I(0, 1));
