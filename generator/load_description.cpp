@@ -5,21 +5,28 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
+#include "cpp_names.hpp"
 #include "expression_parser.hpp"
+#include "message_text.hpp"
 
 namespace mechgen {
 
@@ -72,48 +79,6 @@ void check_text(const std::string& file, const std::string& text) {
 }
 
 // ---- names ---------------------------------------------------------------------------------
-
-bool is_identifier(const std::string& s) {
-  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
-
-bool is_cpp_keyword(const std::string& s) {
-  static const std::set<std::string> keywords = {"alignas",       "alignof",     "and",
-                                                 "and_eq",        "asm",         "auto",
-                                                 "bitand",        "bitor",       "bool",
-                                                 "break",         "case",        "catch",
-                                                 "char",          "char8_t",     "char16_t",
-                                                 "char32_t",      "class",       "compl",
-                                                 "concept",       "const",       "consteval",
-                                                 "constexpr",     "constinit",   "const_cast",
-                                                 "continue",      "co_await",    "co_return",
-                                                 "co_yield",      "decltype",    "default",
-                                                 "delete",        "do",          "double",
-                                                 "dynamic_cast",  "else",        "enum",
-                                                 "explicit",      "export",      "extern",
-                                                 "false",         "float",       "for",
-                                                 "friend",        "goto",        "if",
-                                                 "inline",        "int",         "long",
-                                                 "mutable",       "namespace",   "new",
-                                                 "noexcept",      "not",         "not_eq",
-                                                 "nullptr",       "operator",    "or",
-                                                 "or_eq",         "private",     "protected",
-                                                 "public",        "register",    "reinterpret_cast",
-                                                 "requires",      "return",      "short",
-                                                 "signed",        "sizeof",      "static",
-                                                 "static_assert", "static_cast", "struct",
-                                                 "switch",        "template",    "this",
-                                                 "thread_local",  "throw",       "true",
-                                                 "try",           "typedef",     "typeid",
-                                                 "typename",      "union",       "unsigned",
-                                                 "using",         "virtual",     "void",
-                                                 "volatile",      "wchar_t",     "while",
-                                                 "xor",           "xor_eq"};
-  return keywords.count(s) != 0;
-}
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -174,6 +139,36 @@ std::optional<GiNaC::numeric> finite_value(const GiNaC::ex& e) {
   }
 }
 
+// A value for a message, as a double prints it ("-1", "0.25").
+std::string number_text(const GiNaC::numeric& v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v.to_double());
+  return buf;
+}
+
+// Whether a symmetric 3x3 matrix of numbers is positive semidefinite: no principal minor
+// negative beyond rounding (relative to the trace's scale). Null when an entry is no number.
+std::optional<bool> positive_semidefinite(const GiNaC::matrix& m) {
+  const auto trace = finite_value(m(0, 0) + m(1, 1) + m(2, 2));
+  if (!trace) return std::nullopt;
+  const double scale = std::max(1.0, std::fabs(trace->to_double()));
+  // Each principal minor with its order (the power of the scale it goes with).
+  const std::vector<std::pair<GiNaC::ex, int>> minors = {
+      {m(0, 0), 1},
+      {m(1, 1), 1},
+      {m(2, 2), 1},
+      {m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1), 2},
+      {m(0, 0) * m(2, 2) - m(0, 2) * m(0, 2), 2},
+      {m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2), 2},
+      {m.determinant(), 3}};
+  for (const auto& [minor, order] : minors) {
+    const auto v = finite_value(minor);
+    if (!v) return std::nullopt;
+    if (v->to_double() < -1e-12 * std::pow(scale, order)) return false;
+  }
+  return true;
+}
+
 Expr zero(const Mark& m) { return {0, m}; }
 Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
   return {std::move(x), std::move(y), std::move(z), m};
@@ -181,50 +176,109 @@ Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
 
 // ---- one YAML file ---------------------------------------------------------------------------
 
-// yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
-// level of a document (",", "[a],", "\"x\","): the token is never consumed and LoadAll collects
-// empty documents until memory runs out (found by fuzz_description). This pass reads the
-// documents as events first and stops where a document starts where the one before started.
-class StuckDocumentFinder : public YAML::EventHandler {
+// Collections nest at most this deep; a description needs fewer than ten levels.
+constexpr int kMaxYamlDepth = 100;
+// What the aliases of one file may repeat in all, in bytes of scalar text (an alias counts the
+// whole of what it repeats, aliases in it included). yaml-cpp shares an aliased node, but the
+// reader reads it once per alias: 2000 aliases of one 2000-character expression took 12 s, and
+// aliases of aliases grow exponentially.
+constexpr std::size_t kMaxAliasExpansion = std::size_t{1} << 20;
+
+// Reads the documents as events before YAML::LoadAll builds them, to refuse what it handles badly:
+// - yaml-cpp 0.7 never returns from YAML::LoadAll on a ',' outside a flow collection at the top
+//   level of a document (",", "[a],", "\"x\","): the token is never consumed and LoadAll
+//   collects empty documents until memory runs out (found by fuzz_description). The pass stops
+//   where a document starts where the one before started.
+// - yaml-cpp's own depth guard (about 500 levels) throws an exception whose message reads
+//   "bad file"; collections nested deeper than kMaxYamlDepth are refused here first, at the
+//   first one too deep.
+// - aliases that repeat more than kMaxAliasExpansion bytes, at the alias that goes beyond.
+class EventCheck : public YAML::EventHandler {
  public:
-  // The position of the document that does not advance, if any.
-  static std::optional<YAML::Mark> find(const std::string& source) {
+  static void check(const std::string& source, const std::string& file) {
     std::istringstream in(source);
     YAML::Parser parser(in);
-    StuckDocumentFinder finder;
+    EventCheck events(file);
     std::optional<YAML::Mark> previous;
     while (true) {
-      finder.start_.reset();
-      if (!parser.HandleNextDocument(finder)) return std::nullopt;
-      if (!finder.start_) continue;
-      if (previous && previous->pos == finder.start_->pos) return finder.start_;
-      previous = finder.start_;
+      events.start_.reset();
+      if (!parser.HandleNextDocument(events)) return;
+      if (!events.start_) continue;
+      if (previous && previous->pos == events.start_->pos) events.stuck(source);
+      previous = events.start_;
     }
   }
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark&) override { anchored_.clear(); }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
-  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { first(m); }
-  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
-    first(m);
+  void OnNull(const YAML::Mark& m, YAML::anchor_t anchor) override { node(m, anchor, 1); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) override;
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(m, anchor, value.size() + 1);
   }
-  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
-    first(m);
+    open(m, anchor);
   }
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
-    first(m);
+    open(m, anchor);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { close(); }
 
  private:
+  explicit EventCheck(const std::string& file) : file_(file) {}
+  Mark at(const YAML::Mark& m) const { return {file_, m.line + 1, m.column + 1}; }
   void first(const YAML::Mark& m) {
     if (!start_) start_ = m;
   }
-  std::optional<YAML::Mark> start_;
+  // A scalar, a null or an alias of `size` bytes: counted in the collection it is in.
+  void node(const YAML::Mark& m, YAML::anchor_t anchor, std::size_t size) {
+    first(m);
+    if (anchor) anchored_[anchor] = size;
+    if (!open_.empty()) open_.back().size += size;
+  }
+  void open(const YAML::Mark& m, YAML::anchor_t anchor) {
+    first(m);
+    if (open_.size() >= static_cast<std::size_t>(kMaxYamlDepth))
+      throw DescriptionError(at(m), "YAML nests deeper than " + std::to_string(kMaxYamlDepth) +
+                                        " levels");
+    open_.push_back({anchor, 1});
+  }
+  void close() {
+    const Collection c = open_.back();
+    open_.pop_back();
+    node(YAML::Mark(), c.anchor, c.size);
+  }
+  [[noreturn]] void stuck(const std::string& source) const {
+    const auto pos = static_cast<std::size_t>(std::max(start_->pos, 0));
+    const bool comma = pos < source.size() && source[pos] == ',';
+    throw DescriptionError(at(*start_),
+                           comma ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
+                                 : "invalid YAML: the parser cannot go on from here");
+  }
+  struct Collection {
+    YAML::anchor_t anchor;  // 0: none
+    std::size_t size;       // of the scalars in it so far, aliases expanded
+  };
+  const std::string& file_;
+  std::optional<YAML::Mark> start_;  // of the current document's first node
+  std::vector<Collection> open_;     // the collections open, outermost first
+  std::map<YAML::anchor_t, std::size_t> anchored_;  // anchor -> size of its node
+  std::size_t repeated_ = 0;                        // what the aliases repeat, in all
 };
+
+void EventCheck::OnAlias(const YAML::Mark& m, YAML::anchor_t anchor) {
+  auto it = anchored_.find(anchor);
+  const std::size_t size = it == anchored_.end() ? 1 : it->second;
+  repeated_ += size;
+  if (repeated_ > kMaxAliasExpansion)
+    throw DescriptionError(at(m), "YAML aliases repeat more than " +
+                                      std::to_string(kMaxAliasExpansion >> 20) +
+                                      " MiB of text in all");
+  node(m, 0, size);
+}
 
 // The one YAML document of a file (a description or a part), checked as text first. `source`
 // receives the text yaml-cpp read (without a byte order mark), for column checks.
@@ -235,13 +289,7 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   source = text.rfind("\xEF\xBB\xBF", 0) == 0 ? text.substr(3) : text;
   std::vector<YAML::Node> documents;
   try {
-    if (const std::optional<YAML::Mark> stuck = StuckDocumentFinder::find(source)) {
-      const bool comma = stuck->pos >= 0 && static_cast<std::size_t>(stuck->pos) < source.size() &&
-                         source[static_cast<std::size_t>(stuck->pos)] == ',';
-      throw DescriptionError({file, stuck->line + 1, stuck->column + 1},
-                             comma ? "invalid YAML: ',' outside a flow collection ([...] or {...})"
-                                   : "invalid YAML: the parser cannot go on from here");
-    }
+    EventCheck::check(source, file);
     documents = YAML::LoadAll(source);
   } catch (const YAML::Exception& e) {
     Mark m{file, 1, 1};
@@ -271,25 +319,73 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
   return documents[0];
 }
 
-// The whole text of a file; null when it cannot be opened or read.
-std::optional<std::string> read_file(const std::string& path, std::string& why) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    why = "it is a directory";
-    return std::nullopt;
+// Descriptions and part files are at most this large, checked before they are read: about 5000
+// times the project's largest description (3.3 kB), and a bound on what a file can make the
+// loader do.
+constexpr std::size_t kMaxFileSize = std::size_t{16} << 20;
+
+// A file's whole text, or why it has none. `opened` tells a file that could not be opened
+// (`problem` is strerror's text) from one that is not a regular file or too large (`problem`
+// says so after "it" or "include 'x'": "is a directory").
+struct FileText {
+  std::optional<std::string> text;
+  bool opened = false;
+  std::string problem;
+};
+
+std::string file_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "of an unknown kind";
+}
+
+std::string too_large(std::uintmax_t size) {
+  return "is larger than the limit of " + std::to_string(kMaxFileSize >> 20) + " MiB (" +
+         std::to_string(size) + " bytes)";
+}
+
+// A description or a part file must be a regular file: a FIFO would wait for a writer and
+// /dev/zero never ends. Its size is checked with fstat before reading, and at most one byte more
+// than the limit is read (it may grow meanwhile). O_NONBLOCK: opening a FIFO would block too.
+FileText read_text_file(const std::string& path) {
+  FileText r;
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    r.problem = std::strerror(errno);
+    return r;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = std::strerror(errno);
-    return std::nullopt;
+  r.opened = true;
+  const struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    r.problem = std::string("cannot be examined (") + std::strerror(errno) + ")";
+  } else if (S_ISDIR(st.st_mode)) {
+    r.problem = "is a directory";
+  } else if (!S_ISREG(st.st_mode)) {
+    r.problem = "is not a regular file (it is " + file_kind(st.st_mode) + ")";
+  } else if (static_cast<std::uintmax_t>(st.st_size) > kMaxFileSize) {
+    r.problem = too_large(static_cast<std::uintmax_t>(st.st_size));
+  } else {
+    std::string text;
+    char buffer[1 << 16];
+    while (text.size() <= kMaxFileSize) {
+      const ssize_t n = ::read(fd, buffer, std::min(sizeof buffer, kMaxFileSize + 1 - text.size()));
+      if (n == 0) return {std::move(text), true, ""};
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        r.problem = std::string("cannot be read (") + std::strerror(errno) + ")";
+        return r;
+      }
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+    r.problem = too_large(text.size());
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    why = "read error";
-    return std::nullopt;
-  }
-  return text.str();
+  return r;
 }
 
 // ---- reading -------------------------------------------------------------------------------
@@ -425,6 +521,7 @@ class Reader {
   std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
   std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem
   std::vector<Part> parts_;  // stable: reserved before filling (Sources point into it)
+  GiNaC::exmap defaults_;    // parameter -> default value, once pass 2 has read them
 };
 
 Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
@@ -442,7 +539,7 @@ Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
         auto dist = edit_distance(key, k);
         if (dist < best_distance && dist < k.size()) best = k, best_distance = dist;
       }
-      r.fail(m, "unknown key '" + key + "' in " + owner +
+      r.fail(m, "unknown key " + quote(key) + " in " + owner +
                     (best.empty() ? "" : " (did you mean '" + best + "'?)"));
     }
     if (const Entry* first = find(key))
@@ -459,14 +556,16 @@ std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
   std::vector<Entry> entries;
   if (map.IsNull()) return entries;
   if (!map.IsMap()) fail(mark(map, where), what + " must be a map, got " + kind_of(map));
+  std::map<std::string, std::size_t> index;  // key -> entry: O(n log n), for 1.25 M parameters
   for (auto it = map.begin(); it != map.end(); ++it) {
     Mark m = mark(it->first, where);
     if (!it->first.IsScalar())
       fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
-    std::string key = it->first.Scalar();
-    for (const auto& e : entries)
-      if (e.key == key)
-        fail(m, "duplicate " + item + " '" + key + "' (first at " + at(e.mark) + ")");
+    const std::string& key = it->first.Scalar();
+    auto [first, inserted] = index.emplace(key, entries.size());
+    if (!inserted)
+      fail(m, "duplicate " + item + " " + quote(key) + " (first at " +
+                  at(entries[first->second].mark) + ")");
     entries.push_back({key, m, it->second});
   }
   return entries;
@@ -479,12 +578,7 @@ std::string Reader::scalar(const YAML::Node& n, const Mark& where, const std::st
 }
 
 void Reader::check_name(const std::string& name, const Mark& m, const std::string& kind) {
-  if (!is_identifier(name))
-    fail(m, "'" + name + "' is not a valid " + kind +
-                " name (letters, digits and '_', not starting with a digit)");
-  if (is_cpp_keyword(name)) fail(m, "'" + name + "' is a C++ keyword and cannot name a " + kind);
-  if (name.rfind("mg_", 0) == 0)
-    fail(m, "'" + name + "' is reserved: names starting with 'mg_' belong to mechgen");
+  if (const std::string problem = name_problem(name, kind); !problem.empty()) fail(m, problem);
 }
 
 // Parameters, coordinates and speeds share one namespace, free of the expression language's
@@ -515,7 +609,11 @@ Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::strin
                   source_.compare(text_pos, text.size(), text) == 0;
   if (verbatim && quoted) ++start.column;
   try {
-    return {parser.parse(text, start, allowed, what), start};
+    GiNaC::ex value = parser.parse(text, start, allowed, what);
+    // What depends on parameters only is computed at their defaults too: acos(l1) with l1 = 2
+    // would make the kernels compute NaN with the description's own values.
+    if (!defaults_.empty()) check_values(value, defaults_, start, " at the parameters' defaults");
+    return {value, start};
   } catch (const DescriptionError& e) {
     if (verbatim) throw;
     throw DescriptionError(mark(n, where), e.what());
@@ -552,7 +650,7 @@ Vec3 Reader::unit_vector(const Entry& e, const std::string& what, const Expressi
     const std::string name = e.value.Scalar();
     const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
     if (axis < 0)
-      fail(m, what + " must be x, y, z or a vector, got '" + name + "'");
+      fail(m, what + " must be x, y, z or a vector, got " + quote(name));
     if (d_.planar && axis == 2)
       fail(m, what + " is z, but the description is planar; write 'dimensions: 3' at the top "
                      "for a spatial mechanism");
@@ -598,7 +696,14 @@ void Reader::read_inertia(const Entry& e, const std::string& owner, RigidBody& b
   b.tensor = {entry("xx"), entry("yy"), entry("zz"), entry("xy"), entry("xz"), entry("yz")};
   b.inertia = b.tensor.zz;
   const GiNaC::matrix I = inertia_matrix(b.tensor);
-  if (!is_constant(I.determinant())) return;
+  if (!is_constant(I.determinant())) {
+    // Written with parameters: at their defaults, no principal minor may be negative.
+    const auto at_defaults = GiNaC::ex_to<GiNaC::matrix>(I.subs(defaults_));
+    if (positive_semidefinite(at_defaults) == false)
+      fail(mark(e.value, e.mark),
+           what + " is not positive semidefinite at the parameters' defaults");
+    return;
+  }
   auto minor2 = finite_value(I(0, 0) * I(1, 1) - I(0, 1) * I(0, 1));
   auto minor3 = finite_value(I.determinant());
   if (!minor2 || !minor3 || *minor2 <= 0 || *minor3 <= 0)
@@ -619,12 +724,19 @@ void Reader::read_orientation(const Entry& e, const std::string& owner, RigidBod
                                    Allowed::parameters, parser);
 }
 
-// A mass or an inertia that is a plain number must be positive.
+// A mass or an inertia that is a plain number must be positive; one written with parameters
+// must not be negative at their defaults (a default of -1 for a mass made M indefinite).
 void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
-  if (!is_constant(e.value)) return;
+  if (!is_constant(e.value)) {
+    auto v = finite_value(e.value.subs(defaults_));
+    if (v && v->is_negative())
+      fail(e.mark, what + " must not be negative, but is " + number_text(*v) +
+                       " at the parameters' defaults");
+    return;
+  }
   auto v = finite_value(e.value);
-  if (!v) fail(e.mark, what + " must be a finite real number, got '" + n.Scalar() + "'");
-  if (*v <= 0) fail(e.mark, what + " must be positive, got '" + n.Scalar() + "'");
+  if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
+  if (*v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
 }
 
 // ---- the description -----------------------------------------------------------------------
@@ -653,7 +765,8 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("dimensions")) {
     const std::string value = scalar(e->value, e->mark, "dimensions");
     if (value != "2" && value != "3")
-      fail(mark(e->value, e->mark), "dimensions must be 2 (planar) or 3 (spatial), got '" + value + "'");
+      fail(mark(e->value, e->mark),
+           "dimensions must be 2 (planar) or 3 (spatial), got " + quote(value));
     d_.planar = value == "2";
   }
 
@@ -707,6 +820,7 @@ Description Reader::read(const YAML::Node& root) {
   ExpressionParser everywhere(d_);
   for (std::size_t i = 0; i < parameters.size(); ++i)
     read_parameter_default(parameters[i], d_.parameters[i], everywhere);
+  for (const auto& p : d_.parameters) defaults_[p.symbol] = p.default_value;
 
   if (const Entry* e = f.find("gravity"))
     d_.gravity = vector(e, e->mark, "gravity", Allowed::parameters, everywhere);
@@ -871,7 +985,7 @@ void Reader::read_frames(const Fields& f, Subsystem& s, const ExpressionParser& 
     const Frame& fr = frames[i];
     if (fr.parent == fr.name) fail(parent_marks[i], "frame '" + fr.name + "' is its own parent");
     if (fr.parent != "ground" && !index.count(fr.parent))
-      fail(parent_marks[i], "frame '" + fr.name + "' has unknown parent '" + fr.parent + "'");
+      fail(parent_marks[i], "frame '" + fr.name + "' has unknown parent " + quote(fr.parent));
   }
   // A frame is on a cycle when following its parents leads back to it.
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -921,7 +1035,7 @@ void Reader::read_elements(const Fields& f, Subsystem& s, const ExpressionParser
     }
     bool known = std::any_of(s.frames.begin(), s.frames.end(),
                              [&](const Frame& fr) { return fr.name == frame; });
-    if (!known) fail(m, owner + " is on unknown frame '" + frame + "'");
+    if (!known) fail(m, owner + " is on unknown frame " + quote(frame));
     return frame;
   };
 
@@ -989,7 +1103,7 @@ void Reader::read_actuators(const Entry& e) {
     std::string coordinate = scalar(entry.value, entry.mark, "the coordinate of " + owner);
     Mark m = mark(entry.value, entry.mark);
     if (!owner_of_.count(coordinate))
-      fail(m, owner + " acts on unknown coordinate '" + coordinate + "'");
+      fail(m, owner + " acts on unknown coordinate " + quote(coordinate));
     d_.actuators.push_back({entry.key, coordinate, entry.mark});
   }
   for (const auto& a : d_.actuators) {
@@ -1011,7 +1125,7 @@ void Reader::read_independent(const Entry& e) {
   for (const auto& item : list) {
     Mark m = mark(item, e.mark);
     std::string name = scalar(item, m, "an independent coordinate");
-    if (!owner_of_.count(name)) fail(m, "unknown coordinate '" + name + "' in independent");
+    if (!owner_of_.count(name)) fail(m, "unknown coordinate " + quote(name) + " in independent");
     auto [it, inserted] = seen.emplace(name, m);
     if (!inserted)
       fail(m, "coordinate '" + name + "' is listed twice in independent (first at " +
@@ -1054,11 +1168,12 @@ void Reader::read_parts(const Entry& e) {
       if (name.empty()) fail(m, "the include of " + owner + " is empty");
       std::filesystem::path path = std::filesystem::path(name);
       if (path.is_relative()) path = std::filesystem::path(file_).parent_path() / path;
-      std::string why;
-      auto text = read_file(path.string(), why);
-      if (!text) fail(m, "cannot open include '" + name + "': " + why);
+      FileText file = read_text_file(path.string());
+      if (!file.opened) fail(m, "cannot open include " + quote(name) + ": " + file.problem);
+      if (!file.text) fail(m, "include " + quote(name) + " " + file.problem);
+      const std::string& text = *file.text;
       part.file = path.string();
-      body = load_yaml(*text, part.file, part.source, "a part (one subsystem body)", "a part file");
+      body = load_yaml(text, part.file, part.source, "a part (one subsystem body)", "a part file");
       body_mark = {part.file, 1, 1};
     }
     InFile in(*this, part.file, part.source);
@@ -1103,7 +1218,7 @@ void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s
     std::vector<std::string> known;
     for (const auto& p : parts_) known.push_back(p.name);
     fail(mark(pe.value, pe.mark),
-         "unknown part '" + name + "'" +
+         "unknown part " + quote(name) +
              (known.empty() ? " (the description has no parts:)" : " (parts: " + names_list(known) + ")"));
   }
   src.part = &*part;
@@ -1116,7 +1231,8 @@ void Reader::read_instance_coordinates(const Entry& e, Source& src, Subsystem& s
                                                             "' (part coordinate: new name)",
                                      "coordinate")) {
       if (std::find(part_names.begin(), part_names.end(), r.key) == part_names.end())
-        fail(r.mark, "part '" + part->name + "' has no coordinate '" + r.key + "' (coordinates of " +
+        fail(r.mark, "part '" + part->name + "' has no coordinate " + quote(r.key) +
+                         " (coordinates of " +
                          part->name + ": " + names_list(part_names) + ")");
       std::string to = scalar(r.value, r.mark, "the new name of coordinate '" + r.key + "'");
       renamed[r.key] = {to, mark(r.value, r.mark)};
@@ -1245,20 +1361,21 @@ std::string Reader::point_name(const YAML::Node& item, const Mark& where, const 
   std::string name = scalar(item, nm, "a " + what + "'s point");
   auto dot = name.find('.');
   if (dot == std::string::npos)
-    fail(nm, what + " names point '" + name +
-                 "' without its subsystem; write subsystem.point, as in leg1.tip");
+    fail(nm, what + " names point " + quote(name) +
+                 " without its subsystem; write subsystem.point, as in leg1.tip");
   std::string sub = name.substr(0, dot), point = name.substr(dot + 1);
   auto s = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
                         [&](const Subsystem& x) { return x.name == sub; });
   if (s == d_.subsystems.end()) {
     std::vector<std::string> known;
     for (const auto& x : d_.subsystems) known.push_back(x.name);
-    fail(nm, what + " names unknown subsystem '" + sub + "' (subsystems: " + names_list(known) + ")");
+    fail(nm, what + " names unknown subsystem " + quote(sub) + " (subsystems: " +
+                 names_list(known) + ")");
   }
   std::vector<std::string> points;
   for (const auto& p : s->points) points.push_back(p.name);
   if (std::find(points.begin(), points.end(), point) == points.end())
-    fail(nm, what + " names unknown point '" + name + "' (" +
+    fail(nm, what + " names unknown point " + quote(name) + " (" +
                  (points.empty() ? "subsystem " + sub + " has no points"
                                  : "points of " + sub + ": " + names_list(points)) +
                  ")");
@@ -1310,21 +1427,19 @@ void Reader::read_constraints(const Entry& e, const ExpressionParser& parser) {
           owner_of_.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
         has_coordinate = true;
     if (!has_coordinate)
-      fail(c.mark, "constraint '" + item.Scalar() +
-                       "' does not depend on any coordinate (a constraint is phi(q) = 0)");
+      fail(c.mark, "constraint " + quote(item.Scalar()) +
+                       " does not depend on any coordinate (a constraint is phi(q) = 0)");
     d_.constraints.push_back(std::move(c));
   }
 }
 
 void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
-  GiNaC::exmap defaults;
-  for (const auto& p : d_.parameters) defaults[p.symbol] = p.default_value;
   for (const auto& entry : map_entries(e.value, e.mark, "assembly", "assembly guess")) {
     if (!owner_of_.count(entry.key))
-      fail(entry.mark, "unknown coordinate '" + entry.key + "' in assembly");
+      fail(entry.mark, "unknown coordinate " + quote(entry.key) + " in assembly");
     std::string what = "the assembly guess of '" + entry.key + "'";
     Expr guess = expression(entry.value, entry.mark, what, Allowed::parameters, parser);
-    GiNaC::ex value = guess.value.subs(defaults);
+    GiNaC::ex value = guess.value.subs(defaults_);
     auto v = finite_value(value);
     if (!v) fail(guess.mark, what + " is not a finite real number");
     bool rational = GiNaC::is_a<GiNaC::numeric>(value) &&
@@ -1366,7 +1481,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
     if (p == d_.parameters.end()) {
       auto declared = symbols_.find(name);
       if (declared != symbols_.end())
-        fail(m, "balance unknown '" + name + "' is a " + declared->second.kind +
+        fail(m, "balance unknown " + quote(name) + " is a " + declared->second.kind +
                     ", not a parameter; balance solves for parameters");
       std::string best;
       std::size_t best_distance = 3;
@@ -1374,7 +1489,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
         auto dist = edit_distance(name, x.name);
         if (dist < best_distance && dist < x.name.size()) best = x.name, best_distance = dist;
       }
-      fail(m, "balance unknown '" + name + "' is not a parameter" +
+      fail(m, "balance unknown " + quote(name) + " is not a parameter" +
                   (best.empty() ? "" : " (did you mean '" + best + "'?)"));
     }
     for (std::size_t i = 0; i < b.unknowns.size(); ++i)
@@ -1399,8 +1514,8 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
             unknown_names.count(GiNaC::ex_to<GiNaC::symbol>(*it).get_name()))
           has_unknown = true;
       if (!has_unknown)
-        fail(x.mark, "balance fix '" + item.Scalar() +
-                         "' does not depend on any balance unknown (" + names_list(b.unknowns) +
+        fail(x.mark, "balance fix " + quote(item.Scalar()) +
+                         " does not depend on any balance unknown (" + names_list(b.unknowns) +
                          ")");
       b.fix.push_back(std::move(x));
     }
@@ -1414,7 +1529,7 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
       std::string name = scalar(item, m, "a balanced subsystem");
       if (std::none_of(d_.subsystems.begin(), d_.subsystems.end(),
                        [&](const Subsystem& x) { return x.name == name; }))
-        fail(m, "balance names unknown subsystem '" + name + "'");
+        fail(m, "balance names unknown subsystem " + quote(name));
       if (std::find(b.subsystems.begin(), b.subsystems.end(), name) != b.subsystems.end())
         fail(m, "subsystem '" + name + "' is listed twice in balance");
       b.subsystems.push_back(name);
@@ -1436,19 +1551,10 @@ Description parse_description(const std::string& text, const std::string& file) 
 }
 
 Description load_description(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw DescriptionError({path, 1, 1}, "cannot read the file: it is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw DescriptionError({path, 1, 1},
-                           std::string("cannot open the file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw DescriptionError({path, 1, 1}, "cannot read the file");
-  return parse_description(text.str(), path);
+  FileText file = read_text_file(path);
+  if (!file.opened) throw DescriptionError({path, 1, 1}, "cannot open the file: " + file.problem);
+  if (!file.text) throw DescriptionError({path, 1, 1}, "cannot read the file: it " + file.problem);
+  return parse_description(*file.text, path);
 }
-
-bool is_valid_mechanism_name(const std::string& name) { return is_identifier(name) && !is_cpp_keyword(name); }
 
 }  // namespace mechgen

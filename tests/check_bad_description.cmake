@@ -4,13 +4,19 @@
 # FILE's folder), and leave DIR as it was: no new file, the files already there byte-identical,
 # no temporary (*.tmp.*) left.
 #   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."] [-DREPORT=ON]
-#         -DWORK=folder -P check_bad_description.cmake      (run from the folder FILE is relative to)
+#         [-DNAME=...] -DWORK=folder -P check_bad_description.cmake
+#   (run from the folder FILE is relative to; NAME, even empty, is passed as --name NAME)
 # Without EXPECT the expectation is read from FILE's first line. With REPORT, mechgen is also
-# asked for `--report DIR/report.md`, which must not appear either.
+# asked for `--report DIR/report.md`, which must not appear either. A FILE given with EXPECT is
+# never read here: it may be a FIFO (reading would wait for a writer) or /dev/zero (no end).
 cmake_minimum_required(VERSION 3.25)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/out)
 
+set(readable ON)
+if(DEFINED EXPECT)
+  set(readable OFF)
+endif()
 if(NOT DEFINED EXPECT)
   # file(READ), not file(STRINGS): the latter would split the message at ';'.
   file(READ ${FILE} head LIMIT 4096)
@@ -32,7 +38,7 @@ endif()
 # (named after the file and after its `mechanism:`, when it has one).
 get_filename_component(stem ${FILE} NAME_WE)
 set(names keep.txt ${stem}.hpp ${stem}.cpp)
-if(EXISTS ${FILE} AND NOT IS_DIRECTORY ${FILE})
+if(readable AND EXISTS ${FILE} AND NOT IS_DIRECTORY ${FILE})
   file(STRINGS ${FILE} mechanism_lines REGEX "^mechanism: *[A-Za-z_][A-Za-z0-9_]*")
   foreach(line IN LISTS mechanism_lines)
     if(line MATCHES "^mechanism: *([A-Za-z_][A-Za-z0-9_]*)")
@@ -53,8 +59,13 @@ set(report_option)
 if(REPORT)
   set(report_option --report ${WORK}/out/report.md)
 endif()
-execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option}
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(DEFINED NAME)  # quoted: an empty NAME stays an argument
+  execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option} --name "${NAME}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  execute_process(COMMAND ${MECHGEN} ${FILE} -o ${WORK}/out ${report_option}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 set(problems "")
 if(NOT rc STREQUAL "1")
   string(APPEND problems "\n  exit code ${rc}, expected 1")

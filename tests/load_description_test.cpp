@@ -5,15 +5,22 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
+#include "cpp_names.hpp"
 #include "expression_parser.hpp"
+#include "message_text.hpp"
 
 namespace mechgen {
 namespace {
@@ -674,7 +681,8 @@ TEST_F(Expressions, ErrorsPointAtTheToken) {
   EXPECT_EQ(error("cos"),
             "x.yaml:3:10: error: function 'cos' needs an argument list, as in cos(x)");
   EXPECT_EQ(error("a, b"), "x.yaml:3:11: error: ',' outside a function's argument list");
-  EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of range");
+  EXPECT_EQ(error("1e99999"), "x.yaml:3:10: error: number '1e99999' is out of double's range "
+                               "(nonzero magnitudes 2.2e-308 to 1.8e308)");
   EXPECT_EQ(error("a é"), "x.yaml:3:12: error: unexpected character 'é' in expression");
 }
 
@@ -706,6 +714,66 @@ TEST_F(Expressions, EvaluationErrorsPointAtTheExpression) {
   EXPECT_EQ(error("tan(pi/2)"), "x.yaml:3:10: error: expression cannot be evaluated: simple pole");
 }
 
+// Constants reach the kernels as doubles: one beyond double's range was printed as inf, a
+// nonzero one below it as 0, and sqrt(-1) (GiNaC's I), acos(2) or exp(exp(1000)) computed NaN
+// or inf at run time.
+TEST_F(Expressions, ConstantsAreDoubles) {
+  const std::string range = " is out of double's range (nonzero magnitudes 2.2e-308 to 1.8e308)";
+  EXPECT_EQ(error("a + 1e309"), "x.yaml:3:14: error: number '1e309'" + range);
+  EXPECT_EQ(error("a*1e-320"), "x.yaml:3:12: error: number '1e-320'" + range);  // denormal
+  EXPECT_NO_THROW(parse("1.7e308 + 2.3e-308*a + 0e-999"));
+  EXPECT_EQ(error("2^1024*a"), "x.yaml:3:10: error: expression is out of double's range: "
+                               "'179769313486231590772930519078902473361797697894230657273430…' "
+                               "is larger than 1.8e308");
+  EXPECT_NO_THROW(parse("2^1023*a"));
+  EXPECT_EQ(error("a*exp(-800)"), "x.yaml:3:10: error: expression is out of double's range: "
+                                  "'exp(-800)' is not 0 but smaller than 2.2e-308");
+  EXPECT_EQ(error("q + exp(exp(1000))"), "x.yaml:3:10: error: expression is out of double's "
+                                         "range: 'exp(1000)' is larger than 1.8e308");
+  const std::string imaginary =
+      " (a square root or a logarithm of a negative number)";
+  EXPECT_EQ(error("q + sqrt(-4)"),
+            "x.yaml:3:10: error: expression is not real: it holds the imaginary number '2*I'" +
+                imaginary);
+  EXPECT_EQ(error("log(-1)*a"),
+            "x.yaml:3:10: error: expression is not real: it holds the imaginary number 'I'" +
+                imaginary);
+  // acos(2)^2 is real, but the kernels compute acos(2) first: NaN.
+  EXPECT_EQ(error("acos(2)^2 + q"),
+            "x.yaml:3:10: error: expression is not real: 'acos(2)' has an imaginary part");
+  EXPECT_EQ(error("(-8)^(1/3)"),
+            "x.yaml:3:10: error: expression is not real: '(-8)^(1/3)' has an imaginary part");
+  EXPECT_NO_THROW(parse("sqrt(2)*exp(700)*a + acos(1/2) + atan2(1, 0) + log(2)*q"));
+}
+
+// What depends on parameters is checked at given values (the loader gives the defaults).
+TEST_F(Expressions, ValuesAtGivenParameters) {
+  const Mark m{"x.yaml", 3, 10};
+  const std::string when = " at the parameters' defaults";
+  auto problem = [&](const std::string& text, const GiNaC::exmap& values) -> std::string {
+    try {
+      check_values(parse(text), values, m, when);
+    } catch (const DescriptionError& e) {
+      return e.formatted();
+    }
+    return "no error";
+  };
+  const std::string not_real =
+      "x.yaml:3:10: error: expression is not real at the parameters' defaults: 'acos(a)' has an "
+      "imaginary part";
+  EXPECT_EQ(problem("acos(a)", {{a, 2}}), not_real);
+  EXPECT_EQ(problem("q*acos(a) + b", {{a, 2}}), not_real);  // beside a coordinate, a parameter
+  EXPECT_EQ(problem("acos(a)", {{a, GiNaC::numeric(1, 2)}}), "no error");
+  EXPECT_EQ(problem("acos(a)", {}), "no error");  // no value: not checked
+  // (One symbol per shown part: GiNaC orders a product's factors by the symbols' serials.)
+  EXPECT_EQ(problem("b + exp(1000*a)", {{a, 1}, {b, 1}}),
+            "x.yaml:3:10: error: expression is out of double's range at the parameters' "
+            "defaults: 'exp(1000*a)' is larger than 1.8e308");
+  EXPECT_EQ(problem("b/(a^2 - 4)", {{a, 2}, {b, 1}}),
+            "x.yaml:3:10: error: expression cannot be evaluated at the parameters' defaults: "
+            "'(-4+a^2)^(-1)' divides by zero");
+}
+
 TEST_F(Expressions, AllowedLevels) {
   EXPECT_EQ(error("a", Allowed::constants),
             "x.yaml:3:10: error: expression must not depend on parameter 'a'");
@@ -732,6 +800,257 @@ TEST_F(Expressions, ScopeRestrictsCoordinates) {
                  "coordinate 'q' belongs to subsystem 'arm'; the angle of frame 'F' may only use "
                  "coordinates of subsystem 'other'");
   }
+}
+
+// ---- user text in messages ----------------------------------------------------------------
+
+// The first error of a description given as text.
+std::string load_error(const std::string& text) {
+  try {
+    parse_description(text, "m.yaml");
+  } catch (const DescriptionError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+TEST(MessageText, ControlCharactersAreEscaped) {
+  EXPECT_EQ(shown(std::string("a\0b", 3)), "a\\x00b");
+  EXPECT_EQ(shown("x\ny\tz\r"), "x\\ny\\tz\\r");
+  EXPECT_EQ(shown("\x1b[2J\x7f"), "\\x1b[2J\\x7f");
+  EXPECT_EQ(shown("\xc2\x85 \xe2\x80\xa8"), "\\u0085 \\u2028");  // NEL, line separator
+  EXPECT_EQ(shown("\xff\xc3"), "\\xff\\xc3");                       // not UTF-8
+  EXPECT_EQ(shown("φ ∈ [0, π]"), "φ ∈ [0, π]");
+}
+
+TEST(MessageText, LongTextIsCutAtACharacter) {
+  EXPECT_EQ(shown(std::string(60, 'a')), std::string(60, 'a'));
+  EXPECT_EQ(shown(std::string(61, 'a')), std::string(60, 'a') + "…");
+  std::string pis;
+  for (int i = 0; i < 100; ++i) pis += "π";
+  EXPECT_EQ(shown(pis), pis.substr(0, 120) + "…");
+  EXPECT_EQ(quote("th1"), "'th1'");
+}
+
+// A YAML escape puts any control character into a name; the message shows it escaped, whole.
+TEST(LoadDescription, NamesWithControlCharactersAreShownEscaped) {
+  EXPECT_EQ(load_error("mechanism: \"a\\0b\"\nsubsystems: {s: {coordinates: [q]}}\n"),
+            "m.yaml:1:12: error: 'a\\x00b' is not a valid mechanism name (letters, digits and "
+            "'_', not starting with a digit)");
+  EXPECT_EQ(load_error("mechanism: m\nsubsystems: {s: {coordinates: [q]}}\n\"x\\ey\": 1\n"),
+            "m.yaml:3:1: error: unknown key 'x\\x1by' in the description");
+  EXPECT_EQ(load_error("mechanism: m\nsubsystems: {s: {coordinates: [q]}}\n" +
+                       std::string(100, 'k') + ": 1\n"),
+            "m.yaml:3:1: error: unknown key '" + std::string(60, 'k') + "…' in the description");
+  DescriptionError e(Mark{"a\nb.yaml", 1, 2}, std::string("x\0y", 3));
+  EXPECT_EQ(e.formatted(), "a\\nb.yaml:1:2: error: x\\x00y");
+}
+
+// ---- limits on hostile input -------------------------------------------------------------
+
+// yaml-cpp's own guard (about 500 levels) surfaced as "invalid YAML: bad file"; the loader
+// refuses 100 levels first, at the first collection too deep.
+TEST(LoadDescription, YamlNestingIsBounded) {
+  auto flow = [](int n) {
+    return "mechanism: m\nx: " + std::string(static_cast<std::size_t>(n), '[') +
+           std::string(static_cast<std::size_t>(n), ']') + "\n";
+  };
+  EXPECT_EQ(load_error(flow(99)), "m.yaml:2:1: error: unknown key 'x' in the description");
+  EXPECT_EQ(load_error(flow(100)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
+  EXPECT_EQ(load_error(flow(5000)), "m.yaml:2:103: error: YAML nests deeper than 100 levels");
+  std::string block = "mechanism: m\nx:\n";
+  for (std::size_t i = 1; i <= 600; ++i) block += std::string(2 * i, ' ') + "a:\n";
+  EXPECT_EQ(load_error(block), "m.yaml:102:201: error: YAML nests deeper than 100 levels");
+}
+
+// yaml-cpp shares an aliased node, but the loader reads it once per alias: 2000 aliases of one
+// 2000-character expression took 12 s. What aliases repeat is bounded (1 MiB in all).
+TEST(LoadDescription, AliasExpansionIsBounded) {
+  const std::string expression = "1" + std::string(999, ' ') + "+ 1";  // 1003 bytes
+  std::string text = "mechanism: m\nparameters:\n  p0: &a " + expression + "\n";
+  for (int i = 1; i < 2000; ++i) text += "  p" + std::to_string(i) + ": *a\n";
+  text += "subsystems: {s: {coordinates: [q]}}\n";
+  // Each alias repeats 1004 bytes (the scalar and its end): the 1045th goes beyond 1 MiB.
+  const int line = 3 + 1045;
+  EXPECT_EQ(load_error(text), "m.yaml:" + std::to_string(line) +
+                                  ":10: error: YAML aliases repeat more than 1 MiB of text in all");
+  // A few aliases are fine.
+  EXPECT_EQ(load_error("mechanism: m\nparameters: {a: &x 0.5, b: *x}\nsubsystems:\n"
+                       "  s: {coordinates: [q], bodies: {B: {frame: F, mass: *x, inertia: b}},\n"
+                       "      frames: {F: {parent: ground, angle: q}}}\n"),
+            "no error");
+}
+
+// The first error of a description file.
+std::string load_file_error(const std::string& path) {
+  try {
+    load_description(path);
+  } catch (const DescriptionError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+// Descriptions and part files are at most 16 MiB, checked (fstat) before reading: a 1 GiB
+// include was read whole. Sparse files, made here, hold NUL bytes.
+TEST(LoadDescription, FileSizeIsBounded) {
+  const std::uintmax_t limit = std::uintmax_t{16} << 20;
+  const std::string edge = write_temp("edge.yaml", "");
+  fs::resize_file(edge, limit);  // at the limit: read, and refused for its text
+  EXPECT_EQ(load_file_error(edge),
+            edge + ":1:1: error: file contains the control character 0x00; is it a binary file?");
+  fs::resize_file(edge, limit + 1);
+  EXPECT_EQ(load_file_error(edge), edge + ":1:1: error: cannot read the file: it is larger than "
+                                          "the limit of 16 MiB (16777217 bytes)");
+  const std::string big = write_temp("big.yaml", "");
+  fs::resize_file(big, std::uintmax_t{1} << 30);
+  const std::string main = write_temp(
+      "includes_big.yaml",
+      "mechanism: m\nparts:\n  arm: {include: big.yaml}\nsubsystems:\n  leg: {part: arm}\n");
+  // The size fstat gives, not what a read stopped at: nothing was read.
+  EXPECT_EQ(load_file_error(main), main + ":3:18: error: include 'big.yaml' is larger than the "
+                                          "limit of 16 MiB (1073741824 bytes)");
+  fs::remove(edge);
+  fs::remove(big);
+}
+
+// /dev/zero never ends; a FIFO blocks its reader until a writer comes. Both are refused before
+// reading, as a description and as an include.
+TEST(LoadDescription, OnlyRegularFilesAreRead) {
+  EXPECT_EQ(load_file_error("/dev/zero"), "/dev/zero:1:1: error: cannot read the file: it is not "
+                                          "a regular file (it is a character device)");
+  const std::string fifo =
+      (fs::path(write_temp("fifo.yaml", "")).parent_path() / "f.yaml").string();
+  fs::remove(fifo);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // A loader waiting on the FIFO (the check broken) is released by a writer, so that the test
+  // fails instead of hanging. Opening the writer succeeds only while a reader waits.
+  std::atomic<bool> done{false};
+  std::thread writer([&] {
+    for (int i = 0; i < 50 && !done; ++i) {
+      const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (fd >= 0) ::close(fd);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+  EXPECT_EQ(load_file_error(fifo),
+            fifo + ":1:1: error: cannot read the file: it is not a regular file (it is a FIFO)");
+  const std::string main = write_temp(
+      "includes_special.yaml",
+      "mechanism: m\nparts:\n  a: {include: f.yaml}\n  b: {include: /dev/zero}\n"
+      "subsystems:\n  leg: {part: a}\n");
+  EXPECT_EQ(load_file_error(main),
+            main + ":3:16: error: include 'f.yaml' is not a regular file (it is a FIFO)");
+  done = true;
+  writer.join();
+  fs::remove(fifo);
+}
+
+// Duplicate names are found through an index: comparing every key with every other one took
+// hours for 1.25 M parameters. 300 000 keys with a duplicate last take a few seconds through
+// the index (mostly yaml-cpp's) and minutes by pairs; the budget leaves room for slow
+// (sanitized) builds.
+// Among many keys the duplicate is still found, at its line, naming the first. (The check is an
+// index, O(n log n): 1.25 M parameters load in 45 s, where the pairwise check never finished;
+// that is a speed, shown by measurement, not asserted by a timed test.)
+TEST(LoadDescription, DuplicateKeysAmongManyAreFound) {
+  const int n = 20000;
+  std::string text = "mechanism: m\nsubsystems: {s: {coordinates: [q]}}\nparameters:\n";
+  for (int i = 0; i < n; ++i) text += "  p" + std::to_string(i) + ": 1\n";
+  text += "  p17: 2\n";
+  EXPECT_EQ(load_error(text), "m.yaml:" + std::to_string(n + 4) +
+                                  ":3: error: duplicate parameter 'p17' (first at 21:3)");
+}
+
+// ---- values at the parameters' defaults -----------------------------------------------------
+
+// A one-link arm with a point mass and an assembly guess, its parameters' defaults and the
+// expressions of the origin, the masses and the inertia given.
+std::string arm_with(const std::string& parameters, const std::string& origin,
+                     const std::string& mass, const std::string& inertia) {
+  return "mechanism: m\nparameters: {g: 9.81, " + parameters +
+         "}\ngravity: [0, -g]\nsubsystems:\n  arm:\n    coordinates: [th1]\n    frames:\n"
+         "      B1: {parent: ground, angle: th1, origin: [" + origin + ", 0]}\n"
+         "    bodies:\n      link: {frame: B1, mass: " + mass + ", inertia: " + inertia + "}\n"
+         "    masses:\n      tip: {frame: B1, mass: " + mass + ", at: [1, 0]}\n"
+         "assembly: {th1: " + origin + "}\n";
+}
+
+// Parameters keep their symbols in the kernels, but the description's defaults are the values
+// they run with first: acos(c) with c = 2 computed NaN, a mass of default -1 made M indefinite.
+TEST(LoadDescription, ValuesAtTheDefaults) {
+  EXPECT_EQ(load_error(arm_with("c: 0.5, m: 1, J: 0.01", "acos(c)", "m", "J")), "no error");
+  EXPECT_EQ(load_error(arm_with("c: 2, m: 1, J: 0.01", "acos(c)", "m", "J")),
+            "m.yaml:8:49: error: expression is not real at the parameters' defaults: 'acos(c)' "
+            "has an imaginary part");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, J: 0.01", "exp(1000 - c)", "m", "J")),
+            "m.yaml:8:49: error: expression is out of double's range at the parameters' defaults: "
+            "'exp(1000-c)' is larger than 1.8e308");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: -1, J: 0.01", "c", "m", "J")),
+            "m.yaml:10:31: error: the mass of body 'link' must not be negative, but is -1 at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, n: 2, J: 0.01", "c", "m - n", "J")),
+            "m.yaml:10:31: error: the mass of body 'link' must not be negative, but is -1 at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 1, J: -0.25", "c", "m", "J")),
+            "m.yaml:10:43: error: the inertia of body 'link' must not be negative, but is -0.25 "
+            "at the parameters' defaults");
+  // A mass of default 0 (a payload not yet there) is fine.
+  EXPECT_EQ(load_error(arm_with("c: 0, m: 0, J: 0", "c", "m", "J")), "no error");
+}
+
+// A tensor written with parameters: positive semidefinite at the defaults.
+TEST(LoadDescription, SpatialInertiaAtTheDefaults) {
+  auto arm = [](const std::string& parameters) {
+    return "mechanism: m\ndimensions: 3\nparameters: {" + parameters +
+           "}\nsubsystems:\n  arm:\n    coordinates: [th1]\n"
+           "    frames: {B1: {parent: ground, axis: z, angle: th1}}\n"
+           "    bodies: {link: {frame: B1, mass: 1, inertia: {xx: J, yy: J, zz: K, xy: P}}}\n";
+  };
+  EXPECT_EQ(load_error(arm("J: 1, K: 1, P: 0.5")), "no error");
+  EXPECT_EQ(load_error(arm("J: 1, K: 0, P: 1")), "no error");  // singular: semidefinite
+  EXPECT_EQ(load_error(arm("J: 1, K: 1, P: 2")),
+            "m.yaml:8:50: error: the inertia of body 'link' is not positive semidefinite at the "
+            "parameters' defaults");
+  EXPECT_EQ(load_error(arm("J: 1, K: -1, P: 0")),
+            "m.yaml:8:69: error: the inertia of body 'link' (zz) must not be negative, but is -1 "
+            "at the parameters' defaults");
+}
+
+// ---- names the emitted C++ cannot use ------------------------------------------------------
+
+// Macros of the headers the kernels (and their users) include, names C++ reserves and the
+// emitted code's own names broke the build of the emitted files.
+TEST(Names, RefusedWithTheReason) {
+  EXPECT_EQ(name_problem("NAN", "parameter"),
+            "'NAN' is a macro of <cmath> and cannot name a parameter");
+  EXPECT_EQ(name_problem("M_PI", "coordinate"),
+            "'M_PI' is a macro of <cmath> and cannot name a coordinate");
+  EXPECT_EQ(name_problem("RAND_MAX", "parameter"),
+            "'RAND_MAX' is a macro of <cstdlib> and cannot name a parameter");
+  EXPECT_EQ(name_problem("INT8_MAX", "parameter"),
+            "'INT8_MAX' is a macro of <cstdint> and cannot name a parameter");
+  EXPECT_EQ(name_problem("errno", "parameter"),
+            "'errno' is a macro of <cerrno> and cannot name a parameter");
+  for (const char* macro : {"INFINITY", "HUGE_VAL", "FP_NAN", "math_errhandling", "NULL", "EOF",
+                            "DBL_MAX", "INT_MAX", "EDOM", "WEOF", "unix"})
+    EXPECT_NE(name_problem(macro, "parameter").find("is a macro of"), std::string::npos) << macro;
+  const std::string reserved =
+      " is reserved in C++ (names with '__' or starting with '_' and a capital letter) and cannot "
+      "name a parameter";
+  for (const char* name : {"__LINE__", "__x", "_X", "a__b", "x__"})
+    EXPECT_EQ(name_problem(name, "parameter"), std::string("'") + name + "'" + reserved);
+  EXPECT_EQ(name_problem("class", "mechanism"),
+            "'class' is a C++ keyword and cannot name a mechanism");
+  EXPECT_EQ(name_problem("std", "mechanism"),
+            "'std' would hide namespace std inside the mechanism's namespace and cannot name a "
+            "mechanism");
+  // Fine: names near the refused ones, and the emitted code's names where they are not in the
+  // way (parameters are fields P.name of Params).
+  for (const char* name : {"_x", "x_", "a_b", "M_PI2", "Nan", "nan", "l1", "P", "q", "Kernels",
+                           "Params", "std", "M", "value"})
+    EXPECT_EQ(name_problem(name, "parameter"), "") << name;
+  EXPECT_EQ(name_problem("rr", "mechanism"), "");
 }
 
 // ---- the bad-description catalogue --------------------------------------------------------

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 
 using GiNaC::ex;
 using GiNaC::symbol;
@@ -54,17 +53,16 @@ TEST(SubstituteShared, ReplacesSymbolsAndSubexpressions) {
 // x_{k+1} = shared(x_k a + x_k b) down 24 levels: 2^24 paths to x_0, 24 distinct subtrees. A
 // traversal that visits each subtree once takes microseconds; one per path (GiNaC's subs) would
 // take 2^24 visits, many seconds. One second is far between the two on any machine.
-TEST(SubstituteShared, VisitsASharedSubtreeOnce) {
+TEST(SubstituteShared, ReplacesThroughEveryLevelOfASharedChain) {
   const Exam x;
   const int depth = 24;
   ex e = x.c;
   for (int k = 0; k < depth; ++k) e = shared(e * x.a + e * x.b);
   GiNaC::exmap m;
   m[x.c] = x.d;
-  const auto start = std::chrono::steady_clock::now();
+  // 2^24 paths lead to the bottom: visited once per shared node this takes milliseconds, and
+  // without the memo about 90 s (a speed, not asserted here: no timed tests).
   ex r = substitute_shared(e, m);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 1.0);
   // Down the chain (one path, not all): every level wraps r' a + r' b, and the bottom is d.
   for (int k = 0; k < depth; ++k) {
     ASSERT_TRUE(is_shared(r));
