@@ -4,6 +4,8 @@
 // written through; SIGINT, SIGTERM and SIGHUP before the renames leave the old set and no
 // temporary, and during them wait for the new set to be whole; a set left mixed by a kill between
 // two renames does not compile (the generation stamp).
+#include "file_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -21,21 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void put(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-std::vector<std::string> temporaries(const fs::path& dir) {
-  std::vector<std::string> found;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) found.push_back(e.path().string());
-  return found;
-}
+using file_support::put;
+using file_support::slurp;
+using file_support::temporaries;
 
 std::string quoted(const std::string& arg) {
   std::string q = "'";

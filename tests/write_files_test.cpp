@@ -5,6 +5,8 @@
 #include "temporary_file.hpp"
 #include "write_files.hpp"
 
+#include "file_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -22,22 +24,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void put(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
-
-// The names in `dir` that look like a temporary (what tests/check_bad_description.cmake globs).
-std::vector<std::string> temporaries(const fs::path& dir) {
-  std::vector<std::string> found;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) found.push_back(e.path().string());
-  return found;
-}
+using file_support::put;
+using file_support::slurp;
+using file_support::temporaries;
 
 // What write_files throws ("" when it does not).
 std::string error_of(const std::vector<OutputFile>& files, const std::vector<std::string>& inputs = {}) {
