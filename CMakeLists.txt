@@ -60,7 +60,7 @@ set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balance
 # five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free
 # parameters (--no-balance), a plant whose counter-masses stay put when its payload changes.
 # rr_folded, five_bar_folded: the kernels with the parameters folded in (--fold-parameters), for
-# the benchmarks (README: Performance); not registered with the runtime by name.
+# the benchmarks (docs/performance.md); not registered with the runtime by name.
 set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses rr_folded five_bar_folded)
 # The kernel sets the runtime's registry knows by name (`mechsim list`): the one list of them, which
 # runtime/CMakeLists.txt writes into the header runtime/registry.cpp includes.

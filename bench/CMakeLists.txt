@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark): built with the project, never run by ctest (README: Performance).
+# Benchmarks (Google Benchmark): built with the project, never run by ctest (docs/performance.md).
 #   build/bench/mechgen_bench --benchmark_min_time=0.5 --benchmark_format=json
 # Not found: say how to build without the benchmarks rather than only that the package is missing.
 find_package(benchmark QUIET)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the benchmarks once (one binary, one run, so that the ratios compare like with like) with
-# repetitions, writes build/bench.json (Google Benchmark's JSON) and prints the README's table:
+# repetitions, writes build/bench.json (Google Benchmark's JSON) and prints the table of docs/performance.md:
 # CPU-time medians and the ratios the performance targets are stated in.
 #   scripts/bench.sh [REPETITIONS]     (default 5)
 set -euo pipefail

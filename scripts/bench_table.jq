@@ -1,4 +1,4 @@
-# The README's benchmark table from Google Benchmark's JSON (scripts/bench.sh).
+# The benchmark table of docs/performance.md from Google Benchmark's JSON (scripts/bench.sh).
 def median(name): [.benchmarks[] | select(.run_name == name and .aggregate_name == "median")][0];
   def ns(name): median(name).cpu_time as $t | (median(name).time_unit) as $u
     | if $u == "ms" then $t * 1e6 elif $u == "us" then $t * 1e3 else $t end;

@@ -351,13 +351,17 @@ add_test(NAME install_example.three_link_balanced
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_example ${MECHGEN_OUTSIDE_ARGS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install_example.cmake)
-# README's "Add your own mechanism" walk-through, its commands and files read from README.md.
-add_test(NAME install_walkthrough.readme
-         COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
+# The "Add your own mechanism" walk-through, its commands and files read from docs/runtime.md.
+add_test(NAME install_walkthrough.docs
+         COMMAND ${CMAKE_COMMAND} -DPAGE=${CMAKE_SOURCE_DIR}/docs/runtime.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/walkthrough ${MECHGEN_OUTSIDE_ARGS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_walkthrough.cmake)
 # Both install from this build folder (cmake --install writes its install_manifest.txt here): one
 # at a time. Each builds a small project of its own: seconds in Release, install_example about a
 # minute in the sanitized build (Debug).
-set_tests_properties(install_example.three_link_balanced install_walkthrough.readme PROPERTIES
+set_tests_properties(install_example.three_link_balanced install_walkthrough.docs PROPERTIES
                      LABELS install RESOURCE_LOCK mechgen_install TIMEOUT 900)
+
+# Every relative link of README.md and docs/*.md reaches an existing file (and heading).
+add_test(NAME docs_links COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake)

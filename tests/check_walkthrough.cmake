@@ -1,7 +1,7 @@
-# README's "Add your own mechanism" walk-through, run as written: its commands, its files and its
-# shown output are read from README.md, so that the two cannot drift apart.
+# The "Add your own mechanism" walk-through of docs/runtime.md, run as written: its commands, its
+# files and its shown output are read from the page, so that the two cannot drift apart.
 #
-#   cmake -DREADME=<README.md> -DBUILD_DIR=<mechgen build> -DWORK=<scratch folder>
+#   cmake -DPAGE=<docs/runtime.md> -DBUILD_DIR=<mechgen build> -DWORK=<scratch folder>
 #         [-DCXX_COMPILER=...] [-DCXX_FLAGS=...] [-DLINKER_FLAGS=...] -P check_walkthrough.cmake
 #
 # Between `<!-- walkthrough:begin -->` and `<!-- walkthrough:end -->`, each marker applies to the
@@ -12,22 +12,22 @@
 #                                      commands are in at that point);
 #   <!-- walkthrough: output -->       what the sh block before it prints on stdout, exactly
 #                                      (leading and trailing blank space aside).
-# The walk-through starts where README's install command leaves a reader: mechgen installed in
+# The walk-through starts where the page's install command leaves a reader: mechgen installed in
 # ~/opt/mechgen. Here HOME is a fresh folder under WORK and mechgen is installed from BUILD_DIR
 # into $HOME/opt/mechgen. CXX, CXXFLAGS and LDFLAGS carry the build's compiler and flags to the
 # reader's own `cmake` (the sanitized suite needs its flags there too).
 cmake_minimum_required(VERSION 3.25)
-foreach(var README BUILD_DIR WORK)
+foreach(var PAGE BUILD_DIR WORK)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "check_walkthrough: -D${var}=... is required")
   endif()
 endforeach()
 
-file(READ ${README} text)
+file(READ ${PAGE} text)
 string(FIND "${text}" "<!-- walkthrough:begin -->" begin)
 string(FIND "${text}" "<!-- walkthrough:end -->" end)
 if(begin EQUAL -1 OR end EQUAL -1 OR end LESS begin)
-  message(FATAL_ERROR "check_walkthrough: ${README} has no <!-- walkthrough:begin --> ... <!-- walkthrough:end --> section")
+  message(FATAL_ERROR "check_walkthrough: ${PAGE} has no <!-- walkthrough:begin --> ... <!-- walkthrough:end --> section")
 endif()
 math(EXPR length "${end} - ${begin}")
 string(SUBSTRING "${text}" ${begin} ${length} section)
@@ -57,7 +57,7 @@ function(next_block from content_var end_var)
 endfunction()
 
 set(out_dir ${WORK}/outputs)
-set(script "#!/usr/bin/env bash\n# Generated from ${README} by check_walkthrough.cmake.\nset -euxo pipefail\n")
+set(script "#!/usr/bin/env bash\n# Generated from ${PAGE} by check_walkthrough.cmake.\nset -euxo pipefail\n")
 set(expected_blocks)
 set(position 0)
 set(block 0)
@@ -128,9 +128,9 @@ foreach(i IN LISTS expected_blocks)
   string(STRIP "${actual}" actual)
   string(STRIP "${expected_${i}}" expected)
   if(NOT actual STREQUAL expected)
-    message(FATAL_ERROR "check_walkthrough: block ${i} printed something else than README shows "
-                        "(update README or fix the regression).\n-- README:\n${expected}\n-- printed:\n${actual}")
+    message(FATAL_ERROR "check_walkthrough: block ${i} printed something else than the page shows "
+                        "(update ${PAGE} or fix the regression).\n-- the page:\n${expected}\n-- printed:\n${actual}")
   endif()
 endforeach()
 list(LENGTH expected_blocks n)
-message(STATUS "check_walkthrough: ${block} command blocks ran; ${n} outputs as README shows")
+message(STATUS "check_walkthrough: ${block} command blocks ran; ${n} outputs as the page shows")

@@ -1,5 +1,5 @@
 # A six-link spatial chain (axes z, y, y, x, y, x, every link with a full tensor), for timing the
-# expanded derivation of long spatial chains (README: Spatial mechanisms). Written by hand.
+# expanded derivation of long spatial chains (docs/format.md: Spatial mechanisms). Written by hand.
 mechanism: spatial_chain_6
 dimensions: 3
 parameters:
