@@ -26,7 +26,7 @@ struct State {
 constexpr int kRing = 64;
 
 // Consistent five_bar states: (x, y) in the workspace above the bases, legs by inverse kinematics
-// (METHOD.md §8, the description's assembly mode) polished by assembly, rates through C.
+// (docs/method.md §4.2, the description's assembly mode) polished by assembly, rates through C.
 inline std::vector<State> five_bar_states(const runtime::Model& m) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> x(-0.08, 0.08), y(0.22, 0.38), rate(-0.5, 0.5), torque(-3, 3);

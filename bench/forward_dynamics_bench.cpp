@@ -2,10 +2,10 @@
 // coordinate) through the generated kernels, against the references of issue #6:
 //   rr:       the kernels at fixed size (runtime/fixed_dynamics.hpp), also with the parameters
 //             folded in at generation time (rr_folded: --fold-parameters), and through the Model
-//             interface; the hand closed form of seed eq. (47) with the same trig savings (two
+//             interface; the hand closed form of the paper's eq. (47) with the same trig savings (two
 //             sincos), its parameter products folded once outside the loop; MuJoCo's mj_forward.
 //   five_bar: the kernels at fixed size (also folded), through the Model interface (reduced form), through the
-//             seed's stacked system; MuJoCo's mj_forward on the same closed chain (its loop closed
+//             paper's stacked system; MuJoCo's mj_forward on the same closed chain (its loop closed
 //             by a soft `connect`).
 //   delta:    the kernels at fixed size; MuJoCo's mj_forward on an equivalent Delta (each rod a
 //             dumbbell on a universal joint, three soft `connect`s, 12 dofs for our 3).

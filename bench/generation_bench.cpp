@@ -1,6 +1,6 @@
 // generation_bench — whole generation in process (parse -> derive -> balance -> CSE -> emit, no
 // file written) of the planar N-link chains mechanisms/bench/chain_N.yaml, N = 2 ... 10, and of
-// every seed mechanism. Counters: the operations of the emitted model kernel (M, v and g
+// every mechanism of the paper. Counters: the operations of the emitted model kernel (M, v and g
 // together, after CSE: add + mul + div + trig calls) and, where the issue gives it, the same count
 // of SymPy's Kane's-method C code (CSE'd) and our ratio to it.
 #include "generate.hpp"

@@ -7,7 +7,7 @@
 namespace mechgen::delta {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x7f5f1b2bc6a053f1ull,
+static_assert(generation_stamp == 0x814ac4469f284aeaull,
               "delta.hpp and delta.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -7,7 +7,7 @@
 namespace mechgen::delta_rods {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xcf6ccc43ce778c32ull,
+static_assert(generation_stamp == 0x51c6cae02136d431ull,
               "delta_rods.hpp and delta_rods.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

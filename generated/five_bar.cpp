@@ -7,7 +7,7 @@
 namespace mechgen::five_bar {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xe3a69955a84fcaceull,
+static_assert(generation_stamp == 0x7d63c08f305ec4b9ull,
               "five_bar.hpp and five_bar.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xeb6110be824d5da9ull,
+static_assert(generation_stamp == 0xa6c59f491e58b290ull,
               "five_bar_folded.hpp and five_bar_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

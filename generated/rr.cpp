@@ -7,7 +7,7 @@
 namespace mechgen::rr {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x4c9296694a742455ull,
+static_assert(generation_stamp == 0x2e27125c0f5c31aeull,
               "rr.hpp and rr.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

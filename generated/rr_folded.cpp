@@ -7,7 +7,7 @@
 namespace mechgen::rr_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xc0da8568c1c0b62aull,
+static_assert(generation_stamp == 0x90e291a32e645c7full,
               "rr_folded.hpp and rr_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -1,4 +1,4 @@
-// balancing.hpp — static balancing solved symbolically (METHOD.md §7).
+// balancing.hpp — static balancing solved symbolically (docs/method.md §3).
 //
 // A mechanism is balanced when its potential energy Ep is constant on the constraint manifold.
 // With the loop-closure equations phi(q) = 0 (none for a serial chain), that is asked as

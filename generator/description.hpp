@@ -48,7 +48,7 @@ struct Coordinate {
   Mark mark;
 };
 
-// A quasi-velocity p#_i = expression linear in the coordinate rates (METHOD.md §1.3).
+// A quasi-velocity p#_i = expression linear in the coordinate rates (docs/method.md §1.2).
 struct Speed {
   std::string name;
   Expr definition;
@@ -142,7 +142,7 @@ struct Distance {
   Mark mark;
 };
 
-// Static balancing (METHOD.md §7): parameters to solve for so that gravity does no work in any
+// Static balancing (docs/method.md §3): parameters to solve for so that gravity does no work in any
 // posture, and optional extra equations fixing the free parameters of a family of solutions.
 struct Balance {
   std::vector<std::string> unknowns;  // parameter names, in the order given

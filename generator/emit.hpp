@@ -1,4 +1,4 @@
-// emit.hpp — a derived mechanism as C++ text: the kernels of DESIGN.md §5, from the Mustache
+// emit.hpp — a derived mechanism as C++ text: the kernels of docs/method.md §1.8, from the Mustache
 // templates in templates/. Deterministic: the same model gives the same bytes.
 #pragma once
 

@@ -34,7 +34,7 @@ ex dot(const matrix& a, const matrix& b) {
   return d;
 }
 
-// One component of the absolute velocities w of the bodies (METHOD.md §1.2).
+// One component of the absolute velocities w of the bodies (docs/method.md §1.2).
 struct VelocityComponent {
   std::string name;
   ex definition;  // linear in the coordinate rates
@@ -55,7 +55,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.subsystem = &sub;
   m.n_independent = n;
 
-  // p# = Psi q#' (seed eq. 23): the description's speeds, or the coordinate rates.
+  // p# = Psi q#' (the paper's eq. 23): the description's speeds, or the coordinate rates.
   for (unsigned i = 0; i < n; ++i) {
     QuasiVelocity qv;
     if (sub.speeds.empty()) {
@@ -80,7 +80,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   m.Psi_inv = map_entries(m.Psi.inverse(), [](const ex& e) { return GiNaC::normal(e); });
 
   // w = [w_omega; w_v]: angular velocities of the rigid bodies, then their CoM velocities
-  // (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3). Planar: the
+  // (body bases), then the point masses' inertial velocities (docs/method.md §1.2). Planar: the
   // angular velocity about z and the velocity in the plane. Spatial: all three components, in
   // the body's inertia basis (the frame's rotated by the body's orientation, a constant R_b).
   std::vector<VelocityComponent> w;
@@ -105,7 +105,7 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
     for (unsigned k = 0; k < dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + pm.name, v0(k, 0)});
   }
 
-  // Each component of w is either one of p# (the seed's p# = [wz1; wz2]) or a new entry of p°.
+  // Each component of w is either one of p# (the paper's p# = [wz1; wz2]) or a new entry of p°.
   std::vector<symbol> w_symbol, w_rate;
   for (const VelocityComponent& c : w) {
     const QuasiVelocity* same = nullptr;

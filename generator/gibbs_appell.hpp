@@ -1,4 +1,4 @@
-// gibbs_appell.hpp — the model of one subsystem by the seed's steps i-xi (METHOD.md §1-§5).
+// gibbs_appell.hpp — the model of one subsystem by the paper's steps i-xi (docs/method.md §1.1-§1.5).
 //
 // p-space: quasi-velocities p = [p#; p°], p# = Psi q#' (the description's speeds, default q#'),
 // p° the components of the bodies' absolute velocities w (angular velocities and CoM
@@ -37,7 +37,7 @@ struct SubsystemModel {
   std::vector<GiNaC::symbol> q_dependent;  // q°: CoM coordinates, 2 per body or mass (planar)
   GiNaC::matrix Gamma;           // (n + n°_q) x np
   GiNaC::ex S;                   // acceleration energy (acceleration-free terms omitted)
-  GiNaC::ex Ep;                  // potential energy in q° (as the seed writes it, eq. 37)
+  GiNaC::ex Ep;                  // potential energy in q° (as the paper writes it, eq. 37)
   GiNaC::matrix M, v, g;         // p-space: np x np, np x 1, np x 1
 
   // Joint space, over the subsystem's coordinates (all independent for a serial subsystem).

@@ -1,10 +1,10 @@
-// kinematics.hpp — positions and body-frame velocities of a subsystem's frames (METHOD.md §1).
+// kinematics.hpp — positions and body-frame velocities of a subsystem's frames (docs/method.md §1.1).
 //
 // Frames are propagated from the ground outwards. Positions go through the homogeneous
-// transforms H_0i = H_0p H_pi (seed steps iv-vi); velocities are propagated in body bases,
+// transforms H_0i = H_0p H_pi (the paper's steps iv-vi); velocities are propagated in body bases,
 //   omega_i = R_pi^T (omega_p + axis theta')
 //   v_i     = R_pi^T (v_p + omega_p x o_pi + o_pi')
-// which keeps them in the relative angles (the seed's l1 s2 th1', eq. 20) instead of the
+// which keeps them in the relative angles (the paper's l1 s2 th1', eq. 20) instead of the
 // absolute ones. The core is 3D; a planar frame rotates about z and its absolute angle is kept
 // as a sum of angles, so R_0i = Rz(th1 + th2) rather than a product of two matrices. A spatial
 // frame's R_0i = R_0p R_pi is a product, its entries linearized (products of sines as sums).

@@ -67,7 +67,7 @@ Pieces pieces(const std::string& name) {
     return std::isalpha(static_cast<unsigned char>(c)) != 0;
   });
   if (alphabetic) {
-    if (letters == "th") letters = "theta";  // the seed's joint angles
+    if (letters == "th") letters = "theta";  // the paper's joint angles
     if (is_greek(letters)) return {"\\" + letters, digits};
     if (letters.size() == 1) return {letters, digits};
     if (letters.size() == 2) return {letters.substr(0, 1), letters.substr(1) + digits};  // lg1, Jz1, mP

@@ -106,7 +106,7 @@ std::map<std::string, matrix> point_positions(const MechanismModel& m, const Des
   return out;
 }
 
-// The rows of phi (METHOD.md §6.3): each coupling equates two points (one row per dimension),
+// The rows of phi (docs/method.md §1.6): each coupling equates two points (one row per dimension),
 // each distance fixes one, then the free-form expressions.
 std::vector<ConstraintRow> constraint_rows(const MechanismModel& m, const Description& d) {
   const std::map<std::string, matrix> position = point_positions(m, d);
@@ -203,7 +203,7 @@ std::string coordinate_list(const MechanismModel& m, const std::vector<int>& ind
 
 // C = [I; -A°^-1 A#] and D = [0; -A°^-1 b] (rows in coordinate order), from the dependent block
 // A° of A. Symbolic: the inverse of A° is a rational expression (for the five-bar, the inverse
-// leg Jacobians of METHOD.md §8).
+// leg Jacobians of docs/method.md §4.2).
 void orthogonal_complement(MechanismModel& m, const Description& d) {
   const unsigned nq = static_cast<unsigned>(m.coordinates.size());
   const unsigned nc = static_cast<unsigned>(m.constraints.size());

@@ -1,4 +1,4 @@
-// mechanism_model.hpp — the whole mechanism in joint space (METHOD.md §6.3): the subsystems'
+// mechanism_model.hpp — the whole mechanism in joint space (docs/method.md §1.6-§1.7): the subsystems'
 // joint-space models stacked, the constraints between them, the orthogonal complement and
 // the reduced model over the independent coordinates. Everything the kernels compute.
 #pragma once

@@ -135,7 +135,7 @@ class Report {
   // ---- expressions ----------------------------------------------------------------------
 
   // The shortest of the derived form, the multiplied-out form (sin^2 folded) and the form with
-  // sines and cosines of sums expanded (the seed's M#11 has cos(th2) where C^T M C has
+  // sines and cosines of sums expanded (the paper's M#11 has cos(th2) where C^T M C has
   // sin(th1) sin(th1 + th2) + cos(th1) cos(th1 + th2)); its term count when too large.
   std::string expr(const ex& e) {
     const std::size_t n = term_count(e);
@@ -211,7 +211,7 @@ class Report {
   }
 
   // `lhs = M` as one display: a bmatrix when its rows are short, else a list of the entries
-  // (equal entries together, zeros summarised), as the seed lists M#11, M#12 = M#21, ...
+  // (equal entries together, zeros summarised), as the paper lists M#11, M#12 = M#21, ...
   void show(const std::string& lhs, const matrix& m) {
     if (m.rows() == 0 || m.cols() == 0) {
       line("$" + lhs + "$ is empty.");

@@ -1,5 +1,5 @@
 // report.hpp — the derivation of a mechanism as a document: Markdown with LaTeX display math,
-// in the order of the seed's sections (the mechanism; per subsystem its coordinates, speeds,
+// in the order of the paper's sections (the mechanism; per subsystem its coordinates, speeds,
 // kinematics, acceleration energy and model; the coupling constraints and the orthogonal
 // complement; the reduced model; the static balancing). Byte-identical in every run.
 #pragma once

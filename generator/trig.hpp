@@ -1,6 +1,6 @@
 // trig.hpp — trigonometric identities the generator relies on.
 //
-// * For exact checks and balancing (METHOD.md §7): expand sines and cosines of sums of
+// * For exact checks and balancing (docs/method.md §3): expand sines and cosines of sums of
 //   coordinates into those of single coordinates, name them s_i, c_i, and reduce modulo
 //   s_i^2 + c_i^2 = 1. The remaining monomials are linearly independent functions, so an
 //   expression is identically zero iff its reduced form is.

@@ -1,6 +1,6 @@
 mechanism: five_bar
-summary: Five-bar (5R) linkage, two RR legs joined at the end-effector (METHOD.md section 8)
-parameters:          # SI units; the leg parameters of CASES.md
+summary: Five-bar (5R) linkage, two RR legs joined at the end-effector (docs/method.md §4.2)
+parameters:          # SI units; the leg parameters of the reference cases (docs/method.md §7)
   l1: 0.25           # proximal link length (base joint to elbow)
   l2: 0.25           # distal link length (elbow to the end-effector joint)
   lg1: 0.10
@@ -9,7 +9,7 @@ parameters:          # SI units; the leg parameters of CASES.md
   m2: 0.8
   Jz1: 0.006
   Jz2: 0.005
-  mP: 0              # end-effector point mass (massless in the seed)
+  mP: 0              # end-effector point mass (massless in the paper)
   d: 0.2             # distance between the two base joints
   g: 9.81
 gravity: [0, -g]
@@ -32,7 +32,7 @@ subsystems:
     part: rr_arm
     coordinates: {th1: th21, th2: th22}
     base: {origin: [d/2, 0]}
-couplings:            # phi = P - tip: the seed's row signs, A = [[I, -J1, 0], [I, 0, -J2]]
+couplings:            # phi = P - tip: the paper's row signs, A = [[I, -J1, 0], [I, 0, -J2]]
   - [effector.P, leg1.tip]
   - [effector.P, leg2.tip]
 actuators: {tau1: th11, tau2: th21}

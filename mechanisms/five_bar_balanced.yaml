@@ -1,6 +1,6 @@
 mechanism: five_bar_balanced
-summary: 5R balanceado (seed) - five-bar with counter-masses on both legs placed by static balancing
-parameters:          # SI units; the leg parameters of CASES.md
+summary: Five-bar with counter-masses on both legs placed by static balancing (the paper's balanced 5R)
+parameters:          # SI units; the leg parameters of the reference cases (docs/method.md §7)
   l1: 0.25           # proximal link length (base joint to elbow)
   l2: 0.25           # distal link length (elbow to the end-effector joint)
   lg1: 0.10
@@ -12,7 +12,7 @@ parameters:          # SI units; the leg parameters of CASES.md
   mP: 0.5            # end-effector point mass: a real payload, which balancing must carry
   M11: 2.5           # counter-masses of leg 1: M11 on link 1 at L11, M12 on link 2 at L12
   M12: 1.2
-  L11: -0.24         # balance: solved for (defaults: the balanced leg of CASES.md)
+  L11: -0.24         # balance: solved for (defaults: the balanced leg of docs/method.md §7)
   L12: -0.08
   M21: 2.5           # counter-masses of leg 2
   M22: 1.2
@@ -46,7 +46,7 @@ subsystems:
     masses:
       M21: {frame: B1, mass: M21, at: [L21, 0]}
       M22: {frame: B2, mass: M22, at: [L22, 0]}
-couplings:            # phi = P - tip: the seed's row signs, A = [[I, -J1, 0], [I, 0, -J2]]
+couplings:            # phi = P - tip: the paper's row signs, A = [[I, -J1, 0], [I, 0, -J2]]
   - [effector.P, leg1.tip]
   - [effector.P, leg2.tip]
 actuators: {tau1: th11, tau2: th21}

@@ -1,5 +1,5 @@
 mechanism: point_mass
-summary: A point mass moving in the vertical plane (seed eqs. 42-44)
+summary: A point mass moving in the vertical plane (the paper's eqs. 42-44)
 parameters:
   m: 1.0
   g: 9.81

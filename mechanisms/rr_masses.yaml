@@ -1,6 +1,6 @@
 mechanism: rr_masses
-summary: Two-link arm carrying counter-masses M1 on link 1 and M2 on link 2 (seed eqs. 48-56)
-parameters:          # SI units; the parameter set of CASES.md
+summary: Two-link arm carrying counter-masses M1 on link 1 and M2 on link 2 (the paper's eqs. 48-56)
+parameters:          # SI units; the parameter set of the reference cases (docs/method.md §7)
   l1: 0.25
   l2: 0.25
   lg1: 0.10

@@ -1,5 +1,5 @@
 // assembly.hpp — closing the loops: positions, rates and accelerations that satisfy the
-// constraints phi(q) = 0, A q' = 0, A q'' + b = 0 (METHOD.md §6.3; position level not in the seed).
+// constraints phi(q) = 0, A q' = 0, A q'' + b = 0 (docs/method.md §1.6; the paper has no position level).
 //
 // The caller holds some coordinates ("fixed"); the others ("free") are solved for.
 //   * exactly n_constraints free: the square case.

@@ -1,6 +1,6 @@
 // dynamics.hpp — forward and inverse dynamics of a generated model, in reduced form.
 //
-// Equations (METHOD.md §5 and §6.3), with q all coordinates and q# = q[independent_indices]:
+// Equations (docs/method.md §1.6 and §1.7), with q all coordinates and q# = q[independent_indices]:
 //
 //   M#(q) q#'' + v#(q, q') + g#(q) = Q(q) u          reduced model (M# symmetric positive definite)
 //   q'' = C(q) q#'' + D(q, q')                        all accelerations from the independent ones
@@ -12,11 +12,11 @@
 //                                        otherwise in the least-squares sense, minimum-norm when
 //                                        actuation is redundant (complete orthogonal decomposition).
 //
-// forward_dynamics_stacked: the same q'' from the joint-space stacked system (METHOD.md §4, §6.3)
+// forward_dynamics_stacked: the same q'' from the joint-space stacked system (docs/method.md §1.7)
 //                                        [C^T M; A] q'' = [Q u - C^T (v + g); -b],  Q = C^T E,
 //                                        one n_coordinates-square LU solve (needs
 //                                        n_independent + n_constraints = n_coordinates). The
-//                                        seed's form; equal to the reduced one on the motion.
+//                                        paper's form; equal to the reduced one on the motion.
 //
 // For a serial mechanism C = I, D = 0 and Q = I; nothing here assumes it. q and q' always hold
 // every coordinate (for closed chains they must satisfy the constraints: see assembly).

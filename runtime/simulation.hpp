@@ -1,4 +1,4 @@
-// simulation.hpp — time integration of a Model under a held control (METHOD.md §5, §6.3, §9).
+// simulation.hpp — time integration of a Model under a held control (docs/method.md §1.7, §1.6, §5).
 //
 // State x = [q#; q#'; W]: the independent coordinates and rates, and W = integral of g#^T q#' dt,
 // the work done against gravity (so that T + W is conserved in free motion: an energy check that
@@ -50,7 +50,7 @@ struct SimulationOptions {
   double dt = 1e-3;              // RK4 step; the sample interval (both integrators)
   double control_period = 0.0;   // zero-order hold; 0: dt
   // The controller in every evaluation of x' instead (the continuous-time law, as the analysis of
-  // METHOD §9 assumes): for verification, not a sampled controller. control_period is then unused.
+  // docs/method.md §5 assumes): for verification, not a sampled controller. control_period is then unused.
   bool continuous_control = false;
   double abs_tol = 1e-10;        // DP5
   double rel_tol = 1e-10;        // DP5

@@ -1,4 +1,4 @@
-// trajectory.hpp — desired motions of the independent coordinates q# (METHOD.md §9, "Reference").
+// trajectory.hpp — desired motions of the independent coordinates q# (docs/method.md §5).
 //
 // A Trajectory gives q#_d(t), q#_d'(t), q#_d''(t) analytically (no differentiation by finite
 // differences). The controllers complete them to every coordinate where they need to

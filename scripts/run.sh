@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: set up, build (which generates the seed's mechanisms), print the evaluated rr
+# The main job: set up, build (which generates the built-in mechanisms), print the evaluated rr
 # model at a sample state, and run the adaptive-balancing study (table on stdout; CSV and SVG
 # plots in out/).
 set -euo pipefail

@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # ---- runtime tests -----------------------------------------------------------------------
 
-# The seed's numeric cases, invariants, and the hot paths under Eigen's allocation guard: linked
+# The reference cases (docs/method.md §7), invariants, and the hot paths under Eigen's allocation guard: linked
 # against the checked twin of the runtime (EIGEN_RUNTIME_NO_MALLOC armed, see runtime/).
 add_executable(runtime_dynamics_test runtime_dynamics_test.cpp)
 target_link_libraries(runtime_dynamics_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
@@ -88,7 +88,7 @@ add_test(NAME emitted_text_cannot_inject_code
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/emitted_text
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_emitted_text.cmake)
 
-# The derivation report (mechgen --report): the seed's quantities in its LaTeX, deterministic.
+# The derivation report (mechgen --report): the paper's quantities in its LaTeX, deterministic.
 mechgen_generator_test(report_test)
 
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
@@ -117,7 +117,7 @@ mechgen_generator_test(shared_expressions_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
-# Closing five_bar's loops: CASES 5R positions, rates, accelerations; errors; no allocation
+# Closing five_bar's loops: the 5R reference cases' positions, rates, accelerations; errors; no allocation
 # (linked against the checked runtime, like runtime_dynamics_test).
 add_executable(assembly_test assembly_test.cpp)
 target_link_libraries(assembly_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
@@ -128,7 +128,7 @@ gtest_discover_tests(assembly_test)
 
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
 
-# The five_bar's kernels against CASES §4 kinematics and its inverse dynamics against the open
+# The five_bar's kernels against the 5R reference cases' kinematics and its inverse dynamics against the open
 # tree with Lagrange multipliers (hand-written rr leg terms), with and without an effector mass.
 add_executable(five_bar_dynamics_test five_bar_dynamics_test.cpp)
 target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_builtin nlohmann_json::nlohmann_json
@@ -281,7 +281,7 @@ endforeach()
 
 # ---- simulation and control (runtime/simulation, runtime/control, runtime/trajectory) -----
 
-# The controllers at one state: the seed's law against CASES §5, the model-based laws' identities;
+# The controllers at one state: the paper's law against its reference case, the model-based laws' identities;
 # linked against the checked runtime (no allocation in compute()).
 add_executable(control_test control_test.cpp)
 target_link_libraries(control_test PRIVATE mechgen_runtime_checked GTest::gtest_main)

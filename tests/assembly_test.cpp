@@ -1,6 +1,6 @@
 // assembly_test — closing the loops of five_bar (runtime/assembly):
-//   * exam: from its assembly_guess with x, y held at the states 5R-1..3 of shared/method/CASES.md,
-//     Newton gives |phi| <= 1e-13 and the CASES q; the CASES rates and accelerations follow from
+//   * exam: from its assembly_guess with x, y held at the reference states 5R-1..3 (docs/method.md §7),
+//     Newton gives |phi| <= 1e-13 and the cases' q; the cases' rates and accelerations follow from
 //     x', y' and x'', y'' (kinematics only: l1 = l2 = 0.25, bases at (-0.1, 0) and (0.1, 0));
 //   * check: holding the actuated angles th11, th21 instead gives the same posture; consistent
 //     over-determined input is accepted, inconsistent input is rejected naming the constraint;
@@ -53,7 +53,7 @@ VectorXd to_vector(const nlohmann::json& values) {
   return v;
 }
 
-// CASES.md's rule: 1e-12 relative per entry, an absolute floor of 1e-12 times the largest entry.
+// The reference cases' rule: 1e-12 relative per entry, an absolute floor of 1e-12 times the largest entry.
 void expect_matches_case(const VectorXd& actual, const VectorXd& expected, const std::string& what) {
   ASSERT_EQ(actual.size(), expected.size()) << what;
   const double floor = 1e-12 * expected.cwiseAbs().maxCoeff();
@@ -82,7 +82,7 @@ double max_phi(const Model& model, const VectorXd& q) {
   return phi.cwiseAbs().maxCoeff();
 }
 
-// The leg tips from the angles alone (METHOD.md §8), independently of the kernels.
+// The leg tips from the angles alone (docs/method.md §4.2), independently of the kernels.
 std::array<double, 4> leg_tips(const VectorXd& q, double l1 = 0.25, double l2 = 0.25, double d = 0.2) {
   return {-d / 2 + l1 * std::cos(q(TH11)) + l2 * std::cos(q(TH11) + q(TH12)),
           l1 * std::sin(q(TH11)) + l2 * std::sin(q(TH11) + q(TH12)),
@@ -99,7 +99,7 @@ TEST(Assembly, CasesAreForThisGeometry) {
   EXPECT_EQ(model->parameter("l2"), 0.25);
 }
 
-// ---- exam: CASES 5R-1..3 ------------------------------------------------------------------------
+// ---- exam: reference cases 5R-1..3 ---------------------------------------------------------------
 
 TEST(Assembly, PositionsFromXYMatchCases) {
   const auto model = five_bar();
@@ -132,7 +132,7 @@ TEST(Assembly, PositionsFromActuatedAnglesAreConsistent) {
     EXPECT_LE(r.residual, 1e-13);
     EXPECT_EQ(q(TH11), expected(TH11));
     EXPECT_EQ(q(TH21), expected(TH21));
-    // The same assembly mode as the CASES state: the same posture.
+    // The same assembly mode as the reference state: the same posture.
     for (int k : {X, Y, TH12, TH22}) EXPECT_NEAR(q(k), expected(k), 1e-12) << k;
     const auto tips = leg_tips(q);
     EXPECT_NEAR(tips[0], q(X), 1e-13);

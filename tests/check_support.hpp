@@ -1,4 +1,4 @@
-// check_support.hpp — what the runtime tests share: CASES.md's numbers and its comparison rule,
+// check_support.hpp — what the runtime tests share: the reference cases and their comparison rule,
 // parameters by name, and the five-bar's closed-form inverse kinematics.
 #pragma once
 
@@ -19,7 +19,7 @@
 
 namespace mechgen::check {
 
-// tests/data/cases.json (CASES.md as data); the test defines MECHGEN_TEST_DATA_DIR.
+// tests/data/cases.json (the reference cases, docs/method.md §7); the test defines MECHGEN_TEST_DATA_DIR.
 inline const nlohmann::json& cases(const std::string& data_dir) {
   static const nlohmann::json data = [&] {
     std::ifstream in(data_dir + "/cases.json");
@@ -35,7 +35,7 @@ inline Eigen::VectorXd to_vector(const nlohmann::json& values) {
   return v;
 }
 
-// CASES.md's rule: 1e-12 relative per entry; an exact zero entry gets an absolute floor of 1e-12
+// The cases' rule: 1e-12 relative per entry; an exact zero entry gets an absolute floor of 1e-12
 // times the largest entry of the same quantity.
 inline void expect_matches_case(const Eigen::Ref<const Eigen::VectorXd>& actual, const Eigen::VectorXd& expected,
                                 const std::string& what) {

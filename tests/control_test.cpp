@@ -1,5 +1,5 @@
-// control_test — the controllers of runtime/control at one state: the seed's sliding-mode law
-// against CASES.md §5 (u, the closed-loop q'' and s'), and the model-based laws' defining
+// control_test — the controllers of runtime/control at one state: the paper's sliding-mode law
+// against the reference control case of docs/method.md §7 (u, the closed-loop q'' and s'), and the model-based laws' defining
 // identities (s#' = -k sgn(s#), computed torque's error dynamics), with no allocation.
 #include "runtime/assembly.hpp"
 #include "runtime/control.hpp"
@@ -31,7 +31,7 @@ void expect_near(const VectorXd& got, const VectorXd& want, double tol, const ch
     EXPECT_NEAR(got(i), want(i), tol * std::max(1.0, std::abs(want(i)))) << what << "[" << i << "]";
 }
 
-// CASES §4's balanced five-bar: five_bar_balanced with a massless effector, re-balanced.
+// The reference cases' balanced five-bar (docs/method.md §7): five_bar_balanced with a massless effector, re-balanced.
 std::unique_ptr<Model> cases_five_bar() {
   auto model = mechgen::runtime::make_model("five_bar_balanced");
   model->set_parameter("mP", 0.0);

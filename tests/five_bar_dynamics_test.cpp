@@ -1,9 +1,9 @@
 // five_bar_dynamics_test — the generated five_bar against independent routes:
-//   * exam: CASES.md §4 kinematics (5R-1..3) through the kernels: assembly from (x, y) gives the
-//     cases' q, and C, A, b and q'' = C q#'' + D match, 1e-12 relative with CASES' zero floor.
+//   * exam: the 5R-1..3 reference cases' kinematics (docs/method.md §7) through the kernels: assembly from (x, y) gives the
+//     cases' q, and C, A, b and q'' = C q#'' + D match, 1e-12 relative with the cases' zero floor.
 //     (The 5R cases are for balanced legs; q, C, A, b, D depend on the kinematics only, which
 //     five_bar shares: l1 = l2 = 0.25, bases at (-0.1, 0) and (0.1, 0).)
-//   * check: inverse dynamics against the open tree with Lagrange multipliers (METHOD.md §5's rr
+//   * check: inverse dynamics against the open tree with Lagrange multipliers (docs/method.md §4.1's rr
 //     closed forms for each leg, a point mass for the effector), 1e-10 relative, with mP = 0 and
 //     mP = 0.3.
 #include "runtime/assembly.hpp"
@@ -37,7 +37,7 @@ const nlohmann::json& cases() { return mechgen::check::cases(MECHGEN_TEST_DATA_D
 using mechgen::check::expect_matches_case;
 using mechgen::check::to_vector;
 
-// q from (x, y): inverse kinematics (METHOD.md §8; leg 1 elbow out to the left, q12 < 0, leg 2 to
+// q from (x, y): inverse kinematics (docs/method.md §4.2; leg 1 elbow out to the left, q12 < 0, leg 2 to
 // the right, q22 > 0) as the guess, polished by the runtime's assembly with x, y held.
 VectorXd assemble_five_bar(const Model& model, double x, double y) {
   VectorXd q = mechgen::check::five_bar_inverse_kinematics(model, x, y);
@@ -48,7 +48,7 @@ VectorXd assemble_five_bar(const Model& model, double x, double y) {
   return q;
 }
 
-// ---- exam: CASES.md §4 kinematics ---------------------------------------------------------
+// ---- exam: the 5R reference cases' kinematics -------------------------------------------
 
 TEST(ExamFiveBar, KinematicsMatchCases) {
   auto model = mechgen::runtime::make_model("five_bar");
@@ -84,7 +84,7 @@ TEST(ExamFiveBar, KinematicsMatchCases) {
 
 // ---- check: inverse dynamics against the open tree with Lagrange multipliers ----------------
 
-// One rr leg in its own joint space (METHOD.md §5, rr closed forms; absolute th1, relative th2):
+// One rr leg in its own joint space (docs/method.md §4.1, rr closed forms; absolute th1, relative th2):
 // M_leg q'' + h_leg = [tau; 0] + J^T lambda, h = v# + g#, J = d(tip)/d(th1, th2), lambda the
 // force the effector exerts on the leg's tip.
 struct Leg {
@@ -140,7 +140,7 @@ VectorXd open_tree_torques(const Model& model, const VectorXd& q, const Vector2d
 void check_inverse_dynamics_against_open_tree(Model& model, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> x(-0.08, 0.08), y(0.22, 0.38), rate(-0.6, 0.6), acc(-3, 3);
-  // The CASES 5R positions, rates and accelerations, then random ones.
+  // The 5R reference cases' positions, rates and accelerations, then random ones.
   std::vector<std::array<double, 6>> states;
   for (const auto& c : cases()["cases"]["five_bar"]["states"])
     states.push_back({c["P"][0].get<double>(), c["P"][1].get<double>(), c["Pd"][0].get<double>(),

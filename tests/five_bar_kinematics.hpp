@@ -10,7 +10,7 @@
 
 namespace mechgen::check {
 
-// METHOD.md §8's inverse kinematics of the five-bar, leg 1 elbow out to the left (q12 < 0), leg 2
+// docs/method.md §4.2's inverse kinematics of the five-bar, leg 1 elbow out to the left (q12 < 0), leg 2
 // to the right (q22 > 0): the assembly mode of five_bar.yaml's assembly guess.
 inline Eigen::VectorXd five_bar_inverse_kinematics(const runtime::Model& m, double x, double y) {
   const double l1 = m.parameter("l1"), l2 = m.parameter("l2"), d = m.parameter("d");

@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The seed's two-link arm, frames written child-first, plus a point mass and a prismatic frame.
+// The paper's two-link arm, frames written child-first, plus a point mass and a prismatic frame.
 const char* const kRr = R"(mechanism: rr
 summary: Two-link planar arm
 parameters:
@@ -437,7 +437,7 @@ TEST(Mechanisms, RrMasses) {
 TEST(Mechanisms, RrBalanced) {
   Description d =
       load_description((fs::path(MECHGEN_SOURCE_DIR) / "mechanisms/rr_balanced.yaml").string());
-  EXPECT_EQ(d.summary, "rr arm with counter-masses placed by static balancing (seed eqs. 57-64)");
+  EXPECT_EQ(d.summary, "rr arm with counter-masses placed by static balancing (the paper's eqs. 57-64)");
   ASSERT_TRUE(d.balance);
   EXPECT_EQ(d.balance->unknowns, (std::vector<std::string>{"L1", "L2"}));
   EXPECT_TRUE(d.balance->fix.empty());

@@ -1,4 +1,4 @@
-// mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
+// mechsim_cli_test — the mechsim binary as users and scripts call it (docs/cli.md): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
 #include "runtime/dynamics.hpp"
 #include "runtime/message_text.hpp"
@@ -109,7 +109,7 @@ TEST(MechsimCli, EvalInverseDynamicsMatchesCaseRR1) {
   EXPECT_EQ(j["qd"]["th2"], -0.5);
   ASSERT_EQ(j["M"].size(), 2u);
   ASSERT_EQ(j["M"][0].size(), 2u);
-  // CASES.md RR-1 (1e-12 relative: the JSON carries full precision).
+  // Reference case RR-1 (docs/method.md §7; 1e-12 relative: the JSON carries full precision).
   EXPECT_NEAR(j["M"][0][0].get<double>(), 1.1923242498965544e-1, 1e-12 * 0.12);
   EXPECT_NEAR(j["v"][1].get<double>(), -2.2264163270934603e-2, 1e-12 * 0.023);
   EXPECT_NEAR(j["g"][0].get<double>(), 3.6789736892088156, 1e-12 * 3.7);
@@ -253,7 +253,7 @@ TEST(MechsimCliClosedChain, ActuatedAnglesGiveAConsistentState) {
   EXPECT_EQ(j["M"].size(), 2u);
   EXPECT_EQ(j["tau"].size(), 2u);
 
-  // The loop closes: both leg tips, from the returned angles alone (METHOD.md §8), are at (x, y).
+  // The loop closes: both leg tips, from the returned angles alone (docs/method.md §4.2), are at (x, y).
   const double l1 = j["params"]["l1"], l2 = j["params"]["l2"], d = j["params"]["d"];
   const auto& q = j["q"];
   const double x = q["x"], y = q["y"], t11 = q["th11"], t12 = q["th12"], t21 = q["th21"], t22 = q["th22"];
@@ -288,7 +288,7 @@ TEST(MechsimCliClosedChain, NoRatesGivenMeansAtRest) {
   for (const auto& n : five_bar_coordinates) EXPECT_EQ(j["qd"][n], 0.0) << n;
   EXPECT_FALSE(j.contains("qdd"));
   EXPECT_FALSE(j.contains("tau"));
-  // CASES.md 5R-1: the posture of (0, 0.3) in this assembly mode.
+  // Reference case 5R-1: the posture of (0, 0.3) in this assembly mode.
   EXPECT_NEAR(j["q"]["th11"].get<double>(), 2.1351228961908681, 1e-12);
   EXPECT_NEAR(j["q"]["th22"].get<double>(), 1.7721542475852274, 1e-12);
 }

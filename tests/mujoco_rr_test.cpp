@@ -1,4 +1,4 @@
-// mujoco_rr_test — the rr kernels against MuJoCo, an independent engine (DESIGN.md §8.2):
+// mujoco_rr_test — the rr kernels against MuJoCo, an independent engine:
 // MuJoCo's joint-space mass matrix (mj_fullM), bias forces (qfrc_bias = v# + g#) and forward
 // accelerations (qacc under qfrc_applied) against ours, at several states, 1e-10 relative.
 //
@@ -86,7 +86,7 @@ TEST(MujocoRR, MassMatrixBiasAndAccelerationsAgree) {
   MujocoArm arm(rr_mjcf(*rr));
   mechgen::runtime::Workspace ws(*rr);
 
-  // The CASES.md postures, a stretched and a folded arm, and random states.
+  // The reference cases' postures (docs/method.md §7), a stretched and a folded arm, and random states.
   std::vector<std::array<double, 6>> states{
       {0.3, -0.7, 1.2, -0.5, 0.4, 2.0},  {1.1, 0.9, -2.0, 3.0, -1.5, 0.25},
       {-0.6, 2.4, 0.75, 1.8, 3.0, -2.2}, {0.0, 0.0, 0.0, 0.0, 0.0, 0.0},

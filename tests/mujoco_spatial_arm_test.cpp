@@ -1,5 +1,5 @@
 // mujoco_spatial_arm_test — the spatial_arm kernels against MuJoCo, an independent engine
-// (DESIGN.md §8.2): MuJoCo's joint-space mass matrix (mj_fullM) against M#, its bias forces
+// (an independent engine): MuJoCo's joint-space mass matrix (mj_fullM) against M#, its bias forces
 // (qfrc_bias) against v# + g#, and its forward accelerations (qacc under qfrc_applied) against
 // runtime::forward_dynamics, at several states, to 1e-10 relative; the tip against MuJoCo's site.
 //

@@ -1,7 +1,7 @@
 // recursive_dynamics_test — the kernels' nested M, v and g (composite bodies and Newton-Euler
 // over the frames, generator/recursive_dynamics.hpp, planar and spatial) equal the expanded
 // Gibbs-Appell ones,
-// exactly (every entry's difference vanishes modulo sin^2 + cos^2 = 1): the seed's arms, the
+// exactly (every entry's difference vanishes modulo sin^2 + cos^2 = 1): the paper's arms, the
 // five-bar's legs, a four-link chain, and a prismatic joint along a slanted direction carrying a
 // pendulum whose angle is offset by a parameter (frames given by any expressions). The recursion
 // is written once over two algebras: the spatial one run on a planar subsystem gives the planar

@@ -1,4 +1,4 @@
-// report_test.cpp — the derivation report (mechgen --report): the seed's quantities in its
+// report_test.cpp — the derivation report (mechgen --report): the paper's quantities in its
 // LaTeX (rr's M#, the balanced rr's counter-mass positions and constant M#), the term-count
 // threshold, names and signs printed one way, and the same text whatever GiNaC's order.
 #include "balancing.hpp"
@@ -55,7 +55,7 @@ TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
   const std::string report = report_of("rr_balanced.yaml");
   const std::string balancing = section(report, ". Static balancing");
   ASSERT_FALSE(balancing.empty());
-  // ERRATA A (57): L1 = -(m1 lg1 + (M2 + m2) l1) / M1, L2 = -m2 lg2 / M2.
+  // The paper's (57) as corrected (docs/method.md §6): L1 = -(m1 lg1 + (M2 + m2) l1) / M1, L2 = -m2 lg2 / M2.
   EXPECT_NE(balancing.find("L_{1} &= -\\frac{M_{2} l_{1} + l_{1} m_{2} + l_{g1} m_{1}}{M_{1}}"), std::string::npos)
       << balancing;
   EXPECT_NE(balancing.find("L_{2} &= -\\frac{l_{g2} m_{2}}{M_{2}}"), std::string::npos) << balancing;
@@ -74,7 +74,7 @@ TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
 
 TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) {
   const std::string report = report_of("five_bar.yaml");
-  // METHOD.md §8: C = [I; J1^-1; J2^-1], J1^-1 = 1/(l1 l2 s12) [[l2 c112, l2 s112], ...].
+  // docs/method.md §4.2: C = [I; J1^-1; J2^-1], J1^-1 = 1/(l1 l2 s12) [[l2 c112, l2 s112], ...].
   EXPECT_NE(report.find("C_{3,1} &= \\frac{\\cos(\\theta_{11} + \\theta_{12})}{l_{1} \\sin(\\theta_{12})}"),
             std::string::npos);
   // v# has hundreds of terms: given by its count, which is above the threshold.

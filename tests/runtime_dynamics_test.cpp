@@ -1,5 +1,5 @@
 // runtime_dynamics_test — the runtime's dynamics through the generated kernels:
-//   * exam: the RR cases of shared/method/CASES.md (M#, v#, g#, tau), 1e-12 relative;
+//   * exam: the RR reference cases of docs/method.md §7 (M#, v#, g#, tau), 1e-12 relative;
 //   * check: M# symmetric positive definite at random states; forward then inverse dynamics
 //     gives back the efforts, also for non-square actuation and a constrained model (C, D not
 //     trivial);
@@ -245,7 +245,7 @@ TEST(Registry, RRDefaultsAreTheCasesParameters) {
   EXPECT_THROW(model->set_parameter(-1, 0.0), std::out_of_range);
 }
 
-// ---- exam: CASES.md RR-1..3 ----------------------------------------------------------------
+// ---- exam: reference cases RR-1..3 ---------------------------------------------------------
 
 TEST(ExamSeedRR, ReducedModelAndTorquesMatchCases) {
   auto model = rr_with_case_parameters();
@@ -370,7 +370,7 @@ TEST(CheckRandomPostures, NonSquareInverseDynamicsIsLeastSquares) {
 }
 
 // Forward dynamics of the constrained model obeys the constraints and Newton's law with a
-// constraint force normal to the circle: evidence that C and D are used as METHOD.md §5 says.
+// constraint force normal to the circle: evidence that C and D are used as docs/method.md §1.7 says.
 TEST(CheckRandomPostures, ConstrainedForwardDynamicsIsPhysical) {
   GeneratedModel<CircleKernels> model;
   Workspace ws(model);
@@ -451,7 +451,7 @@ TEST(NoMalloc, ForwardAndInverseDynamicsDoNotAllocate) {
   }
 }
 
-// ---- exam: CASES.md RRM-1..3 (rr_masses, counter-masses at L1 = -0.15, L2 = -0.05) -----------
+// ---- exam: reference cases RRM-1..3 (rr_masses, counter-masses at L1 = -0.15, L2 = -0.05) -----------
 
 // A consistent posture from the independent coordinates: the dependent ones by assembly (Newton
 // from `guess`), the rates through C (q' = C q#').
@@ -507,7 +507,7 @@ TEST(ExamSeedRRMasses, ReducedModelAndTorquesMatchCases) {
     ASSERT_TRUE(mechgen::runtime::inverse_dynamics(*model, ws, s.q, s.qd, ddtheta, tau)) << name;
     expect_matches_case(tau, to_vector(c["tau"]), name + "tau");
 
-    // The counter-mass velocities are the seed's p9 entries 6..9 (xdot_M1, ydot_M1, xdot_M2, ydot_M2).
+    // The counter-mass velocities are the paper's p9 entries 6..9 (xdot_M1, ydot_M1, xdot_M2, ydot_M2).
     expect_matches_case(s.qd.tail(4), to_vector(c["p9"]).tail(4), name + "counter-mass rates");
   }
 }

@@ -1,7 +1,7 @@
 # expect: 3:10: error: summary must be one line of text; it contains the control character 0x0a
 mechanism: rr
 summary: "Two-link arm\n#error injected"
-parameters:          # SI units; the defaults are the parameter set of CASES.md
+parameters:          # SI units; the defaults are the parameter set of the reference cases (docs/method.md §7)
   l1: 0.25           # link 1 length (joint 1 to joint 2)
   l2: 0.25           # link 2 length (joint 2 to the tip)
   lg1: 0.10          # joint 1 to the CoM of link 1
@@ -15,7 +15,7 @@ gravity: [0, -g]
 subsystems:
   arm:
     coordinates: [th1, th2]              # th2 is relative to link 1
-    speeds: {w1: th1', w2: th1' + th2'}  # the seed's p# = [wz1, wz2]: absolute angular velocities
+    speeds: {w1: th1', w2: th1' + th2'}  # the paper's p# = [wz1, wz2]: absolute angular velocities
     frames:
       B1: {parent: ground, angle: th1, origin: [0, 0]}
       B2: {parent: B1, angle: th2, origin: [l1, 0]}

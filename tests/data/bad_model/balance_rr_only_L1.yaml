@@ -1,7 +1,7 @@
 # expect: 48:1: error: cannot balance with unknowns [L1]: the condition g*L2*M2 + g*lg2*m2 = 0 (the coefficient of sin(th1)*cos(th2) in the potential energy, -(lambda4*L2 - g*lg2*m2), must vanish) cannot be met
 mechanism: rr_only_L1
-summary: rr arm with counter-masses placed by static balancing (seed eqs. 57-64)
-parameters:          # SI units; the parameter set of CASES.md
+summary: rr arm with counter-masses placed by static balancing (the paper's eqs. 57-64)
+parameters:          # SI units; the parameter set of the reference cases (docs/method.md §7)
   l1: 0.25
   l2: 0.25
   lg1: 0.10

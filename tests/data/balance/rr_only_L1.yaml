@@ -1,6 +1,6 @@
 mechanism: rr_only_L1
-summary: rr arm with counter-masses placed by static balancing (seed eqs. 57-64)
-parameters:          # SI units; the parameter set of CASES.md
+summary: rr arm with counter-masses placed by static balancing (the paper's eqs. 57-64)
+parameters:          # SI units; the parameter set of the reference cases (docs/method.md §7)
   l1: 0.25
   l2: 0.25
   lg1: 0.10
