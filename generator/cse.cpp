@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace mechgen {
@@ -25,6 +26,12 @@ std::uint64_t fnv(std::uint64_t h, const std::string& s) {
 std::uint64_t fnv(std::uint64_t h, std::uint64_t v) {
   for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xff)) * 1099511628211ull;
   return h;
+}
+
+std::string exact_text(const numeric& v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 }  // namespace
@@ -72,6 +79,7 @@ bool ExpressionGraph::less(int a, int b) const {
   if (x.text != y.text) return x.text < y.text;
   if (x.exponent != y.exponent) return x.exponent < y.exponent;
   if (x.coefficient_text != y.coefficient_text) return x.coefficient_text < y.coefficient_text;
+  if (x.exact_hash != y.exact_hash) return x.exact_hash < y.exact_hash;  // values that print alike
   for (auto list : {&Node::args, &Node::den}) {
     const auto& u = x.*list;
     const auto& v = y.*list;
@@ -92,19 +100,30 @@ int ExpressionGraph::intern(Node n) {
   }
   std::string key = std::to_string(static_cast<int>(n.op)) + "|" + n.text + "|" +
                     std::to_string(n.exponent) + "|" + n.coefficient_text + "|";
+  // Two hashes: `hash` of the numbers as printed orders the nodes (and so the emitted code);
+  // `exact_hash` of their exact values tells apart two rationals that round to one double
+  // (folded parameter products do), which the graph must not merge: which of them it kept, and
+  // so the products formed from it, followed GiNaC's run-dependent order of conversion.
+  const std::string exact = n.op == Op::number || n.op == Op::mul ? exact_text(n.exact) : "";
   std::uint64_t h = fnv(fnv(1469598103934665603ull, key), 0);
+  std::uint64_t x = fnv(fnv(1469598103934665603ull, key), exact);
+  key += exact + "|";
   for (int a : n.args) {
     key += std::to_string(a) + ",";
     h = fnv(h, node(a).hash);
+    x = fnv(x, node(a).exact_hash);
   }
   key += "/";
   h = fnv(h, 0x2f);
+  x = fnv(x, 0x2f);
   for (int a : n.den) {
     key += std::to_string(a) + ",";
     h = fnv(h, node(a).hash);
+    x = fnv(x, node(a).exact_hash);
   }
   if (auto it = index_.find(key); it != index_.end()) return it->second;
   n.hash = h;
+  n.exact_hash = x;
   nodes_.push_back(std::move(n));
   const int id = static_cast<int>(nodes_.size() - 1);
   index_[key] = id;

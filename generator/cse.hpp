@@ -31,7 +31,8 @@ struct Node {
   std::string coefficient_text;
   std::vector<int> args;   // add: terms; mul: numerator factors; pow, sin, cos, call: arguments
   std::vector<int> den;    // mul: denominator factors
-  std::uint64_t hash = 0;
+  std::uint64_t hash = 0;        // of the structure as printed: orders the nodes
+  std::uint64_t exact_hash = 0;  // of the structure with exact numbers: tells apart nodes that print alike
 };
 
 struct OperationCounts {

@@ -271,8 +271,11 @@ class KernelGraph {
     const NestingRules rules{
         [&](const GiNaC::symbol& s) { return parameter_names_.count(s.get_name()) > 0; },
         [&](const ex& atom) {
-          char key[17];
-          std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys_.node(keys_.add(atom)).hash));
+          // Both hashes: atoms that print alike but differ (folded numbers) are different factors.
+          const Node& n = keys_.node(keys_.add(atom));
+          char key[33];
+          std::snprintf(key, sizeof key, "%016llx%016llx", static_cast<unsigned long long>(n.hash),
+                        static_cast<unsigned long long>(n.exact_hash));
           return std::string(key);
         }};
     for (ex& e : entries) e = nest(e, rules);

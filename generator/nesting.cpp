@@ -63,6 +63,12 @@ class Nester {
         base = f.op(0);
         power = ex_to<numeric>(f.op(1)).to_int();
       }
+      if (is_a<GiNaC::add>(base) && rules_.key(-base) < rules_.key(base)) {
+        // One sign for a sum factor: GiNaC writes a product as -x (a - b) or x (b - a) as its
+        // run-dependent order falls, and the two would nest differently.
+        base = -base;
+        if (power % 2 != 0) m.coefficient = -m.coefficient;
+      }
       if ((!is_a<GiNaC::symbol>(base) && !is_a<GiNaC::function>(base)) || is_shared(base)) base = nest(base);
       auto& slot = m.atoms[rules_.key(base)];
       slot.first = base;

@@ -79,6 +79,14 @@ foreach(name IN LISTS MECHGEN_KERNELS)
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/${name}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 endforeach()
+# Folded numbers in a spatial chain: sums that GiNaC writes in either sign as its order falls
+# (tests/data/spatial/chain_4_folded.yaml). Six processes: the old nesting gave three outputs in
+# four runs.
+add_test(NAME generation_is_deterministic.spatial_chain_4_folded
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen>
+                 -DDESCRIPTION=${CMAKE_CURRENT_SOURCE_DIR}/data/spatial/chain_4_folded.yaml
+                 -DOPTIONS=--fold-parameters -DRUNS=6 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/determinism/chain_4_folded
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_determinism.cmake)
 
 # Text from a description made safe for emitted C++ (generator/c_text.hpp), and the whole path:
 # a summary and a file name built to inject code, emitted, must compile as the plain kernels do.

@@ -1,7 +1,15 @@
-# Two generations of one description in separate processes give byte-identical files (the
-# kernels and the derivation report).
-# cmake -DMECHGEN=... -DDESCRIPTION=... [-DOPTIONS=...] -DWORK=... -P check_determinism.cmake
-foreach(run a b)
+# Generations of one description in separate processes give byte-identical files (the kernels
+# and the derivation report): two, or RUNS. GiNaC's order follows addresses, which differ from
+# process to process, so a form that depends on it shows up as files that differ.
+# cmake -DMECHGEN=... -DDESCRIPTION=... [-DOPTIONS=...] [-DRUNS=n] -DWORK=... -P check_determinism.cmake
+if(NOT DEFINED RUNS)
+  set(RUNS 2)
+endif()
+set(runs)
+foreach(i RANGE 1 ${RUNS})
+  list(APPEND runs r${i})
+endforeach()
+foreach(run IN LISTS runs)
   file(REMOVE_RECURSE ${WORK}/${run})
   execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK}/${run} --report ${WORK}/${run}/report.md ${OPTIONS}
                   RESULT_VARIABLE rc)
@@ -9,15 +17,18 @@ foreach(run a b)
     message(FATAL_ERROR "mechgen failed on ${DESCRIPTION}")
   endif()
 endforeach()
-file(GLOB files RELATIVE ${WORK}/a ${WORK}/a/*)
+file(GLOB files RELATIVE ${WORK}/r1 ${WORK}/r1/*)
 list(LENGTH files count)
 if(count EQUAL 0)
   message(FATAL_ERROR "mechgen wrote nothing")
 endif()
-foreach(f IN LISTS files)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/a/${f} ${WORK}/b/${f} RESULT_VARIABLE diff)
-  if(NOT diff EQUAL 0)
-    message(FATAL_ERROR "${f} differs between two runs")
-  endif()
+list(REMOVE_AT runs 0)
+foreach(run IN LISTS runs)
+  foreach(f IN LISTS files)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK}/r1/${f} ${WORK}/${run}/${f} RESULT_VARIABLE diff)
+    if(NOT diff EQUAL 0)
+      message(FATAL_ERROR "${f} differs between runs r1 and ${run} (${WORK})")
+    endif()
+  endforeach()
 endforeach()
-message(STATUS "${count} files identical across two processes")
+message(STATUS "${count} files identical across ${RUNS} processes")

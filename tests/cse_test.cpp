@@ -257,6 +257,22 @@ TEST(ExpressionGraph, HashDependsOnStructureOnly) {
   EXPECT_EQ(ga.node(ga.add(make(a))).hash, gb.node(gb.add(make(b))).hash);
 }
 
+// Two rationals that round to one double are two nodes with one text: merged, the node would
+// keep whichever came first, and products formed from it would follow the insertion order.
+TEST(ExpressionGraph, ValuesThatPrintAlikeStayApart) {
+  Exam x;
+  const numeric third = numeric(1, 3);
+  const numeric near_third = third + numeric(1, 3) / numeric(2).power(80);
+  ASSERT_EQ(third.to_double(), near_third.to_double());
+  const int a = x.g.add(third * x.l1), b = x.g.add(near_third * x.l1);
+  ASSERT_NE(a, b);
+  EXPECT_EQ(x.g.node(a).coefficient_text, x.g.node(b).coefficient_text);
+  EXPECT_EQ(x.g.node(b).exact, near_third);
+  EXPECT_EQ(x.g.node(a).hash, x.g.node(b).hash);  // the order of nodes follows the text
+  EXPECT_NE(x.g.node(a).exact_hash, x.g.node(b).exact_hash);
+  EXPECT_NE(x.g.add(GiNaC::numeric(near_third)), x.g.add(GiNaC::numeric(third)));
+}
+
 // a - b and b - a are one sum with the sign outside (canonical sign of sums).
 TEST(ExpressionGraph, OppositeSumsShareOneNode) {
   Exam x;

@@ -108,8 +108,10 @@ struct WorldRules {
     for (const symbol& s : w.p) keys.bind(s, "P." + s.get_name());
     rules.is_parameter = [this](const symbol& s) { return world.is_parameter(s); };
     rules.key = [this](const ex& atom) {
-      char key[17];
-      std::snprintf(key, sizeof key, "%016llx", static_cast<unsigned long long>(keys.node(keys.add(atom)).hash));
+      const mechgen::Node& n = keys.node(keys.add(atom));
+      char key[33];
+      std::snprintf(key, sizeof key, "%016llx%016llx", static_cast<unsigned long long>(n.hash),
+                    static_cast<unsigned long long>(n.exact_hash));
       return std::string(key);
     };
   }
