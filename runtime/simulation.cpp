@@ -1,6 +1,8 @@
 // simulation.cpp — see simulation.hpp.
 #include "runtime/simulation.hpp"
 
+#include "runtime/singularity.hpp"
+
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
@@ -14,6 +16,16 @@ namespace mechgen::runtime {
 
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
+
+namespace {
+
+// A projection that failed: at a singular posture by type (SingularPosture), else as it failed.
+[[noreturn]] void projection_failed(const char* what, const AssemblyResult& r) {
+  if (r.status == AssemblyStatus::singular) throw SingularPosture(what + r.reason);
+  throw std::runtime_error(what + r.reason);
+}
+
+}  // namespace
 
 Simulator::Simulator(const Model& plant, const SimulationOptions& options)
     : plant_(plant), options_(options), ni_(plant.n_independent()),
@@ -62,10 +74,10 @@ void Simulator::project(const State& x) {
   if (plant_.n_constraints() > 0) {
     const std::span<const bool> held(independent_.get(), static_cast<std::size_t>(plant_.n_coordinates()));
     const AssemblyResult r = assemble(plant_, aws_, q_, held, options_.assembly_tolerance);
-    if (!r.ok) throw std::runtime_error("coordinate projection failed: " + r.reason);
+    if (!r.ok) projection_failed("coordinate projection failed: ", r);
     stats_.max_constraint_residual = std::max(stats_.max_constraint_residual, r.residual);
     const AssemblyResult rr = complete_rates(plant_, aws_, q_, qd_, held);
-    if (!rr.ok) throw std::runtime_error("rate completion failed: " + rr.reason);
+    if (!rr.ok) projection_failed("rate completion failed: ", rr);
   }
   std::copy(x.begin(), x.begin() + 2 * ni_, projected_.begin());
   projected_valid_ = true;

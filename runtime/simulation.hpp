@@ -97,7 +97,9 @@ class Simulator {
   // nullptr only then. The observer (optional) sees every sample. Throws std::invalid_argument
   // before the first step when the run asks for more than max_run_events samples or control
   // updates (runtime/work_bound.hpp), and std::runtime_error when the assembly, the dynamics or
-  // the controller fail, DP5 exceeds its bounds, or the state stops being finite.
+  // the controller fail, DP5 exceeds its bounds, or the state stops being finite; a projection
+  // that fails at a singular posture (AssemblyStatus::singular) throws its subclass SingularPosture
+  // (runtime/singularity.hpp), here and in set_initial_state.
   SimulationStats run(Controller* controller, const Trajectory* trajectory,
                       const std::function<void(const Sample&)>& observer = {});
 

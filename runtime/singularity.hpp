@@ -18,6 +18,7 @@
 
 #include <Eigen/Core>
 
+#include <stdexcept>
 #include <string>
 
 namespace mechgen::runtime {
@@ -26,6 +27,14 @@ struct Singularity {
   bool singular = false;
   std::string what;  // "leg stretched or folded: the constraint Jacobian ... (rcond 3e-17)"
   double rcond = 1;
+};
+
+// Thrown where a computation meets a singular posture and cannot go on: the constraints no longer
+// fix the dependent coordinates (the simulator's projection, runtime/simulation.hpp), or a point's
+// Jacobian is singular (runtime/trajectory.hpp PointPath). A posture, not bad input nor a solver
+// failure: a caller that stops a run there (mechsim) tells it by its type.
+struct SingularPosture : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 inline constexpr double kConstraintRcond = 1e-9;

@@ -1,6 +1,8 @@
 // trajectory.cpp — see trajectory.hpp.
 #include "runtime/trajectory.hpp"
 
+#include "runtime/singularity.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -231,6 +233,7 @@ PointPath::PointPath(const Model& model, std::string_view point, PointTarget tar
   }
   q_ = q_at_0;
   failure_.clear();
+  failure_singular_ = false;
 }
 
 double PointPath::period() const noexcept {
@@ -244,7 +247,8 @@ void PointPath::point_jacobian_independent() const {
   Jr_.noalias() = Jp_ * C_;
 }
 
-bool PointPath::newton(double t, std::string& why) const {
+bool PointPath::newton(double t, std::string& why, bool& singular) const {
+  singular = false;
   const std::span<const bool> fixed(independent_.get(), static_cast<std::size_t>(nc_));
   const auto ind = model_.independent_indices();
   double residual = 0;
@@ -256,6 +260,7 @@ bool PointPath::newton(double t, std::string& why) const {
       if (!a.ok) {
         why = "point '" + name_ + "': the loops cannot be closed during inverse kinematics at t = " +
               num_text(t) + " (r_d = " + vec_text(r_) + "): " + a.reason;
+        singular = a.status == AssemblyStatus::singular;
         return false;
       }
     }
@@ -276,6 +281,7 @@ bool PointPath::newton(double t, std::string& why) const {
             num_text(rcond) + ") at t = " + num_text(t) + ", r_d = " + vec_text(r_) +
             " (residual " + num_text(residual) +
             " m): the path reaches a stretched or folded posture, or leaves the workspace";
+      singular = true;
       return false;
     }
     if (residual <= kPointTolerance) {
@@ -298,8 +304,10 @@ void PointPath::solve(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen:
   target_.evaluate(t, r_, rd_, rdd_);
   q_prev_ = q_;
   std::string why;
-  if (!newton(t, why)) {
+  bool singular = false;
+  if (!newton(t, why, singular)) {
     q_ = q_prev_;  // keep the last good warm start
+    if (singular) throw SingularPosture(why);
     throw std::runtime_error(why);
   }
   // lu_ holds J# at the solution. Rates: J# q#' = r_d'.
@@ -322,6 +330,7 @@ void PointPath::evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eig
   try {
     solve(t, q, qd, qdd);
   } catch (const std::exception& e) {
+    failure_singular_ = dynamic_cast<const SingularPosture*>(&e) != nullptr;
     try {
       failure_ = e.what();
     } catch (...) {

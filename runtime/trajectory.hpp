@@ -1,4 +1,5 @@
-// trajectory.hpp — desired motions of the independent coordinates q# (METHOD.md §9, "Reference").
+// trajectory.hpp — desired motions of the independent coordinates q#: the references the
+// controllers of docs/method.md §5 track.
 //
 // A Trajectory gives q#_d(t), q#_d'(t), q#_d''(t) analytically (no differentiation by finite
 // differences). The controllers complete them to every coordinate where they need to
@@ -131,17 +132,19 @@ class PointPath final : public Trajectory {
   // solve starts from q_start (all coordinates; nullptr: the model's assembly guess), moved by
   // +0.5 rad on every independent coordinate when J# is singular there (rr stretched at q = 0: the
   // elbow is chosen by that start). The constructor solves the path at 64 times over one period
-  // and throws std::runtime_error ("singular posture: ..." or "... cannot reach ...") when the
-  // point cannot follow it; the warm start is then reset to the solution at t = 0.
+  // and throws as solve() does when the point cannot follow it; the warm start is then reset to
+  // the solution at t = 0.
   PointPath(const Model& model, std::string_view point, PointTarget target,
             const Eigen::VectorXd* q_start = nullptr);
 
   int size() const noexcept override { return model_.n_independent(); }
   // The IK solution; on a failure (which the constructor's check makes unlikely) the outputs are
-  // NaN and failure() says why (the simulator then stops: the state is not finite).
+  // NaN, failure() says why and failure_is_singular() whether solve() threw SingularPosture (the
+  // simulator then stops: the state is not finite).
   void evaluate(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
                 Eigen::Ref<Eigen::VectorXd> qdd) const noexcept override;
-  // The same, throwing std::runtime_error on a failure (singular posture, no convergence).
+  // The same, throwing on a failure: SingularPosture (runtime/singularity.hpp: J# singular, or the
+  // loops cannot be closed at a singular posture), else std::runtime_error (no convergence).
   void solve(double t, Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> qd,
              Eigen::Ref<Eigen::VectorXd> qdd) const;
 
@@ -150,10 +153,13 @@ class PointPath final : public Trajectory {
   // The full coordinates of the last solution (dependent ones assembled).
   const Eigen::VectorXd& last_q() const noexcept { return q_; }
   const std::string& failure() const noexcept { return failure_; }
+  bool failure_is_singular() const noexcept { return failure_singular_; }
   int last_iterations() const noexcept { return iterations_; }
 
  private:
-  bool newton(double t, std::string& why) const;  // q_ from the warm start; false with a reason
+  // q_ from the warm start; false with a reason, and `singular` set when the reason is a singular
+  // posture.
+  bool newton(double t, std::string& why, bool& singular) const;
   void point_jacobian_independent() const;         // Jp_ (point rows), C_, Jr_ = Jp_ C_ at q_
   double period() const noexcept;
 
@@ -167,6 +173,7 @@ class PointPath final : public Trajectory {
   mutable Eigen::VectorXd q_, q_prev_, qd_, qdd_, r_all_, c_all_, D_, r_, rd_, rdd_, e_, step_, rhs_, qi_dd_;
   mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   mutable std::string failure_;
+  mutable bool failure_singular_ = false;
   mutable int iterations_ = 0;
 };
 
