@@ -109,6 +109,9 @@ endforeach()
 add_library(mechgen_models INTERFACE)
 target_link_libraries(mechgen_models INTERFACE ${MECHGEN_MODEL_TARGETS})
 
+# The tools over the runtime (not installed as a library): mechsim, mechgen_study and what they share.
+add_subdirectory(tools)
+
 add_custom_target(regenerate
   COMMENT "refresh the committed kernels and derivation reports in generated/")
 foreach(name IN LISTS MECHGEN_KERNELS)

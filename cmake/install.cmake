@@ -1,7 +1,8 @@
 # `cmake --install build --prefix P`: the programs, the runtime library and its headers, the
 # templates, and the CMake package that find_package(mechgen CONFIG) reads:
 #   P/bin/mechgen, P/bin/mechsim
-#   P/lib/libmechgen_runtime.a               mechgen::runtime (model-independent, runtime/)
+#   P/lib/libmechgen_runtime.a               mechgen::runtime (the model-independent numerics,
+#                                            runtime/; the tools/ library stays in the build)
 #   P/include/mechgen/runtime/*.hpp          included as "runtime/<file>.hpp"
 #   P/share/mechgen/templates/*.mustache     mechgen's default templates when installed
 #   P/lib/cmake/mechgen/                     mechgenConfig.cmake, its version file, the targets

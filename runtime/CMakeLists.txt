@@ -1,14 +1,14 @@
 # The runtime, in two libraries:
-#   mechgen_runtime  the model-independent part (dynamics, assembly, singularity, simulation,
-#                    control, trajectories, tracking) written against runtime/model.hpp: installed
-#                    and exported as mechgen::runtime (cmake/install.cmake), so a project of its
-#                    own wraps its kernels in GeneratedModel<mechgen::NAME::Kernels> and links it;
-#   mechgen_builtin  the mechanisms built in (registry: the generated kernels of mechanisms/, target
-#                    mechgen_models) and the balancing study; used by mechsim, mechgen_study, the
-#                    tests and the benchmarks, never installed.
+#   mechgen_runtime  the model-independent numerics (dynamics, assembly, singularity, simulation,
+#                    control, trajectories, tracking statistics) written against runtime/model.hpp:
+#                    installed and exported as mechgen::runtime (cmake/install.cmake), so a project
+#                    of its own wraps its kernels in GeneratedModel<mechgen::NAME::Kernels> and
+#                    links it. No files, processes or text formats: those are in tools/;
+#   mechgen_builtin  the mechanisms built in, by name (registry: the generated kernels of
+#                    mechanisms/, target mechgen_models); used by the tools (tools/), the tests
+#                    and the benchmarks, never installed.
 # Needs from the including project: mechgen_models, MECHGEN_REGISTERED (the names of the kernel
-# sets the registry knows), Eigen3::Eigen, Boost::headers, CLI11::CLI11,
-# nlohmann_json::nlohmann_json, and mechgen_warnings.
+# sets the registry knows), Eigen3::Eigen, Boost::headers and mechgen_warnings.
 #
 # Headers are included as "runtime/<file>.hpp" (the include root is the project's top folder;
 # installed: <prefix>/include/mechgen) so that they can never collide with a generated
@@ -16,15 +16,12 @@
 get_filename_component(MECHGEN_RUNTIME_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR} DIRECTORY)
 
 file(GLOB MECHGEN_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM MECHGEN_RUNTIME_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/balancing_study.cpp)
-set(MECHGEN_BUILTIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp ${CMAKE_CURRENT_SOURCE_DIR}/study.cpp)
+set(MECHGEN_BUILTIN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/registry.cpp)
 set(MECHGEN_CORE_SOURCES ${MECHGEN_RUNTIME_SOURCES})
 list(REMOVE_ITEM MECHGEN_CORE_SOURCES ${MECHGEN_BUILTIN_SOURCES})
-# The headers of the installed library (registry.hpp and study.hpp belong to mechgen_builtin).
+# The headers of the installed library (registry.hpp belongs to mechgen_builtin).
 file(GLOB MECHGEN_RUNTIME_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-list(REMOVE_ITEM MECHGEN_RUNTIME_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/registry.hpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/study.hpp)
+list(REMOVE_ITEM MECHGEN_RUNTIME_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/registry.hpp)
 set(MECHGEN_RUNTIME_HEADERS ${MECHGEN_RUNTIME_HEADERS} PARENT_SCOPE)
 
 add_library(mechgen_runtime STATIC ${MECHGEN_CORE_SOURCES})
@@ -74,10 +71,3 @@ target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_model
 target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)
 target_compile_definitions(mechgen_runtime_checked PUBLIC EIGEN_RUNTIME_NO_MALLOC)
 target_compile_options(mechgen_runtime_checked PUBLIC -UNDEBUG)
-
-add_executable(mechsim mechsim.cpp)
-target_link_libraries(mechsim PRIVATE mechgen_builtin CLI11::CLI11 nlohmann_json::nlohmann_json mechgen_warnings)
-
-# The adaptive-balancing study (runtime/study): a table on stdout, CSV and SVG plots in out/.
-add_executable(mechgen_study balancing_study.cpp)
-target_link_libraries(mechgen_study PRIVATE mechgen_builtin mechgen_warnings)

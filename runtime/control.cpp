@@ -23,13 +23,13 @@ void Controller::clamp(Eigen::Ref<Eigen::VectorXd> u) const noexcept {
     u(i) = std::clamp(u(i), -gains_.torque_limit(i), gains_.torque_limit(i));
 }
 
-// ---- the seed's law over all coordinates ----------------------------------------------------
+// ---- the paper's law over all coordinates ---------------------------------------------------
 
-SeedSlidingMode::SeedSlidingMode(const Model& model, ControlGains gains)
+PaperSlidingMode::PaperSlidingMode(const Model& model, ControlGains gains)
     : Controller(model, std::move(gains)), aws_(model),
       independent_(std::make_unique<bool[]>(static_cast<std::size_t>(model.n_coordinates()))) {
   const int n = model.n_coordinates(), ni = model.n_independent(), na = model.n_actuators();
-  if (na != ni) throw std::invalid_argument("the seed's law needs a square Q (as many actuators as q#)");
+  if (na != ni) throw std::invalid_argument("the paper's law needs a square Q (as many actuators as q#)");
   for (int k = 0; k < n; ++k) independent_[static_cast<std::size_t>(k)] = false;
   for (int i : model.independent_indices()) independent_[static_cast<std::size_t>(i)] = true;
   M_.resize(n, n);
@@ -42,12 +42,12 @@ SeedSlidingMode::SeedSlidingMode(const Model& model, ControlGains gains)
   Q_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(ni);
 }
 
-bool SeedSlidingMode::compute(const Eigen::Ref<const Eigen::VectorXd>& q,
-                              const Eigen::Ref<const Eigen::VectorXd>& qd,
-                              const Eigen::Ref<const Eigen::VectorXd>& q_ref,
-                              const Eigen::Ref<const Eigen::VectorXd>& qd_ref,
-                              const Eigen::Ref<const Eigen::VectorXd>& qdd_ref,
-                              Eigen::Ref<Eigen::VectorXd> u) {
+bool PaperSlidingMode::compute(const Eigen::Ref<const Eigen::VectorXd>& q,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd,
+                               const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                               const Eigen::Ref<const Eigen::VectorXd>& qd_ref,
+                               const Eigen::Ref<const Eigen::VectorXd>& qdd_ref,
+                               Eigen::Ref<Eigen::VectorXd> u) {
   const auto idx = model_.independent_indices();
   const std::span<const bool> held(independent_.get(), static_cast<std::size_t>(model_.n_coordinates()));
   // Reference over all coordinates: inverse kinematics from the last q_d (or the plant's q: the

@@ -1,20 +1,20 @@
-// control.hpp — tracking controllers over a (controller's own) Model (METHOD.md §9, ERRATA
-// "Control" rows).
+// control.hpp — tracking controllers over a (controller's own) Model (docs/method.md §5; the
+// paper's misprints in its control law: docs/method.md §6, "Control").
 //
 // Every controller sees the plant's state (q, q') over all coordinates, consistent with the
 // constraints, and a reference q#_d, q#_d', q#_d'' of the independent coordinates; it writes the
 // actuator efforts u. Its Model may have other parameters than the plant's (model errors): it is
 // a separate instance, and the controller never touches the plant.
 //
-//   SeedSlidingMode        the seed's law over ALL coordinates (METHOD §9 with ERRATA):
+//   PaperSlidingMode       the paper's law over ALL coordinates, as corrected (docs/method.md §5):
 //                            q_d: assembly solve with q#_d held (inverse kinematics, warm-started),
 //                            q_d' = C(q_d) q#_d',  q_d'' = C(q_d) q#_d'' + D(q_d, q_d'),
 //                            e = q_d - q,  s = -e' - lambda e,
 //                            u' = q_d'' + lambda e' - k sgn(s),
 //                            u  = Q^-1 (C^T M u' + C^T (v + g))      (M, v, g, C, Q at the plant q)
-//                          (the seed printed u = Q^-1 C^T M u': the same where C^T (v + g) = 0, as
-//                          for the balanced five-bar with a massless effector, CASES §5).
-//   ModelSlidingMode       on the independent coordinates (METHOD §9, last remark):
+//                          (the paper prints u = Q^-1 C^T M u': the same where C^T (v + g) = 0, as
+//                          for the balanced five-bar with a massless effector, docs/method.md §6).
+//   ModelSlidingMode       on the independent coordinates (docs/method.md §5):
 //                            s# = -(e#' + lambda e#),
 //                            u  = Q^-1 (M# (q#_d'' + lambda e#' - k sgn(s#)) + v# + g#)
 //                          giving s#' = -k sgn(s#) with an exact model.
@@ -67,15 +67,16 @@ class Controller {
   ControlGains gains_;
 };
 
-class SeedSlidingMode final : public Controller {
+class PaperSlidingMode final : public Controller {
  public:
-  SeedSlidingMode(const Model& model, ControlGains gains = {});
+  PaperSlidingMode(const Model& model, ControlGains gains = {});
   bool compute(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
                const Eigen::Ref<const Eigen::VectorXd>& q_ref,
                const Eigen::Ref<const Eigen::VectorXd>& qd_ref,
                const Eigen::Ref<const Eigen::VectorXd>& qdd_ref, Eigen::Ref<Eigen::VectorXd> u) override;
 
-  // The last call's intermediate quantities (CASES §5 checks them), all coordinates.
+  // The last call's intermediate quantities (tests/control_test.cpp checks them at one state),
+  // all coordinates.
   const Eigen::VectorXd& q_d() const noexcept { return q_d_; }
   const Eigen::VectorXd& qd_d() const noexcept { return qd_d_; }
   const Eigen::VectorXd& qdd_d() const noexcept { return qdd_d_; }

@@ -1,20 +1,12 @@
-// tracking.hpp — recording a closed-loop run for reports: the tracking error and the efforts
-// over time, their statistics over a time window, CSV, and SVG plots through gnuplot.
-// Shared by `mechsim simulate` (its summary and --plot) and mechgen_study (runtime/study).
+// tracking.hpp — recording a closed-loop run: the tracking error and the efforts over time, and
+// their statistics over a time window. Used by `mechsim simulate` (its summary), mechgen_study
+// and a user's own controller; the tools library (tools/tracking_csv.hpp, tools/tracking_plot.hpp)
+// writes a series as CSV or plots it.
 //
 //   TrackingSeries::add(sample)   appends t, |e#| = |q#_d - q#| (the Euclidean norm over the
 //                                 independent coordinates: metres for the five-bar's x, y) and u;
 //   stats(t0, t1)                 over the samples with t0 <= t <= t1: RMS / max / final |e#|,
-//                                 peak |u_a| and RMS u_a per actuator;
-//   write_csv                     t, error, one column per actuator (17 digits), written whole
-//                                 or not at all (runtime/atomic_file.hpp);
-//   plot_tracking_svg             gnuplot (SVG terminal), data inline: an error panel and/or one
-//                                 panel per actuator, one curve per series. gnuplot runs without a
-//                                 shell and writes the SVG to its stdout, which is the file's
-//                                 temporary: no path enters the script, and every label is a
-//                                 single-quoted string (no command substitution). gnuplot_available()
-//                                 says whether `gnuplot` is on PATH; plotting without it fails with
-//                                 a one-line reason.
+//                                 peak |u_a| and RMS u_a per actuator.
 #pragma once
 
 #include "runtime/simulation.hpp"
@@ -22,9 +14,7 @@
 #include <Eigen/Core>
 
 #include <limits>
-#include <span>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace mechgen::runtime {
@@ -52,27 +42,5 @@ struct TrackingSeries {
   TrackingStats stats(double t0 = -std::numeric_limits<double>::infinity(),
                       double t1 = std::numeric_limits<double>::infinity()) const;
 };
-
-// Throws std::runtime_error when the file cannot be written. error_scale multiplies the error
-// column (1000: metres to millimetres), named `error_column`.
-void write_csv(const std::string& path, const TrackingSeries& series, double error_scale = 1.0,
-               std::string_view error_column = "error");
-
-bool gnuplot_available();
-
-struct PlotOptions {
-  std::string title;
-  bool error_panel = true;
-  bool effort_panels = true;
-  double error_scale = 1000.0;             // metres -> mm
-  std::string error_label = "tracking error |e#| (mm)";
-  std::string effort_unit = "N m";
-  double marker_t = std::numeric_limits<double>::quiet_NaN();  // a dashed vertical line (an event)
-  std::string marker_label;
-};
-
-// Writes `svg_path`. Returns false with `reason` set (one line) when gnuplot is missing or fails.
-bool plot_tracking_svg(const std::string& svg_path, std::span<const TrackingSeries* const> series,
-                       const PlotOptions& options, std::string& reason);
 
 }  // namespace mechgen::runtime

@@ -7,6 +7,6 @@ cd "$(dirname "$0")/.."
 ./scripts/bootstrap.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
-./build/runtime/mechsim list
-./build/runtime/mechsim eval rr --q th1=0.3,th2=-0.7 --qd th1=1,th2=-0.5 --qdd th1=2,th2=1
-./build/runtime/mechgen_study
+./build/tools/mechsim list
+./build/tools/mechsim eval rr --q th1=0.3,th2=-0.7 --qd th1=1,th2=-0.5 --qdd th1=2,th2=1
+./build/tools/mechgen_study

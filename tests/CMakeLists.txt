@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # ---- runtime tests -----------------------------------------------------------------------
 
-# The seed's numeric cases, invariants, and the hot paths under Eigen's allocation guard: linked
+# The paper's numeric cases, invariants, and the hot paths under Eigen's allocation guard: linked
 # against the checked twin of the runtime (EIGEN_RUNTIME_NO_MALLOC armed, see runtime/).
 add_executable(runtime_dynamics_test runtime_dynamics_test.cpp)
 target_link_libraries(runtime_dynamics_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
@@ -35,9 +35,10 @@ target_link_libraries(mujoco_spatial_arm_test PRIVATE mechgen_builtin ${MUJOCO_L
 target_link_libraries(mujoco_spatial_arm_test PRIVATE mechgen_warnings)
 gtest_discover_tests(mujoco_spatial_arm_test)
 
-# mechsim as users call it: the built binary, its stdout, stderr and exit code.
+# mechsim as users call it: the built binary, its stdout, stderr and exit code (and the message
+# text it prints, tools/message_text).
 add_executable(mechsim_cli_test mechsim_cli_test.cpp)
-target_link_libraries(mechsim_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(mechsim_cli_test PRIVATE mechgen_tools nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(mechsim_cli_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
 target_link_libraries(mechsim_cli_test PRIVATE mechgen_warnings)
 add_dependencies(mechsim_cli_test mechsim)
@@ -58,11 +59,11 @@ function(mechgen_generator_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${arg_TEST_PREFIX}")
 endfunction()
 
-# The seed's equations, exactly, from the generator's derivation.
-mechgen_generator_test(exam_seed_rr)
-mechgen_generator_test(exam_seed_rr_masses)
-mechgen_generator_test(exam_seed_five_bar)
-mechgen_generator_test(exam_seed_balancing)
+# The paper's equations as corrected (docs/method.md §4, §6), exactly, from the generator's derivation.
+mechgen_generator_test(exam_paper_rr)
+mechgen_generator_test(exam_paper_rr_masses)
+mechgen_generator_test(exam_paper_five_bar)
+mechgen_generator_test(exam_paper_balancing)
 mechgen_generator_test(recursive_dynamics_test)
 mechgen_generator_test(spatial_derivation_test)
 
@@ -88,7 +89,7 @@ add_test(NAME emitted_text_cannot_inject_code
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/emitted_text
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_emitted_text.cmake)
 
-# The derivation report (mechgen --report): the seed's quantities in its LaTeX, deterministic.
+# The derivation report (mechgen --report): the paper's quantities in its LaTeX, deterministic.
 mechgen_generator_test(report_test)
 
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
@@ -117,7 +118,7 @@ mechgen_generator_test(shared_expressions_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
-# Closing five_bar's loops: CASES 5R positions, rates, accelerations; errors; no allocation
+# Closing five_bar's loops: positions, rates, accelerations; errors; no allocation
 # (linked against the checked runtime, like runtime_dynamics_test).
 add_executable(assembly_test assembly_test.cpp)
 target_link_libraries(assembly_test PRIVATE mechgen_runtime_checked nlohmann_json::nlohmann_json
@@ -128,7 +129,7 @@ gtest_discover_tests(assembly_test)
 
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
 
-# The five_bar's kernels against CASES §4 kinematics and its inverse dynamics against the open
+# The five_bar's kernels against its kinematics (docs/method.md §4.2) and its inverse dynamics against the open
 # tree with Lagrange multipliers (hand-written rr leg terms), with and without an effector mass.
 add_executable(five_bar_dynamics_test five_bar_dynamics_test.cpp)
 target_link_libraries(five_bar_dynamics_test PRIVATE mechgen_builtin nlohmann_json::nlohmann_json
@@ -281,7 +282,7 @@ endforeach()
 
 # ---- simulation and control (runtime/simulation, runtime/control, runtime/trajectory) -----
 
-# The controllers at one state: the seed's law against CASES §5, the model-based laws' identities;
+# The controllers at one state: the paper's law (docs/method.md §5), the model-based laws' identities;
 # linked against the checked runtime (no allocation in compute()).
 add_executable(control_test control_test.cpp)
 target_link_libraries(control_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
@@ -295,25 +296,25 @@ target_link_libraries(simulation_test PRIVATE mechgen_runtime_checked GTest::gte
 target_link_libraries(simulation_test PRIVATE mechgen_warnings)
 gtest_discover_tests(simulation_test)
 
-# ---- the adaptive-balancing study (runtime/study, runtime/tracking) -------------------------
+# ---- the adaptive-balancing study (tools/study, runtime/tracking) ---------------------------
 
 # g# = 0 for the re-balanced five-bar at rest, the sliding condition outside the boundary layer
 # with +-20 % mass errors, and the study's three cases (shortened) with the payload step.
 add_executable(study_test study_test.cpp)
-target_link_libraries(study_test PRIVATE mechgen_builtin GTest::gtest_main)
+target_link_libraries(study_test PRIVATE mechgen_tools GTest::gtest_main)
 target_link_libraries(study_test PRIVATE mechgen_warnings)
 gtest_discover_tests(study_test)
 
 # What a run writes: no command through gnuplot from a file name or label, whole files or none,
-# no write through a planted symlink (runtime/tracking, runtime/atomic_file).
+# no write through a planted symlink (tools/tracking_plot, tools/tracking_csv, tools/atomic_file).
 add_executable(tracking_output_test tracking_output_test.cpp)
-target_link_libraries(tracking_output_test PRIVATE mechgen_runtime GTest::gtest_main)
+target_link_libraries(tracking_output_test PRIVATE mechgen_tools GTest::gtest_main)
 target_link_libraries(tracking_output_test PRIVATE mechgen_warnings)
 gtest_discover_tests(tracking_output_test)
 
 # ---- long run ----------------------------------------------------------------------------
 add_executable(long_run_test long_run_test.cpp)
-target_link_libraries(long_run_test PRIVATE mechgen_builtin GTest::gtest_main)
+target_link_libraries(long_run_test PRIVATE mechgen_tools GTest::gtest_main)
 target_link_libraries(long_run_test PRIVATE mechgen_warnings)
 gtest_discover_tests(long_run_test PROPERTIES TIMEOUT 600)
 
@@ -332,6 +333,20 @@ add_executable(trajectory_test trajectory_test.cpp)
 target_link_libraries(trajectory_test PRIVATE mechgen_builtin GTest::gtest_main)
 target_link_libraries(trajectory_test PRIVATE mechgen_warnings)
 gtest_discover_tests(trajectory_test)
+
+# mechsim's --trajectory specifications (tools/trajectory_spec): good specs give the trajectory
+# parameters (defaults resolved from the model), bad ones the exact message.
+add_executable(trajectory_spec_test trajectory_spec_test.cpp)
+target_link_libraries(trajectory_spec_test PRIVATE mechgen_tools GTest::gtest_main)
+target_link_libraries(trajectory_spec_test PRIVATE mechgen_warnings)
+gtest_discover_tests(trajectory_spec_test)
+
+# mechsim's stop policy (tools/singular_stop): a singular posture, told by the runtime's type
+# (runtime::SingularPosture) or by A°'s conditioning at the last sample, stops a run; nothing else.
+add_executable(singular_stop_test singular_stop_test.cpp)
+target_link_libraries(singular_stop_test PRIVATE mechgen_tools GTest::gtest_main)
+target_link_libraries(singular_stop_test PRIVATE mechgen_warnings)
+gtest_discover_tests(singular_stop_test)
 
 add_executable(fixed_dynamics_test fixed_dynamics_test.cpp)
 target_link_libraries(fixed_dynamics_test PRIVATE mechgen_builtin GTest::gtest_main)

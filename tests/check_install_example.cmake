@@ -47,6 +47,20 @@ endforeach()
 if(EXISTS ${prefix}/include/mechgen/runtime/registry.hpp)
   message(FATAL_ERROR "check_install_example: registry.hpp is installed, but its library (the built-in mechanisms) is not")
 endif()
+# The installed library is the numerics only: no header of the tools (files, gnuplot, CSV, text,
+# the study), under either folder, and no installed header that includes one.
+foreach(f atomic_file child_process sample_csv message_text study tracking_csv tracking_plot)
+  if(EXISTS ${prefix}/include/mechgen/runtime/${f}.hpp OR EXISTS ${prefix}/include/mechgen/tools/${f}.hpp)
+    message(FATAL_ERROR "check_install_example: ${f}.hpp (tools/, not the runtime) is installed")
+  endif()
+endforeach()
+file(GLOB installed_headers ${prefix}/include/mechgen/runtime/*.hpp)
+foreach(header IN LISTS installed_headers)
+  file(STRINGS ${header} tools_includes REGEX "#include \"tools/")
+  if(tools_includes)
+    message(FATAL_ERROR "check_install_example: the installed ${header} includes the tools: ${tools_includes}")
+  endif()
+endforeach()
 
 # mechgen finds the templates beside it by default, wherever the prefix is moved: a copy of the
 # prefix's bin/mechgen and templates, one template marked, must emit the mark.

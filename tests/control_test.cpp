@@ -1,6 +1,6 @@
-// control_test — the controllers of runtime/control at one state: the seed's sliding-mode law
-// against CASES.md §5 (u, the closed-loop q'' and s'), and the model-based laws' defining
-// identities (s#' = -k sgn(s#), computed torque's error dynamics), with no allocation.
+// control_test — the controllers of runtime/control at one state: the paper's sliding-mode law
+// as corrected in docs/method.md §5 and §6 (u, the closed-loop q'' and s'), and the model-based
+// laws' defining identities (s#' = -k sgn(s#), computed torque's error dynamics), with no allocation.
 #include "runtime/assembly.hpp"
 #include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
@@ -31,8 +31,9 @@ void expect_near(const VectorXd& got, const VectorXd& want, double tol, const ch
     EXPECT_NEAR(got(i), want(i), tol * std::max(1.0, std::abs(want(i)))) << what << "[" << i << "]";
 }
 
-// CASES §4's balanced five-bar: five_bar_balanced with a massless effector, re-balanced.
-std::unique_ptr<Model> cases_five_bar() {
+// The paper's balanced five-bar (docs/method.md §4.2): five_bar_balanced with a massless effector,
+// re-balanced.
+std::unique_ptr<Model> papers_five_bar() {
   auto model = mechgen::runtime::make_model("five_bar_balanced");
   model->set_parameter("mP", 0.0);
   model->balance();
@@ -54,8 +55,8 @@ void state_5r1(const Model& model, VectorXd& q, VectorXd& qd) {
   ASSERT_TRUE(mechgen::runtime::complete_rates(model, aws, q, qd, fixed).ok);
 }
 
-TEST(ExamSeedControl, BalancedFiveBarIsCases4) {
-  auto model = cases_five_bar();
+TEST(ExamPaperControl, BalancedFiveBarIsThePapers) {
+  auto model = papers_five_bar();
   EXPECT_NEAR(model->parameter("L11"), -0.24, 1e-15);
   EXPECT_NEAR(model->parameter("L12"), -0.08, 1e-15);
   VectorXd q, qd;
@@ -73,14 +74,14 @@ TEST(ExamSeedControl, BalancedFiveBarIsCases4) {
   expect_near(u, vec({-1.4215136793098393, 9.4607975672620923e-2}), 1e-12, "u");
 }
 
-TEST(ExamSeedControl, SeedLawIsCases5) {
-  auto model = cases_five_bar();
+TEST(ExamPaperControl, PaperLawAtOneState) {
+  auto model = papers_five_bar();
   VectorXd q, qd;
   state_5r1(*model, q, qd);
   mechgen::runtime::ControlGains gains;
   gains.lambda = 10;
   gains.k = 2;
-  mechgen::runtime::SeedSlidingMode law(*model, gains);
+  mechgen::runtime::PaperSlidingMode law(*model, gains);
   VectorXd u(2);
   ASSERT_TRUE(law.compute(q, qd, vec({0.01, 0.29}), vec({0.02, 0.1}), vec({0.2, -0.3}), u));
   const double tol = 1e-12;
@@ -156,11 +157,11 @@ TEST(ModelBasedControl, ReachingLawAndErrorDynamicsAreExact) {
   EXPECT_LE(u.cwiseAbs().maxCoeff(), 0.1);
 }
 
-TEST(SeedControl, AllocationFree) {
-  auto model = cases_five_bar();
+TEST(PaperControl, AllocationFree) {
+  auto model = papers_five_bar();
   VectorXd q, qd;
   state_5r1(*model, q, qd);
-  mechgen::runtime::SeedSlidingMode law(*model);
+  mechgen::runtime::PaperSlidingMode law(*model);
   VectorXd u(2);
   const VectorXd qr = vec({0.01, 0.29}), qdr = vec({0.02, 0.1}), qddr = vec({0.2, -0.3});
   Eigen::internal::set_is_malloc_allowed(false);

@@ -1,9 +1,10 @@
 // long_run_test — a 60 s simulated run of the controlled five-bar at 10 kHz: the loops stay
 // closed to the assembly tolerance and the heap does not grow (issue: reliability, long run).
+#include "tools/study.hpp"
+
 #include "runtime/control.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/simulation.hpp"
-#include "runtime/study.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +20,7 @@ TEST(LongRun, SixtySecondsAtTenKilohertzKeepsTheLoopClosedAndTheHeapFlat) {
   auto plant = mechgen::runtime::make_model("five_bar_balanced");
   auto model = mechgen::runtime::make_model("five_bar_balanced");
   ASSERT_TRUE(plant && model);
-  mechgen::runtime::ModelSlidingMode smc(*model, mechgen::runtime::StudyOptions::default_study_gains());
+  mechgen::runtime::ModelSlidingMode smc(*model, mechgen::tools::StudyOptions::default_study_gains());
   const mechgen::runtime::Circle circle(VectorXd::Zero(2), 0, 1, 0.0, 0.3, 0.05, 1.0);
   mechgen::runtime::SimulationOptions opt;
   opt.dt = 1e-4;              // 10 kHz integration and control

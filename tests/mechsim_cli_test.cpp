@@ -1,7 +1,8 @@
-// mechsim_cli_test — the mechsim binary as users and scripts call it (DESIGN.md §6): JSON with
+// mechsim_cli_test — the mechsim binary as users and scripts call it (tools/mechsim.cpp): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
+#include "tools/message_text.hpp"
+
 #include "runtime/dynamics.hpp"
-#include "runtime/message_text.hpp"
 #include "runtime/model.hpp"
 #include "runtime/registry.hpp"
 
@@ -109,7 +110,7 @@ TEST(MechsimCli, EvalInverseDynamicsMatchesCaseRR1) {
   EXPECT_EQ(j["qd"]["th2"], -0.5);
   ASSERT_EQ(j["M"].size(), 2u);
   ASSERT_EQ(j["M"][0].size(), 2u);
-  // CASES.md RR-1 (1e-12 relative: the JSON carries full precision).
+  // The rr numbers of docs/method.md §4.1 (1e-12 relative: the JSON carries full precision).
   EXPECT_NEAR(j["M"][0][0].get<double>(), 1.1923242498965544e-1, 1e-12 * 0.12);
   EXPECT_NEAR(j["v"][1].get<double>(), -2.2264163270934603e-2, 1e-12 * 0.023);
   EXPECT_NEAR(j["g"][0].get<double>(), 3.6789736892088156, 1e-12 * 3.7);
@@ -253,7 +254,7 @@ TEST(MechsimCliClosedChain, ActuatedAnglesGiveAConsistentState) {
   EXPECT_EQ(j["M"].size(), 2u);
   EXPECT_EQ(j["tau"].size(), 2u);
 
-  // The loop closes: both leg tips, from the returned angles alone (METHOD.md §8), are at (x, y).
+  // The loop closes: both leg tips, from the returned angles alone (docs/method.md §4.2), are at (x, y).
   const double l1 = j["params"]["l1"], l2 = j["params"]["l2"], d = j["params"]["d"];
   const auto& q = j["q"];
   const double x = q["x"], y = q["y"], t11 = q["th11"], t12 = q["th12"], t21 = q["th21"], t22 = q["th22"];
@@ -288,7 +289,7 @@ TEST(MechsimCliClosedChain, NoRatesGivenMeansAtRest) {
   for (const auto& n : five_bar_coordinates) EXPECT_EQ(j["qd"][n], 0.0) << n;
   EXPECT_FALSE(j.contains("qdd"));
   EXPECT_FALSE(j.contains("tau"));
-  // CASES.md 5R-1: the posture of (0, 0.3) in this assembly mode.
+  // The five-bar's effector at (0, 0.3): the posture in this assembly mode.
   EXPECT_NEAR(j["q"]["th11"].get<double>(), 2.1351228961908681, 1e-12);
   EXPECT_NEAR(j["q"]["th22"].get<double>(), 1.7721542475852274, 1e-12);
 }
@@ -439,16 +440,16 @@ TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleFasterThanReal
 }
 
 TEST(MechsimCliSimulate, EveryControllerOnEveryDefaultTask) {
-  for (const char* c : {"smc", "smc-seed", "ctc"}) {
+  for (const char* c : {"smc", "smc-paper", "ctc"}) {
     const auto fb = simulate({"five_bar_balanced", "--controller", c});
     EXPECT_LE(fb["final_error"].get<double>(), 1e-3) << c;
     const auto rr = simulate({"rr", "--controller", c});  // joint-space sine
     EXPECT_EQ(rr["error_unit"], "rad");
     EXPECT_LE(rr["final_error"].get<double>(), 1e-3) << c;
   }
-  // The seed's law and the model-based one on the unbalanced five-bar (v#, g# != 0), and DP5.
-  const auto seed = simulate({"five_bar", "--controller", "smc-seed", "--param", "mP=0.2"});
-  EXPECT_LE(seed["final_error"].get<double>(), 1e-3);
+  // The paper's law and the model-based one on the unbalanced five-bar (v#, g# != 0), and DP5.
+  const auto paper = simulate({"five_bar", "--controller", "smc-paper", "--param", "mP=0.2"});
+  EXPECT_LE(paper["final_error"].get<double>(), 1e-3);
   const auto dp5 = simulate({"five_bar", "--controller", "ctc", "--integrator", "dp5", "--tol", "1e-10"});
   EXPECT_LE(dp5["final_error"].get<double>(), 1e-3);
 }
@@ -498,6 +499,16 @@ TEST(MechsimCliSimulate, BadInputExitsOneWithOneLine) {
   expect_rejected({"simulate", "five_bar_balanced", "--param", "L11=1"}, "solved by balancing");
   // Out of reach: a circle the five-bar cannot follow ends in one line, not a crash.
   expect_rejected({"simulate", "five_bar", "--trajectory", "circle:cy=0.6"}, "simulation failed");
+}
+
+// The paper's law is `smc-paper`; its old name `smc-seed` is refused like any unknown controller
+// (CLI11's check, before anything runs), and the help names only the new one.
+TEST(MechsimCliSimulate, TheOldNameOfThePapersLawIsRefused) {
+  expect_rejected({"simulate", "rr", "--controller", "smc-seed"}, "--controller: smc-seed not in {smc,smc-paper,ctc,none}");
+  const RunResult help = mechsim({"simulate", "--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("smc-paper (the paper's law"), std::string::npos) << help.out;
+  EXPECT_EQ(help.out.find("seed"), std::string::npos) << help.out;
 }
 
 TEST(MechsimCli, SingularPosturesAreNamedNeverPrintedAsNaN) {
@@ -717,7 +728,7 @@ TEST(MechsimCliSpatial, DeltaWithRodsAsBodies) {
 // it (an effector's default offset): every controller brings the error down, the loops stay
 // closed.
 TEST(MechsimCliSpatial, DeltaTracksASineWithEveryController) {
-  for (const char* c : {"smc", "smc-seed", "ctc"}) {
+  for (const char* c : {"smc", "smc-paper", "ctc"}) {
     const auto j = simulate({"delta", "--controller", c, "--trajectory", "sine:amp=0.03"});
     ASSERT_FALSE(j.empty()) << c;
     EXPECT_EQ(j["error_unit"], "m") << c;
@@ -936,7 +947,7 @@ TEST_F(MechsimCliFiles, TwoRunsOnOneCsvLeaveOneRunsOutput) {
 }
 
 // A value echoed in a message is shown to 60 characters and its length; a control character in
-// it is escaped, so that the message stays one line (runtime/message_text.hpp), whoever made it:
+// it is escaped, so that the message stays one line (tools/message_text.hpp), whoever made it:
 // mechsim's checks or CLI11's.
 TEST(MechsimCliHostile, MessagesShowLongValuesShortAndEscapeControlCharacters) {
   // 100 000 characters: near the kernel's limit for one argument (128 KiB, with the shell's -c).
@@ -954,7 +965,7 @@ TEST(MechsimCliHostile, MessagesShowLongValuesShortAndEscapeControlCharacters) {
 
 // The escaping itself, on what a command line cannot carry (a NUL) and on UTF-8.
 TEST(MechsimCliHostile, MessageTextEscapesEveryControlCharacterAndCutsWholeCharacters) {
-  using mechgen::runtime::escape_control_characters;
+  using mechgen::tools::escape_control_characters;
   EXPECT_EQ(escape_control_characters(std::string("a\0b\x7f\x01", 5)), "a\\0b\\x7f\\x01");
   EXPECT_EQ(escape_control_characters("C1 \xc2\x85 kept: \xc3\xa9 \xe2\x80\xa6"), "C1 \\u0085 kept: \xc3\xa9 \xe2\x80\xa6");
   // 61 two-byte characters from the command line: the first 60 kept whole, the count in characters.
@@ -964,10 +975,10 @@ TEST(MechsimCliHostile, MessageTextEscapesEveryControlCharacterAndCutsWholeChara
   std::string message = "'", expected = "'";  // append: GCC 12's -Wrestrict misfires on +
   message.append(e_acute).append("'");
   expected.append(e_acute.substr(0, 120)).append("\u2026 (61 characters)'");
-  EXPECT_EQ(mechgen::runtime::shorten_echoes(message, inputs), expected);
+  EXPECT_EQ(mechgen::tools::shorten_echoes(message, inputs), expected);
   // Text that is not from the command line is never cut, however long.
   const std::string own(200, 'x');
-  EXPECT_EQ(mechgen::runtime::shorten_echoes(own, inputs), own);
+  EXPECT_EQ(mechgen::tools::shorten_echoes(own, inputs), own);
 }
 
 TEST(MechsimCli, HelpExitsZero) {

@@ -24,7 +24,7 @@ using mechgen::runtime::Model;
 using Eigen::VectorXd;
 
 
-// Ep of an rr arm (joint at height 0, relative angles t1, t2): METHOD §3 (37).
+// Ep of an rr arm (joint at height 0, relative angles t1, t2): the paper's (37).
 double rr_potential(const Model& m, double t1, double t2) {
   const double g = m.parameter("g");
   return g * (m.parameter("m1") * m.parameter("lg1") * std::sin(t1) +
@@ -76,7 +76,7 @@ TEST(FreeMotion, RrConservesEnergy) {
               rec.max_drift_closed_form / rec.max_kinetic, rec.max_drift_work / rec.max_kinetic, stats.steps);
 }
 
-// Ep of an rr leg with counter-masses M1 on link 1 at L1 and M2 on link 2 at L2: METHOD §6.2 (56).
+// Ep of an rr leg with counter-masses M1 on link 1 at L1 and M2 on link 2 at L2: the paper's (56).
 double leg_potential(const Model& m, double t1, double t2, const char* M1, const char* L1,
                      const char* M2, const char* L2) {
   const double g = m.parameter("g"), mM1 = m.parameter(M1), mM2 = m.parameter(M2);
@@ -264,7 +264,7 @@ TEST(ZeroOrderHold, TheControllerRunsAtItsOwnRate) {
   }
 }
 
-// The whole closed loop (projection, dynamics, the seed's law with its inverse kinematics, the
+// The whole closed loop (projection, dynamics, the paper's law with its inverse kinematics, the
 // trajectory) never asks Eigen for memory (this test links the checked runtime: Eigen's guard armed).
 TEST(Simulator, ClosedLoopRunIsAllocationFreeInEigen) {
   auto model = mechgen::runtime::make_model("five_bar_balanced");
@@ -278,7 +278,7 @@ TEST(Simulator, ClosedLoopRunIsAllocationFreeInEigen) {
     VectorXd q(2), qd(2), qdd(2);
     circle.evaluate(0, q, qd, qdd);
     sim.set_initial_state(q, qd);
-    mechgen::runtime::SeedSlidingMode smc(*controller_model);
+    mechgen::runtime::PaperSlidingMode smc(*controller_model);
     double energy = 0;
     Eigen::internal::set_is_malloc_allowed(false);
     const auto stats = sim.run(&smc, &circle, [&](const mechgen::runtime::Sample& s) { energy += s.kinetic_energy; });

@@ -7,12 +7,13 @@
 //       differences of s between samples (1 ms), eta stated below;
 //   (c) the study's three cases run (shortened: 1.5 s, the step at 0.5 s) and the re-balanced
 //       five-bar needs less peak torque after the step than the unbalanced one.
+#include "tools/study.hpp"
+
 #include "runtime/assembly.hpp"
 #include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/simulation.hpp"
-#include "runtime/study.hpp"
 #include "runtime/trajectory.hpp"
 
 #include <gtest/gtest.h>
@@ -81,7 +82,7 @@ TEST(SlidingMode, TheSlidingConditionHoldsOutsideTheBoundaryLayerWithMassErrors)
   wrong->set_parameter("Jz1", plant->parameter("Jz1") * 0.8);
   wrong->set_parameter("Jz2", plant->parameter("Jz2") * 1.2);
 
-  const auto gains = mechgen::runtime::StudyOptions::default_study_gains();  // lambda 10, k 10, Phi 0.05
+  const auto gains = mechgen::tools::StudyOptions::default_study_gains();  // lambda 10, k 10, Phi 0.05
   mechgen::runtime::ModelSlidingMode smc(*wrong, gains);
   const mechgen::runtime::Circle circle(VectorXd::Zero(2), 0, 1, 0.0, 0.3, 0.05, 1.0);
   mechgen::runtime::SimulationOptions opt;
@@ -120,10 +121,10 @@ TEST(SlidingMode, TheSlidingConditionHoldsOutsideTheBoundaryLayerWithMassErrors)
 }
 
 TEST(Study, TheReBalancedFiveBarNeedsLessPeakTorqueAfterThePayloadStep) {
-  mechgen::runtime::StudyOptions opt;
+  mechgen::tools::StudyOptions opt;
   opt.duration = 1.5;
   opt.t_step = 0.5;
-  const auto cases = mechgen::runtime::run_balancing_study(opt);
+  const auto cases = mechgen::tools::run_balancing_study(opt);
   ASSERT_EQ(cases.size(), 3u);
   double peak_after[3] = {0, 0, 0};
   for (std::size_t c = 0; c < 3; ++c) {

@@ -1,8 +1,10 @@
-// tracking_output_test — the files a run writes (runtime/tracking.hpp, runtime/atomic_file.hpp):
-// a file name or a label can never run a command through gnuplot, an output is whole or absent,
-// and a planted symlink or a directory at the target is never written through.
-#include "runtime/atomic_file.hpp"
-#include "runtime/tracking.hpp"
+// tracking_output_test — the files a run writes (tools/tracking_plot.hpp, tools/tracking_csv.hpp,
+// tools/atomic_file.hpp): a file name or a label can never run a command through gnuplot, an
+// output is whole or absent, and a planted symlink or a directory at the target is never written
+// through.
+#include "tools/atomic_file.hpp"
+#include "tools/tracking_csv.hpp"
+#include "tools/tracking_plot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +15,9 @@
 #include <string>
 
 namespace fs = std::filesystem;
-using mechgen::runtime::AtomicFile;
-using mechgen::runtime::PlotOptions;
 using mechgen::runtime::TrackingSeries;
+using mechgen::tools::AtomicFile;
+using mechgen::tools::PlotOptions;
 
 namespace {
 
@@ -51,7 +53,7 @@ class TrackingOutput : public ::testing::Test {
 
   bool plot(const std::string& path, const PlotOptions& options, std::string& reason) const {
     const TrackingSeries* one[] = {&series};
-    return mechgen::runtime::plot_tracking_svg(path, one, options, reason);
+    return mechgen::tools::plot_tracking_svg(path, one, options, reason);
   }
   // Every file name in the folder that looks like a temporary.
   std::vector<std::string> temporaries() const {
@@ -68,7 +70,7 @@ class TrackingOutput : public ::testing::Test {
 }  // namespace
 
 TEST_F(TrackingOutput, FileNamesNeverRunCommands) {
-  ASSERT_TRUE(mechgen::runtime::gnuplot_available()) << "scripts/bootstrap.sh installs gnuplot-nox";
+  ASSERT_TRUE(mechgen::tools::gnuplot_available()) << "scripts/bootstrap.sh installs gnuplot-nox";
   for (const std::string& name : {std::string("p`touch PWNED`.svg"), std::string("a\nsystem 'touch PWNED'\nb.svg"),
                                   std::string("c\\\" . system(\"touch PWNED\") . \".svg")}) {
     const fs::path svg = dir / name;
@@ -83,7 +85,7 @@ TEST_F(TrackingOutput, FileNamesNeverRunCommands) {
 }
 
 TEST_F(TrackingOutput, LabelsNeverRunCommands) {
-  ASSERT_TRUE(mechgen::runtime::gnuplot_available()) << "scripts/bootstrap.sh installs gnuplot-nox";
+  ASSERT_TRUE(mechgen::tools::gnuplot_available()) << "scripts/bootstrap.sh installs gnuplot-nox";
   PlotOptions options;
   options.title = "title `touch PWNED`\nsystem 'touch PWNED'\n";
   options.error_label = "e' . system('touch PWNED') . '";
@@ -110,17 +112,17 @@ TEST_F(TrackingOutput, ASymlinkAtTheTargetIsReplacedNotWrittenThrough) {
   const fs::path victim = dir / "victim.txt";
   std::ofstream(victim) << "precious\n";
   fs::create_symlink(victim, dir / "run.csv");
-  mechgen::runtime::write_csv(dir / "run.csv", series);
+  mechgen::tools::write_csv(dir / "run.csv", series);
   EXPECT_EQ(slurp(victim), "precious\n");
   EXPECT_FALSE(fs::is_symlink(dir / "run.csv"));
   EXPECT_EQ(slurp(dir / "run.csv").substr(0, 15), "t,error,tau1\n0,");
 }
 
 TEST_F(TrackingOutput, CsvToADeviceOrADirectoryIsAnError) {
-  EXPECT_THROW(mechgen::runtime::write_csv("/dev/full", series), std::runtime_error);
+  EXPECT_THROW(mechgen::tools::write_csv("/dev/full", series), std::runtime_error);
   fs::create_directory(dir / "out.csv");
   try {
-    mechgen::runtime::write_csv(dir / "out.csv", series);
+    mechgen::tools::write_csv(dir / "out.csv", series);
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()), "cannot write '" + (dir / "out.csv").string() + "': it is a directory");

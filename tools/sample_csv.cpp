@@ -1,12 +1,12 @@
 // sample_csv.cpp — see sample_csv.hpp.
-#include "runtime/sample_csv.hpp"
+#include "tools/sample_csv.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 namespace {
 
@@ -14,7 +14,7 @@ constexpr std::size_t chunk = 64 * 1024;  // bytes handed to the file at a time
 
 }  // namespace
 
-SampleCsv::SampleCsv(const std::string& path, const Model& plant) : file_(path) {
+SampleCsv::SampleCsv(const std::string& path, const runtime::Model& plant) : file_(path) {
   buffer_.push_back('t');  // not = "t": GCC 12 misreads that as an overlapping copy (-Wrestrict)
   for (std::string_view c : plant.coordinate_names()) buffer_.append(",").append(c);
   for (std::string_view c : plant.coordinate_names()) buffer_.append(",d_").append(c);
@@ -31,7 +31,7 @@ void SampleCsv::number(double v) {
   buffer_.append(text, end);
 }
 
-void SampleCsv::add(const Sample& s, double error) {
+void SampleCsv::add(const runtime::Sample& s, double error) {
   const std::size_t row_start = buffer_.size();
   finite_ = true;
   number(s.t);
@@ -64,4 +64,4 @@ void SampleCsv::commit() {
   file_.commit();
 }
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

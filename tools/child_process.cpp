@@ -1,5 +1,5 @@
 // child_process.cpp — see child_process.hpp.
-#include "runtime/child_process.hpp"
+#include "tools/child_process.hpp"
 
 #include <cerrno>
 #include <csignal>
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 std::string find_on_path(std::string_view name) {
   const char* path = std::getenv("PATH");
@@ -89,4 +89,4 @@ int run_with_input(const std::string& program, std::string_view input, int outpu
   return written || status != 0 ? status : 1;
 }
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

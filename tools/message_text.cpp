@@ -1,12 +1,12 @@
 // message_text.cpp — see message_text.hpp.
-#include "runtime/message_text.hpp"
+#include "tools/message_text.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <unordered_map>
 #include <vector>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 namespace {
 
@@ -95,4 +95,4 @@ std::string escape_control_characters(std::string_view text) {
   return out;
 }
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

@@ -1,6 +1,6 @@
-// exam_seed_rr — the generator's derivation of the seed's RR arm and point mass against the
-// seed's equations as corrected in ERRATA.md, exactly (differences reduce to zero modulo
-// sin^2 + cos^2 = 1). Numbers in the test names are the seed's equation numbers.
+// exam_paper_rr — the generator's derivation of the paper's RR arm and point mass against the
+// paper's equations as corrected in docs/method.md §6, exactly (differences reduce to zero
+// modulo sin^2 + cos^2 = 1). Numbers in the test names are the paper's equation numbers.
 #include "exam_support.hpp"
 
 using GiNaC::ex;
@@ -25,14 +25,14 @@ struct RR : mechgen::exam::Derived {
   }
 };
 
-TEST(ExamSeedRR, QuasiVelocitiesAreTheSeeds21to22) {
+TEST(ExamPaperRR, QuasiVelocitiesAreThePapers21to22) {
   RR rr;
   std::vector<std::string> names;
   for (const auto& qv : rr.arm.p) names.push_back(qv.name);
   EXPECT_EQ(names, (std::vector<std::string>{"w1", "w2", "vx_link1", "vy_link1", "vx_link2", "vy_link2"}));
 }
 
-TEST(ExamSeedRR, PsiUpsilonAndGamma_25_26_31) {
+TEST(ExamPaperRR, PsiUpsilonAndGamma_25_26_31) {
   RR rr;
   const ex l1 = rr.sym("l1"), lg1 = rr.sym("lg1"), lg2 = rr.sym("lg2");
   const ex th1 = rr.sym("th1"), th2 = rr.sym("th2");
@@ -48,7 +48,7 @@ TEST(ExamSeedRR, PsiUpsilonAndGamma_25_26_31) {
   EXPECT_TRUE(same(rr.arm.Gamma, Gamma, rr.angles()));
 }
 
-TEST(ExamSeedRR, ConstraintMatricesAndBias_28_29) {
+TEST(ExamPaperRR, ConstraintMatricesAndBias_28_29) {
   RR rr;
   const ex l1 = rr.sym("l1"), lg1 = rr.sym("lg1"), lg2 = rr.sym("lg2");
   const ex c2 = cos(rr.sym("th2")), s2 = sin(rr.sym("th2"));
@@ -59,11 +59,12 @@ TEST(ExamSeedRR, ConstraintMatricesAndBias_28_29) {
   EXPECT_TRUE(same(rr.arm.C, C, rr.angles()));
   EXPECT_TRUE(same(rr.arm.A.mul(rr.arm.C), matrix(4, 2), rr.angles()));
   const ex p1 = rr.p("w1"), p2 = rr.p("w2");
-  const matrix b(4, 1, lst{0, 0, l1 * c2 * p1 * (p2 - p1), -l1 * s2 * p1 * (p2 - p1)});  // METHOD §1.6
+  // b of docs/method.md §4.1.
+  const matrix b(4, 1, lst{0, 0, l1 * c2 * p1 * (p2 - p1), -l1 * s2 * p1 * (p2 - p1)});
   EXPECT_TRUE(same(rr.arm.b, b, rr.angles()));
 }
 
-TEST(ExamSeedRR, MassMatrixVelocityTermsGravity_38_39_40) {
+TEST(ExamPaperRR, MassMatrixVelocityTermsGravity_38_39_40) {
   RR rr;
   const ex m1 = rr.sym("m1"), m2 = rr.sym("m2"), g = rr.sym("g");
   const ex th1 = rr.sym("th1"), th2 = rr.sym("th2");
@@ -79,8 +80,8 @@ TEST(ExamSeedRR, MassMatrixVelocityTermsGravity_38_39_40) {
   EXPECT_TRUE(same(rr.arm.g, gv, rr.angles()));
 }
 
-TEST(ExamSeedRR, PrintedEq41IsWrongWhereErrataSays) {
-  // ERRATA A: (41) prints m1 wz1 vy1 as the 4th velocity entry and g m1 s12 as the 5th
+TEST(ExamPaperRR, PrintedEq41IsWrongWhereErrataSays) {
+  // docs/method.md §6: (41) prints m1 wz1 vy1 as the 4th velocity entry and g m1 s12 as the 5th
   // gravity entry; the derivation gives m1 wz1 vx1 and g m2 s12 (as in (39), (40)).
   RR rr;
   const ex printed_v4 = rr.sym("m1") * rr.p("w1") * rr.p("vy_link1");
@@ -89,7 +90,7 @@ TEST(ExamSeedRR, PrintedEq41IsWrongWhereErrataSays) {
   EXPECT_FALSE(mechgen::is_identically_zero(rr.arm.g(4, 0) - printed_g5, rr.angles()));
 }
 
-TEST(ExamSeedRR, JointSpaceModelRewrittenEq47) {
+TEST(ExamPaperRR, JointSpaceModelRewrittenEq47) {
   RR rr;
   const ex l1 = rr.sym("l1"), lg1 = rr.sym("lg1"), lg2 = rr.sym("lg2");
   const ex m1 = rr.sym("m1"), m2 = rr.sym("m2"), Jz1 = rr.sym("Jz1"), Jz2 = rr.sym("Jz2"), g = rr.sym("g");
@@ -108,7 +109,7 @@ TEST(ExamSeedRR, JointSpaceModelRewrittenEq47) {
   EXPECT_TRUE(same(rr.arm.Psi.transpose().mul(rr.arm.C.transpose()).mul(rr.arm.g), gh, rr.angles()));
 }
 
-TEST(ExamSeedRR, GibbsAppellInJointSpace) {
+TEST(ExamPaperRR, GibbsAppellInJointSpace) {
   // Independent route: S written in (q, q', q'') by p = C Psi q', p' = C (Psi q'' + Psi' q') + D.
   // Gibbs-Appell: dS/dq'' = M# q'' + v#, so M# is the Hessian of S and v# its gradient at q'' = 0.
   RR rr;
@@ -137,7 +138,7 @@ TEST(ExamSeedRR, GibbsAppellInJointSpace) {
   EXPECT_TRUE(same(grad, rr.model.vr, rr.angles()));
 }
 
-TEST(ExamSeedPointMass, Eq44) {
+TEST(ExamPaperPointMass, Eq44) {
   const auto d = mechgen::load_description(MECHGEN_SOURCE_DIR "/mechanisms/point_mass.yaml");
   const auto model = mechgen::derive_mechanism(d);
   const ex m = d.symbols.at("m"), g = d.symbols.at("g");

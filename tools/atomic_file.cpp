@@ -1,5 +1,5 @@
 // atomic_file.cpp — see atomic_file.hpp.
-#include "runtime/atomic_file.hpp"
+#include "tools/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 namespace {
 
@@ -82,4 +82,4 @@ void AtomicFile::commit() {
   temporary_.clear();
 }
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

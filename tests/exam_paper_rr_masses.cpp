@@ -1,5 +1,6 @@
-// exam_seed_rr_masses — the rr arm coupled to two counter-masses (seed eqs. 48-56, METHOD.md
-// §6.2): the reduced model of the coupled mechanism equals the seed's (49)-(56) exactly.
+// exam_paper_rr_masses — the rr arm coupled to two counter-masses (the paper's eqs. 48-56;
+// docs/method.md §3, §6): the reduced model of the coupled mechanism equals the paper's (49)-(56)
+// exactly.
 #include "exam_support.hpp"
 
 using GiNaC::ex;
@@ -15,7 +16,7 @@ struct RRMasses : mechgen::exam::Derived {
 
 bool zero(const ex& e, const std::vector<symbol>& angles) { return mechgen::is_identically_zero(e, angles); }
 
-TEST(ExamSeedRRMasses, ReducedModel_49_to_56) {
+TEST(ExamPaperRRMasses, ReducedModel_49_to_56) {
   RRMasses r;
   const ex l1 = r.sym("l1"), lg1 = r.sym("lg1"), lg2 = r.sym("lg2"), m1 = r.sym("m1"), m2 = r.sym("m2");
   const ex Jz1 = r.sym("Jz1"), Jz2 = r.sym("Jz2"), g = r.sym("g");
@@ -39,7 +40,7 @@ TEST(ExamSeedRRMasses, ReducedModel_49_to_56) {
   }
 }
 
-TEST(ExamSeedRRMasses, ComplementSpansTheNullSpaceOfA) {
+TEST(ExamPaperRRMasses, ComplementSpansTheNullSpaceOfA) {
   RRMasses r;
   const matrix AC = r.model.A.mul(r.model.C);
   for (unsigned i = 0; i < AC.rows(); ++i)

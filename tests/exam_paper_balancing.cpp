@@ -1,5 +1,5 @@
-// exam_seed_balancing — static balancing solved by the generator against the seed's (57)-(64)
-// as corrected in ERRATA.md, exactly; and the refusals of unknowns that cannot balance.
+// exam_paper_balancing — static balancing solved by the generator against the paper's (57)-(64)
+// as corrected in docs/method.md §6, exactly; and the refusals of unknowns that cannot balance.
 #include "balancing.hpp"
 #include "diagnostic.hpp"
 #include "load_description.hpp"
@@ -35,18 +35,19 @@ struct Balanced {
 
 bool equal(const ex& a, const ex& b) { return GiNaC::normal(a - b).is_zero(); }
 
-TEST(ExamSeedBalancing, RRCounterMassPositionsAreCorrected57) {
+TEST(ExamPaperBalancing, RRCounterMassPositionsAreCorrected57) {
   Balanced b(MECHGEN_SOURCE_DIR "/mechanisms/rr_balanced.yaml");
   const ex l1 = b.sym("l1"), l2 = b.sym("l2"), lg1 = b.sym("lg1"), lg2 = b.sym("lg2");
   const ex m1 = b.sym("m1"), m2 = b.sym("m2"), M1 = b.sym("M1"), M2 = b.sym("M2");
   EXPECT_TRUE(equal(b.closed_form("L2"), -m2 * lg2 / M2));
   EXPECT_TRUE(equal(b.closed_form("L1"), -(m1 * lg1 + (M2 + m2) * l1) / M1));
-  // ERRATA A (57): the printed L1 = -(M2 l1 + m1 lg1 + m2 l2)/M1 is wrong (equal only at l2 = l1).
+  // docs/method.md §6, (57): the printed L1 = -(M2 l1 + m1 lg1 + m2 l2)/M1 is wrong (equal only
+  // at l2 = l1).
   EXPECT_FALSE(equal(b.closed_form("L1"), -(M2 * l1 + m1 * lg1 + m2 * l2) / M1));
   EXPECT_TRUE(b.solution.fixed_by.empty());
 }
 
-TEST(ExamSeedBalancing, BalancedRRHasTheConstantMassMatrix58to59AndNoVelocityTerms) {
+TEST(ExamPaperBalancing, BalancedRRHasTheConstantMassMatrix58to59AndNoVelocityTerms) {
   Balanced b(MECHGEN_SOURCE_DIR "/mechanisms/rr_balanced.yaml");
   const ex l1 = b.sym("l1"), lg1 = b.sym("lg1"), lg2 = b.sym("lg2"), m1 = b.sym("m1"), m2 = b.sym("m2");
   const ex M1 = b.sym("M1"), M2 = b.sym("M2"), Jz1 = b.sym("Jz1"), Jz2 = b.sym("Jz2");
@@ -70,7 +71,7 @@ TEST(ExamSeedBalancing, BalancedRRHasTheConstantMassMatrix58to59AndNoVelocityTer
     EXPECT_TRUE(mechgen::is_identically_zero(b.model.gr(i, 0).subs(put_in), b.angles()));
 }
 
-TEST(ExamSeedBalancing, FiveBarSharesThePayloadEquallyBetweenTheLegs) {
+TEST(ExamPaperBalancing, FiveBarSharesThePayloadEquallyBetweenTheLegs) {
   Balanced b(MECHGEN_SOURCE_DIR "/mechanisms/five_bar_balanced.yaml");
   const ex l1 = b.sym("l1"), l2 = b.sym("l2"), lg1 = b.sym("lg1"), lg2 = b.sym("lg2");
   const ex m1 = b.sym("m1"), m2 = b.sym("m2"), mP = b.sym("mP");
@@ -94,7 +95,7 @@ std::string error_of(const std::string& file) {
   return "";
 }
 
-TEST(ExamSeedBalancing, UnknownsThatCannotBalanceAreRefusedNamingTheCondition) {
+TEST(ExamPaperBalancing, UnknownsThatCannotBalanceAreRefusedNamingTheCondition) {
   // Only L1 unknown: link 2's counter-mass stays where it is, and M2 L2 + m2 lg2 = 0 is unmet.
   const std::string e = error_of(MECHGEN_TEST_DATA_DIR "/balance/rr_only_L1.yaml");
   EXPECT_NE(e.find("rr_only_L1.yaml:47:1: error: cannot balance with unknowns [L1]: the condition "
@@ -102,7 +103,7 @@ TEST(ExamSeedBalancing, UnknownsThatCannotBalanceAreRefusedNamingTheCondition) {
   EXPECT_NE(e.find("cannot be met"), std::string::npos) << e;
 }
 
-TEST(ExamSeedBalancing, AFamilyWithAFreeParameterNamesIt) {
+TEST(ExamPaperBalancing, AFamilyWithAFreeParameterNamesIt) {
   // Two counter-masses on link 2 for one condition: L2 and L3 trade off.
   const std::string e = error_of(MECHGEN_TEST_DATA_DIR "/balance/rr_two_on_link2.yaml");
   EXPECT_NE(e.find("error: balancing leaves a family of solutions: L3 free; fix them with balance.fix"),

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 // The first executable `name` in the directories of $PATH, or "" when there is none.
 std::string find_on_path(std::string_view name);
@@ -16,4 +16,4 @@ std::string find_on_path(std::string_view name);
 // status (128 + N when killed by signal N); throws std::runtime_error when it cannot be started.
 int run_with_input(const std::string& program, std::string_view input, int output);
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

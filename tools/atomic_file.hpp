@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 class AtomicFile {
  public:
@@ -36,4 +36,4 @@ class AtomicFile {
   int fd_ = -1;
 };
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

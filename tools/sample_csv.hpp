@@ -2,28 +2,28 @@
 //
 // Columns: t, every coordinate, d_<coordinate> (its rate), every actuator's effort,
 // ref_<independent coordinate> (q#_d), and the tracking error; 17 significant digits.
-// The rows go to an AtomicFile (runtime/atomic_file.hpp: an exclusive temporary beside the
+// The rows go to an AtomicFile (tools/atomic_file.hpp: an exclusive temporary beside the
 // target) in chunks of 64 KiB as the run goes, so that a long run's rows never pile up in memory
 // and a failed write (a full disk) throws at once. commit() renames the temporary over the
 // target; without it (a run that failed) the target is left as it was and the temporary removed.
 // A number that is not finite throws instead of being written: no output carries NaN or inf.
 #pragma once
 
-#include "runtime/atomic_file.hpp"
+#include "tools/atomic_file.hpp"
 #include "runtime/model.hpp"
 #include "runtime/simulation.hpp"
 
 #include <string>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 class SampleCsv {
  public:
   // Throws std::runtime_error naming the file when it cannot be written (a directory, a device).
-  SampleCsv(const std::string& path, const Model& plant);
+  SampleCsv(const std::string& path, const runtime::Model& plant);
 
   // One row; throws std::runtime_error on a failed write or a number that is not finite.
-  void add(const Sample& s, double error);
+  void add(const runtime::Sample& s, double error);
   void commit();
 
  private:
@@ -35,4 +35,4 @@ class SampleCsv {
   bool finite_ = true;  // of the row being added
 };
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

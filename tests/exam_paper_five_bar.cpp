@@ -1,6 +1,6 @@
-// exam_seed_five_bar — the five-bar's constraint matrices (the seed's 5R section as corrected
-// in ERRATA.md; METHOD.md §8) from the generator's coupling of two rr-arm instances and an
-// effector point, exactly.
+// exam_paper_five_bar — the five-bar's constraint matrices (docs/method.md §4.2: the paper's
+// five-bar section as corrected in §6) from the generator's coupling of two rr-arm instances and
+// an effector point, exactly.
 #include "exam_support.hpp"
 
 using GiNaC::ex;
@@ -13,7 +13,7 @@ namespace {
 
 struct FiveBar : mechgen::exam::Derived {
   FiveBar() : Derived(MECHGEN_SOURCE_DIR "/mechanisms/five_bar.yaml") {}
-  // Leg i's Jacobian J_i = d(tip)/d(q_i1, q_i2) (METHOD.md §8).
+  // Leg i's Jacobian J_i = d(tip)/d(q_i1, q_i2) (docs/method.md §4.2).
   matrix J(int i) const {
     const ex l1 = sym("l1"), l2 = sym("l2");
     const ex a = sym("th" + std::to_string(i) + "1"), b = sym("th" + std::to_string(i) + "2");
@@ -29,7 +29,7 @@ struct FiveBar : mechgen::exam::Derived {
   }
 };
 
-TEST(ExamSeedFiveBar, CoordinatesInTheSeedsOrder) {
+TEST(ExamPaperFiveBar, CoordinatesInThePapersOrder) {
   FiveBar f;
   std::vector<std::string> names;
   for (const auto* c : f.model.coordinates) names.push_back(c->name);
@@ -37,8 +37,9 @@ TEST(ExamSeedFiveBar, CoordinatesInTheSeedsOrder) {
   EXPECT_EQ(f.model.independent, (std::vector<int>{0, 1}));
 }
 
-TEST(ExamSeedFiveBar, ConstraintJacobianAsCorrected) {
-  // ERRATA A, "5R, constraint Jacobian": A = [[I, -J1, 0], [I, 0, -J2]] (leg-2 rows as corrected).
+TEST(ExamPaperFiveBar, ConstraintJacobianAsCorrected) {
+  // docs/method.md §6, "Five-bar, constraints": A = [[I, -J1, 0], [I, 0, -J2]] (leg-2 rows as
+  // corrected).
   FiveBar f;
   const matrix J1 = f.J(1), J2 = f.J(2);
   const matrix A(4, 6, lst{1, 0, -J1(0, 0), -J1(0, 1), 0, 0,
@@ -48,8 +49,8 @@ TEST(ExamSeedFiveBar, ConstraintJacobianAsCorrected) {
   EXPECT_TRUE(same(f.model.A, A, f.angles()));
 }
 
-TEST(ExamSeedFiveBar, ConstraintBiasHasTheCorrectedSign) {
-  // ERRATA A, "5R, constraint right-hand side": A q'' = -b with b = A' q' (the seed prints +b).
+TEST(ExamPaperFiveBar, ConstraintBiasHasTheCorrectedSign) {
+  // docs/method.md §6, "Five-bar, constraints": A q'' = -b with b = A' q' (the paper prints +b).
   FiveBar f;
   const ex l1 = f.sym("l1"), l2 = f.sym("l2");
   matrix b(4, 1);
@@ -60,13 +61,13 @@ TEST(ExamSeedFiveBar, ConstraintBiasHasTheCorrectedSign) {
     b(2 * (i - 1) + 1, 0) = l1 * sin(a) * da * da + l2 * sin(a + c) * (da + dc) * (da + dc);
   }
   EXPECT_TRUE(same(f.model.b, b, f.angles()));
-  matrix printed(4, 1);  // the seed's sign: A q'' = +b
+  matrix printed(4, 1);  // the paper's sign: A q'' = +b
   for (unsigned i = 0; i < 4; ++i) printed(i, 0) = -b(i, 0);
   EXPECT_FALSE(same(f.model.b, printed, f.angles()));
 }
 
-TEST(ExamSeedFiveBar, ComplementHasTheInverseJacobianStructure) {
-  // METHOD.md §8: C = [I; J1^-1; J2^-1], with the first row of J1^-1 as corrected in ERRATA.
+TEST(ExamPaperFiveBar, ComplementHasTheInverseJacobianStructure) {
+  // docs/method.md §4.2: C = [I; J1^-1; J2^-1], with the first row of J1^-1 as corrected in §6.
   FiveBar f;
   const matrix J1i = f.J_inverse(1), J2i = f.J_inverse(2);
   const matrix C(6, 2, lst{1, 0, 0, 1, J1i(0, 0), J1i(0, 1), J1i(1, 0), J1i(1, 1),
@@ -79,8 +80,8 @@ TEST(ExamSeedFiveBar, ComplementHasTheInverseJacobianStructure) {
   EXPECT_TRUE(same(f.model.D, matrix(6, 1, lst{0, 0, D1(0, 0), D1(1, 0), D2(0, 0), D2(1, 0)}), f.angles()));
 }
 
-TEST(ExamSeedFiveBar, ActuationIsTheActuatedRowsOfC) {
-  // Q = C^T E with E picking th11 and th21: Q = [[C31, C51], [C32, C52]] (METHOD.md §8).
+TEST(ExamPaperFiveBar, ActuationIsTheActuatedRowsOfC) {
+  // Q = C^T E with E picking th11 and th21: Q = [[C31, C51], [C32, C52]] (docs/method.md §4.2).
   FiveBar f;
   const matrix& C = f.model.C;
   EXPECT_TRUE(same(f.model.Q, matrix(2, 2, lst{C(2, 0), C(4, 0), C(2, 1), C(4, 1)}), f.angles()));

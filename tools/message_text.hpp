@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 inline constexpr std::size_t echo_keep = 60;
 
@@ -30,4 +30,4 @@ inline std::string one_line(std::string_view message, std::span<const std::strin
   return escape_control_characters(shorten_echoes(message, inputs));
 }
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools

@@ -1,4 +1,4 @@
-// study.hpp — the adaptive-balancing study (mechgen_study, runtime/balancing_study.cpp).
+// study.hpp — the adaptive-balancing study (mechgen_study, tools/balancing_study.cpp).
 //
 // The five-bar's effector tracks the default circle (r 5 cm, 1 Hz, centre (0, 0.3), starting
 // 1 cm off it in x, with the reference's rates) under one model-based sliding-mode controller
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace mechgen::runtime {
+namespace mechgen::tools {
 
 struct StudyOptions {
   double duration = 3.0;
@@ -32,10 +32,10 @@ struct StudyOptions {
   double payload = 0.5;      // kg, plant only, from t_step
   double dt = 1e-3;          // RK4 step and sample interval
   double control_period = 1e-3;
-  ControlGains gains = default_study_gains();
+  runtime::ControlGains gains = default_study_gains();
 
-  static ControlGains default_study_gains() {
-    ControlGains g;
+  static runtime::ControlGains default_study_gains() {
+    runtime::ControlGains g;
     g.lambda = 10.0;
     g.k = 10.0;
     g.boundary_layer = 0.05;
@@ -47,8 +47,8 @@ struct StudyCase {
   std::string name;             // "unbalanced", "balanced for 0 kg", "re-balanced at the step"
   std::string slug;             // for file names: unbalanced, balanced_0kg, rebalanced
   std::string plant, model;     // mechanism names
-  TrackingSeries series;
-  SimulationStats stats;        // both runs added up
+  runtime::TrackingSeries series;
+  runtime::SimulationStats stats;        // both runs added up
   double wall_time_s = 0;
 };
 
@@ -58,4 +58,4 @@ std::vector<std::pair<std::string, double>> balanced_counter_masses(double mP);
 // Runs the three cases. Throws std::runtime_error when a simulation fails.
 std::vector<StudyCase> run_balancing_study(const StudyOptions& options = {});
 
-}  // namespace mechgen::runtime
+}  // namespace mechgen::tools
