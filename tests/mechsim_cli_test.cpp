@@ -504,7 +504,8 @@ TEST(MechsimCliSimulate, BadInputExitsOneWithOneLine) {
 // The paper's law is `smc-paper`; its old name `smc-seed` is refused like any unknown controller
 // (CLI11's check, before anything runs), and the help names only the new one.
 TEST(MechsimCliSimulate, TheOldNameOfThePapersLawIsRefused) {
-  expect_rejected({"simulate", "rr", "--controller", "smc-seed"}, "--controller: smc-seed not in {smc,smc-paper,ctc,none}");
+  expect_rejected({"simulate", "rr", "--controller", "smc-seed"},
+                  "--controller: smc-seed not in {smc,smc-paper,ctc,none}");
   const RunResult help = mechsim({"simulate", "--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("smc-paper (the paper's law"), std::string::npos) << help.out;

@@ -128,7 +128,8 @@ TEST(TrajectorySpec, PointPathsTakeTheirTargets) {
 
 TEST(TrajectorySpec, BuiltTrajectoriesAreTheParsedOnes) {
   const auto rr = model("rr");
-  const auto choice = mechgen::tools::make_trajectory(*rr, parse_trajectory_spec(*rr, "circle:cx=0.1,cy=-0.2,r=0.3,f=0.25"));
+  const auto choice =
+      mechgen::tools::make_trajectory(*rr, parse_trajectory_spec(*rr, "circle:cx=0.1,cy=-0.2,r=0.3,f=0.25"));
   EXPECT_EQ(choice.point, nullptr);
   EXPECT_EQ(choice.spec, "circle:cx=0.1,cy=-0.2,r=0.3,f=0.25");
   Eigen::VectorXd q(2), qd(2), qdd(2);
@@ -139,14 +140,16 @@ TEST(TrajectorySpec, BuiltTrajectoriesAreTheParsedOnes) {
   EXPECT_NEAR(q(0), 0.1, 1e-15);
   EXPECT_NEAR(q(1), 0.1, 1e-15);
 
-  const auto path = mechgen::tools::make_trajectory(*rr, parse_trajectory_spec(*rr, "point:tip,circle:cx=0.3,cy=0.1,r=0.05"));
+  const auto path =
+      mechgen::tools::make_trajectory(*rr, parse_trajectory_spec(*rr, "point:tip,circle:cx=0.3,cy=0.1,r=0.05"));
   ASSERT_NE(path.point, nullptr);
   EXPECT_EQ(path.point->point_index(), mechgen::runtime::index_of(rr->point_names(), "tip"));
 }
 
 TEST(TrajectorySpec, BadSpecsSayWhatIsWrong) {
   const auto rr = model("rr");
-  EXPECT_EQ(error_of(*rr, "spiral"), "unknown trajectory 'spiral' in --trajectory (trajectories: circle, sine, quintic, point)");
+  EXPECT_EQ(error_of(*rr, "spiral"),
+            "unknown trajectory 'spiral' in --trajectory (trajectories: circle, sine, quintic, point)");
   EXPECT_EQ(error_of(*rr, "sine:amp=0.1,w=2"), "unknown key 'w' for --trajectory sine");
   EXPECT_EQ(error_of(*rr, "sine:"), "empty entry in --trajectory ''");
   EXPECT_EQ(error_of(*rr, "sine:amp"), "expected NAME=VALUE in --trajectory, got 'amp'");
@@ -164,7 +167,8 @@ TEST(TrajectorySpec, BadSpecsSayWhatIsWrong) {
             "--trajectory point:tip,circle: 'cz' is for spatial mechanisms; rr is planar");
   EXPECT_EQ(error_of(*rr, "point:tip,circle:cx=0.3,cy=0.1,r=-1"),
             "--trajectory: PointPath circle: r must be finite and >= 0");
-  EXPECT_EQ(error_of(*rr, "point:tip,circle:cx=0.3,cy=0.1,r=0.05,q=1"), "unknown key 'q' for --trajectory point:tip,circle");
+  EXPECT_EQ(error_of(*rr, "point:tip,circle:cx=0.3,cy=0.1,r=0.05,q=1"),
+            "unknown key 'q' for --trajectory point:tip,circle");
   const auto arm = model("spatial_arm");
   EXPECT_EQ(error_of(*arm, "point:tip,line:ax=0.3,ay=0.1,az=0,bx=0.4,by=0"),
             "--trajectory point:tip,line needs bz: spatial_arm is spatial");

@@ -39,7 +39,8 @@ void print_table(const mechgen::tools::StudyOptions& opt, const std::vector<Stud
               opt.payload, opt.t_step, opt.gains.lambda, opt.gains.k, opt.gains.boundary_layer, opt.dt,
               1.0 / opt.control_period);
   std::printf("Counter-mass positions (m):");
-  for (const auto& [name, value] : mechgen::tools::balanced_counter_masses(0.0)) std::printf(" %s %.4f", name.c_str(), value);
+  for (const auto& [name, value] : mechgen::tools::balanced_counter_masses(0.0))
+    std::printf(" %s %.4f", name.c_str(), value);
   std::printf(" (balanced for 0 kg);");
   for (const auto& [name, value] : mechgen::tools::balanced_counter_masses(opt.payload))
     std::printf(" %s %.4f", name.c_str(), value);

@@ -67,7 +67,8 @@ StudyCase run_case(const CaseSpec& spec, const StudyOptions& options,
   const int ni = plant->n_independent();
   Eigen::VectorXd rest(ni);
   for (int i = 0; i < ni; ++i)
-    rest(i) = plant->assembly_guess()[static_cast<std::size_t>(plant->independent_indices()[static_cast<std::size_t>(i)])];
+    rest(i) = plant->assembly_guess()[static_cast<std::size_t>(
+        plant->independent_indices()[static_cast<std::size_t>(i)])];
   const Circle circle(rest, 0, 1, 0.0, 0.3, 0.05, 1.0);
   const TimeShifted after_step(circle, options.t_step);
   ModelSlidingMode smc(*model, options.gains);

@@ -53,7 +53,8 @@ std::pair<std::string, std::optional<std::string_view>> split_kind(std::string_v
 Eigen::VectorXd independent_guess(const Model& model) {
   Eigen::VectorXd rest(model.n_independent());
   for (int i = 0; i < model.n_independent(); ++i)
-    rest(i) = model.assembly_guess()[static_cast<std::size_t>(model.independent_indices()[static_cast<std::size_t>(i)])];
+    rest(i) = model.assembly_guess()[static_cast<std::size_t>(
+        model.independent_indices()[static_cast<std::size_t>(i)])];
   return rest;
 }
 
