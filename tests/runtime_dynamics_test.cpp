@@ -247,7 +247,7 @@ TEST(Registry, RRDefaultsAreTheCasesParameters) {
 
 // ---- exam: reference cases RR-1..3 ---------------------------------------------------------
 
-TEST(ExamSeedRR, ReducedModelAndTorquesMatchCases) {
+TEST(ExamPaperRR, RuntimeReducedModelAndTorquesMatchCases) {
   auto model = rr_with_case_parameters();
   Workspace ws(*model);
   const auto& rr_cases = cases()["cases"]["RR"];
@@ -475,7 +475,7 @@ ConsistentState consistent_state(const Model& model, VectorXd guess, const Vecto
   return {guess, C * qd_independent};
 }
 
-TEST(ExamSeedRRMasses, ReducedModelAndTorquesMatchCases) {
+TEST(ExamPaperRRMasses, RuntimeReducedModelAndTorquesMatchCases) {
   auto model = mechgen::runtime::make_model("rr_masses");
   for (const auto& [name, value] : cases()["parameters"].items()) {
     const int i = mechgen::runtime::index_of(model->parameter_names(), name);
