@@ -19,6 +19,9 @@ using GiNaC::symbol;
 namespace {
 
 using Combination = std::vector<int>;  // integer coefficient per angle
+// Coefficients beyond this (1e300 th1 is an integer multiple) are no combination: they would
+// overflow an int, and the weights' sum with them.
+constexpr int kMaxCombinationCoefficient = 1 << 20;
 
 // arg = sum_i k_i angle_i with integer k_i, and nothing else?
 std::optional<Combination> decompose(const ex& arg, const std::vector<symbol>& angles) {
@@ -28,6 +31,7 @@ std::optional<Combination> decompose(const ex& arg, const std::vector<symbol>& a
     if (!rest.is_polynomial(angles[i]) || rest.degree(angles[i]) > 1) return std::nullopt;
     const ex coefficient = rest.coeff(angles[i], 1);
     if (!is_a<numeric>(coefficient) || !ex_to<numeric>(coefficient).is_integer()) return std::nullopt;
+    if (GiNaC::abs(ex_to<numeric>(coefficient)) > kMaxCombinationCoefficient) return std::nullopt;
     k[i] = ex_to<numeric>(coefficient).to_int();
     rest = (rest - coefficient * angles[i]).expand();
   }
@@ -73,14 +77,14 @@ TrigBasis make_trig_basis(const std::vector<symbol>& angles) {
   return b;
 }
 
-ex trig_reduce(const ex& e, const TrigBasis& basis) {
+ex trig_reduce(const ex& e, const TrigBasis& basis, int max_multiple) {
   // sin/cos of integer combinations -> polynomials in s_i, c_i, by the angle-sum identities.
   std::set<ex, GiNaC::ex_is_less> args;
   collect_trig(e, args);
   exmap to_basis;
   for (const ex& arg : args) {
     auto k = decompose(arg, basis.angles);
-    if (!k) continue;
+    if (!k || weight(*k) > max_multiple) continue;
     ex s = 0, c = 1;  // sin and cos of the partial sum
     for (std::size_t i = 0; i < k->size(); ++i) {
       const int n = (*k)[i];
@@ -190,6 +194,20 @@ bool trig_function(const ex& e, bool& is_sin) {
   return false;
 }
 
+// Whether a function is called anywhere in e (sin(th2) in cos(sin(th2))).
+bool calls_function(const ex& e) {
+  if (is_a<GiNaC::function>(e)) return true;
+  for (std::size_t i = 0; i < e.nops(); ++i)
+    if (calls_function(e.op(i))) return true;
+  return false;
+}
+
+// A sine or cosine that product-to-sum may combine: its argument is polynomial in symbols (sums
+// of angles and parameters, as every rotation's). Others, such as the chain rule's cos(sin(th2))
+// factors of a nested angle, stay opaque: combining k of them made 2^(k-1) pieces of arguments
+// that never cancel (8 nested sines in one angle ran for minutes).
+bool combinable_trig(const ex& f, bool& is_sin) { return trig_function(f, is_sin) && !calls_function(f.op(0)); }
+
 // One expanded term, its trigonometric factors multiplied out into a sum, appended to `out` as
 // terms (products of atoms: nothing left to expand).
 void linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentCache& cache, GiNaC::exvector& out) {
@@ -197,9 +215,9 @@ void linearize_term(const ex& term, const std::vector<symbol>& angles, ArgumentC
   ex rest = 1;
   auto take = [&](const ex& f) {
     bool is_sin = false;
-    if (trig_function(f, is_sin)) {
+    if (combinable_trig(f, is_sin)) {
       trig.push_back({is_sin, f.op(0)});
-    } else if (is_a<GiNaC::power>(f) && trig_function(f.op(0), is_sin) && is_a<numeric>(f.op(1)) &&
+    } else if (is_a<GiNaC::power>(f) && combinable_trig(f.op(0), is_sin) && is_a<numeric>(f.op(1)) &&
                ex_to<numeric>(f.op(1)).is_pos_integer()) {
       for (int i = 0; i < ex_to<numeric>(f.op(1)).to_int(); ++i) trig.push_back({is_sin, f.op(0).op(0)});
     } else {
@@ -329,7 +347,7 @@ ex linearize_trig(const ex& e, const std::vector<symbol>& angles) {
 bool is_identically_zero(const ex& e, const std::vector<symbol>& angles) {
   if (e.is_zero()) return true;
   const TrigBasis basis = make_trig_basis(angles);
-  return GiNaC::numer(trig_reduce(e, basis)).expand().is_zero();
+  return GiNaC::numer(trig_reduce(e, basis, kMaxCombinationCoefficient)).expand().is_zero();
 }
 
 std::vector<ex> share_angle_sums(const std::vector<ex>& exprs, const std::vector<symbol>& angles) {

@@ -22,11 +22,20 @@ struct TrigBasis {
 
 TrigBasis make_trig_basis(const std::vector<GiNaC::symbol>& angles);
 
-// Polynomial in s_i, c_i (rational in everything else), reduced so that no s_i has a power
-// above 1. Terms that are not sin/cos of integer combinations of the angles are left alone.
-GiNaC::ex trig_reduce(const GiNaC::ex& e, const TrigBasis& basis);
+// sin and cos of an integer combination sum k_i angle_i with sum |k_i| above this are not
+// reduced: sin(k th) is a polynomial of degree k in s, c, and a gear's 1000 th took without
+// limit (the largest the repository's descriptions reduce is 4, in spatial_arm.yaml).
+constexpr int kMaxReducedMultiple = 12;
 
-// True when e vanishes identically (as a function of the angles and every other symbol).
+// Polynomial in s_i, c_i (rational in everything else), reduced so that no s_i has a power
+// above 1. Terms that are not sin/cos of integer combinations of the angles, or of combinations
+// beyond max_multiple, are left alone: they are then functions of their own, independent of the
+// reduced ones when e is linear in sines and cosines (a linearize_trig result: the potential
+// energy), not in general (sin(13 q)^2 + cos(13 q)^2 stays).
+GiNaC::ex trig_reduce(const GiNaC::ex& e, const TrigBasis& basis, int max_multiple = kMaxReducedMultiple);
+
+// True when e vanishes identically (as a function of the angles and every other symbol). Exact
+// for every multiple (no kMaxReducedMultiple): for tests, on expressions of moderate degree.
 bool is_identically_zero(const GiNaC::ex& e, const std::vector<GiNaC::symbol>& angles);
 
 // Products of sines and cosines turned into sums (cos a cos b = (cos(a-b) + cos(a+b))/2 and

@@ -77,6 +77,22 @@ TEST(TrigReduce, LeavesOtherArgumentsAlone) {
   EXPECT_TRUE(same(trig_reduce(sin(x.q0 / 2) + cos(x.l1), x.basis), sin(x.q0 / 2) + cos(x.l1)));
 }
 
+// sin/cos of large multiples are left as they are: sin(k q) is of degree k in s, c, and a gear's
+// 1000 q never finished (GearedAngles.* in bounds_test.cpp). Up to kMaxReducedMultiple they are
+// reduced.
+TEST(TrigReduce, LeavesLargeMultiplesAlone) {
+  const Exam x;
+  const int k = mechgen::kMaxReducedMultiple;
+  EXPECT_TRUE(same(trig_reduce(sin((k + 1) * x.q0), x.basis), sin((k + 1) * x.q0)));
+  EXPECT_TRUE(same(trig_reduce(cos(k * x.q0 + x.q1), x.basis), cos(k * x.q0 + x.q1)));
+  const ex reduced = trig_reduce(cos(k * x.q0), x.basis);
+  EXPECT_FALSE(reduced.has(x.q0)) << reduced;  // a polynomial in c0 and s0
+  EXPECT_TRUE(reduced.has(x.c0)) << reduced;
+  // Coefficients beyond an int are no combination at all (they were read with to_int()).
+  const ex huge = GiNaC::numeric("1000000000000000000000") * x.q0;
+  EXPECT_TRUE(same(trig_reduce(sin(huge), x.basis), sin(huge)));
+}
+
 // ---- is_identically_zero --------------------------------------------------------------------
 
 TEST(IsIdenticallyZero, KnownIdentities) {
@@ -96,6 +112,26 @@ TEST(IsIdenticallyZero, KnownNonIdentities) {
 }
 
 // ---- linearize_trig -------------------------------------------------------------------------
+
+// Sines and cosines of arguments that call a function stay opaque factors: the chain rule of n
+// nested sines multiplies n cosines of nested arguments, which product-to-sum made 2^(n-1)
+// pieces of arguments that never cancel (8 nested sines in an angle ran for minutes).
+TEST(LinearizeTrig, FactorsOfFunctionArgumentsStayOpaque) {
+  const Exam x;
+  ex nested = x.q0, chain = 1;
+  for (int n = 0; n < 8; ++n) {
+    chain *= cos(nested);
+    nested = sin(nested);
+  }
+  // chain = cos(q0) cos(sin q0) cos(sin sin q0) ...: one term, only cos(q0) is combinable.
+  const ex l = linearize_trig(chain, x.angles);
+  EXPECT_FALSE(GiNaC::is_a<GiNaC::add>(l)) << l;
+  EXPECT_TRUE(same(l, chain));
+  // The combinable factors of a term are still multiplied out beside the opaque ones.
+  const ex mixed = cos(sin(x.q0)) * cos(x.q0) * cos(x.q1);
+  const ex s = x.q0 + x.q1, d = x.q0 - x.q1;
+  EXPECT_TRUE(same(linearize_trig(mixed, x.angles), (cos(sin(x.q0)) * (cos(d) + cos(s)) / 2).expand()));
+}
 
 // cos a cos b = (cos(a - b) + cos(a + b))/2, sin a sin b = (cos(a - b) - cos(a + b))/2,
 // cos a sin b = (sin(a + b) - sin(a - b))/2; a - b written with q0's coefficient positive.
