@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "expansion_bound.hpp"
 #include "message_text.hpp"
 
 namespace mechgen {
@@ -142,18 +143,32 @@ std::vector<Token> lex(const std::string& text, const Mark& start) {
 constexpr int kMaxExponent = 1024;
 // Parentheses (groups and argument lists) nest at most this deep; no mechanism needs more.
 constexpr std::size_t kMaxNesting = 100;
-constexpr long kMaxPowerBits = 1000000;  // size of an exact rational power's result
+// Size of an exact number that a power or a product may compute (numerator and denominator
+// bits): 10^6 bits multiply in milliseconds; (2^999)^999 is 998001 bits.
+constexpr long kMaxExactBits = 1000000;
 struct PowerTooLarge {};
+struct ProductTooLarge {};
+
+// Bits of e's exact numeric factor: a number's own, a product's numbers' (2^999 x: 1000).
+long exact_bits(const GiNaC::ex& e) {
+  if (GiNaC::is_a<GiNaC::mul>(e)) {
+    long bits = 0;
+    for (std::size_t i = 0; i < e.nops(); ++i) bits += exact_bits(e.op(i));
+    return bits;
+  }
+  if (!GiNaC::is_a<GiNaC::numeric>(e)) return 0;
+  const GiNaC::numeric& v = GiNaC::ex_to<GiNaC::numeric>(e);
+  const auto rational_bits = [](const GiNaC::numeric& r) {
+    return r.is_rational() ? r.numer().int_length() + r.denom().int_length() : 0;
+  };
+  return v.is_real() ? rational_bits(v) : rational_bits(v.real()) + rational_bits(v.imag());
+}
 
 bool too_large(const GiNaC::ex& base, const GiNaC::ex& exponent) {
   if (!GiNaC::is_a<GiNaC::numeric>(exponent)) return false;
   GiNaC::numeric x = GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(exponent));
   if (x > kMaxExponent) return true;
-  if (!GiNaC::is_a<GiNaC::numeric>(base) || !GiNaC::ex_to<GiNaC::numeric>(base).is_rational())
-    return false;
-  const GiNaC::numeric& b = GiNaC::ex_to<GiNaC::numeric>(base);
-  long bits = b.numer().int_length() + b.denom().int_length();
-  return x * bits > kMaxPowerBits;
+  return x * exact_bits(base) > kMaxExactBits;
 }
 
 // Replaces the placeholders by their numbers bottom-up, checking each power's exponent first.
@@ -185,6 +200,18 @@ struct PutNumbersBack : GiNaC::map_function {
       GiNaC::exvector arguments;
       for (std::size_t i = 0; i < e.nops(); ++i) arguments.push_back((*this)(e.op(i)));
       return GiNaC::function(GiNaC::ex_to<GiNaC::function>(e).get_serial(), arguments);
+    }
+    if (GiNaC::is_a<GiNaC::mul>(e)) {
+      // Each power passes too_large alone; their product, multiplied one factor at a time, took
+      // time quadratic in the count (60 factors of 998001 bits: 5.5 s; found by the fuzzers).
+      GiNaC::exvector factors;
+      long bits = 0;
+      for (std::size_t i = 0; i < e.nops(); ++i) {
+        factors.push_back((*this)(e.op(i)));
+        bits += exact_bits(factors.back());
+        if (bits > kMaxExactBits) throw ProductTooLarge{};
+      }
+      return GiNaC::mul(factors);
     }
     return e.map(*this);
   }
@@ -582,6 +609,10 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     result = put_back(reader(out));
   } catch (const PowerTooLarge&) {
     fail(start, 0, "expression has a power too large to compute exactly");
+  } catch (const ProductTooLarge&) {
+    fail(start, 0,
+         "expression has a product of numbers too large to compute exactly (more than " +
+             std::to_string(kMaxExactBits) + " bits)");
   } catch (const std::domain_error& e) {  // includes GiNaC::pole_error
     fail(start, 0, "expression cannot be evaluated: " + first_line(e.what()));
   } catch (const std::exception& e) {  // parse_error, invalid_argument, CLN's exceptions
@@ -590,6 +621,10 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     fail(start, 0, "invalid expression");
   }
   check_values(result, {}, start);
+  if (expansion_bound(result) > kMaxExpandedTerms)
+    fail(start, 0,
+         "expression expands to more than " + std::to_string(kMaxExpandedTerms) +
+             " terms, the limit for one expression (a sum of n terms to the power k has C(n+k-1, k))");
   return result;
 }
 

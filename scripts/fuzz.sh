@@ -94,13 +94,13 @@ arm th1 "constraints: [th1 - 1, $(aliases '' ', ')*a39]" > $ds/long_alias_chain_
   printf '    bodies:\n      link1: {frame: B99, mass: 1, inertia: 0.01}\n'
 } > $ds/long_alias_merge.yaml
 arm th1 "constraints: [&c th1 - 1$(repeat ', *c' 300)]" > $ds/long_alias_many.yaml
-# Huge exponents and numbers, written in each form the pre-lexer reads. The products of powers
-# stay short: 60 of them take over 5 s, a finding not fixed yet (fuzz/found/README.md).
+# Huge exponents and numbers, written in each form the pre-lexer reads; a product of powers whose
+# exact numbers exceed the parser's bound (60 of them took 5.5 s before it was bounded).
 arm '(9^1024)^1024 * 10^1000 * 1e999999 * th1' > $ds/long_exponents.yaml
-arm "th1 * $(repeat '(2^999)^999 * ' 3)1" > $ds/long_exponent_product.yaml
+arm "th1 * $(repeat '(2^999)^999 * ' 60)1" > $ds/long_exponent_product.yaml
 arm "th1 * 0.$(repeat 0 900)1 + $(repeat 9 5000)" > $ds/long_digits.yaml
 printf '\000%s' "(9^1024)^1024 * 10^1000 * 1e999999" > $es/long_exponents
-printf '\000%s' "$(repeat '(2^999)^999 * ' 3)1" > $es/long_exponent_product
+printf '\000%s' "$(repeat '(2^999)^999 * ' 60)1" > $es/long_exponent_product
 printf '\000%s' "$(repeat '2^(' 99)2$(repeat ')' 99)" > $es/long_power_tower
 printf '\001%s' "0.$(repeat 0 5000)1 + $(repeat 9 8000)" > $es/long_digits
 printf '\003%s' "l1*cos(th1)$(repeat " + l1*m1*sin(th1')^2 - g*th2" 300)" > $es/long_sum
