@@ -1,6 +1,8 @@
 # The GiNaC program: description -> derivation -> CSE -> emitted text (and the derivation report).
 add_library(mechgen_core STATIC
   expression_parser.cpp
+  expansion_bound.cpp
+  progress.cpp
   load_description.cpp
   kinematics.cpp
   gibbs_appell.cpp

@@ -21,19 +21,31 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 Generated generate(const Description& d, const GenerateOptions& options) {
   Generated out;
   const auto started = std::chrono::steady_clock::now();
+  const auto step = [&](const char* name) {
+    if (options.on_step) options.on_step(name);
+  };
+  step("derive");
   MechanismModel model = derive_mechanism(d);
   std::optional<BalancedMechanism> balanced;
-  if (d.balance && options.balance) balanced = balance_mechanism(d, model);
+  if (d.balance && options.balance) {
+    step("balance");
+    balanced = balance_mechanism(d, model);
+  }
   // The report shows the derivation with the parameters as symbols: made before any folding.
   if (options.report) {
+    step("report");
     const auto r0 = std::chrono::steady_clock::now();
     out.report = balanced ? derivation_report(model, &balanced->solution, &balanced->model, options.source_name)
                           : derivation_report(model, nullptr, nullptr, options.source_name);
     out.report_ms = ms_since(r0);
   }
   MechanismModel& emitted = balanced ? balanced->model : model;
-  if (options.fold_parameters) fold_parameters(emitted, d);
+  if (options.fold_parameters) {
+    step("fold");
+    fold_parameters(emitted, d);
+  }
   out.derive_ms = ms_since(started) - out.report_ms;
+  step("emit");
   out.kernels = emit_kernels(emitted, {options.template_dir, options.source_name, options.fold_parameters},
                              balanced ? &balanced->solution : nullptr);
   return out;

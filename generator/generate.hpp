@@ -6,6 +6,7 @@
 #include "description.hpp"
 #include "emit.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,8 @@ struct GenerateOptions {
   bool balance = true;      // false: ignore a balance: section (--no-balance)
   bool fold_parameters = false;
   bool report = false;
+  // Called with each step's name as it starts: "derive", "balance", "report", "fold", "emit".
+  std::function<void(const std::string&)> on_step;
 };
 
 struct Generated {
