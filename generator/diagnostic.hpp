@@ -16,10 +16,12 @@ class DescriptionError : public std::runtime_error {
   DescriptionError(Mark mark, const std::string& message)
       : std::runtime_error(shown(message, std::string::npos)), mark_(std::move(mark)) {}
   const Mark& mark() const { return mark_; }
-  // "FILE:LINE:COL: error: message" — the one line a user sees.
+  // "FILE:LINE:COL: error: message" — the one line a user sees; "FILE: error: message" when the
+  // mark has no line (the error concerns the whole file: it cannot be read, it is empty).
   std::string formatted() const {
-    return shown(mark_.file, std::string::npos) + ":" + std::to_string(mark_.line) + ":" +
-           std::to_string(mark_.column) + ": error: " + what();
+    const std::string file = shown(mark_.file, std::string::npos);
+    if (mark_.line <= 0) return file + ": error: " + what();
+    return file + ":" + std::to_string(mark_.line) + ":" + std::to_string(mark_.column) + ": error: " + what();
   }
 
  private:

@@ -309,7 +309,7 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
     throw DescriptionError(m, "invalid YAML: " + e.msg);
   }
   if (documents.empty() || documents[0].IsNull())
-    throw DescriptionError({file, 1, 1}, "file is empty: expected " + expected);
+    throw DescriptionError({file, 0, 0}, "file is empty: expected " + expected);
   if (documents.size() > 1) {
     auto m = documents[1].Mark();
     throw DescriptionError(
@@ -1552,8 +1552,8 @@ Description parse_description(const std::string& text, const std::string& file) 
 
 Description load_description(const std::string& path) {
   FileText file = read_text_file(path);
-  if (!file.opened) throw DescriptionError({path, 1, 1}, "cannot open the file: " + file.problem);
-  if (!file.text) throw DescriptionError({path, 1, 1}, "cannot read the file: it " + file.problem);
+  if (!file.opened) throw DescriptionError({path, 0, 0}, "cannot open the file: " + file.problem);
+  if (!file.text) throw DescriptionError({path, 0, 0}, "cannot read the file: it " + file.problem);
   return parse_description(*file.text, path);
 }
 

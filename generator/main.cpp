@@ -6,6 +6,7 @@
 #include "generate.hpp"
 #include "input_files.hpp"
 #include "load_description.hpp"
+#include "progress.hpp"
 #include "template_dir.hpp"
 #include "write_files.hpp"
 
@@ -14,6 +15,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
@@ -48,8 +50,13 @@ int main(int argc, char** argv) {
     }
     const auto t1 = clock::now();
     const std::string source_name = std::filesystem::path(description_path).filename().string();
-    const mechgen::Generated g = mechgen::generate(
-        d, {template_dir, source_name, !no_balance, fold, !report_path.empty()});
+    std::optional<mechgen::Generated> generated;
+    {
+      mechgen::Progress progress(d.name);  // a line on stderr while a long generation runs
+      generated = mechgen::generate(d, {template_dir, source_name, !no_balance, fold, !report_path.empty(),
+                                        [&](const std::string& step) { progress.step(step); }});
+    }
+    const mechgen::Generated& g = *generated;
     const mechgen::EmittedKernels& k = g.kernels;
     std::vector<mechgen::OutputFile> files = {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
@@ -75,8 +82,8 @@ int main(int argc, char** argv) {
   } catch (const mechgen::DescriptionError& e) {
     std::cerr << e.formatted() << "\n";
     return 1;
-  } catch (const std::exception& e) {
-    std::cerr << description_path << ":1:1: error: " << e.what() << "\n";
+  } catch (const std::exception& e) {  // no position in the file: a command-line or output error
+    std::cerr << mechgen::shown(description_path, std::string::npos) << ": error: " << e.what() << "\n";
     return 1;
   }
   return 0;

@@ -1,7 +1,8 @@
 # The whole pipeline on one bad description: `mechgen FILE -o DIR` must exit 1, print as the
 # first line of stderr exactly what the file's first line `# expect: LINE:COL: error: ...` says
-# (prefixed with FILE as passed; an expectation starting with a path names a file relative to
-# FILE's folder), and leave DIR as it was: no new file, the files already there byte-identical,
+# (prefixed with FILE as passed, and with `FILE: ` for `error: ...`, an error without a position;
+# an expectation starting with a path names a file relative to FILE's folder; progress lines are
+# skipped), and leave DIR as it was: no new file, the files already there byte-identical,
 # no temporary (*.tmp.*) left.
 #   cmake -DMECHGEN=... -DFILE=path/as/passed.yaml [-DEXPECT="LINE:COL: error: ..."] [-DREPORT=ON]
 #         [-DNAME=...] -DWORK=folder -P check_bad_description.cmake
@@ -29,6 +30,8 @@ if(NOT DEFINED EXPECT)
 endif()
 if(EXPECT MATCHES "^[0-9]")
   set(expected "${FILE}:${EXPECT}")
+elseif(EXPECT MATCHES "^error: ")  # no position: the error concerns the whole file
+  set(expected "${FILE}: ${EXPECT}")
 else()
   get_filename_component(folder ${FILE} DIRECTORY)
   set(expected "${folder}/${EXPECT}")
@@ -74,6 +77,8 @@ endif()
 if(err MATCHES "(Sanitizer|runtime error:)")
   string(APPEND problems "\n  sanitizer report:\n${err}")
 endif()
+# A slow run (under the sanitizers) may first print progress lines (generator/progress.hpp).
+string(REGEX REPLACE "^(mechgen: [^\n]*: still deriving \\([^\n]*\n)+" "" err "${err}")
 string(FIND "${err}" "\n" eol)
 if(eol EQUAL -1)
   set(first_line "${err}")

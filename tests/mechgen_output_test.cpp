@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -38,6 +39,18 @@ struct Outcome {
   int signal = 0;
   std::string err;
 };
+
+// stderr without the progress lines a slow run (under the sanitizers) may print.
+std::string without_progress(const std::string& err) {
+  std::string kept;
+  for (std::size_t start = 0; start < err.size();) {
+    const std::size_t end = std::min(err.find('\n', start), err.size() - 1) + 1;
+    const std::string line = err.substr(start, end - start);
+    if (!(line.rfind("mechgen: ", 0) == 0 && line.find(": still deriving (") != std::string::npos)) kept += line;
+    start = end;
+  }
+  return kept;
+}
 
 // mechgen in a child process held before exec until go(), so that a test can plant files where
 // the child's pid predicts names, and read its stderr while it runs (the pause hook's line).
@@ -89,7 +102,8 @@ class Mechgen {
     }
     int status = 0;
     ::waitpid(pid_, &status, 0);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, WIFSIGNALED(status) ? WTERMSIG(status) : 0, err_text_};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, WIFSIGNALED(status) ? WTERMSIG(status) : 0,
+            without_progress(err_text_)};
   }
 
  private:
@@ -150,7 +164,7 @@ class MechgenOutput : public ::testing::Test {
   // The one line and exit code of a refusal.
   void expect_refused(const Outcome& r, const std::string& reason) {
     EXPECT_EQ(r.exit_code, 1) << r.err;
-    EXPECT_EQ(r.err, rr_ + ":1:1: error: " + reason + "\n");
+    EXPECT_EQ(r.err, rr_ + ": error: " + reason + "\n");
   }
   fs::path work_, out_;
   std::string rr_;
@@ -175,7 +189,7 @@ TEST_F(MechgenOutput, AReportNamingAnInputIsRefused) {
   const std::string part_text = slurp(part);
   const Outcome r = mechgen({five_bar, "-o", out_.string(), "--report", part});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, five_bar + ":1:1: error: cannot write " + part + ": it is the input file " + part + "\n");
+  EXPECT_EQ(r.err, five_bar + ": error: cannot write " + part + ": it is the input file " + part + "\n");
   EXPECT_EQ(slurp(part), part_text);
   // A template.
   const fs::path templates = work_ / "templates";

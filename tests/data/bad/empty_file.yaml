@@ -1,1 +1,1 @@
-# expect: 1:1: error: file is empty: expected a mechanism description
+# expect: error: file is empty: expected a mechanism description
