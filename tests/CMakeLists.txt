@@ -114,6 +114,8 @@ mechgen_generator_test(cse_test)
 mechgen_generator_test(trig_test)
 mechgen_generator_test(nesting_test)
 mechgen_generator_test(shared_expressions_test)
+# The guards on a generation's work: the expansion estimate and the progress line.
+mechgen_generator_test(bounds_test)
 
 # ---- assembly (runtime/assembly) ----------------------------------------------------------
 
@@ -199,19 +201,19 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pipeline/zero_bytes.yaml "")
 add_test(NAME pipeline_special.zero_bytes
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=zero_bytes.yaml
-                 "-DEXPECT=1:1: error: file is empty: expected a mechanism description"
+                 "-DEXPECT=error: file is empty: expected a mechanism description"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/zero_bytes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
 add_test(NAME pipeline_special.missing_file
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=no_such_description.yaml
-                 "-DEXPECT=1:1: error: cannot open the file: No such file or directory"
+                 "-DEXPECT=error: cannot open the file: No such file or directory"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/missing_file
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
 add_test(NAME pipeline_special.directory
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=.
-                 "-DEXPECT=1:1: error: cannot read the file: it is a directory"
+                 "-DEXPECT=error: cannot read the file: it is a directory"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/directory
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
@@ -227,7 +229,7 @@ foreach(case IN ITEMS "keyword|class|'class' is a C++ keyword and cannot name a 
   list(GET case 2 message)
   add_test(NAME pipeline_special.name_${label}
            COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=mechanisms/rr.yaml
-                   "-DNAME=${name}" "-DEXPECT=1:1: error: --name: ${message}"
+                   "-DNAME=${name}" "-DEXPECT=error: --name: ${message}"
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/name_${label}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -236,7 +238,7 @@ endforeach()
 # The FIFO is made at test time (a fixture); a broken check fails by the timeout, not by hanging.
 add_test(NAME pipeline_special.dev_zero
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=/dev/zero
-                 "-DEXPECT=1:1: error: cannot read the file: it is not a regular file (it is a character device)"
+                 "-DEXPECT=error: cannot read the file: it is not a regular file (it is a character device)"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/dev_zero
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
@@ -247,7 +249,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pipeline/include_fifo.yaml
      "mechanism: m\nparts:\n  arm: {include: fifo.yaml}\nsubsystems:\n  leg: {part: arm}\n")
 add_test(NAME pipeline_special.fifo
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=fifo.yaml
-                 "-DEXPECT=1:1: error: cannot read the file: it is not a regular file (it is a FIFO)"
+                 "-DEXPECT=error: cannot read the file: it is not a regular file (it is a FIFO)"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/fifo
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)

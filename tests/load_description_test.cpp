@@ -228,7 +228,7 @@ TEST(LoadDescription, FileThatCannotBeOpened) {
     load_description(path);
     FAIL() << "no error";
   } catch (const DescriptionError& e) {
-    EXPECT_EQ(e.formatted(), path + ":1:1: error: cannot open the file: No such file or directory");
+    EXPECT_EQ(e.formatted(), path + ": error: cannot open the file: No such file or directory");
   }
 }
 
@@ -746,6 +746,32 @@ TEST_F(Expressions, ConstantsAreDoubles) {
   EXPECT_NO_THROW(parse("sqrt(2)*exp(700)*a + acos(1/2) + atan2(1, 0) + log(2)*q"));
 }
 
+// Each power is bounded alone, and so is a product's exact numbers in all: 60 powers of 998001
+// bits each were multiplied one by one, in quadratic time (fuzz/regressions/*/timeout-product_of_powers).
+TEST_F(Expressions, ExactProductsAreBounded) {
+  const std::string refused = "x.yaml:3:10: error: expression has a product of numbers too large to "
+                              "compute exactly (more than 1000000 bits)";
+  EXPECT_NO_THROW(parse("(2^999)^500 * a / (2^999)^499"));  // 2^999 a: 998003 bits in all
+  EXPECT_EQ(error("(2^999)^999 * (2^999)^999 * a"), refused);
+  EXPECT_EQ(error("a * (2^999)^999 / (2^998)^999"), refused);  // 2^999 a, in 2 million bits
+  EXPECT_EQ(error("(2^999)^501 / (2^999)^501 * a"), refused);  // a, after 1001004 bits
+  // A power of a product with a large number in it is bounded by its number too.
+  EXPECT_EQ(error("(a * (2^999)^999)^2"), "x.yaml:3:10: error: expression has a power too large to compute exactly");
+}
+
+// What a description's expression can expand to is bounded before the derivation expands it:
+// (a+b+c+q)^1000 is C(1003, 3) = 167668501 terms.
+TEST_F(Expressions, ExpansionIsBounded) {
+  EXPECT_EQ(error("(a+b+c+q)^1000"), "x.yaml:3:10: error: expression expands to more than 100 terms, "
+                                     "the limit for one expression (a sum of n terms to the power k "
+                                     "has C(n+k-1, k))");
+  EXPECT_NO_THROW(parse("(a+b+c+q)^6"));                // C(9, 3) = 84 terms
+  EXPECT_NE(error("(a+b+c+q)^7"), "no error");          // C(10, 3) = 120
+  EXPECT_NE(error("(a+b)^10 * (c+q)^10"), "no error");  // 11 * 11 = 121
+  EXPECT_NO_THROW(parse("(a+b)^9 * (c+q)^9"));          // 100
+  EXPECT_NE(error("sin((a+b+c+q)^7)"), "no error");     // a function's argument is bounded too
+}
+
 // What depends on parameters is checked at given values (the loader gives the defaults).
 TEST_F(Expressions, ValuesAtGivenParameters) {
   const Mark m{"x.yaml", 3, 10};
@@ -900,7 +926,7 @@ TEST(LoadDescription, FileSizeIsBounded) {
   EXPECT_EQ(load_file_error(edge),
             edge + ":1:1: error: file contains the control character 0x00; is it a binary file?");
   fs::resize_file(edge, limit + 1);
-  EXPECT_EQ(load_file_error(edge), edge + ":1:1: error: cannot read the file: it is larger than "
+  EXPECT_EQ(load_file_error(edge), edge + ": error: cannot read the file: it is larger than "
                                           "the limit of 16 MiB (16777217 bytes)");
   const std::string big = write_temp("big.yaml", "");
   fs::resize_file(big, std::uintmax_t{1} << 30);
@@ -917,7 +943,7 @@ TEST(LoadDescription, FileSizeIsBounded) {
 // /dev/zero never ends; a FIFO blocks its reader until a writer comes. Both are refused before
 // reading, as a description and as an include.
 TEST(LoadDescription, OnlyRegularFilesAreRead) {
-  EXPECT_EQ(load_file_error("/dev/zero"), "/dev/zero:1:1: error: cannot read the file: it is not "
+  EXPECT_EQ(load_file_error("/dev/zero"), "/dev/zero: error: cannot read the file: it is not "
                                           "a regular file (it is a character device)");
   const std::string fifo =
       (fs::path(write_temp("fifo.yaml", "")).parent_path() / "f.yaml").string();
@@ -934,7 +960,7 @@ TEST(LoadDescription, OnlyRegularFilesAreRead) {
     }
   });
   EXPECT_EQ(load_file_error(fifo),
-            fifo + ":1:1: error: cannot read the file: it is not a regular file (it is a FIFO)");
+            fifo + ": error: cannot read the file: it is not a regular file (it is a FIFO)");
   const std::string main = write_temp(
       "includes_special.yaml",
       "mechanism: m\nparts:\n  a: {include: f.yaml}\n  b: {include: /dev/zero}\n"
@@ -1071,6 +1097,8 @@ std::string expected_error(const std::string& path) {
   const std::string prefix = "# expect: ";
   if (first.rfind(prefix, 0) != 0) return "(no '# expect:' line in " + path + ")";
   std::string expected = first.substr(prefix.size());
+  // An error without a position (the whole file): `# expect: error: ...`.
+  if (expected.rfind("error: ", 0) == 0) return path + ": " + expected;
   // An error in an included file names it relative to the bad file's folder:
   // `# expect: parts/x.yaml:3:5: error: ...`.
   if (!expected.empty() && !std::isdigit(static_cast<unsigned char>(expected[0])))
