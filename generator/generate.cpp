@@ -18,11 +18,11 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-Generated generate(const Description& d, const GenerateOptions& options) {
+Generated generate(const Description& d, const GenerateOptions& options, const StepObserver& on_step) {
   Generated out;
   const auto started = std::chrono::steady_clock::now();
   const auto step = [&](const char* name) {
-    if (options.on_step) options.on_step(name);
+    if (on_step) on_step(name);
   };
   step("derive");
   MechanismModel model = derive_mechanism(d);

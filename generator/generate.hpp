@@ -18,9 +18,10 @@ struct GenerateOptions {
   bool balance = true;      // false: ignore a balance: section (--no-balance)
   bool fold_parameters = false;
   bool report = false;
-  // Called with each step's name as it starts: "derive", "balance", "report", "fold", "emit".
-  std::function<void(const std::string&)> on_step;
 };
+
+// Called with each step's name as it starts: "derive", "balance", "report", "fold", "emit".
+using StepObserver = std::function<void(const std::string&)>;
 
 struct Generated {
   EmittedKernels kernels;
@@ -29,6 +30,7 @@ struct Generated {
 };
 
 // Throws DescriptionError for an error the derivation or the balancing finds.
-Generated generate(const Description& description, const GenerateOptions& options);
+Generated generate(const Description& description, const GenerateOptions& options,
+                   const StepObserver& on_step = {});
 
 }  // namespace mechgen

@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
     std::optional<mechgen::Generated> generated;
     {
       mechgen::Progress progress(d.name);  // a line on stderr while a long generation runs
-      generated = mechgen::generate(d, {template_dir, source_name, !no_balance, fold, !report_path.empty(),
-                                        [&](const std::string& step) { progress.step(step); }});
+      generated = mechgen::generate(d, {template_dir, source_name, !no_balance, fold, !report_path.empty()},
+                                    [&](const std::string& step) { progress.step(step); });
     }
     const mechgen::Generated& g = *generated;
     const mechgen::EmittedKernels& k = g.kernels;
