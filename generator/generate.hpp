@@ -6,6 +6,7 @@
 #include "description.hpp"
 #include "emit.hpp"
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,9 @@ struct GenerateOptions {
   bool report = false;
 };
 
+// Called with each step's name as it starts: "derive", "balance", "report", "fold", "emit".
+using StepObserver = std::function<void(const std::string&)>;
+
 struct Generated {
   EmittedKernels kernels;
   std::optional<std::string> report;
@@ -26,6 +30,7 @@ struct Generated {
 };
 
 // Throws DescriptionError for an error the derivation or the balancing finds.
-Generated generate(const Description& description, const GenerateOptions& options);
+Generated generate(const Description& description, const GenerateOptions& options,
+                   const StepObserver& on_step = {});
 
 }  // namespace mechgen
