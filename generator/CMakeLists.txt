@@ -15,6 +15,7 @@ add_library(mechgen_core STATIC
   emit.cpp
   c_text.cpp
   model_outputs.cpp
+  model_values.cpp
   generate.cpp
   generation_stamp.cpp
   latex.cpp

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 namespace mechgen {
 
@@ -24,12 +25,11 @@ using GiNaC::symbol;
 namespace {
 
 // Deterministic text of an expression (GiNaC's own printing order changes from run to run).
-std::string text(const ex& e, const Description& d, const TrigBasis* basis = nullptr,
+std::string text(const ex& e, const MechanismModel& m, const TrigBasis* basis = nullptr,
                  const std::vector<symbol>* extra = nullptr) {
   ExpressionGraph g;
-  for (const Parameter& p : d.parameters) g.bind(p.symbol, p.name);
-  for (const Subsystem& s : d.subsystems)
-    for (const Coordinate& c : s.coordinates) g.bind(c.symbol, c.name);
+  for (const ModelParameter& p : m.parameters) g.bind(p.symbol, p.name);
+  for (const ModelCoordinate& c : m.coordinates) g.bind(c.symbol, c.name);
   if (basis)
     for (std::size_t i = 0; i < basis->angles.size(); ++i) {
       g.bind(basis->s[i], "sin(" + basis->angles[i].get_name() + ")");
@@ -111,9 +111,9 @@ struct CoordinateFunctions {
 CoordinateFunctions coordinate_functions(const MechanismModel& m) {
   CoordinateFunctions f;
   for (std::size_t k = 0; k < m.coordinates.size(); ++k) {
-    f.all.push_back(m.coordinates[k]->symbol);
+    f.all.push_back(m.coordinates[k].symbol);
     if (std::find(m.independent.begin(), m.independent.end(), static_cast<int>(k)) == m.independent.end())
-      f.dependent.push_back(m.coordinates[k]->symbol);
+      f.dependent.push_back(m.coordinates[k].symbol);
   }
   f.basis = make_trig_basis(f.all);
   f.functions = f.all;
@@ -156,7 +156,6 @@ namespace {
 
 // What solve_balance works on, built up step by step.
 struct BalanceProblem {
-  const Description& d;
   const MechanismModel& m;
   const Balance& balance;
   BalanceSolution out;
@@ -165,7 +164,7 @@ struct BalanceProblem {
   std::vector<std::string> condition_text;         // for the monomial conditions (not balance.fix)
   exmap known;                                     // vars determined so far
 
-  std::string shown(const ex& e) const { return text(e, d, nullptr, &multipliers); }
+  std::string shown(const ex& e) const { return text(e, m, nullptr, &multipliers); }
   [[noreturn]] void fail(const std::string& message) const { throw DescriptionError(balance.mark, message); }
 };
 
@@ -173,14 +172,15 @@ struct BalanceProblem {
 // their own Ep, no multipliers), with every unknown shown to matter.
 ex balanced_energy(BalanceProblem& p) {
   for (const std::string& name : p.balance.unknowns) {
-    auto it = std::find_if(p.d.parameters.begin(), p.d.parameters.end(), [&](const Parameter& q) { return q.name == name; });
-    p.out.unknowns.push_back(&*it);
+    auto it = std::find_if(p.m.parameters.begin(), p.m.parameters.end(),
+                           [&](const ModelParameter& q) { return q.name == name; });
+    p.out.unknowns.push_back(*it);
     p.unknowns.push_back(it->symbol);
   }
   p.out.subsystems = p.balance.subsystems;
   ex F = 0;
   for (const SubsystemModel& s : p.m.subsystems)
-    if (balances(p.out, s.subsystem->name)) F += s.Ep_joint;
+    if (balances(p.out, s.name)) F += s.Ep_joint;
   for (unsigned j = 0; p.out.subsystems.empty() && j < p.m.phi.rows(); ++j) {
     p.multipliers.emplace_back("lambda" + std::to_string(j + 1));
     F -= p.multipliers.back() * p.m.phi(j, 0);
@@ -207,7 +207,7 @@ ex balanced_energy(BalanceProblem& p) {
 // cannot be met. Then the description's balance.fix equations.
 void monomial_conditions(BalanceProblem& p, const ex& F) {
   std::vector<symbol> coordinates;
-  for (const Coordinate* c : p.m.coordinates) coordinates.push_back(c->symbol);
+  for (const ModelCoordinate& c : p.m.coordinates) coordinates.push_back(c.symbol);
   const TrigBasis basis = make_trig_basis(coordinates);
   std::vector<symbol> functions = coordinates, trig = basis.s;
   functions.insert(functions.end(), basis.s.begin(), basis.s.end());
@@ -224,7 +224,7 @@ void monomial_conditions(BalanceProblem& p, const ex& F) {
     if (!depends_on_any(monomial, functions)) continue;  // the constant: Ep may be any constant
     const ex c = GiNaC::normal(coefficient);
     if (c.is_zero()) continue;
-    const std::string what = "the coefficient of " + text(monomial, p.d, &basis) + " in the potential energy, " +
+    const std::string what = "the coefficient of " + text(monomial, p.m, &basis) + " in the potential energy, " +
                              p.shown(c) + ", must vanish";
     if (depends_on_any(c, functions))
       p.fail("cannot balance: the potential energy has terms that are not sines and cosines of sums of coordinates (" +
@@ -294,7 +294,7 @@ void peel_linear_conditions(BalanceProblem& p) {
     if (e.is_zero()) continue;
     if (!linear_in(e, open_vars))
       p.fail("cannot balance: the conditions are not linear in the unknowns (" +
-             (i < p.condition_text.size() ? p.condition_text[i] : text(e, p.d)) + ")");
+             (i < p.condition_text.size() ? p.condition_text[i] : text(e, p.m)) + ")");
     remaining.push_back(e);
   }
   p.conditions = remaining;
@@ -316,17 +316,24 @@ const symbol& coupling_multiplier(const BalanceProblem& p, std::size_t coupling,
 std::vector<symbol> share_loads(BalanceProblem& p, std::optional<exmap>& solution) {
   std::vector<symbol> free = free_variables(*solution, p.vars);
   if (free.empty()) return free;
-  std::map<std::string, std::vector<std::size_t>> by_point;
-  for (std::size_t c = 0; c < p.d.couplings.size(); ++c) by_point[p.d.couplings[c].point_a].push_back(c);
+  struct Carrier {
+    std::size_t coupling;
+    std::string point;  // the point of the leg that carries
+  };
+  std::map<std::string, std::vector<Carrier>> by_point;
+  for (const ConstraintRow& row : p.m.constraints)
+    if (row.origin == ConstraintRow::Origin::coupling && row.axis == 0)
+      by_point[row.point_a].push_back({row.source, row.point_b});
   bool added = false;
   for (const auto& [point, carriers] : by_point) {
     if (carriers.size() < 2) continue;
     for (std::size_t k = 1; k < carriers.size(); ++k)
       for (unsigned axis = 0; axis < p.m.dimensions; ++axis)
         p.conditions.push_back(GiNaC::normal(
-            (coupling_multiplier(p, carriers[k - 1], axis) - coupling_multiplier(p, carriers[k], axis)).subs(p.known)));
+            (coupling_multiplier(p, carriers[k - 1].coupling, axis) - coupling_multiplier(p, carriers[k].coupling, axis))
+                .subs(p.known)));
     std::string list;
-    for (std::size_t k = 0; k < carriers.size(); ++k) list += (k ? " and " : "") + p.d.couplings[carriers[k]].point_b;
+    for (std::size_t k = 0; k < carriers.size(); ++k) list += (k ? " and " : "") + carriers[k].point;
     p.out.fixed_by.push_back("the load at " + point + " is shared equally by " + list);
     added = true;
   }
@@ -357,8 +364,9 @@ void closed_forms(BalanceProblem& p, exmap& solution, const std::vector<symbol>&
 
 }  // namespace
 
-BalancedMechanism balance_mechanism(const Description& d, const MechanismModel& m) {
-  BalanceProblem p{d, m, *d.balance, {}, {}, {}, {}, {}, {}, {}};
+BalancedMechanism balance_mechanism(const MechanismModel& m) {
+  if (!m.balance) throw std::logic_error("balance_mechanism: the description has no balance section");
+  BalanceProblem p{m, *m.balance, {}, {}, {}, {}, {}, {}, {}};
   monomial_conditions(p, balanced_energy(p));
   peel_linear_conditions(p);
   std::optional<exmap> solution = solve(p.conditions, p.vars);
@@ -377,11 +385,11 @@ BalancedMechanism balance_mechanism(const Description& d, const MechanismModel& 
   return out;
 }
 
-BalanceSolution solve_balance(const Description& d, const MechanismModel& m) { return balance_mechanism(d, m).solution; }
+BalanceSolution solve_balance(const MechanismModel& m) { return balance_mechanism(m).solution; }
 
 MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s) {
   exmap put_in;
-  for (std::size_t i = 0; i < s.unknowns.size(); ++i) put_in[s.unknowns[i]->symbol] = s.closed_forms[i];
+  for (std::size_t i = 0; i < s.unknowns.size(); ++i) put_in[s.unknowns[i].symbol] = s.closed_forms[i];
   const CoordinateFunctions f = coordinate_functions(m);
   // Entries that reduce to something free of the coordinates (the balanced rr's constant M#,
   // its zero v# and g#) are emitted in that reduced, exact form: zero is then 0, not a sum that

@@ -29,7 +29,7 @@ namespace mechgen {
 struct BalanceSolution {
   // The subsystems whose weight is balanced (balance.subsystems); empty: the whole mechanism.
   std::vector<std::string> subsystems;
-  std::vector<const Parameter*> unknowns;
+  std::vector<ModelParameter> unknowns;
   std::vector<GiNaC::ex> closed_forms;   // unknown_i = closed_forms[i], in the other parameters
   std::vector<std::string> fixed_by;     // how the free parameters of a family were fixed
   // Consequences, after putting the solution in (nullopt: not decided symbolically, as for a
@@ -52,9 +52,10 @@ struct BalanceSolution {
 // Whether subsystem `name`'s weight is balanced by s (every subsystem's without balance.subsystems).
 bool balances(const BalanceSolution& s, const std::string& name);
 
-// Throws DescriptionError (at the balance section) when the unknowns cannot balance the
-// mechanism, naming the condition that cannot be met, or when a family stays free.
-BalanceSolution solve_balance(const Description& d, const MechanismModel& m);
+// Solves m's balance section (m.balance must be set). Throws DescriptionError (at the balance
+// section) when the unknowns cannot balance the mechanism, naming the condition that cannot be
+// met, or when a family stays free.
+BalanceSolution solve_balance(const MechanismModel& m);
 
 // The model with the solution put in (what the kernels of a balanced mechanism compute).
 MechanismModel balanced_model(const MechanismModel& m, const BalanceSolution& s);
@@ -65,6 +66,6 @@ struct BalancedMechanism {
   BalanceSolution solution;
   MechanismModel model;
 };
-BalancedMechanism balance_mechanism(const Description& d, const MechanismModel& m);
+BalancedMechanism balance_mechanism(const MechanismModel& m);
 
 }  // namespace mechgen

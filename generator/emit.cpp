@@ -115,33 +115,36 @@ std::string int_list(const std::vector<int>& v) {
 
 // The header's constants: sizes, names, parameters and their defaults, the assembly guess.
 void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& options) {
-  const Description& d = *m.description;
-  ctx.set("mechanism", d.name);
+  ctx.set("mechanism", m.name);
   ctx.set("source", options.source_name);
-  ctx.set("summary", d.summary.empty() ? d.name : d.summary);
+  ctx.set("summary", m.summary.empty() ? m.name : m.summary);
   ctx.set("n_coordinates", std::to_string(m.coordinates.size()));
   ctx.set("n_independent", std::to_string(m.independent.size()));
   ctx.set("n_constraints", std::to_string(m.phi.rows()));
-  ctx.set("n_actuators", std::to_string(d.actuators.size()));
-  ctx.set("n_parameters", std::to_string(d.parameters.size()));
+  ctx.set("n_actuators", std::to_string(m.actuators.size()));
+  ctx.set("n_parameters", std::to_string(m.parameters.size()));
   ctx.set("n_points", std::to_string(m.point_names.size()));
   ctx.set("n_dimensions", std::to_string(m.dimensions));
   std::vector<std::string> names;
-  for (const Coordinate* c : m.coordinates) names.push_back(c->name);
+  for (const ModelCoordinate& c : m.coordinates) names.push_back(c.name);
   ctx.set("coordinate_names", quoted_list(names));
   ctx.set("independent_indices", int_list(m.independent));
   names.clear();
-  for (const Actuator& a : d.actuators) names.push_back(a.name);
+  std::vector<int> driven;
+  for (const ModelActuator& a : m.actuators) {
+    names.push_back(a.name);
+    driven.push_back(a.coordinate);
+  }
   ctx.set("actuator_names", quoted_list(names));
-  ctx.set("actuator_coordinates", int_list(m.actuator_coordinate));
+  ctx.set("actuator_coordinates", int_list(driven));
   names.clear();
   data params{data::type::list};
-  for (std::size_t i = 0; i < d.parameters.size(); ++i) {
-    names.push_back(d.parameters[i].name);
+  for (std::size_t i = 0; i < m.parameters.size(); ++i) {
+    names.push_back(m.parameters[i].name);
     data p;
     p.set("index", std::to_string(i));
-    p.set("field", d.parameters[i].name);
-    p.set("value", c_literal(d.parameters[i].default_value.to_double()));
+    p.set("field", m.parameters[i].name);
+    p.set("value", c_literal(m.parameters[i].default_value.to_double()));
     params << p;
   }
   ctx.set("parameter_names", quoted_list(names));
@@ -152,8 +155,8 @@ void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& o
   ctx.set("constraint_names", quoted_list(names));
   std::string guess;
   for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-    auto it = d.assembly.find(m.coordinates[i]->name);
-    const double value = it == d.assembly.end() ? 0.0 : GiNaC::ex_to<GiNaC::numeric>(it->second.value.evalf()).to_double();
+    const std::optional<ex>& at = m.coordinates[i].assembly_guess;
+    const double value = at ? GiNaC::ex_to<GiNaC::numeric>(at->evalf()).to_double() : 0.0;
     guess += (i ? ", " : "") + c_literal(value);
   }
   ctx.set("assembly_guess", guess);
@@ -210,7 +213,6 @@ data emit_functions(const ExpressionGraph& graph, const std::map<std::string_vie
 // Static balancing: the unknowns' closed forms, as text and as the body of balance(Params&).
 void describe_balance(data& ctx, ExpressionGraph& graph, const MechanismModel& m, const EmitOptions& options,
                       const BalanceSolution* balance) {
-  const Description& d = *m.description;
   std::vector<std::string> unknown_names, closed_forms, fixed_by;
   data balance_body{data::type::list};
   std::string balance_operations = "none";
@@ -220,10 +222,10 @@ void describe_balance(data& ctx, ExpressionGraph& graph, const MechanismModel& m
   ctx.set("velocity_terms_vanish", balance ? tristate(balance->velocity_terms_vanish) : "-1");
   if (balance) {
     ExpressionGraph plain;
-    for (const Parameter& p : d.parameters) plain.bind(p.symbol, p.name);
+    for (const ModelParameter& p : m.parameters) plain.bind(p.symbol, p.name);
     std::vector<std::pair<std::string, int>> targets;
     for (std::size_t i = 0; i < balance->unknowns.size(); ++i) {
-      const std::string& name = balance->unknowns[i]->name;
+      const std::string& name = balance->unknowns[i].name;
       unknown_names.push_back(name);
       closed_forms.push_back(name + " = " + plain.inline_text(plain.add(balance->closed_forms[i])));
       targets.emplace_back("P." + name, graph.add(balance->closed_forms[i]));
@@ -253,11 +255,11 @@ class KernelGraph {
  public:
   explicit KernelGraph(const MechanismModel& m) {
     for (std::size_t i = 0; i < m.coordinates.size(); ++i) {
-      angles_.push_back(m.coordinates[i]->symbol);
-      graph.bind(m.coordinates[i]->symbol, "q[" + std::to_string(i) + "]");
-      graph.bind(m.coordinates[i]->rate, "qd[" + std::to_string(i) + "]");
+      angles_.push_back(m.coordinates[i].symbol);
+      graph.bind(m.coordinates[i].symbol, "q[" + std::to_string(i) + "]");
+      graph.bind(m.coordinates[i].rate, "qd[" + std::to_string(i) + "]");
     }
-    for (const Parameter& p : m.description->parameters) {
+    for (const ModelParameter& p : m.parameters) {
       graph.bind(p.symbol, "P." + p.name);
       parameter_names_.insert(p.name);
     }
@@ -379,8 +381,8 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   const std::map<const matrix*, std::vector<int>> nodes = output_nodes(kernels, form);
 
   EmittedKernels out;
-  out.header_name = m.description->name + ".hpp";
-  out.source_name = m.description->name + ".cpp";
+  out.header_name = m.name + ".hpp";
+  out.source_name = m.name + ".cpp";
   data ctx;
   describe_mechanism(ctx, m, options);
   ctx.set("functions", emit_functions(kernels.graph, form, nodes, out.stats));

@@ -5,9 +5,9 @@
 
 namespace mechgen {
 
-void fold_parameters(MechanismModel& model, const Description& d) {
+void fold_parameters(MechanismModel& model) {
   GiNaC::exmap values;
-  for (const Parameter& p : d.parameters) values[p.symbol] = p.default_value;
+  for (const ModelParameter& p : model.parameters) values[p.symbol] = p.default_value;
   auto fold = [&](GiNaC::matrix& m) {
     for (unsigned i = 0; i < m.rows(); ++i)
       for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = substitute_shared(m(i, j), values);

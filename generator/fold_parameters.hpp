@@ -4,11 +4,10 @@
 // runtime refuses to change such a model's parameters.
 #pragma once
 
-#include "description.hpp"
 #include "mechanism_model.hpp"
 
 namespace mechgen {
 
-void fold_parameters(MechanismModel& model, const Description& d);
+void fold_parameters(MechanismModel& model);
 
 }  // namespace mechgen

@@ -7,6 +7,7 @@
 #include "report.hpp"
 
 #include <chrono>
+#include <utility>
 
 namespace mechgen {
 
@@ -19,11 +20,19 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 Generated generate(const Description& d, const GenerateOptions& options) {
-  Generated out;
   const auto started = std::chrono::steady_clock::now();
   MechanismModel model = derive_mechanism(d);
+  const double derive_ms = ms_since(started);
+  Generated out = generate(std::move(model), options);
+  out.derive_ms += derive_ms;
+  return out;
+}
+
+Generated generate(MechanismModel model, const GenerateOptions& options) {
+  Generated out;
+  const auto started = std::chrono::steady_clock::now();
   std::optional<BalancedMechanism> balanced;
-  if (d.balance && options.balance) balanced = balance_mechanism(d, model);
+  if (model.balance && options.balance) balanced = balance_mechanism(model);
   // The report shows the derivation with the parameters as symbols: made before any folding.
   if (options.report) {
     const auto r0 = std::chrono::steady_clock::now();
@@ -32,7 +41,7 @@ Generated generate(const Description& d, const GenerateOptions& options) {
     out.report_ms = ms_since(r0);
   }
   MechanismModel& emitted = balanced ? balanced->model : model;
-  if (options.fold_parameters) fold_parameters(emitted, d);
+  if (options.fold_parameters) fold_parameters(emitted);
   out.derive_ms = ms_since(started) - out.report_ms;
   out.kernels = emit_kernels(emitted, {options.template_dir, options.source_name, options.fold_parameters},
                              balanced ? &balanced->solution : nullptr);

@@ -5,6 +5,7 @@
 
 #include "description.hpp"
 #include "emit.hpp"
+#include "mechanism_model.hpp"
 
 #include <optional>
 #include <string>
@@ -27,5 +28,7 @@ struct Generated {
 
 // Throws DescriptionError for an error the derivation or the balancing finds.
 Generated generate(const Description& description, const GenerateOptions& options);
+// The same from a derived model, which needs its description no more.
+Generated generate(MechanismModel model, const GenerateOptions& options);
 
 }  // namespace mechgen

@@ -43,7 +43,12 @@ struct VelocityComponent {
 }  // namespace
 
 SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
-  const SubsystemKinematics kin = compute_kinematics(sub, planar);
+  SubsystemModel m;
+  m.name = sub.name;
+  m.speeds_given = !sub.speeds.empty();
+  m.parts = subsystem_parts(sub);
+  m.kinematics = compute_kinematics(sub, planar);
+  const SubsystemKinematics& kin = m.kinematics;
   const unsigned dims = planar ? 2 : 3;
   const char* const axis_name[] = {"x", "y", "z"};
   const auto& coords = sub.coordinates;
@@ -51,8 +56,6 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   std::vector<symbol> angles;
   for (const Coordinate& c : coords) angles.push_back(c.symbol);
 
-  SubsystemModel m;
-  m.subsystem = &sub;
   m.n_independent = n;
 
   // p# = Psi q#' (seed eq. 23): the description's speeds, or the coordinate rates.

@@ -11,6 +11,7 @@
 
 #include "description.hpp"
 #include "kinematics.hpp"
+#include "model_values.hpp"
 
 #include <ginac/ginac.h>
 
@@ -27,7 +28,10 @@ struct QuasiVelocity {
 };
 
 struct SubsystemModel {
-  const Subsystem* subsystem = nullptr;
+  std::string name;
+  bool speeds_given = false;     // false: p# = q#' (Psi = I)
+  SubsystemParts parts;          // as described (the report lists them)
+  SubsystemKinematics kinematics;  // the frames' positions and velocities
   std::vector<QuasiVelocity> p;  // [p#; p°]
   std::size_t n_independent = 0; // size of p# (= number of coordinates)
 

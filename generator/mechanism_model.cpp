@@ -1,6 +1,7 @@
 #include "mechanism_model.hpp"
 
 #include "diagnostic.hpp"
+#include "kinematics.hpp"
 #include "recursive_dynamics.hpp"
 
 #include <algorithm>
@@ -69,11 +70,7 @@ std::vector<DependentBlock> dependent_blocks(const matrix& a) {
 
 // The subsystems' joint-space models stacked (block-diagonal M), expanded and for evaluation.
 void stack_subsystems(MechanismModel& m, const Description& d) {
-  m.dimensions = d.planar ? 2 : 3;
-  for (const Subsystem& s : d.subsystems) {
-    m.subsystems.push_back(derive_subsystem(s, d.gravity, d.planar));
-    for (const Coordinate& c : s.coordinates) m.coordinates.push_back(&c);
-  }
+  for (const Subsystem& s : d.subsystems) m.subsystems.push_back(derive_subsystem(s, d.gravity, d.planar));
   const unsigned nq = static_cast<unsigned>(m.coordinates.size());
   MechanismModel::Evaluation& e = m.evaluation;
   for (matrix* x : {&m.M, &e.M}) *x = matrix(nq, nq);
@@ -123,7 +120,7 @@ std::vector<ConstraintRow> constraint_rows(const MechanismModel& m, const Descri
     const matrix& rb = point(c.point_b, c.mark, "coupling");
     for (unsigned k = 0; k < m.dimensions; ++k)
       rows.push_back({ra(k, 0) - rb(k, 0), c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")", c.mark,
-                      Origin::coupling, i, k});
+                      Origin::coupling, i, k, c.point_a, c.point_b});
   }
   for (std::size_t i = 0; i < d.distances.size(); ++i) {
     const Distance& c = d.distances[i];
@@ -131,12 +128,12 @@ std::vector<ConstraintRow> constraint_rows(const MechanismModel& m, const Descri
     ex squared = 0;
     for (unsigned k = 0; k < m.dimensions; ++k) squared += ab(k, 0) * ab(k, 0);
     rows.push_back({squared - c.length.value * c.length.value, "|" + c.point_a + " - " + c.point_b + "| = length",
-                    c.mark, Origin::distance, i, 0});
+                    c.mark, Origin::distance, i, 0, c.point_a, c.point_b});
   }
   for (std::size_t i = 0; i < d.constraints.size(); ++i)
     rows.push_back({d.constraints[i].value,
                     "constraint " + std::to_string(i + 1) + " (line " + std::to_string(d.constraints[i].mark.line) + ")",
-                    d.constraints[i].mark, Origin::expression, i, 0});
+                    d.constraints[i].mark, Origin::expression, i, 0, "", ""});
   return rows;
 }
 
@@ -174,30 +171,30 @@ void constraint_matrices(MechanismModel& m) {
     m.phi(i, 0) = phi;
     ex A_qd = 0;
     for (unsigned k = 0; k < nq; ++k) {
-      m.A(i, k) = phi.diff(m.coordinates[k]->symbol);
-      A_qd += m.A(i, k) * m.coordinates[k]->rate;
+      m.A(i, k) = phi.diff(m.coordinates[k].symbol);
+      A_qd += m.A(i, k) * m.coordinates[k].rate;
     }
     ex b = 0;
-    for (unsigned k = 0; k < nq; ++k) b += A_qd.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
+    for (unsigned k = 0; k < nq; ++k) b += A_qd.diff(m.coordinates[k].symbol) * m.coordinates[k].rate;
     m.b(i, 0) = b.expand();
   }
 }
 
 // Values of the parameters, coordinates and rates at which a fraction's sign is fixed.
-GiNaC::exmap sample_point(const MechanismModel& m, const Description& d) {
+GiNaC::exmap sample_point(const MechanismModel& m) {
   GiNaC::exmap sample;
-  for (const Parameter& p : d.parameters) sample[p.symbol] = p.default_value;
+  for (const ModelParameter& p : m.parameters) sample[p.symbol] = p.default_value;
   for (unsigned k = 0; k < m.coordinates.size(); ++k) {
-    const auto guess = d.assembly.find(m.coordinates[k]->name);
-    sample[m.coordinates[k]->symbol] = guess != d.assembly.end() ? guess->second.value : ex(GiNaC::numeric(k + 1, 7));
-    sample[m.coordinates[k]->rate] = GiNaC::numeric(k + 2, 5);
+    const ModelCoordinate& c = m.coordinates[k];
+    sample[c.symbol] = c.assembly_guess ? *c.assembly_guess : ex(GiNaC::numeric(k + 1, 7));
+    sample[c.rate] = GiNaC::numeric(k + 2, 5);
   }
   return sample;
 }
 
 std::string coordinate_list(const MechanismModel& m, const std::vector<int>& indices) {
   std::string text;
-  for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[static_cast<std::size_t>(k)]->name;
+  for (int k : indices) text += (text.empty() ? "" : ", ") + m.coordinates[static_cast<std::size_t>(k)].name;
   return "[" + text + "]";
 }
 
@@ -258,7 +255,7 @@ void orthogonal_complement(MechanismModel& m, const Description& d) {
   // Planar: GiNaC's normal form (the committed planar kernels and reports are made from it).
   // Spatial: one canonical fraction, since normal() of the same entry factors it differently
   // from run to run (a Delta's l_a (R sin - ...) or R l_a sin - ...) and reports print forms.
-  const GiNaC::exmap sample = sample_point(m, d);
+  const GiNaC::exmap sample = sample_point(m);
   auto simplified = [&](const ex& x) { return d.planar ? GiNaC::normal(x) : canonical_fraction(x, sample); };
   for (unsigned i = 0; i < nc; ++i) {
     for (unsigned j = 0; j < ni; ++j) m.C(dependent[i], j) = simplified(C_dep(i, j));
@@ -267,14 +264,10 @@ void orthogonal_complement(MechanismModel& m, const Description& d) {
 }
 
 // Actuation Q = C^T E (E selects the coordinate each actuator drives) and the reduced model.
-void reduce(MechanismModel& m, const Description& d, const std::map<std::string, int>& index) {
+void reduce(MechanismModel& m) {
   const unsigned nq = static_cast<unsigned>(m.coordinates.size());
-  matrix E(nq, static_cast<unsigned>(d.actuators.size()));
-  for (unsigned a = 0; a < d.actuators.size(); ++a) {
-    const int qi = index.at(d.actuators[a].coordinate);
-    m.actuator_coordinate.push_back(qi);
-    E(qi, a) = 1;
-  }
+  matrix E(nq, static_cast<unsigned>(m.actuators.size()));
+  for (unsigned a = 0; a < m.actuators.size(); ++a) E(static_cast<unsigned>(m.actuators[a].coordinate), a) = 1;
   const matrix CT = m.C.transpose();
   MechanismModel::Evaluation& e = m.evaluation;
   m.Q = CT.mul(E);
@@ -311,23 +304,35 @@ void named_points(MechanismModel& m, const Description& d) {
     const ex position = m.points(r / m.dimensions, r % m.dimensions);
     ex velocity = 0;
     for (unsigned k = 0; k < nq; ++k) {
-      m.point_jacobian(r, k) = position.diff(m.coordinates[k]->symbol);
-      velocity += m.point_jacobian(r, k) * m.coordinates[k]->rate;
+      m.point_jacobian(r, k) = position.diff(m.coordinates[k].symbol);
+      velocity += m.point_jacobian(r, k) * m.coordinates[k].rate;
     }
     ex bias = 0;
-    for (unsigned k = 0; k < nq; ++k) bias += velocity.diff(m.coordinates[k]->symbol) * m.coordinates[k]->rate;
+    for (unsigned k = 0; k < nq; ++k) bias += velocity.diff(m.coordinates[k].symbol) * m.coordinates[k].rate;
     m.point_bias(r, 0) = bias;
   }
+}
+
+// What the model keeps of the description (model_values.hpp).
+void copy_description(MechanismModel& m, const Description& d) {
+  m.name = d.name;
+  m.summary = d.summary;
+  m.gravity = column(d.gravity);
+  m.dimensions = d.planar ? 2 : 3;
+  m.parameters = model_parameters(d);
+  m.coordinates = model_coordinates(d);
+  m.actuators = model_actuators(d, m.coordinates);
+  m.balance = d.balance;
 }
 
 }  // namespace
 
 MechanismModel derive_mechanism(const Description& d) {
   MechanismModel m;
-  m.description = &d;
+  copy_description(m, d);
   stack_subsystems(m, d);
   std::map<std::string, int> index;
-  for (unsigned i = 0; i < m.coordinates.size(); ++i) index[m.coordinates[i]->name] = static_cast<int>(i);
+  for (unsigned i = 0; i < m.coordinates.size(); ++i) index[m.coordinates[i].name] = static_cast<int>(i);
   // Without constraints every coordinate is independent.
   if (d.independent.empty())
     for (unsigned i = 0; i < m.coordinates.size(); ++i) m.independent.push_back(static_cast<int>(i));
@@ -336,7 +341,7 @@ MechanismModel derive_mechanism(const Description& d) {
   check_independent_count(m, d);
   constraint_matrices(m);
   orthogonal_complement(m, d);
-  reduce(m, d, index);
+  reduce(m);
   named_points(m, d);
   return m;
 }

@@ -5,9 +5,11 @@
 
 #include "description.hpp"
 #include "gibbs_appell.hpp"
+#include "model_values.hpp"
 
 #include <ginac/ginac.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,17 +25,24 @@ struct ConstraintRow {
   Origin origin = Origin::expression;
   std::size_t source = 0;  // index into the description's couplings, distances or constraints
   unsigned axis = 0;       // a coupling's component: 0 x, 1 y, 2 z
+  std::string point_a, point_b;  // a coupling's or a distance's two points
 };
 
+// A value: it keeps what it needs of the description (model_values.hpp), which may be destroyed
+// once the model is derived.
 struct MechanismModel {
-  const Description* description = nullptr;
+  std::string name;     // C identifier; the kernels' namespace
+  std::string summary;  // may be empty
+  GiNaC::matrix gravity;  // 3 x 1, ground coordinates
+  std::vector<ModelParameter> parameters;
   std::vector<SubsystemModel> subsystems;
 
-  std::vector<const Coordinate*> coordinates;  // q: every subsystem's, in order
+  std::vector<ModelCoordinate> coordinates;    // q: every subsystem's, in order
   std::vector<int> independent;                // indices into q of q#
-  std::vector<int> actuator_coordinate;        // index into q per actuator
+  std::vector<ModelActuator> actuators;
   std::vector<std::string> point_names;        // "tip", or "leg1.tip" when subsystems share names
   std::vector<ConstraintRow> constraints;       // the rows of phi, in order
+  std::optional<Balance> balance;               // the description's balance: section, as written
 
   // M q'' + v + g = E u;  phi = 0, A q'' + b = 0;  q' = C q#', q'' = C q#'' + D
   GiNaC::matrix M, v, g;
@@ -46,6 +55,7 @@ struct MechanismModel {
   GiNaC::matrix point_jacobian;   // (n_points n_dimensions) x n_coordinates
   GiNaC::matrix point_bias;       // (n_points n_dimensions) x 1, c = J' q' 
   unsigned dimensions = 2;
+  bool planar() const { return dimensions == 2; }
 
   // The same M, v, g and reduced model as nested expressions, for the emitted kernels: a serial
   // subsystem's by recursion over its frames (recursive_dynamics.hpp), far fewer operations than

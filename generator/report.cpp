@@ -86,9 +86,9 @@ class Report {
  public:
   Report(const MechanismModel& m, const BalanceSolution* balance, const MechanismModel* balanced,
          const std::string& source_name)
-      : m_(m), d_(*m.description), balance_(balance), balanced_(balanced), source_(source_name) {
+      : m_(m), balance_(balance), balanced_(balanced), source_(source_name) {
     std::vector<GiNaC::symbol> angles;
-    for (const Coordinate* c : m.coordinates) angles.push_back(c->symbol);
+    for (const ModelCoordinate& c : m.coordinates) angles.push_back(c.symbol);
     basis_ = make_trig_basis(angles);
     for (std::size_t i = 0; i < angles.size(); ++i) {
       back_[basis_.s[i]] = GiNaC::sin(angles[i]);
@@ -124,7 +124,7 @@ class Report {
   std::string text() {
     header();
     mechanism();
-    for (std::size_t k = 0; k < m_.subsystems.size(); ++k) subsystem(m_.subsystems[k]);
+    for (std::size_t k = 0; k < m_.subsystems.size(); ++k) subsystem(k);
     coupling();
     reduced("Reduced model", m_, "");
     if (balance_ && balanced_) balancing();
@@ -143,7 +143,7 @@ class Report {
     // A spatial fraction in the coordinates as derived: C and D are canonical fractions
     // (mechanism_model.cpp), the rest sums and products of them; normalising again would factor
     // them differently from run to run, and costs seconds of polynomial gcds for a Delta.
-    if (!d_.planar && posture_denominator(e, basis_.angles)) return tex_(e);
+    if (!m_.planar() && posture_denominator(e, basis_.angles)) return tex_(e);
     std::string best = tex_(e);
     auto consider = [&](const ex& form) {
       const std::string t = tex_(form);
@@ -267,22 +267,25 @@ class Report {
   std::string inline_math(const std::string& s) const { return "$" + s + "$"; }
   std::string name(const std::string& s) const { return latex_name(s); }
 
-  std::string coordinate_list(const std::vector<const Coordinate*>& q) const {
+  // The coordinates at `indices` (into q), as a transposed row.
+  std::string coordinate_list(const std::vector<int>& indices) const {
     std::vector<std::string> names;
-    for (const Coordinate* c : q) names.push_back(name(c->name));
+    for (int k : indices) names.push_back(name(m_.coordinates[static_cast<std::size_t>(k)].name));
     return row_transposed(names);
   }
 
-  std::string vec(const Vec3& v) {
-    std::vector<std::string> e{expr(v.x.value), expr(v.y.value)};
-    if (!d_.planar) e.push_back(expr(v.z.value));
-    return column(e);
+  // The indices into q of subsystem k's coordinates.
+  std::vector<int> coordinates_of(std::size_t k) const {
+    std::vector<int> out;
+    for (std::size_t i = 0; i < m_.coordinates.size(); ++i)
+      if (m_.coordinates[i].subsystem == k) out.push_back(static_cast<int>(i));
+    return out;
   }
 
   // In running text a vector is a tuple: inline math keeps no \\ (Markdown may eat one).
   std::string pair(const Vec3& v) {
     std::string s = "(" + expr(v.x.value) + ", " + expr(v.y.value);
-    if (!d_.planar) s += ", " + expr(v.z.value);
+    if (!m_.planar()) s += ", " + expr(v.z.value);
     return s + ")";
   }
 
@@ -302,18 +305,18 @@ class Report {
   // ---- sections -------------------------------------------------------------------------
 
   void header() {
-    out_ << "# " << code(d_.name) << ": derivation\n\n";
-    if (!d_.summary.empty()) line(d_.summary);
+    out_ << "# " << code(m_.name) << ": derivation\n\n";
+    if (!m_.summary.empty()) line(m_.summary);
     line("Derived by mechgen from " + code(source_) +
          " with the modular Gibbs–Appell method: per subsystem the quasi-velocities $p$, the maps "
          "$\\Psi$, $\\Upsilon$, $A$, $C$, $\\Gamma$, the acceleration energy $S$ and "
          "$M = \\partial^2 S / \\partial \\dot{p}^2$, $v = \\partial S / \\partial \\dot{p} - M \\dot{p}$, "
          "$g = \\Gamma^T \\partial E_p / \\partial q$; then the subsystems stacked in joint space, "
          "coupled by the constraints and reduced to the independent coordinates. " +
-         std::string(balanced_ ? "The kernels " + code(d_.name + ".hpp") + " / " + code(d_.name + ".cpp") +
+         std::string(balanced_ ? "The kernels " + code(m_.name + ".hpp") + " / " + code(m_.name + ".cpp") +
                                      " compute the balanced model of the last section."
-                               : "These are the matrices the kernels " + code(d_.name + ".hpp") + " / " +
-                                     code(d_.name + ".cpp") + " compute."));
+                               : "These are the matrices the kernels " + code(m_.name + ".hpp") + " / " +
+                                     code(m_.name + ".cpp") + " compute."));
     line("Notation: a dot is $d/dt$; $^{\\#}$ marks independent quantities, $^{\\circ}$ dependent ones. "
          "Each expression is printed in the shortest of its derived form, its multiplied-out form (with "
          "$\\sin^2 = 1 - \\cos^2$ where that shortens it) and its form with the sines and cosines of sums "
@@ -325,43 +328,68 @@ class Report {
     ++section_;
     out_ << "## " << section_ << ". Mechanism\n\n";
     out_ << "| parameter | symbol | default |\n|---|---|---|\n";
-    for (const Parameter& p : d_.parameters)
+    for (const ModelParameter& p : m_.parameters)
       out_ << "| " << code(p.name) << " | " << inline_math(name(p.name)) << " | "
            << c_literal(p.default_value.to_double()) << " |\n";
     out_ << "\n";
     line("Gravity:");
-    math("\\mathbf{g} = " + vec(d_.gravity));
+    math("\\mathbf{g} = " + vec(m_.gravity));
     std::vector<std::string> subs;
-    for (const Subsystem& s : d_.subsystems) {
+    for (std::size_t k = 0; k < m_.subsystems.size(); ++k) {
       std::string q;
-      for (const Coordinate& c : s.coordinates) q += (q.empty() ? "" : ", ") + name(c.name);
-      subs.push_back(code(s.name) + ": coordinates " + inline_math(q));
+      for (int i : coordinates_of(k)) q += (q.empty() ? "" : ", ") + name(m_.coordinates[static_cast<std::size_t>(i)].name);
+      subs.push_back(code(m_.subsystems[k].name) + ": coordinates " + inline_math(q));
     }
     line("Subsystems:\n\n" + bullets(subs));
-    if (!d_.actuators.empty()) {
+    if (!m_.actuators.empty()) {
       std::vector<std::string> acts;
-      for (const Actuator& a : d_.actuators)
-        acts.push_back(code(a.name) + " drives " + inline_math(name(a.coordinate)));
+      for (const ModelActuator& a : m_.actuators)
+        acts.push_back(code(a.name) + " drives " +
+                       inline_math(name(m_.coordinates[static_cast<std::size_t>(a.coordinate)].name)));
       line("Actuators (efforts $u$, each conjugate to the rate of its coordinate):\n\n" + bullets(acts));
     }
-    std::vector<const Coordinate*> independent;
-    for (int k : m_.independent) independent.push_back(m_.coordinates[static_cast<std::size_t>(k)]);
+    std::vector<int> all(m_.coordinates.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     line("Coordinates and independent coordinates:");
-    math("q = " + coordinate_list(m_.coordinates) + ", \\quad q^{\\#} = " + coordinate_list(independent));
+    math("q = " + coordinate_list(all) + ", \\quad q^{\\#} = " + coordinate_list(m_.independent));
   }
 
-  void subsystem(const SubsystemModel& s) {
-    const Subsystem& sub = *s.subsystem;
+  // Subsystem k: its parts, then the steps of its derivation, each under its own heading.
+  void subsystem(std::size_t k) {
+    const SubsystemModel& s = m_.subsystems[k];
     ++section_;
-    int part = 0;
-    auto heading = [&](const std::string& title) {
-      out_ << "### " << section_ << "." << ++part << " " << title << "\n\n";
-    };
-    out_ << "## " << section_ << ". Subsystem " << code(sub.name) << "\n\n";
-    std::vector<std::string> parts;
+    part_ = 0;
+    out_ << "## " << section_ << ". Subsystem " << code(s.name) << "\n\n";
+    parts(s.parts);
+    heading("Coordinates and speeds");
+    speeds(s, coordinates_of(k));
+    heading("Kinematics");
+    kinematics(s);
+    heading("Quasi-velocities and their constraints");
+    quasi_velocities(s, coordinates_of(k));
+    heading("Acceleration energy and the model in the quasi-velocities");
+    scalar("S", s.S, "The acceleration energy (terms free of accelerations omitted):");
+    scalar("E_p", s.Ep, "The potential energy:");
+    show("M", s.M);
+    show("v", s.v);
+    show("g", s.g);
+    heading("Joint space");
+    line("$M^{\\#} = \\Psi^T C^T M C \\Psi$, $v^{\\#} = \\Psi^T C^T (M (C \\dot{\\Psi} \\dot{q}^{\\#} + D) + v)$ "
+         "with $D = [0; b]$, and $g^{\\#} = \\partial E_p / \\partial q^{\\#}$ "
+         "($M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = $ the efforts conjugate to $\\dot{q}^{\\#}$):");
+    show("M^{\\#}", s.Mr);
+    show("v^{\\#}", s.vr);
+    show("g^{\\#}", s.gr);
+  }
+
+  void heading(const std::string& title) { out_ << "### " << section_ << "." << ++part_ << " " << title << "\n\n"; }
+
+  // The bodies, point masses and points of a subsystem, one item each.
+  void parts(const SubsystemParts& sub) {
+    std::vector<std::string> items;
     for (const RigidBody& b : sub.bodies) {
       std::string inertia = "central moment of inertia " + inline_math(expr(b.inertia.value));
-      if (!d_.planar) {
+      if (!m_.planar()) {
         const InertiaTensor& t = b.tensor;
         inertia = "central inertia tensor " +
                   inline_math("(I_{xx}, I_{yy}, I_{zz}, I_{xy}, I_{xz}, I_{yz}) = (" + expr(t.xx.value) + ", " +
@@ -371,41 +399,40 @@ class Report {
           inertia += " in the frame's axes turned by " + inline_math(expr(b.orientation_angle.value)) + " about " +
                      inline_math(pair(b.orientation_axis));
       }
-      parts.push_back("body " + code(b.name) + " on frame " + code(b.frame) + ": mass " +
+      items.push_back("body " + code(b.name) + " on frame " + code(b.frame) + ": mass " +
                       inline_math(expr(b.mass.value)) + ", centre of mass " + inline_math(pair(b.com)) +
                       " in the frame, " + inertia);
     }
     for (const PointMass& pm : sub.masses)
-      parts.push_back("point mass " + code(pm.name) + " on frame " + code(pm.frame) + ": mass " +
+      items.push_back("point mass " + code(pm.name) + " on frame " + code(pm.frame) + ": mass " +
                       inline_math(expr(pm.mass.value)) + " at " + inline_math(pair(pm.at)) + " in the frame");
     for (const Point& pt : sub.points)
-      parts.push_back("point " + code(pt.name) + " on frame " + code(pt.frame) + " at " + inline_math(pair(pt.at)));
-    if (!parts.empty()) line(bullets(parts));
+      items.push_back("point " + code(pt.name) + " on frame " + code(pt.frame) + " at " + inline_math(pair(pt.at)));
+    if (!items.empty()) line(bullets(items));
+  }
 
-    const unsigned n = static_cast<unsigned>(s.n_independent);
-    const unsigned np = static_cast<unsigned>(s.p.size());
-    std::vector<const Coordinate*> q;
-    for (const Coordinate& c : sub.coordinates) q.push_back(&c);
-
-    heading("Coordinates and speeds");
+  // q# and p# of the subsystem (its coordinates are q at `q`), and Psi when speeds are given.
+  void speeds(const SubsystemModel& s, const std::vector<int>& q) {
     std::vector<std::string> p_sharp, p_sharp_def;
-    for (unsigned i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < s.n_independent; ++i) {
       p_sharp.push_back(tex_(s.p[i].p));
       p_sharp_def.push_back(expr(s.p[i].definition));
     }
-    if (sub.speeds.empty()) {
+    if (!s.speeds_given) {
       line("No `speeds`: the quasi-velocities $p^{\\#}$ are the coordinate rates, $\\Psi = I$.");
       math("q^{\\#} = " + coordinate_list(q) + ", \\quad p^{\\#} = \\dot{q}^{\\#}");
-    } else {
-      line("The description's `speeds`, $p^{\\#} = \\Psi \\dot{q}^{\\#}$:");
-      math("q^{\\#} = " + coordinate_list(q) + ", \\quad p^{\\#} = " + column(p_sharp) + " = " + column(p_sharp_def));
-      show("\\Psi", s.Psi);
-      show("\\Psi^{-1}", s.Psi_inv);
+      return;
     }
+    line("The description's `speeds`, $p^{\\#} = \\Psi \\dot{q}^{\\#}$:");
+    math("q^{\\#} = " + coordinate_list(q) + ", \\quad p^{\\#} = " + column(p_sharp) + " = " + column(p_sharp_def));
+    show("\\Psi", s.Psi);
+    show("\\Psi^{-1}", s.Psi_inv);
+  }
 
-    heading("Kinematics");
-    const SubsystemKinematics kin = compute_kinematics(sub, d_.planar);
-    if (d_.planar) {
+  // Every frame's orientation, origin and velocities; the centres of mass and the points.
+  void kinematics(const SubsystemModel& s) {
+    const SubsystemKinematics& kin = s.kinematics;
+    if (m_.planar()) {
       line("Frames, from the ground outwards: the absolute angle about $z$, the origin in ground "
            "coordinates, the angular velocity and the origin's velocity in the frame's own basis.");
     } else {
@@ -413,12 +440,12 @@ class Report {
            "the origin in ground coordinates, the angular velocity and the origin's velocity in the "
            "frame's own basis.");
     }
-    for (const Frame& f : sub.frames) {
-      const FrameState& st = kin.frames.at(f.name);
-      const std::string fn = roman(f.name);
+    for (const std::string& frame : s.parts.frames) {
+      const FrameState& st = kin.frames.at(frame);
+      const std::string fn = roman(frame);
       const std::string orientation =
-          d_.planar ? "\\theta_{" + fn + "} = " + expr(st.angle) : "R_{" + fn + "} = " + matrix_tex(st.R);
-      const std::string omega = d_.planar ? expr(st.omega(2, 0)) : vec(st.omega);
+          m_.planar() ? "\\theta_{" + fn + "} = " + expr(st.angle) : "R_{" + fn + "} = " + matrix_tex(st.R);
+      const std::string omega = m_.planar() ? expr(st.omega(2, 0)) : vec(st.omega);
       math(fn + ":\\quad " + orientation + ", \\quad \\mathbf{r}_{" + fn + "} = " + vec(st.r) + ", \\quad \\omega_{" +
            fn + "} = " + omega + ", \\quad [\\mathbf{v}_{" + fn + "}]_{" + fn + "} = " + vec(st.v));
     }
@@ -433,20 +460,23 @@ class Report {
           values.push_back(expr(r(i, 0)));
         }
       };
-      for (const RigidBody& b : sub.bodies) add(b.frame, b.com);
-      for (const PointMass& pm : sub.masses) add(pm.frame, pm.at);
+      for (const RigidBody& b : s.parts.bodies) add(b.frame, b.com);
+      for (const PointMass& pm : s.parts.masses) add(pm.frame, pm.at);
       math(column(names) + " = " + column(values));
     }
     if (!s.points.empty()) {
       line("Points in ground coordinates:");
       std::string eqs;
       for (std::size_t i = 0; i < s.points.size(); ++i)
-        eqs += std::string(i ? ", \\quad " : "") + "\\mathbf{r}_{" + roman(sub.points[i].name) + "} = " +
+        eqs += std::string(i ? ", \\quad " : "") + "\\mathbf{r}_{" + roman(s.parts.points[i].name) + "} = " +
                vec(s.points[i]);
       math(eqs);
     }
+  }
 
-    heading("Quasi-velocities and their constraints");
+  // p°, Upsilon, the velocity constraints A, b and their complement C, and Gamma.
+  void quasi_velocities(const SubsystemModel& s, const std::vector<int>& q) {
+    const std::size_t n = s.n_independent, np = s.p.size();
     if (np == n) {
       line("Every body velocity component is already in $p^{\\#}$: $p = p^{\\#}$, $C = I$, and there "
            "is no velocity constraint.");
@@ -455,7 +485,7 @@ class Report {
            "velocities and centre-of-mass velocities in body bases, point masses' in ground "
            "coordinates) are $p^{\\circ} = \\Upsilon \\dot{q}^{\\#}$:");
       std::vector<std::string> names, defs;
-      for (unsigned i = n; i < np; ++i) {
+      for (std::size_t i = n; i < np; ++i) {
         names.push_back(tex_(s.p[i].p));
         defs.push_back(expr(s.p[i].definition));
       }
@@ -469,25 +499,10 @@ class Report {
       show("C", s.C);
     }
     std::vector<std::string> qall;
-    for (const Coordinate* c : q) qall.push_back(name(c->name));
+    for (int k : q) qall.push_back(name(m_.coordinates[static_cast<std::size_t>(k)].name));
     for (const GiNaC::symbol& x : s.q_dependent) qall.push_back(tex_(x));
     line("The coordinate rates through $p$, $\\dot{q} = \\Gamma p$, with $q = " + row_transposed(qall) + "$:");
     show("\\Gamma", s.Gamma);
-
-    heading("Acceleration energy and the model in the quasi-velocities");
-    scalar("S", s.S, "The acceleration energy (terms free of accelerations omitted):");
-    scalar("E_p", s.Ep, "The potential energy:");
-    show("M", s.M);
-    show("v", s.v);
-    show("g", s.g);
-
-    heading("Joint space");
-    line("$M^{\\#} = \\Psi^T C^T M C \\Psi$, $v^{\\#} = \\Psi^T C^T (M (C \\dot{\\Psi} \\dot{q}^{\\#} + D) + v)$ "
-         "with $D = [0; b]$, and $g^{\\#} = \\partial E_p / \\partial q^{\\#}$ "
-         "($M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = $ the efforts conjugate to $\\dot{q}^{\\#}$):");
-    show("M^{\\#}", s.Mr);
-    show("v^{\\#}", s.vr);
-    show("g^{\\#}", s.gr);
   }
 
   void scalar(const std::string& lhs, const ex& e, const std::string& intro) {
@@ -500,7 +515,7 @@ class Report {
     out_ << "## " << section_ << ". Coupling\n\n";
     std::string stacked;
     for (std::size_t k = 0; k < m_.subsystems.size(); ++k)
-      stacked += (k ? ", " : "") + std::string("M^{\\#}_{") + roman(m_.subsystems[k].subsystem->name) + "}";
+      stacked += (k ? ", " : "") + std::string("M^{\\#}_{") + roman(m_.subsystems[k].name) + "}";
     line("The subsystems in joint space, stacked: $M = \\mathrm{blockdiag}(" + stacked +
          ")$, and $v$, $g$ stack their $v^{\\#}$, $g^{\\#}$.");
     if (m_.phi.rows() == 0) {
@@ -527,7 +542,7 @@ class Report {
     out_ << "## " << section_ << ". " << title << "\n\n";
     if (!intro.empty()) line(intro);
     std::vector<std::string> u;
-    for (const Actuator& a : d_.actuators) u.push_back(name(a.name));
+    for (const ModelActuator& a : m_.actuators) u.push_back(name(a.name));
     line("$M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = Q u$ with $M^{\\#} = C^T M C$, "
          "$v^{\\#} = C^T (M D + v)$, $g^{\\#} = C^T g$ and $Q = C^T E$ ($E$ puts each actuator on its "
          "coordinate)" + (u.empty() ? std::string(".") : ", $u = " + row_transposed(u) + "$:"));
@@ -542,14 +557,14 @@ class Report {
     ++section_;
     out_ << "## " << section_ << ". Static balancing\n\n";
     std::string unknowns;
-    for (std::size_t i = 0; i < b.unknowns.size(); ++i) unknowns += (i ? ", " : "") + name(b.unknowns[i]->name);
+    for (std::size_t i = 0; i < b.unknowns.size(); ++i) unknowns += (i ? ", " : "") + name(b.unknowns[i].name);
     const bool whole = b.subsystems.empty();
     ex Ep = 0;
     std::string listed;
     for (const SubsystemModel& s : m_.subsystems)
-      if (balances(b, s.subsystem->name)) {
+      if (balances(b, s.name)) {
         Ep += s.Ep_joint;
-        listed += (listed.empty() ? "" : ", ") + code(s.subsystem->name);
+        listed += (listed.empty() ? "" : ", ") + code(s.name);
       }
     if (whole)
       line("Unknowns " + inline_math(unknowns) +
@@ -566,13 +581,13 @@ class Report {
          "every monomial must vanish (in the order solved):");
     std::string s = "\\begin{aligned}\n";
     for (const auto& c : b.conditions) s += expr(c.monomial) + ":\\quad & " + expr(c.coefficient) + " = 0 \\\\\n";
-    for (const Expr& f : d_.balance->fix) s += "\\text{fix}:\\quad & " + expr(f.value) + " = 0 \\\\\n";
+    for (const Expr& f : m_.balance->fix) s += "\\text{fix}:\\quad & " + expr(f.value) + " = 0 \\\\\n";
     math(s + "\\end{aligned}");
     for (const std::string& f : b.fixed_by) line("How the family of solutions was fixed: " + f + ".");
     line("The solution:");
     std::string sol = "\\begin{aligned}\n";
     for (std::size_t i = 0; i < b.unknowns.size(); ++i)
-      sol += name(b.unknowns[i]->name) + " &= " + expr(b.closed_forms[i]) + " \\\\\n";
+      sol += name(b.unknowns[i].name) + " &= " + expr(b.closed_forms[i]) + " \\\\\n";
     math(sol + "\\end{aligned}");
     auto decided = [](const std::optional<bool>& x, const std::string& yes, const std::string& no,
                       const std::string& question) {
@@ -593,7 +608,6 @@ class Report {
   }
 
   const MechanismModel& m_;
-  const Description& d_;
   const BalanceSolution* balance_;
   const MechanismModel* balanced_;
   std::string source_;
@@ -602,6 +616,7 @@ class Report {
   GiNaC::exmap back_;  // s_i -> sin(q_i), c_i -> cos(q_i)
   std::ostringstream out_;
   int section_ = 0;
+  int part_ = 0;  // the subsection within a subsystem's section
 };
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 struct Balanced {
   explicit Balanced(const std::string& file)
       : d(mechgen::load_description(file)), model(mechgen::derive_mechanism(d)),
-        solution(mechgen::solve_balance(d, model)), balanced(mechgen::balanced_model(model, solution)) {}
+        solution(mechgen::solve_balance(model)), balanced(mechgen::balanced_model(model, solution)) {}
   mechgen::Description d;
   mechgen::MechanismModel model;
   mechgen::BalanceSolution solution;
@@ -23,12 +23,12 @@ struct Balanced {
   ex sym(const std::string& name) const { return d.symbols.at(name); }
   ex closed_form(const std::string& name) const {
     for (std::size_t i = 0; i < solution.unknowns.size(); ++i)
-      if (solution.unknowns[i]->name == name) return solution.closed_forms[i];
+      if (solution.unknowns[i].name == name) return solution.closed_forms[i];
     throw std::runtime_error("no unknown " + name);
   }
   std::vector<GiNaC::symbol> angles() const {
     std::vector<GiNaC::symbol> a;
-    for (const auto* c : model.coordinates) a.push_back(c->symbol);
+    for (const auto& c : model.coordinates) a.push_back(c.symbol);
     return a;
   }
 };

@@ -32,7 +32,7 @@ struct FiveBar : mechgen::exam::Derived {
 TEST(ExamSeedFiveBar, CoordinatesInTheSeedsOrder) {
   FiveBar f;
   std::vector<std::string> names;
-  for (const auto* c : f.model.coordinates) names.push_back(c->name);
+  for (const auto& c : f.model.coordinates) names.push_back(c.name);
   EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "th11", "th12", "th21", "th22"}));
   EXPECT_EQ(f.model.independent, (std::vector<int>{0, 1}));
 }

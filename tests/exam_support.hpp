@@ -23,12 +23,13 @@ struct Derived {
   // Every coordinate: the variables of the trigonometric reduction.
   std::vector<GiNaC::symbol> angles() const {
     std::vector<GiNaC::symbol> a;
-    for (const Coordinate* c : model.coordinates) a.push_back(c->symbol);
+    for (const ModelCoordinate& c : model.coordinates) a.push_back(c.symbol);
     return a;
   }
   const Coordinate& coordinate(const std::string& name) const {
-    for (const Coordinate* c : model.coordinates)
-      if (c->name == name) return *c;
+    for (const Subsystem& s : d.subsystems)
+      for (const Coordinate& c : s.coordinates)
+        if (c.name == name) return c;
     throw std::runtime_error("no coordinate " + name);
   }
   GiNaC::ex rate(const std::string& name) const { return coordinate(name).rate; }

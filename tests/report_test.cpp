@@ -19,7 +19,7 @@ std::string report_of(const std::string& file) {
   const Description d = load_description(MECHGEN_SOURCE_DIR "/mechanisms/" + file);
   const MechanismModel m = derive_mechanism(d);
   if (!d.balance) return derivation_report(m, nullptr, nullptr, file);
-  const BalanceSolution s = solve_balance(d, m);
+  const BalanceSolution s = solve_balance(m);
   const MechanismModel b = balanced_model(m, s);
   return derivation_report(m, &s, &b, file);
 }

@@ -31,7 +31,7 @@ using mechgen::exam::Derived;
   GiNaC::exmap at;
   double value = 0.3;
   for (const GiNaC::symbol& q : x.angles()) at[q] = value += 0.41;
-  for (const mechgen::Coordinate* c : x.model.coordinates) at[c->rate] = value -= 0.77;
+  for (const mechgen::ModelCoordinate& c : x.model.coordinates) at[c.rate] = value -= 0.77;
   for (const mechgen::Parameter& p : x.d.parameters) at[p.symbol] = p.default_value;
   for (unsigned i = 0; i < a.rows(); ++i)
     for (unsigned j = 0; j < a.cols(); ++j) {
@@ -48,11 +48,12 @@ GiNaC::exmap rename(const Derived& from, const Derived& to) {
   GiNaC::exmap m;
   for (const auto& [name, value] : from.d.symbols)
     if (to.d.symbols.count(name) && GiNaC::is_a<GiNaC::symbol>(value)) m[value] = to.d.symbols.at(name);
-  for (const mechgen::Coordinate* c : from.model.coordinates) {
-    if (!to.d.symbols.count(c->name)) continue;  // only in `from`: stays its own symbol
-    const mechgen::Coordinate& t = to.coordinate(c->name);
-    m[c->rate] = t.rate;
-    m[c->acceleration] = t.acceleration;
+  for (const mechgen::ModelCoordinate& c : from.model.coordinates) {
+    if (!to.d.symbols.count(c.name)) continue;  // only in `from`: stays its own symbol
+    const mechgen::Coordinate& f = from.coordinate(c.name);
+    const mechgen::Coordinate& t = to.coordinate(c.name);
+    m[f.rate] = t.rate;
+    m[f.acceleration] = t.acceleration;
   }
   return m;
 }
@@ -111,9 +112,9 @@ matrix column(const ex& x, const ex& y, const ex& z) { return matrix(3, 1, GiNaC
 TEST(SpatialDerivation, SpatialArmEqualsLagrangeFromRotationMatrices) {
   const Derived x(MECHGEN_SOURCE_DIR "/mechanisms/spatial_arm.yaml");
   auto p = [&](const char* name) { return x.sym(name); };
-  const std::vector<const mechgen::Coordinate*>& q = x.model.coordinates;
+  const std::vector<mechgen::ModelCoordinate>& q = x.model.coordinates;
   ASSERT_EQ(q.size(), 3u);
-  const ex th1 = q[0]->symbol, th2 = q[1]->symbol, th3 = q[2]->symbol;
+  const ex th1 = q[0].symbol, th2 = q[1].symbol, th3 = q[2].symbol;
 
   // Products of sines and cosines as sums (an identity) keep the expressions small.
   const std::vector<GiNaC::symbol> angles = x.angles();
@@ -158,12 +159,12 @@ TEST(SpatialDerivation, SpatialArmEqualsLagrangeFromRotationMatrices) {
   T = mechgen::linearize_trig(T, angles);
   matrix M(3, 3), v(3, 1), g(3, 1);
   GiNaC::exmap no_acceleration;
-  for (const auto* c : q) no_acceleration[c->acceleration] = 0;
+  for (const auto& c : q) no_acceleration[x.coordinate(c.name).acceleration] = 0;
   for (unsigned i = 0; i < 3; ++i) {
-    const ex dT = T.diff(q[i]->rate);
-    for (unsigned j = 0; j < 3; ++j) M(i, j) = dT.diff(q[j]->rate);
-    v(i, 0) = mechgen::linearize_trig((dt(dT) - T.diff(q[i]->symbol)).subs(no_acceleration), angles);
-    g(i, 0) = V.diff(q[i]->symbol);
+    const ex dT = T.diff(q[i].rate);
+    for (unsigned j = 0; j < 3; ++j) M(i, j) = dT.diff(q[j].rate);
+    v(i, 0) = mechgen::linearize_trig((dt(dT) - T.diff(q[i].symbol)).subs(no_acceleration), angles);
+    g(i, 0) = V.diff(q[i].symbol);
   }
   EXPECT_TRUE(same(x.model.Mr, M, x)) << "M#";
   EXPECT_TRUE(same(x.model.vr, v, x)) << "v#";
@@ -181,9 +182,9 @@ TEST(SpatialDerivation, DeltaComplementSolvesTheVelocityConstraints) {
   // On the motion q' = C q#': A q'' + b = A (C q#'' + D) + b = A D + b = 0.
   GiNaC::exmap on_motion;
   matrix independent_rates(3, 1);
-  for (unsigned j = 0; j < 3; ++j) independent_rates(j, 0) = m.coordinates[m.independent[j]]->rate;
+  for (unsigned j = 0; j < 3; ++j) independent_rates(j, 0) = m.coordinates[m.independent[j]].rate;
   const matrix rates = m.C.mul(independent_rates);
-  for (unsigned k = 0; k < m.coordinates.size(); ++k) on_motion[m.coordinates[k]->rate] = rates(k, 0);
+  for (unsigned k = 0; k < m.coordinates.size(); ++k) on_motion[m.coordinates[k].rate] = rates(k, 0);
   const matrix residual = m.A.mul(m.D).add(m.b);
   for (unsigned i = 0; i < 3; ++i)
     EXPECT_TRUE(GiNaC::normal(residual(i, 0).subs(on_motion)).is_zero()) << "A D + b, row " << i;
@@ -225,14 +226,14 @@ TEST(SpatialDerivation, CounterMassesOnTheLegsCannotBalanceThePlatform) {
   const mechgen::Description d = mechgen::parse_description(source, file);
   const mechgen::MechanismModel m = mechgen::derive_mechanism(d);
   try {
-    mechgen::solve_balance(d, m);
+    mechgen::solve_balance(m);
     FAIL() << "balancing the whole Delta succeeded";
   } catch (const mechgen::DescriptionError& e) {
     EXPECT_NE(std::string(e.what()).find("the coefficient of z in the potential energy"), std::string::npos) << e.what();
   }
   // With the legs only, the closed form of each counter-mass's place.
   const Derived legs(file);
-  const mechgen::BalanceSolution s = mechgen::solve_balance(legs.d, legs.model);
+  const mechgen::BalanceSolution s = mechgen::solve_balance(legs.model);
   ASSERT_EQ(s.closed_forms.size(), 3u);
   const ex expected = -(legs.sym("ma") * legs.sym("lga") + legs.sym("mb") * legs.sym("la") / 2) / legs.sym("mc");
   for (const ex& c : s.closed_forms) EXPECT_TRUE(GiNaC::normal(c - expected).is_zero()) << c;
