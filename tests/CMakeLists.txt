@@ -91,6 +91,9 @@ add_test(NAME emitted_text_cannot_inject_code
 # The derivation report (mechgen --report): the seed's quantities in its LaTeX, deterministic.
 mechgen_generator_test(report_test)
 
+# The derived model needs no description: kernels and report from it alone, byte-identical.
+mechgen_generator_test(model_value_test)
+
 # Descriptions: the good case, the expression parser, and the catalogue of bad files (each
 # with its expected first error line in its first line).
 mechgen_generator_test(load_description_test)
