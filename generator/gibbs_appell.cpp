@@ -40,25 +40,36 @@ struct VelocityComponent {
   ex definition;  // linear in the coordinate rates
 };
 
-}  // namespace
+// What the steps of derive_subsystem share: the subsystem, its kinematics and the absolute
+// velocities w of its bodies as symbols of p (w_symbol) and of p' (w_rate).
+struct Derivation {
+  const Subsystem& sub;
+  const SubsystemKinematics& kin;
+  unsigned dims, n_omega;               // components of a velocity, of an angular velocity
+  std::vector<symbol> angles;           // the coordinates
+  std::vector<matrix> inertia_basis;    // R_b per body: inertia basis -> frame basis
+  std::vector<symbol> w_symbol, w_rate;
 
-SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
-  SubsystemModel m;
-  m.name = sub.name;
-  m.speeds_given = !sub.speeds.empty();
-  m.parts = subsystem_parts(sub);
-  m.kinematics = compute_kinematics(sub, planar);
-  const SubsystemKinematics& kin = m.kinematics;
-  const unsigned dims = planar ? 2 : 3;
-  const char* const axis_name[] = {"x", "y", "z"};
+  std::size_t first_velocity() const { return n_omega * sub.bodies.size(); }  // in w, the CoM velocities
+  // The w component k of body/mass e, as a 3-vector (planar: the plane's, z = 0).
+  matrix velocity_of(const std::vector<symbol>& from, std::size_t first) const {
+    matrix v(3, 1);
+    for (unsigned k = 0; k < dims; ++k) v(k, 0) = from[first + k];
+    return v;
+  }
+  matrix omega_of(const std::vector<symbol>& from, std::size_t first) const {
+    matrix v(3, 1);
+    for (unsigned k = 0; k < n_omega; ++k) v(3 - n_omega + k, 0) = from[first + k];
+    return v;
+  }
+};
+
+const char* const axis_name[] = {"x", "y", "z"};
+
+// p# = Psi q#' (seed eq. 23): the description's speeds, or the coordinate rates.
+void independent_speeds(SubsystemModel& m, const Subsystem& sub) {
   const auto& coords = sub.coordinates;
   const unsigned n = static_cast<unsigned>(coords.size());
-  std::vector<symbol> angles;
-  for (const Coordinate& c : coords) angles.push_back(c.symbol);
-
-  m.n_independent = n;
-
-  // p# = Psi q#' (seed eq. 23): the description's speeds, or the coordinate rates.
   for (unsigned i = 0; i < n; ++i) {
     QuasiVelocity qv;
     if (sub.speeds.empty()) {
@@ -81,55 +92,61 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
                                    "' are not independent: Psi = d(speeds)/d(rates) is singular");
   }
   m.Psi_inv = map_entries(m.Psi.inverse(), [](const ex& e) { return GiNaC::normal(e); });
+}
 
-  // w = [w_omega; w_v]: angular velocities of the rigid bodies, then their CoM velocities
-  // (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3). Planar: the
-  // angular velocity about z and the velocity in the plane. Spatial: all three components, in
-  // the body's inertia basis (the frame's rotated by the body's orientation, a constant R_b).
+// w = [w_omega; w_v]: angular velocities of the rigid bodies, then their CoM velocities
+// (body bases), then the point masses' inertial velocities (METHOD.md §1.2, §2.3). Planar: the
+// angular velocity about z and the velocity in the plane. Spatial: all three components, in
+// the body's inertia basis (the frame's rotated by the body's orientation, a constant R_b).
+std::vector<VelocityComponent> body_velocities(const Derivation& x) {
+  const Subsystem& sub = x.sub;
   std::vector<VelocityComponent> w;
-  const unsigned n_omega = planar ? 1 : 3;
-  std::vector<matrix> inertia_basis;  // R_b per body: inertia basis -> frame basis
-  for (const RigidBody& b : sub.bodies)
-    inertia_basis.push_back(planar ? GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)) : mechgen::inertia_basis(b));
   for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
     const RigidBody& b = sub.bodies[bi];
-    const matrix omega = linearized(inertia_basis[bi].transpose().mul(kin.frames.at(b.frame).omega), angles);
-    for (unsigned k = 3 - n_omega; k < 3; ++k) w.push_back({std::string("w") + axis_name[k] + "_" + b.name, omega(k, 0)});
+    const matrix omega = linearized(x.inertia_basis[bi].transpose().mul(x.kin.frames.at(b.frame).omega), x.angles);
+    for (unsigned k = 3 - x.n_omega; k < 3; ++k)
+      w.push_back({std::string("w") + axis_name[k] + "_" + b.name, omega(k, 0)});
   }
   for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
     const RigidBody& b = sub.bodies[bi];
     const matrix vG = linearized(
-        inertia_basis[bi].transpose().mul(kin.velocity_in_frame(b.frame, column(b.com), coords)), angles);
-    for (unsigned k = 0; k < dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + b.name, vG(k, 0)});
+        x.inertia_basis[bi].transpose().mul(x.kin.velocity_in_frame(b.frame, column(b.com), sub.coordinates)),
+        x.angles);
+    for (unsigned k = 0; k < x.dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + b.name, vG(k, 0)});
   }
   for (const PointMass& pm : sub.masses) {
-    const matrix v0 =
-        linearized(kin.frames.at(pm.frame).R.mul(kin.velocity_in_frame(pm.frame, column(pm.at), coords)), angles);
-    for (unsigned k = 0; k < dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + pm.name, v0(k, 0)});
+    const matrix v0 = linearized(
+        x.kin.frames.at(pm.frame).R.mul(x.kin.velocity_in_frame(pm.frame, column(pm.at), sub.coordinates)), x.angles);
+    for (unsigned k = 0; k < x.dims; ++k) w.push_back({std::string("v") + axis_name[k] + "_" + pm.name, v0(k, 0)});
   }
+  return w;
+}
 
-  // Each component of w is either one of p# (the seed's p# = [wz1; wz2]) or a new entry of p°.
-  std::vector<symbol> w_symbol, w_rate;
+// Each component of w is either one of p# (the seed's p# = [wz1; wz2]) or a new entry of p°.
+void dependent_speeds(SubsystemModel& m, Derivation& x, const std::vector<VelocityComponent>& w) {
   for (const VelocityComponent& c : w) {
     const QuasiVelocity* same = nullptr;
-    for (unsigned i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < m.n_independent; ++i)
       if ((c.definition - m.p[i].definition).expand().is_zero()) same = &m.p[i];
     if (same == nullptr) {
       QuasiVelocity qv{c.name, symbol("p_" + c.name), symbol("p_" + c.name + "'"), c.definition};
       m.p.push_back(qv);
       same = &m.p.back();
     }
-    w_symbol.push_back(same->p);
-    w_rate.push_back(same->p_rate);
+    x.w_symbol.push_back(same->p);
+    x.w_rate.push_back(same->p_rate);
   }
-  const unsigned np = static_cast<unsigned>(m.p.size());
-  const unsigned nd = np - n;
+}
 
-  // Upsilon (26), A (28), C (29).
+// Upsilon (26), A (28), C (29), and b = A' p with q#' = Psi^-1 p# (§1.6).
+void velocity_constraints(SubsystemModel& m, const Derivation& x) {
+  const auto& coords = x.sub.coordinates;
+  const unsigned n = static_cast<unsigned>(m.n_independent), np = static_cast<unsigned>(m.p.size());
+  const unsigned nd = np - n;
   m.Upsilon = matrix(nd, n);
   for (unsigned i = 0; i < nd; ++i)
     for (unsigned j = 0; j < n; ++j) m.Upsilon(i, j) = m.p[n + i].definition.diff(coords[j].rate);
-  const matrix UP = linearized(m.Upsilon.mul(m.Psi_inv), angles);
+  const matrix UP = linearized(m.Upsilon.mul(m.Psi_inv), x.angles);
   m.A = matrix(nd, np);
   m.C = matrix(np, n);
   for (unsigned i = 0; i < n; ++i) m.C(i, i) = 1;
@@ -140,83 +157,74 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
     }
     m.A(i, n + i) = -1;
   }
-
-  // b = A' p with q#' = Psi^-1 p# (§1.6).
-  matrix p_vec(np, 1), p_sharp(n, 1), p_rate_vec(np, 1);
-  for (unsigned i = 0; i < np; ++i) {
-    p_vec(i, 0) = m.p[i].p;
-    p_rate_vec(i, 0) = m.p[i].p_rate;
-  }
+  matrix p_vec(np, 1), p_sharp(n, 1);
+  for (unsigned i = 0; i < np; ++i) p_vec(i, 0) = m.p[i].p;
   for (unsigned i = 0; i < n; ++i) p_sharp(i, 0) = m.p[i].p;
   const matrix q_rate = m.Psi_inv.mul(p_sharp);
   matrix A_rate(nd, np);
   for (unsigned k = 0; k < n; ++k)
     A_rate = A_rate.add(map_entries(m.A, [&](const ex& e) { return e.diff(coords[k].symbol); })
                             .mul_scalar(q_rate(k, 0)));
-  m.b = linearized(A_rate.mul(p_vec), angles);
+  m.b = linearized(A_rate.mul(p_vec), x.angles);
+}
 
-  // The w component k of body/mass e, as a 3-vector (planar: the plane's, z = 0).
-  auto velocity_of = [&](const std::vector<symbol>& from, std::size_t first) {
-    matrix v(3, 1);
-    for (unsigned k = 0; k < dims; ++k) v(k, 0) = from[first + k];
-    return v;
-  };
-  auto omega_of = [&](const std::vector<symbol>& from, std::size_t first) {
-    matrix v(3, 1);
-    for (unsigned k = 0; k < n_omega; ++k) v(3 - n_omega + k, 0) = from[first + k];
-    return v;
-  };
-  const std::size_t first_velocity = n_omega * sub.bodies.size();  // index in w of the CoM velocities
-
-  // q = [q#; q°] with q° the CoM coordinates; Gamma = d q'*/dp (§1.7).
+// q = [q#; q°] with q° the CoM coordinates; Gamma = d q'*/dp (§1.7).
+void rate_map(SubsystemModel& m, const Derivation& x) {
+  const unsigned n = static_cast<unsigned>(m.n_independent), np = static_cast<unsigned>(m.p.size());
+  matrix p_sharp(n, 1);
+  for (unsigned i = 0; i < n; ++i) p_sharp(i, 0) = m.p[i].p;
+  const matrix q_rate = m.Psi_inv.mul(p_sharp);
   std::vector<ex> q_rate_star;
   for (unsigned i = 0; i < n; ++i) q_rate_star.push_back(q_rate(i, 0));
-  std::size_t wi = first_velocity;
-  for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
-    const RigidBody& b = sub.bodies[bi];
-    const matrix v0 = kin.frames.at(b.frame).R.mul(inertia_basis[bi]).mul(velocity_of(w_symbol, wi));
-    for (unsigned k = 0; k < dims; ++k) {
+  std::size_t wi = x.first_velocity();
+  for (std::size_t bi = 0; bi < x.sub.bodies.size(); ++bi) {
+    const RigidBody& b = x.sub.bodies[bi];
+    const matrix v0 = x.kin.frames.at(b.frame).R.mul(x.inertia_basis[bi]).mul(x.velocity_of(x.w_symbol, wi));
+    for (unsigned k = 0; k < x.dims; ++k) {
       m.q_dependent.emplace_back(axis_name[k] + std::string("_") + b.name);
       q_rate_star.push_back(v0(k, 0));
     }
-    wi += dims;
+    wi += x.dims;
   }
-  for (const PointMass& pm : sub.masses) {
-    for (unsigned k = 0; k < dims; ++k) {
+  for (const PointMass& pm : x.sub.masses) {
+    for (unsigned k = 0; k < x.dims; ++k) {
       m.q_dependent.emplace_back(axis_name[k] + std::string("_") + pm.name);
-      q_rate_star.push_back(w_symbol[wi + k]);
+      q_rate_star.push_back(x.w_symbol[wi + k]);
     }
-    wi += dims;
+    wi += x.dims;
   }
   const unsigned nq = static_cast<unsigned>(q_rate_star.size());
   m.Gamma = matrix(nq, np);
   for (unsigned i = 0; i < nq; ++i)
     for (unsigned j = 0; j < np; ++j) m.Gamma(i, j) = q_rate_star[i].diff(m.p[j].p);
+}
 
-  // Acceleration energy (§2.1-§2.3) in p and p': per rigid body, in its inertia basis,
-  //   S = 1/2 m a.a + 1/2 alpha.I alpha + alpha.(omega x I omega),  a = v' + omega x v,
-  // per point mass 1/2 m a.a with a its inertial acceleration. Planar: omega = [0, 0, wz].
+// Acceleration energy (§2.1-§2.3) in p and p': per rigid body, in its inertia basis,
+//   S = 1/2 m a.a + 1/2 alpha.I alpha + alpha.(omega x I omega),  a = v' + omega x v,
+// per point mass 1/2 m a.a with a its inertial acceleration. Planar: omega = [0, 0, wz].
+// Then M = d2S/dp'2 (33), v = dS/dp' at p' = 0 (34: S is quadratic in p').
+void acceleration_energy(SubsystemModel& m, const Derivation& x) {
+  const Subsystem& sub = x.sub;
   m.S = 0;
   for (std::size_t bi = 0; bi < sub.bodies.size(); ++bi) {
     const RigidBody& b = sub.bodies[bi];
     const matrix I = inertia_matrix(b.tensor);
-    const matrix omega = omega_of(w_symbol, n_omega * bi), alpha = omega_of(w_rate, n_omega * bi);
-    const std::size_t vi = first_velocity + dims * bi;
-    const matrix a = velocity_of(w_rate, vi).add(cross(omega, velocity_of(w_symbol, vi)));
+    const matrix omega = x.omega_of(x.w_symbol, x.n_omega * bi), alpha = x.omega_of(x.w_rate, x.n_omega * bi);
+    const std::size_t vi = x.first_velocity() + x.dims * bi;
+    const matrix a = x.velocity_of(x.w_rate, vi).add(cross(omega, x.velocity_of(x.w_symbol, vi)));
     const matrix I_alpha = I.mul(alpha);
     m.S += ex(1) / 2 * b.mass.value * dot(a, a) + ex(1) / 2 * dot(alpha, I_alpha) +
            dot(alpha, cross(omega, I.mul(omega)));
   }
-  wi = first_velocity + dims * sub.bodies.size();
+  std::size_t wi = x.first_velocity() + x.dims * sub.bodies.size();
   for (const PointMass& pm : sub.masses) {
-    const matrix a = velocity_of(w_rate, wi);
+    const matrix a = x.velocity_of(x.w_rate, wi);
     m.S += ex(1) / 2 * pm.mass.value * dot(a, a);
-    wi += dims;
+    wi += x.dims;
   }
-
-  // M = d2S/dp'2 (33), v = dS/dp' at p' = 0 (34: S is quadratic in p').
   exmap no_acceleration;
   for (const QuasiVelocity& qv : m.p) no_acceleration[qv.p_rate] = 0;
+  const unsigned np = static_cast<unsigned>(m.p.size());
   m.M = matrix(np, np);
   m.v = matrix(np, 1);
   for (unsigned i = 0; i < np; ++i) {
@@ -224,27 +232,34 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
     m.v(i, 0) = dS.subs(no_acceleration).expand();
     for (unsigned j = 0; j < np; ++j) m.M(i, j) = dS.diff(m.p[j].p_rate).expand();
   }
+}
 
-  // Ep in q° (37) and g = Gamma^T dEp/dq (35).
+// Ep in q° (37) and g = Gamma^T dEp/dq (35); Ep in q# too, for g#.
+void potential_energy(SubsystemModel& m, const Derivation& x, const Vec3& gravity) {
   const matrix gvec = column(gravity);
   m.Ep = 0;
   m.Ep_joint = 0;
   std::size_t qi = 0;
   auto add_mass = [&](const ex& mass, const std::string& frame, const matrix& at) {
     matrix rq(3, 1);
-    for (unsigned k = 0; k < dims; ++k) rq(k, 0) = m.q_dependent[qi + k];
+    for (unsigned k = 0; k < x.dims; ++k) rq(k, 0) = m.q_dependent[qi + k];
     m.Ep -= mass * dot(gvec, rq);
-    m.Ep_joint -= mass * dot(gvec, kin.position(frame, at));
-    qi += dims;
+    m.Ep_joint -= mass * dot(gvec, x.kin.position(frame, at));
+    qi += x.dims;
   };
-  for (const RigidBody& b : sub.bodies) add_mass(b.mass.value, b.frame, column(b.com));
-  for (const PointMass& pm : sub.masses) add_mass(pm.mass.value, pm.frame, column(pm.at));
+  for (const RigidBody& b : x.sub.bodies) add_mass(b.mass.value, b.frame, column(b.com));
+  for (const PointMass& pm : x.sub.masses) add_mass(pm.mass.value, pm.frame, column(pm.at));
+  const unsigned n = static_cast<unsigned>(m.n_independent), nq = m.Gamma.rows();
   matrix grad(nq, 1);
-  for (unsigned i = 0; i < n; ++i) grad(i, 0) = m.Ep.diff(coords[i].symbol);
+  for (unsigned i = 0; i < n; ++i) grad(i, 0) = m.Ep.diff(x.sub.coordinates[i].symbol);
   for (unsigned i = n; i < nq; ++i) grad(i, 0) = m.Ep.diff(m.q_dependent[i - n]);
-  m.g = linearized(m.Gamma.transpose().mul(grad), angles);
+  m.g = linearized(m.Gamma.transpose().mul(grad), x.angles);
+}
 
-  // Joint space (§5): p = C Psi q#', p' = C (Psi q#'' + Psi' q#') + D, D = [0; b].
+// Joint space (§5): p = C Psi q#', p' = C (Psi q#'' + Psi' q#') + D, D = [0; b].
+void joint_space(SubsystemModel& m, const Derivation& x) {
+  const auto& coords = x.sub.coordinates;
+  const unsigned n = static_cast<unsigned>(m.n_independent), np = static_cast<unsigned>(m.p.size());
   exmap on_motion;
   matrix qd(n, 1);
   for (unsigned i = 0; i < n; ++i) qd(i, 0) = coords[i].rate;
@@ -255,17 +270,39 @@ SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool 
   for (unsigned i = 0; i < n; ++i)
     for (unsigned j = 0; j < n; ++j) Psi_rate(i, j) = time_derivative(m.Psi(i, j), coords);
   matrix D(np, 1);
-  for (unsigned i = 0; i < nd; ++i) D(n + i, 0) = m.b(i, 0);
+  for (unsigned i = 0; i < np - n; ++i) D(n + i, 0) = m.b(i, 0);
   const matrix CPsiT = CPsi.transpose();
-  m.Mr = linearized(CPsiT.mul(m.M).mul(CPsi), angles);
+  m.Mr = linearized(CPsiT.mul(m.M).mul(CPsi), x.angles);
   const matrix inner = m.M.mul(m.C.mul(Psi_rate).mul(qd).add(D)).add(m.v);
-  m.vr = linearized(substituted(CPsiT.mul(inner), on_motion), angles);
+  m.vr = linearized(substituted(CPsiT.mul(inner), on_motion), x.angles);
   // g# = Psi^T C^T g equals dEp/dq# on the motion (the tests check it); the gradient of Ep in
   // q# is the shorter expression (no sin^2 + cos^2 to fold).
   m.gr = matrix(n, 1);
-  for (unsigned i = 0; i < n; ++i) m.gr(i, 0) = linearize_trig(m.Ep_joint.diff(coords[i].symbol), angles);
+  for (unsigned i = 0; i < n; ++i) m.gr(i, 0) = linearize_trig(m.Ep_joint.diff(coords[i].symbol), x.angles);
+}
 
-  for (const Point& pt : sub.points) m.points.push_back(kin.position(pt.frame, column(pt.at)));
+}  // namespace
+
+SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
+  SubsystemModel m;
+  m.name = sub.name;
+  m.speeds_given = !sub.speeds.empty();
+  m.parts = subsystem_parts(sub);
+  m.kinematics = compute_kinematics(sub, planar);
+  m.n_independent = sub.coordinates.size();
+  Derivation x{sub, m.kinematics, planar ? 2u : 3u, planar ? 1u : 3u, {}, {}, {}, {}};
+  for (const Coordinate& c : sub.coordinates) x.angles.push_back(c.symbol);
+  for (const RigidBody& b : sub.bodies)
+    x.inertia_basis.push_back(planar ? GiNaC::ex_to<matrix>(GiNaC::unit_matrix(3)) : mechgen::inertia_basis(b));
+
+  independent_speeds(m, sub);
+  dependent_speeds(m, x, body_velocities(x));
+  velocity_constraints(m, x);
+  rate_map(m, x);
+  acceleration_energy(m, x);
+  potential_energy(m, x, gravity);
+  joint_space(m, x);
+  for (const Point& pt : sub.points) m.points.push_back(m.kinematics.position(pt.frame, column(pt.at)));
   return m;
 }
 
