@@ -28,62 +28,6 @@ using kainjow::mustache::mustache;
 
 namespace {
 
-// One emitted function: its outputs are row-major arrays named after the model's outputs
-// (model_outputs.hpp).
-struct KernelSpec {
-  std::string name, doc;
-  bool uses_rates = false;
-  std::vector<std::string_view> arrays;
-};
-
-// Every emitted function, in the order of the files. An output alone has its own kernel; the
-// combined kernels compute several outputs with their shared subexpressions once.
-const std::vector<KernelSpec>& kernel_specs() {
-  static const std::vector<KernelSpec> specs = {
-      {"mass_matrix", "M(q), n_coordinates x n_coordinates", false, {"M"}},
-      {"velocity_terms", "v(q, q'), n_coordinates", true, {"v"}},
-      {"gravity", "g(q), n_coordinates", false, {"g"}},
-      {"model", "M, v and g together", true, {"M", "v", "g"}},
-      {"constraints", "phi(q), n_constraints", false, {"phi"}},
-      {"constraint_jacobian", "A(q) = dphi/dq, n_constraints x n_coordinates", false, {"A"}},
-      {"constraint_system", "phi and A together (one evaluation of the sines and cosines: Newton's method on phi)", false,
-       {"phi", "A"}},
-      {"constraint_bias", "b(q, q') with A q'' + b = 0, n_constraints", true, {"b"}},
-      {"complement", "C(q) with A C = 0 and q' = C q#', n_coordinates x n_independent", false, {"C"}},
-      {"complement_bias", "D(q, q') with q'' = C q#'' + D, n_coordinates", true, {"D"}},
-      {"actuation", "Q(q) = C^T E, n_independent x n_actuators", false, {"Q"}},
-      {"reduced_mass_matrix", "M# = C^T M C, n_independent x n_independent", false, {"Mr"}},
-      {"reduced_velocity_terms", "v# = C^T (M D + v), n_independent", true, {"vr"}},
-      {"reduced_gravity", "g# = C^T g, n_independent", false, {"gr"}},
-      {"reduced_model", "M#, v# and g# together", true, {"Mr", "vr", "gr"}},
-      {"reduced_dynamics", "M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once",
-       true, {"Mr", "vr", "gr", "Q", "C", "D"}},
-      {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {"r"}},
-      {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {"J"}},
-      {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {"c"}},
-  };
-  return specs;
-}
-
-// Outputs whose evaluation form is chosen together (one choice per group: the combined kernels
-// compute the group's members from one form).
-const std::vector<std::vector<std::string_view>>& evaluated_together() {
-  static const std::vector<std::vector<std::string_view>> groups = {{"M", "v", "g"}, {"Mr", "vr", "gr"}};
-  return groups;
-}
-
-// Every output of the list is emitted by some kernel, and every kernel names outputs of the list.
-void check_kernel_specs() {
-  for (const ModelOutput& o : model_outputs()) {
-    bool emitted = false;
-    for (const KernelSpec& s : kernel_specs())
-      emitted = emitted || std::find(s.arrays.begin(), s.arrays.end(), o.array) != s.arrays.end();
-    if (!emitted) throw std::logic_error("no kernel emits the model output '" + std::string(o.array) + "'");
-  }
-  for (const KernelSpec& s : kernel_specs())
-    for (std::string_view array : s.arrays) model_output(array);
-}
-
 std::string read_template(const std::string& dir, const std::string& file) {
   std::ifstream in(dir + "/" + file, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read template " + dir + "/" + file);

@@ -1,15 +1,17 @@
-// model_outputs.hpp — the one list of the matrices a derived mechanism hands to the kernels.
+// model_outputs.hpp — the one list of the matrices a derived mechanism hands to the kernels, and
+// the list of the kernels that emit them.
 //
 // Balancing (balancing.cpp), folding (fold_parameters.cpp) and emission (emit.cpp) all walk this
 // list, so an output cannot be emitted and forgotten by one of them. A new output is a field of
 // MechanismModel (and of its Evaluation when a recursion gives a cheaper form), its derivation,
-// and one entry here.
+// one entry in model_outputs() and its kernel in kernel_specs().
 #pragma once
 
 #include "mechanism_model.hpp"
 
 #include <ginac/ginac.h>
 
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -36,5 +38,25 @@ const std::vector<ModelOutput>& model_outputs();
 // The output named `array` (std::logic_error when there is none: a kernel naming an output
 // that is not in the list).
 const ModelOutput& model_output(std::string_view array);
+
+// One emitted function: its outputs are row-major arrays named after the model's outputs
+// (model_outputs.hpp).
+struct KernelSpec {
+  std::string name, doc;
+  bool uses_rates = false;
+  std::vector<std::string_view> arrays;
+};
+
+// Every emitted function, in the order of the files. An output alone has its own kernel; the
+// combined kernels compute several outputs with their shared subexpressions once.
+const std::vector<KernelSpec>& kernel_specs();
+
+// Outputs whose evaluation form is chosen together (one choice per group: the combined kernels
+// compute the group's members from one form).
+const std::vector<std::vector<std::string_view>>& evaluated_together();
+
+// Every output of the list is emitted by some kernel, and every kernel names outputs of the list
+// (std::logic_error otherwise).
+void check_kernel_specs();
 
 }  // namespace mechgen
