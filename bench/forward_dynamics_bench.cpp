@@ -91,7 +91,7 @@ void rr_dynamic(benchmark::State& bench) {
   });
 }
 
-// Seed eq. (47) by hand: M = [a + 2 b c2, d + b c2; d + b c2, d], v = b s2 [-(2 th1' th2' + th2'^2);
+// The paper's eq. (47) by hand: M = [a + 2 b c2, d + b c2; d + b c2, d], v = b s2 [-(2 th1' th2' + th2'^2);
 // th1'^2], g = [e c1 + f c12; f c12], with the parameter products a..f folded once, two sincos,
 // and the 2 x 2 solve by Cramer's rule.
 void rr_closed_form(benchmark::State& bench) {

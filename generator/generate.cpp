@@ -7,6 +7,7 @@
 #include "report.hpp"
 
 #include <chrono>
+#include <utility>
 
 namespace mechgen {
 
@@ -19,17 +20,25 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 Generated generate(const Description& d, const GenerateOptions& options, const StepObserver& on_step) {
+  const auto started = std::chrono::steady_clock::now();
+  if (on_step) on_step("derive");
+  MechanismModel model = derive_mechanism(d);
+  const double derive_ms = ms_since(started);
+  Generated out = generate(std::move(model), options, on_step);
+  out.derive_ms += derive_ms;
+  return out;
+}
+
+Generated generate(MechanismModel model, const GenerateOptions& options, const StepObserver& on_step) {
   Generated out;
   const auto started = std::chrono::steady_clock::now();
   const auto step = [&](const char* name) {
     if (on_step) on_step(name);
   };
-  step("derive");
-  MechanismModel model = derive_mechanism(d);
   std::optional<BalancedMechanism> balanced;
-  if (d.balance && options.balance) {
+  if (model.balance && options.balance) {
     step("balance");
-    balanced = balance_mechanism(d, model);
+    balanced = balance_mechanism(model);
   }
   // The report shows the derivation with the parameters as symbols: made before any folding.
   if (options.report) {
@@ -42,7 +51,7 @@ Generated generate(const Description& d, const GenerateOptions& options, const S
   MechanismModel& emitted = balanced ? balanced->model : model;
   if (options.fold_parameters) {
     step("fold");
-    fold_parameters(emitted, d);
+    fold_parameters(emitted);
   }
   out.derive_ms = ms_since(started) - out.report_ms;
   step("emit");

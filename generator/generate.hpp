@@ -5,6 +5,7 @@
 
 #include "description.hpp"
 #include "emit.hpp"
+#include "mechanism_model.hpp"
 
 #include <functional>
 #include <optional>
@@ -32,5 +33,7 @@ struct Generated {
 // Throws DescriptionError for an error the derivation or the balancing finds.
 Generated generate(const Description& description, const GenerateOptions& options,
                    const StepObserver& on_step = {});
+// The same from a derived model, which needs its description no more.
+Generated generate(MechanismModel model, const GenerateOptions& options, const StepObserver& on_step = {});
 
 }  // namespace mechgen

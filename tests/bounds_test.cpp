@@ -155,7 +155,7 @@ std::string geared_rr(const std::string& ratio) {
 }
 
 // A gear changes where link 2 points, not where its weight must be balanced: the counter-masses
-// are those of the ungeared arm (seed eq. 57), with sin(1000 th2) kept whole as an independent
+// are those of the ungeared arm (the paper's eq. 57), with sin(1000 th2) kept whole as an independent
 // function of the posture.
 TEST(GearedAngles, BalanceAsTheUngearedArmAndReportKeepTheMultiple) {
   // The closed forms with the parameters at fixed values (each description has its own symbols).
