@@ -162,7 +162,7 @@ TEST(GearedAngles, BalanceAsTheUngearedArmAndReportKeepTheMultiple) {
   const auto solve = [](const std::string& ratio) {
     const Description d = parse_description(geared_rr(ratio), "geared.yaml");
     const MechanismModel m = derive_mechanism(d);
-    const BalanceSolution s = solve_balance(d, m);
+    const BalanceSolution s = solve_balance(m);
     const MechanismModel b = balanced_model(m, s);
     GiNaC::exmap at;
     int value = 2;
