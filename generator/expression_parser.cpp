@@ -398,52 +398,36 @@ ExpressionParser::ExpressionParser(const Description& d, const Subsystem& scope)
   scope_ = scope.name;
 }
 
-GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Allowed allowed,
-                                  const std::string& what) const {
-  const std::vector<Token> tokens = lex(text, start);
+// One expression's grammar check and translation into GiNaC's syntax, every operand a hidden
+// identifier bound in `table` (numbers to placeholder symbols, put back after GiNaC has read
+// the text). Errors are thrown at the offending token.
+class ExpressionTranslator {
+ public:
+  ExpressionTranslator(const ExpressionParser& parser, const Mark& start, Allowed allowed, const std::string& what)
+      : parser_(parser), start_(start), allowed_(allowed), what_(what) {}
 
-  // ---- grammar check and translation -------------------------------------------------------
-  // Output: the same expression over hidden identifiers, bound in `table`.
+  void translate(const std::vector<Token>& tokens) {
+    for (std::size_t k = 0; k < tokens.size(); ++k) {
+      const Token& t = tokens[k];
+      if (!want_operand_) {
+        operator_or_end(t);
+      } else if (t.kind == Token::name && tokens[k + 1].kind == Token::open) {
+        call(t, tokens[k + 1]);
+        ++k;  // the '(' is consumed with the name
+        previous_ = &tokens[k];
+        continue;
+      } else {
+        operand(t);
+      }
+      previous_ = &t;
+    }
+  }
+
   std::string out;
   GiNaC::symtab table;
-  GiNaC::exmap numbers;                          // placeholder symbol -> exact number
-  std::map<std::string, std::string> hidden_of;  // user name (with primes) -> hidden identifier
-  auto bind = [&](const GiNaC::ex& value) {
-    std::string id = "mg_" + std::to_string(table.size());
-    table[id] = value;
-    return id;
-  };
+  GiNaC::exmap numbers;  // placeholder symbol -> exact number
 
-  auto resolve = [&](const Token& t) -> GiNaC::ex {
-    if (t.text == "pi" && t.primes == 0) return GiNaC::Pi;
-    auto it = names_.find(t.text);
-    if (it == names_.end())
-      fail(start, t.offset, "unknown symbol " + quote(t.text) + " in expression");
-    const Name& n = it->second;
-    if (n.kind == Kind::parameter) {
-      if (t.primes > 0)
-        fail(start, t.offset,
-             "'" + t.text + "' is a parameter and has no rate; only coordinates do");
-      if (allowed < Allowed::parameters)
-        fail(start, t.offset, what + " must not depend on parameter '" + t.text + "'");
-      return n.symbol;
-    }
-    if (t.primes > 1)
-      fail(start, t.offset,
-           "accelerations such as " + describe(t) + " are not allowed in expressions");
-    if (t.primes == 1 && allowed < Allowed::rates)
-      fail(start, t.offset,
-           what + " must not depend on the rate " + describe(t) +
-               " (rates are allowed only in speeds)");
-    if (allowed < Allowed::coordinates)
-      fail(start, t.offset, what + " must not depend on coordinate '" + t.text + "'");
-    if (scope_ && n.subsystem != *scope_)
-      fail(start, t.offset,
-           "coordinate '" + t.text + "' belongs to subsystem '" + n.subsystem + "'; " + what +
-               " may only use coordinates of subsystem '" + *scope_ + "'");
-    return t.primes == 1 ? n.rate : n.symbol;
-  };
-
+ private:
   // One level of parentheses: a plain group or a function's argument list.
   struct Group {
     std::size_t open;          // offset of '('
@@ -451,162 +435,188 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
     int arguments = 1;         // commas seen + 1
     bool after_power = false;  // a '^' was seen since the last + - * / or ','
   };
-  std::vector<Group> groups{{0, nullptr}};
-  auto open_group = [&](const Token& open, const Token* function) {
-    // GiNaC's parser, and every recursion over the expression after it, descends once per
-    // level: deep nesting would overflow the stack (at about 8000 levels) instead of failing.
-    if (groups.size() > kMaxNesting)
-      fail(start, open.offset,
-           "expression nests parentheses deeper than " + std::to_string(kMaxNesting) + " levels");
-    groups.push_back({open.offset, function});
-  };
-  const Token* previous = nullptr;  // null at the start
-  bool want_operand = true;
-  const auto& known_functions = functions();
 
-  for (std::size_t k = 0; k < tokens.size(); ++k) {
-    const Token& t = tokens[k];
-    Group& group = groups.back();
-    bool after_open =
-        previous == nullptr || previous->kind == Token::open || previous->kind == Token::comma;
-    if (want_operand) {
-      switch (t.kind) {
-        case Token::number: {
-          auto value = exact_decimal(t.text);
-          if (!value || !fits_double(*value))
-            fail(start, t.offset,
-                 "number " + quote(t.text) +
-                     " is out of double's range (nonzero magnitudes 2.2e-308 to 1.8e308)");
-          GiNaC::symbol placeholder;
-          numbers[placeholder] = *value;
-          out += bind(placeholder);
-          want_operand = false;
-          break;
-        }
-        case Token::name: {
-          auto f = known_functions.find(t.text);
-          if (tokens[k + 1].kind == Token::open) {
-            if (f == known_functions.end()) {
-              if (names_.count(t.text) || t.text == "pi")
-                fail(start, t.offset, "'" + t.text + "' is not a function");
-              fail(start, t.offset, "unknown function " + quote(t.text));
-            }
-            if (t.primes > 0) fail(start, t.offset, "a function call cannot have a rate");
-            open_group(tokens[k + 1], &t);
-            out += t.text + "(";
-            ++k;  // the '(' is consumed with the name
-            previous = &tokens[k];
-            continue;
-          }
-          if (f != known_functions.end())
-            fail(start, t.offset,
-                 "function '" + t.text + "' needs an argument list, as in " + t.text + "(x)");
-          auto key = t.text + std::string(t.primes, '\'');
-          auto h = hidden_of.find(key);
-          out += h != hidden_of.end() ? h->second : (hidden_of[key] = bind(resolve(t)));
-          want_operand = false;
-          break;
-        }
-        case Token::open:
-          open_group(t, nullptr);
-          out += "(";
-          break;
-        case Token::op:
-          if (t.text == "+" || t.text == "-") {
-            // GiNaC lets a sign after an operator swallow the rest of the expression
-            // (2*-a+b would be 2*(b-a)), so signs are only accepted where that is harmless.
-            if (!after_open)
-              fail(start, t.offset,
-                   "a sign cannot follow an operator: put the signed term in "
-                   "parentheses, as in x*(-y)");
-            out += t.text;
-            break;
-          }
-          if (t.text == "*" && previous && previous->kind == Token::op && previous->text == "*")
-            fail(start, previous->offset, "'**' is not an operator; write x^2 for a power");
-          [[fallthrough]];
-        case Token::comma:
-          fail(start, t.offset, "expected a number, a name or '(' before " + describe(t));
-          break;
-        case Token::close:
-          if (previous && previous->kind == Token::open) {
-            if (group.function) {
-              int n = known_functions.at(group.function->text);
-              fail(start, group.function->offset,
-                   "function '" + group.function->text + "' needs " + std::to_string(n) +
-                       " argument" + (n == 1 ? "" : "s") + ", got none");
-            }
-            fail(start, t.offset, "empty parentheses");
-          }
-          fail(start, t.offset, "expected a number, a name or '(' before ')'");
-          break;
-        case Token::end:
-          if (!previous) fail(start, 0, "empty expression");
-          fail(start, previous->offset, "expression ends after " + describe(*previous));
-          break;
-      }
-    } else {
-      switch (t.kind) {
-        case Token::op:
-          if (t.text == "^") {
-            // GiNaC rejects a^b^c; say how to write it.
-            if (group.after_power)
-              fail(start, t.offset, "a^b^c is ambiguous: write a^(b^c) or (a^b)^c");
-            group.after_power = true;
-          } else {
-            group.after_power = false;
-          }
-          out += t.text;
-          want_operand = true;
-          break;
-        case Token::comma:
-          if (!group.function) fail(start, t.offset, "',' outside a function's argument list");
-          ++group.arguments;
-          group.after_power = false;
-          out += ",";
-          want_operand = true;
-          break;
-        case Token::close: {
-          if (groups.size() == 1) fail(start, t.offset, "unmatched ')'");
-          if (group.function) {
-            int n = known_functions.at(group.function->text);
-            if (group.arguments != n)
-              fail(start, group.function->offset,
-                   "function '" + group.function->text + "' takes " + std::to_string(n) +
-                       " argument" + (n == 1 ? "" : "s") + ", got " +
-                       std::to_string(group.arguments));
-          }
-          groups.pop_back();
-          out += ")";
-          break;
-        }
-        case Token::end:
-          if (groups.size() > 1) fail(start, groups.back().open, "unclosed '('");
-          break;
-        case Token::number:
-        case Token::name:
-        case Token::open:
-          fail(start, t.offset, "expected an operator (such as '*') before " + describe(t));
-          break;
-      }
-    }
-    previous = &t;
+  [[noreturn]] void fail_at(std::size_t offset, const std::string& message) const { fail(start_, offset, message); }
+
+  std::string bind(const GiNaC::ex& value) {
+    std::string id = "mg_" + std::to_string(table.size());
+    table[id] = value;
+    return id;
   }
 
-  // ---- GiNaC -------------------------------------------------------------------------------
-  // The text is well formed, so what can still be thrown is an evaluation error (1/0, 0^0,
-  // log(0), tan(pi/2)) once the numbers are back; messages read "power::eval(): division by zero".
+  void open_group(const Token& open, const Token* function) {
+    // GiNaC's parser, and every recursion over the expression after it, descends once per
+    // level: deep nesting would overflow the stack (at about 8000 levels) instead of failing.
+    if (groups_.size() > kMaxNesting)
+      fail_at(open.offset, "expression nests parentheses deeper than " + std::to_string(kMaxNesting) + " levels");
+    groups_.push_back({open.offset, function});
+  }
+
+  bool after_open() const {
+    return previous_ == nullptr || previous_->kind == Token::open || previous_->kind == Token::comma;
+  }
+
+  // Where an operand is expected: a number, a name, '(' or a sign.
+  void operand(const Token& t) {
+    switch (t.kind) {
+      case Token::number: return number(t);
+      case Token::name: return name(t);
+      case Token::open:
+        open_group(t, nullptr);
+        out += "(";
+        return;
+      case Token::op:
+        if (t.text == "+" || t.text == "-") return sign(t);
+        if (t.text == "*" && previous_ && previous_->kind == Token::op && previous_->text == "*")
+          fail_at(previous_->offset, "'**' is not an operator; write x^2 for a power");
+        [[fallthrough]];
+      case Token::comma: fail_at(t.offset, "expected a number, a name or '(' before " + describe(t));
+      case Token::close: return missing_operand_before_close(t);
+      case Token::end:
+        if (!previous_) fail_at(0, "empty expression");
+        fail_at(previous_->offset, "expression ends after " + describe(*previous_));
+    }
+  }
+
+  void number(const Token& t) {
+    auto value = exact_decimal(t.text);
+    if (!value || !fits_double(*value))
+      fail_at(t.offset, "number " + quote(t.text) + " is out of double's range (nonzero magnitudes 2.2e-308 to 1.8e308)");
+    GiNaC::symbol placeholder;
+    numbers[placeholder] = *value;
+    out += bind(placeholder);
+    want_operand_ = false;
+  }
+
+  void name(const Token& t) {
+    if (ExpressionParser::functions().count(t.text))
+      fail_at(t.offset, "function '" + t.text + "' needs an argument list, as in " + t.text + "(x)");
+    auto key = t.text + std::string(t.primes, '\'');
+    auto h = hidden_of_.find(key);
+    out += h != hidden_of_.end() ? h->second : (hidden_of_[key] = bind(resolve(t)));
+    want_operand_ = false;
+  }
+
+  void call(const Token& name, const Token& open) {
+    if (!ExpressionParser::functions().count(name.text)) {
+      if (parser_.names_.count(name.text) || name.text == "pi") fail_at(name.offset, "'" + name.text + "' is not a function");
+      fail_at(name.offset, "unknown function " + quote(name.text));
+    }
+    if (name.primes > 0) fail_at(name.offset, "a function call cannot have a rate");
+    open_group(open, &name);
+    out += name.text + "(";
+  }
+
+  void sign(const Token& t) {
+    // GiNaC lets a sign after an operator swallow the rest of the expression (2*-a+b would be
+    // 2*(b-a)), so signs are only accepted where that is harmless.
+    if (!after_open()) fail_at(t.offset, "a sign cannot follow an operator: put the signed term in parentheses, as in x*(-y)");
+    out += t.text;
+  }
+
+  void missing_operand_before_close(const Token& t) const {
+    const Group& group = groups_.back();
+    if (previous_ && previous_->kind == Token::open) {
+      if (group.function) {
+        const int n = ExpressionParser::functions().at(group.function->text);
+        fail_at(group.function->offset, "function '" + group.function->text + "' needs " + std::to_string(n) +
+                                            " argument" + (n == 1 ? "" : "s") + ", got none");
+      }
+      fail_at(t.offset, "empty parentheses");
+    }
+    fail_at(t.offset, "expected a number, a name or '(' before ')'");
+  }
+
+  // After an operand: an operator, ',', ')' or the end.
+  void operator_or_end(const Token& t) {
+    Group& group = groups_.back();
+    switch (t.kind) {
+      case Token::op:
+        // GiNaC rejects a^b^c; say how to write it.
+        if (t.text == "^" && group.after_power) fail_at(t.offset, "a^b^c is ambiguous: write a^(b^c) or (a^b)^c");
+        group.after_power = t.text == "^";
+        out += t.text;
+        want_operand_ = true;
+        return;
+      case Token::comma:
+        if (!group.function) fail_at(t.offset, "',' outside a function's argument list");
+        ++group.arguments;
+        group.after_power = false;
+        out += ",";
+        want_operand_ = true;
+        return;
+      case Token::close: return close_group(t);
+      case Token::end:
+        if (groups_.size() > 1) fail_at(groups_.back().open, "unclosed '('");
+        return;
+      case Token::number:
+      case Token::name:
+      case Token::open: fail_at(t.offset, "expected an operator (such as '*') before " + describe(t));
+    }
+  }
+
+  void close_group(const Token& t) {
+    if (groups_.size() == 1) fail_at(t.offset, "unmatched ')'");
+    const Group& group = groups_.back();
+    if (group.function) {
+      const int n = ExpressionParser::functions().at(group.function->text);
+      if (group.arguments != n)
+        fail_at(group.function->offset, "function '" + group.function->text + "' takes " + std::to_string(n) +
+                                            " argument" + (n == 1 ? "" : "s") + ", got " +
+                                            std::to_string(group.arguments));
+    }
+    groups_.pop_back();
+    out += ")";
+  }
+
+  // A name's symbol, if the field may depend on it.
+  GiNaC::ex resolve(const Token& t) const {
+    if (t.text == "pi" && t.primes == 0) return GiNaC::Pi;
+    auto it = parser_.names_.find(t.text);
+    if (it == parser_.names_.end()) fail_at(t.offset, "unknown symbol " + quote(t.text) + " in expression");
+    const ExpressionParser::Name& n = it->second;
+    if (n.kind == ExpressionParser::Kind::parameter) {
+      if (t.primes > 0) fail_at(t.offset, "'" + t.text + "' is a parameter and has no rate; only coordinates do");
+      if (allowed_ < Allowed::parameters) fail_at(t.offset, what_ + " must not depend on parameter '" + t.text + "'");
+      return n.symbol;
+    }
+    if (t.primes > 1) fail_at(t.offset, "accelerations such as " + describe(t) + " are not allowed in expressions");
+    if (t.primes == 1 && allowed_ < Allowed::rates)
+      fail_at(t.offset, what_ + " must not depend on the rate " + describe(t) + " (rates are allowed only in speeds)");
+    if (allowed_ < Allowed::coordinates) fail_at(t.offset, what_ + " must not depend on coordinate '" + t.text + "'");
+    const auto& scope = parser_.scope_;
+    if (scope && n.subsystem != *scope)
+      fail_at(t.offset, "coordinate '" + t.text + "' belongs to subsystem '" + n.subsystem + "'; " + what_ +
+                            " may only use coordinates of subsystem '" + *scope + "'");
+    return t.primes == 1 ? n.rate : n.symbol;
+  }
+
+  const ExpressionParser& parser_;
+  const Mark& start_;
+  Allowed allowed_;
+  const std::string& what_;
+  std::map<std::string, std::string> hidden_of_;  // user name (with primes) -> hidden identifier
+  std::vector<Group> groups_{{0, nullptr}};
+  const Token* previous_ = nullptr;  // null at the start
+  bool want_operand_ = true;
+};
+
+namespace {
+
+// GiNaC's reading of well-formed translated text, the numbers put back. What can still be
+// thrown is an evaluation error (1/0, 0^0, log(0), tan(pi/2)) or a bound on exact numbers;
+// GiNaC's messages read "power::eval(): division by zero".
+GiNaC::ex read_translation(const ExpressionTranslator& x, const Mark& start) {
   auto first_line = [](const char* s) {
     std::string m(s);
     m = m.substr(0, m.find('\n'));
     auto colon = m.find("): ");
     return colon == std::string::npos ? m : m.substr(colon + 3);
   };
-  GiNaC::ex result;
   try {
-    GiNaC::parser reader(table, true);
-    PutNumbersBack put_back(numbers);
-    result = put_back(reader(out));
+    GiNaC::parser reader(x.table, true);
+    PutNumbersBack put_back(x.numbers);
+    return put_back(reader(x.out));
   } catch (const PowerTooLarge&) {
     fail(start, 0, "expression has a power too large to compute exactly");
   } catch (const ProductTooLarge&) {
@@ -620,6 +630,15 @@ GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Al
   } catch (...) {
     fail(start, 0, "invalid expression");
   }
+}
+
+}  // namespace
+
+GiNaC::ex ExpressionParser::parse(const std::string& text, const Mark& start, Allowed allowed,
+                                  const std::string& what) const {
+  ExpressionTranslator translation(*this, start, allowed, what);
+  translation.translate(lex(text, start));
+  const GiNaC::ex result = read_translation(translation, start);
   check_values(result, {}, start);
   if (expansion_bound(result) > kMaxExpandedTerms)
     fail(start, 0,

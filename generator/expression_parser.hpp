@@ -53,6 +53,7 @@ class ExpressionParser {
   static const std::map<std::string, int>& functions();
 
  private:
+  friend class ExpressionTranslator;  // one parse's grammar check (expression_parser.cpp)
   enum class Kind { parameter, coordinate };
   struct Name {
     Kind kind;
