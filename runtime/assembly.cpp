@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mechgen::runtime {
 
@@ -13,7 +14,14 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& model)
       rhs(model.n_constraints()),
       step(model.n_constraints()),
       start(model.n_coordinates()),
-      lu(model.n_constraints()) {
+      lu(model.n_constraints()),
+      guess(model.n_coordinates()),
+      origin(model.n_coordinates()),
+      target(model.n_coordinates()),
+      reached(model.n_coordinates()),
+      trial(model.n_coordinates()),
+      tangent(model.n_constraints()) {
+  for (Eigen::Index k = 0; k < guess.size(); ++k) guess[k] = model.assembly_guess()[static_cast<std::size_t>(k)];
   const auto n = static_cast<std::size_t>(model.n_coordinates());
   free.reserve(n);
   held.reserve(n);
@@ -117,17 +125,22 @@ void succeed(AssemblyResult& r) {
   r.reason.clear();
 }
 
-// Newton's method over ws.free (as many as constraints), the others held.
-void newton(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double tolerance,
-            int max_iterations, AssemblyResult& r) {
-  for (r.iterations = 0;; ++r.iterations) {
+// How Newton's method ended; the reasons are only put into words by `explain` (a halved
+// continuation step must not build strings).
+enum class NewtonEnd { converged, not_finite, singular_block, linear, not_converged };
+
+// Newton's method over ws.free (as many as constraints), the others held. Adds its iterations to
+// r.iterations; leaves ws.A and ws.lu at the last iterate before the final step.
+// `polish` false: done as soon as the residual is within the tolerance (a posture that is closed
+// already costs one evaluation).
+NewtonEnd newton_steps(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                       double tolerance, int max_iterations, AssemblyResult& r, bool polish = true) {
+  for (int it = 0;; ++it, ++r.iterations) {
     model.constraint_system(q.data(), ws.phi.data(), ws.A.data());
     measure(ws, r);
-    if (!std::isfinite(r.residual))
-      return fail(r, AssemblyStatus::not_finite, "the constraints are not finite at this posture");
-    if (!factor_free_block(ws))
-      return fail(r, AssemblyStatus::singular,
-                  "singular posture: the constraints do not fix the free coordinates here");
+    if (!std::isfinite(r.residual)) return NewtonEnd::not_finite;
+    if (!factor_free_block(ws)) return NewtonEnd::singular_block;
+    if (!polish && r.residual <= tolerance) return NewtonEnd::converged;
     ws.rhs = -ws.phi;
     ws.step = ws.lu.solve(ws.rhs);
     const double step = max_abs(ws.step);
@@ -140,20 +153,174 @@ void newton(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorX
       model.constraints(q.data(), ws.phi.data());
       measure(ws, r);
       ++r.iterations;
-      if (r.residual <= tolerance) return succeed(r);
+      if (r.residual <= tolerance) return NewtonEnd::converged;
       continue;  // (rounding made it worse than the tolerance: go on from here)
     }
-    if (r.iterations >= max_iterations) {
-      if (r.residual <= tolerance)
-        return fail(r, AssemblyStatus::singular,
-                    "singular posture: Newton's method converges only linearly here (the free "
-                    "coordinates are not determined to first order)");
+    if (it >= max_iterations) return r.residual <= tolerance ? NewtonEnd::linear : NewtonEnd::not_converged;
+    for (std::size_t j = 0; j < ws.free.size(); ++j) q[ws.free[j]] += ws.step[static_cast<Eigen::Index>(j)];
+  }
+}
+
+void explain(NewtonEnd end, int max_iterations, AssemblyResult& r) {
+  switch (end) {
+    case NewtonEnd::converged:
+      return succeed(r);
+    case NewtonEnd::not_finite:
+      return fail(r, AssemblyStatus::not_finite, "the constraints are not finite at this posture");
+    case NewtonEnd::singular_block:
+      return fail(r, AssemblyStatus::singular,
+                  "singular posture: the constraints do not fix the free coordinates here");
+    case NewtonEnd::linear:
+      return fail(r, AssemblyStatus::singular,
+                  "singular posture: Newton's method converges only linearly here (the free "
+                  "coordinates are not determined to first order)");
+    case NewtonEnd::not_converged:
       return fail(r, AssemblyStatus::not_converged,
                   "Newton's method did not converge in " + std::to_string(max_iterations) +
                       " iterations (the given coordinates may be out of reach)");
-    }
-    for (std::size_t j = 0; j < ws.free.size(); ++j) q[ws.free[j]] += ws.step[static_cast<Eigen::Index>(j)];
   }
+}
+
+void newton(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double tolerance,
+            int max_iterations, AssemblyResult& r) {
+  r.iterations = 0;
+  explain(newton_steps(model, ws, q, tolerance, max_iterations, r), max_iterations, r);
+}
+
+
+// ---- continuation (the square case) --------------------------------------------------------
+
+// Newton iterations a step may take before it is halved (from the tangent's prediction a step
+// converges in two to four), and the smallest step, as a fraction of the path.
+// kMaxMove: the most any coordinate moves in one step (radians or metres: well below a turn).
+constexpr int kStepIterations = 6;
+constexpr double kMinStep = 1e-6;
+constexpr double kMaxMove = 0.25;
+
+// The sign of det A_free at the last factorisation: which way the loops close (the factorisation
+// refuses pivots below 1e-12 of the largest, so the product neither vanishes nor underflows).
+int mode_of(const AssemblyWorkspace& ws) {
+  const double det = ws.lu.determinant();
+  return det > 0 ? 1 : (det < 0 ? -1 : 0);
+}
+
+// ws.tangent <- d q_free / d s at the last factorisation: A_free dq_free = -A_fixed dq_fixed.
+void update_tangent(AssemblyWorkspace& ws) {
+  for (Eigen::Index i = 0; i < ws.A.rows(); ++i) {
+    double sum = 0;
+    for (int k : ws.held) sum += ws.A(i, k) * (ws.target[k] - ws.origin[k]);
+    ws.rhs[i] = -sum;
+  }
+  ws.tangent = ws.lu.solve(ws.rhs);
+}
+
+// ws.trial <- the posture at s on the path, predicted from ws.reached (at s_reached).
+void predict(AssemblyWorkspace& ws, double s_reached, double s) {
+  ws.trial = ws.reached;
+  for (int k : ws.held) ws.trial[k] = s >= 1 ? ws.target[k] : ws.origin[k] + s * (ws.target[k] - ws.origin[k]);
+  for (std::size_t j = 0; j < ws.free.size(); ++j)
+    ws.trial[ws.free[j]] += (s - s_reached) * ws.tangent[static_cast<Eigen::Index>(j)];
+}
+
+// Newton moved the prediction (ws.start) by no more than the step itself moved (ws.start from
+// ws.reached): a step whose correction is larger may have jumped to another branch, or to the
+// same one a turn away.
+bool corrected_within_step(const AssemblyWorkspace& ws) {
+  double moved = 0, corrected = 0;
+  for (Eigen::Index k = 0; k < ws.trial.size(); ++k) {
+    moved = std::max(moved, std::abs(ws.start[k] - ws.reached[k]));
+    corrected = std::max(corrected, std::abs(ws.trial[k] - ws.start[k]));
+  }
+  return corrected <= moved;
+}
+
+std::string number_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+// "th1 = 0.5, th2 = 1": the fixed coordinates of x.
+std::string fixed_text(const Model& model, const AssemblyWorkspace& ws, const Eigen::VectorXd& x) {
+  std::string text;
+  for (int k : ws.held) {
+    if (!text.empty()) text += ", ";
+    text += std::string(model.coordinate_names()[static_cast<std::size_t>(k)]) + " = " + number_text(x[k]);
+  }
+  return text;
+}
+
+// The path stopped at ws.reached (at s): a singular posture when Newton finds a posture at the
+// request, out of reach otherwise. q <- ws.reached.
+void refuse(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double s,
+            double tolerance, int max_iterations, AssemblyResult& r) {
+  ws.trial = ws.reached;
+  double short_by = 0;
+  for (int k : ws.held) {
+    ws.trial[k] = ws.target[k];
+    short_by = std::max(short_by, std::abs(ws.target[k] - ws.reached[k]));
+  }
+  // Newton at the request from where the path stopped, then from the start (next to a singular
+  // posture the first may not converge although the request has postures).
+  AssemblyResult probe;
+  bool exists = newton_steps(model, ws, ws.trial, tolerance, max_iterations, probe) == NewtonEnd::converged;
+  if (!exists) {
+    ws.trial = ws.origin;
+    for (int k : ws.held) ws.trial[k] = ws.target[k];
+    exists = newton_steps(model, ws, ws.trial, tolerance, max_iterations, probe) == NewtonEnd::converged;
+  }
+  q = ws.reached;
+  const std::string where = fixed_text(model, ws, ws.reached);
+  if (exists)
+    fail(r, AssemblyStatus::singular,
+         "the path from the start meets a singular posture at " + where + " (" + number_text(100 * s) +
+             "% of the way to " + fixed_text(model, ws, ws.target) +
+             "): the request lies beyond it (in another assembly mode, or across it); refused");
+  else
+    fail(r, AssemblyStatus::out_of_reach,
+         "out of reach: the loops close only up to " + where + " on the way to " + fixed_text(model, ws, ws.target) +
+             " (" + number_text(short_by) + " short)");
+}
+
+// From ws.origin to the fixed values in q, keeping the start's mode (see the header).
+void continuation(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double tolerance,
+                  int max_iterations, AssemblyResult& r) {
+  ws.target = q;
+  ws.reached = ws.origin;
+  r.iterations = 0;
+  const NewtonEnd start = newton_steps(model, ws, ws.reached, tolerance, max_iterations, r, false);
+  if (start != NewtonEnd::converged) {
+    explain(start, max_iterations, r);
+    r.reason = "the start posture does not close: " + r.reason;
+    q = ws.reached;
+    return;
+  }
+  ws.origin = ws.reached;  // closed; its fixed values unchanged
+  bool moves = false;
+  for (int k : ws.held) moves = moves || ws.target[k] != ws.origin[k];
+  const int mode = mode_of(ws);
+  update_tangent(ws);
+  double path_speed = 0;  // the largest |d q_fixed / d s|
+  for (int k : ws.held) path_speed = std::max(path_speed, std::abs(ws.target[k] - ws.origin[k]));
+  for (double s = 0, h = 1; moves && s < 1;) {
+    // No coordinate moves by more than kMaxMove in one step: a longer step might converge on
+    // the same branch a turn away, or beyond a gap in the reach (which det A_free cannot tell).
+    h = std::min(h, kMaxMove / std::max(path_speed, max_abs(ws.tangent)));
+    const double next = std::min(1.0, s + h);
+    predict(ws, s, next);
+    ws.start = ws.trial;  // the prediction
+    const NewtonEnd end = newton_steps(model, ws, ws.trial, tolerance, kStepIterations, r);
+    if (end == NewtonEnd::converged && mode_of(ws) == mode && corrected_within_step(ws)) {
+      ws.reached = ws.trial;
+      s = next;
+      h *= 2;
+      update_tangent(ws);
+    } else if ((h *= 0.5) < kMinStep) {
+      return refuse(model, ws, q, s, tolerance, max_iterations, r);
+    }
+  }
+  q = ws.reached;
+  succeed(r);
 }
 
 void inconsistent(AssemblyResult& r, const Level& level) {
@@ -207,9 +374,9 @@ AssemblyResult solve_linear(const Model& model, AssemblyWorkspace& ws, Eigen::Re
 
 }  // namespace
 
-AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
-                        std::span<const bool> fixed, double tolerance, int max_iterations,
-                        double consistency) {
+AssemblyResult assemble_from(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                             std::span<const bool> fixed, const Eigen::Ref<const Eigen::VectorXd>& from,
+                             double tolerance, int max_iterations, double consistency) {
   AssemblyResult r;
   if (!partition(model, ws, fixed, positions, r)) return r;
   const std::size_t base = ws.free.size();
@@ -219,10 +386,12 @@ AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Ei
       succeed(r);
       return r;
     }
-    newton(model, ws, q, tolerance, max_iterations, r);
+    ws.origin = from;  // before q changes: `from` may be q
+    continuation(model, ws, q, tolerance, max_iterations, r);
     return r;
   }
   // Over-determined: solve with some held coordinates released, then put them back and check.
+  for (int k : ws.free) q[k] = from[k];
   ws.start = q;
   ws.released.clear();
   if (base > 0) {
@@ -254,6 +423,12 @@ AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Ei
   else
     succeed(r);
   return r;
+}
+
+AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                        std::span<const bool> fixed, double tolerance, int max_iterations,
+                        double consistency) {
+  return assemble_from(model, ws, q, fixed, ws.guess, tolerance, max_iterations, consistency);
 }
 
 AssemblyResult complete_rates(const Model& model, AssemblyWorkspace& ws,

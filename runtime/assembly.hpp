@@ -3,8 +3,20 @@
 //
 // The caller holds some coordinates ("fixed"); the others ("free") are solved for.
 //   * exactly n_constraints free: the square case.
-//       positions:      Newton's method, A_free(q) dq_free = -phi(q), q_free += dq_free, from the
-//                       q given (the model's assembly_guess with the fixed values put in);
+//       positions:      continuation from a start posture (the model's assembly_guess, or one the
+//                       caller gives: the previous state), in the start's assembly mode. First the
+//                       loops are closed at the start's own fixed values (Newton's method,
+//                       A_free(q) dq_free = -phi(q)); then the fixed values move along the straight
+//                       line to the requested ones, each step predicted along the tangent
+//                       (A_free dq_free = -A_fixed dq_fixed) and corrected by Newton; no
+//                       coordinate moves by more than 0.25 (rad or m) in a step. A step is
+//                       accepted when Newton converges within a few iterations, corrects the
+//                       prediction by less than the step moved, and the sign of
+//                       det A_free (the mode: which way each loop closes, a branch invariant away
+//                       from singular postures) is the start's; otherwise it is halved. Below a
+//                       minimum step the request is refused: the path meets a singular posture
+//                       (named, where), or the request is out of reach (how far short).
+//                       Angles stay on the start's turn: the path is continuous.
 //       rates:          A_free q'_free = -A_fixed q'_fixed;
 //       accelerations:  A_free q''_free = -(b + A_fixed q''_fixed).
 //     Converged when max |phi| <= tolerance and the next Newton step is negligible; a root where
@@ -45,6 +57,11 @@ struct AssemblyWorkspace {
   std::vector<int> free;      // indices of the free coordinates (capacity n_coordinates)
   std::vector<int> held;      // indices of the fixed ones (capacity n_coordinates)
   std::vector<int> released;  // positions in `held` released in the over-determined case
+  // Continuation (square case): the path's start, the request, the last posture reached, the
+  // trial step's posture, d q_free / d s along the path (s: 0 at the start, 1 at the request).
+  Eigen::VectorXd guess;     // n_coordinates: the model's assembly_guess
+  Eigen::VectorXd origin, target, reached, trial;  // n_coordinates
+  Eigen::VectorXd tangent;   // n_constraints
 };
 
 enum class AssemblyStatus {
@@ -54,6 +71,7 @@ enum class AssemblyStatus {
   singular,         // A_free singular at the solution (or at every start tried)
   not_converged,    // Newton's method did not converge
   not_finite,       // the constraints are not finite
+  out_of_reach,     // the continuation stops short of the request and Newton finds no posture there
 };
 
 struct AssemblyResult {
@@ -65,7 +83,16 @@ struct AssemblyResult {
   std::string reason;      // why not ok (empty when ok)
 };
 
-// Solves phi(q) = 0 for the coordinates whose `fixed` entry is false, starting from q.
+// Solves phi(q) = 0 for the coordinates whose `fixed` entry is false, their fixed values taken
+// from q, in the mode of `from` (a posture where the loops close, or nearly: a guess, the
+// previous state), reached from it by continuation; `from` may be q itself. q's free entries are
+// ignored on entry. On failure q holds the last posture the path reached (the start's when the
+// start does not close). Over-determined: no continuation, Newton from `from`'s free values.
+AssemblyResult assemble_from(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
+                             std::span<const bool> fixed, const Eigen::Ref<const Eigen::VectorXd>& from,
+                             double tolerance = 1e-13, int max_iterations = 50, double consistency = 1e-9);
+
+// The same from the model's assembly_guess: the description's mode.
 AssemblyResult assemble(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q,
                         std::span<const bool> fixed, double tolerance = 1e-13, int max_iterations = 50,
                         double consistency = 1e-9);

@@ -36,7 +36,7 @@ SeedSlidingMode::SeedSlidingMode(const Model& model, ControlGains gains)
   C_.resize(n, ni);
   Cd_.resize(n, ni);
   Q_.resize(ni, na);
-  for (Eigen::VectorXd* x : {&v_, &g_, &D_, &q_d_, &qd_d_, &qdd_d_, &e_, &ed_, &s_, &u_prime_, &scratch_})
+  for (Eigen::VectorXd* x : {&v_, &g_, &D_, &q_d_, &q_from_, &qd_d_, &qdd_d_, &e_, &ed_, &s_, &u_prime_, &scratch_})
     x->resize(n);
   rhs_.resize(ni);
   Q_lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(ni);
@@ -53,9 +53,10 @@ bool SeedSlidingMode::compute(const Eigen::Ref<const Eigen::VectorXd>& q,
   // Reference over all coordinates: inverse kinematics from the last q_d (or the plant's q: the
   // same assembly mode), then rates and accelerations through C and D.
   if (!have_q_d_) q_d_ = q;
+  q_from_ = q_d_;  // continuation from there keeps its mode
   for (std::size_t i = 0; i < idx.size(); ++i) q_d_(idx[i]) = q_ref(static_cast<Eigen::Index>(i));
   if (model_.n_constraints() > 0) {
-    const AssemblyResult r = assemble(model_, aws_, q_d_, held);
+    const AssemblyResult r = assemble_from(model_, aws_, q_d_, held, q_from_);
     if (!r.ok) {
       have_q_d_ = false;
       return false;

@@ -89,7 +89,7 @@ class SeedSlidingMode final : public Controller {
   std::unique_ptr<bool[]> independent_;  // assembly mask: q# held
   bool have_q_d_ = false;                // warm start from the last q_d
   RowMatrix M_, C_, Cd_, Q_;
-  Eigen::VectorXd v_, g_, D_, q_d_, qd_d_, qdd_d_, e_, ed_, s_, u_prime_, rhs_, scratch_;
+  Eigen::VectorXd v_, g_, D_, q_d_, q_from_, qd_d_, qdd_d_, e_, ed_, s_, u_prime_, rhs_, scratch_;
   Eigen::PartialPivLU<Eigen::MatrixXd> Q_lu_;
 };
 

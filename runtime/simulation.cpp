@@ -33,6 +33,7 @@ Simulator::Simulator(const Model& plant, const SimulationOptions& options)
   for (int i : plant.independent_indices()) independent_[static_cast<std::size_t>(i)] = true;
   Mr_.resize(ni_, ni_);
   q_.resize(n);
+  q_from_.resize(n);
   for (int k = 0; k < n; ++k) q_(k) = plant.assembly_guess()[static_cast<std::size_t>(k)];
   qd_ = Eigen::VectorXd::Zero(n);
   qdd_ = Eigen::VectorXd::Zero(n);
@@ -46,22 +47,14 @@ void Simulator::project(const State& x) {
   if (projected_valid_ && std::equal(projected_.begin(), projected_.end(), x.begin())) return;
   projected_valid_ = false;  // until this projection succeeds
   const auto idx = plant_.independent_indices();
-  if (have_complement_) {
-    // Newton's start: the last q moved along C (q° += C° dq#, C from the last dynamics
-    // evaluation): first-order accurate, which saves about one Newton iteration.
-    for (int i = 0; i < ni_; ++i) {
-      const double dq = x[static_cast<std::size_t>(i)] - q_(idx[static_cast<std::size_t>(i)]);
-      for (Eigen::Index k = 0; k < q_.size(); ++k)
-        if (!independent_[static_cast<std::size_t>(k)]) q_(k) += ws_.C(k, i) * dq;
-    }
-  }
+  q_from_ = q_;  // the last posture: the path to the new q# starts there, in its mode
   for (int i = 0; i < ni_; ++i) {
     q_(idx[static_cast<std::size_t>(i)]) = x[static_cast<std::size_t>(i)];
     qd_(idx[static_cast<std::size_t>(i)]) = x[static_cast<std::size_t>(ni_ + i)];
   }
   if (plant_.n_constraints() > 0) {
     const std::span<const bool> held(independent_.get(), static_cast<std::size_t>(plant_.n_coordinates()));
-    const AssemblyResult r = assemble(plant_, aws_, q_, held, options_.assembly_tolerance);
+    const AssemblyResult r = assemble_from(plant_, aws_, q_, held, q_from_, options_.assembly_tolerance);
     if (!r.ok) throw std::runtime_error("coordinate projection failed: " + r.reason);
     stats_.max_constraint_residual = std::max(stats_.max_constraint_residual, r.residual);
     const AssemblyResult rr = complete_rates(plant_, aws_, q_, qd_, held);
@@ -84,7 +77,6 @@ void Simulator::derivative(const State& x, State& dxdt, double t) {
   if (options_.continuous_control && controller_) control(t);
   if (!forward_dynamics(plant_, ws_, q_, qd_, u_, qdd_))
     throw std::runtime_error("the reduced mass matrix M# is not positive definite");
-  have_complement_ = true;
   const auto idx = plant_.independent_indices();
   double power = 0;  // g#^T q#'
   for (int i = 0; i < ni_; ++i) {
@@ -114,7 +106,6 @@ void Simulator::set_initial_state(const Eigen::Ref<const Eigen::VectorXd>& q_ind
   }
   x_[static_cast<std::size_t>(2 * ni_)] = 0.0;
   projected_valid_ = false;  // q_ was reset to the guess
-  have_complement_ = false;
   project(x_);
 }
 

@@ -3,8 +3,9 @@
 // State x = [q#; q#'; W]: the independent coordinates and rates, and W = integral of g#^T q#' dt,
 // the work done against gravity (so that T + W is conserved in free motion: an energy check that
 // needs no closed form of Ep). Every evaluation of x' (coordinate projection):
-//   q   the assembly solve phi(q) = 0 with q# held, warm-started from the previous q (Newton,
-//       tolerance `assembly_tolerance`; the assembly mode never changes between evaluations);
+//   q   the assembly solve phi(q) = 0 with q# held, by continuation from the previous q in its
+//       mode (assemble_from, tolerance `assembly_tolerance`): a stage that would change a loop's
+//       mode (a step across a singular posture) fails the projection and stops the run;
 //   q'  complete_rates: A q' = 0 with q#' held;
 //   q#'' forward_dynamics: M# q#'' = Q u - v# - g#;
 //   x'  = [q#'; q#''; g#^T q#'].
@@ -85,9 +86,9 @@ class Simulator {
  public:
   Simulator(const Model& plant, const SimulationOptions& options);
 
-  // The initial state from q# and q#' (the other coordinates assembled from `q_guess`, by default
-  // the plant's assembly guess: it selects the assembly mode). Throws std::runtime_error when the
-  // loops cannot be closed there.
+  // The initial state from q# and q#' (the other coordinates reached by continuation from
+  // `q_guess`, by default the plant's assembly guess, in its assembly mode: assemble_from). Throws
+  // std::runtime_error when the loops cannot be closed there that way.
   void set_initial_state(const Eigen::Ref<const Eigen::VectorXd>& q_independent,
                          const Eigen::Ref<const Eigen::VectorXd>& qd_independent,
                          const Eigen::VectorXd* q_guess = nullptr);
@@ -122,7 +123,7 @@ class Simulator {
   std::vector<double> x_;
   std::vector<double> projected_;  // the [q#; q#'] that q_, qd_ were last projected from
   bool projected_valid_ = false;
-  bool have_complement_ = false;   // ws_.C holds C at a recent q (Newton's predictor)
+  Eigen::VectorXd q_from_;         // the posture a projection starts from (assemble_from)
   Controller* controller_ = nullptr;       // during run()
   const Trajectory* trajectory_ = nullptr;
   SimulationStats stats_;

@@ -190,6 +190,7 @@ PointPath::PointPath(const Model& model, std::string_view point, PointTarget tar
   C_.resize(nc_, ni_);
   Jr_.resize(nd_, ni_);
   q_.resize(nc_);
+  q_closed_.resize(nc_);
   qd_.resize(nc_);
   qdd_.resize(nc_);
   r_all_.resize(rows);
@@ -213,7 +214,8 @@ PointPath::PointPath(const Model& model, std::string_view point, PointTarget tar
   // A singular start (rr stretched at q = 0) would never leave the singular set: move off it.
   auto start_singular = [&] {
     if (model_.n_constraints() > 0 &&
-        !assemble(model_, aws_, q_, std::span<const bool>(independent_.get(), static_cast<std::size_t>(nc_))).ok)
+        !assemble_from(model_, aws_, q_, std::span<const bool>(independent_.get(), static_cast<std::size_t>(nc_)), q_)
+             .ok)
       return false;
     point_jacobian_independent();
     lu_.compute(Jr_);
@@ -252,7 +254,8 @@ bool PointPath::newton(double t, std::string& why) const {
   for (int it = 0; it <= kMaxNewton; ++it) {
     iterations_ = it;
     if (model_.n_constraints() > 0) {
-      const AssemblyResult a = assemble(model_, aws_, q_, fixed);
+      // From the last closed posture (q_ itself at first): its mode is kept.
+      const AssemblyResult a = assemble_from(model_, aws_, q_, fixed, it == 0 ? q_ : q_closed_);
       if (!a.ok) {
         why = "point '" + name_ + "': the loops cannot be closed during inverse kinematics at t = " +
               num_text(t) + " (r_d = " + vec_text(r_) + "): " + a.reason;
@@ -285,6 +288,7 @@ bool PointPath::newton(double t, std::string& why) const {
     step_.noalias() = lu_.solve(e_);
     const double big = step_.cwiseAbs().maxCoeff();
     if (big > kMaxStep) step_ *= kMaxStep / big;
+    q_closed_ = q_;
     for (int i = 0; i < ni_; ++i) q_(ind[static_cast<std::size_t>(i)]) += step_(i);
   }
   why = "point '" + name_ + "' cannot reach r_d = " + vec_text(r_) + " at t = " + num_text(t) +

@@ -164,7 +164,7 @@ class PointPath final : public Trajectory {
   std::unique_ptr<bool[]> independent_;
   mutable AssemblyWorkspace aws_;
   mutable RowMatrix J_full_, Jp_, C_, Jr_;
-  mutable Eigen::VectorXd q_, q_prev_, qd_, qdd_, r_all_, c_all_, D_, r_, rd_, rdd_, e_, step_, rhs_, qi_dd_;
+  mutable Eigen::VectorXd q_, q_prev_, q_closed_, qd_, qdd_, r_all_, c_all_, D_, r_, rd_, rdd_, e_, step_, rhs_, qi_dd_;
   mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   mutable std::string failure_;
   mutable int iterations_ = 0;

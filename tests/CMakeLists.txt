@@ -126,6 +126,19 @@ target_compile_definitions(assembly_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_
 target_link_libraries(assembly_test PRIVATE mechgen_warnings)
 gtest_discover_tests(assembly_test)
 
+# Assembly that keeps its mode (continuation): a Grashof four-bar and a slider-crank all round
+# against their closed forms, refusals across singular postures and out of reach. The two
+# mechanisms are test-only kernels (tests/data/assembly/), not built-ins: no generated/ copy.
+mechgen_add_model(mechgen_test_model_four_bar data/assembly/four_bar.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+mechgen_add_model(mechgen_test_model_slider_crank data/assembly/slider_crank.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+add_executable(assembly_mode_test assembly_mode_test.cpp)
+target_link_libraries(assembly_mode_test PRIVATE mechgen_runtime_checked mechgen_test_model_four_bar
+                      mechgen_test_model_slider_crank GTest::gtest_main)
+target_link_libraries(assembly_mode_test PRIVATE mechgen_warnings)
+gtest_discover_tests(assembly_mode_test)
+
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
 
 # The five_bar's kernels against the 5R reference cases' kinematics and its inverse dynamics against the open

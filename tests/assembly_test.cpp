@@ -290,7 +290,7 @@ TEST(Assembly, StretchedLegIsASingularPosture) {
   EXPECT_EQ(r.status, AssemblyStatus::singular) << r.reason;
 }
 
-TEST(Assembly, OutOfReachDoesNotConverge) {
+TEST(Assembly, OutOfReachIsReported) {
   const auto model = five_bar();
   AssemblyWorkspace ws(*model);
   VectorXd given = VectorXd::Zero(6);
@@ -298,8 +298,9 @@ TEST(Assembly, OutOfReachDoesNotConverge) {
   VectorXd q = start_from(*model, given, xy_fixed);
   const AssemblyResult r = mechgen::runtime::assemble(*model, ws, q, xy_fixed);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(r.status == AssemblyStatus::not_converged || r.status == AssemblyStatus::singular) << r.reason;
-  EXPECT_FALSE(r.reason.empty());
+  // The continuation from the guess stops where both legs stretch, at y = sqrt(0.5^2 - 0.1^2).
+  EXPECT_EQ(r.status, AssemblyStatus::out_of_reach) << r.reason;
+  EXPECT_NE(r.reason.find("0.110102 short"), std::string::npos) << r.reason;
 }
 
 // ---- hot paths under EIGEN_RUNTIME_NO_MALLOC --------------------------------------------------

@@ -83,7 +83,7 @@ class OurFiveBar {
   VectorXd posture(const Vector2d& P, const VectorXd& guess) {
     q_ = guess;
     q_.head(2) = P;
-    const auto r = mechgen::runtime::assemble(model_, aws_, q_, fixed_);
+    const auto r = mechgen::runtime::assemble_from(model_, aws_, q_, fixed_, guess);
     if (!r.ok) throw std::runtime_error("assembly failed: " + r.reason);
     return q_;
   }
