@@ -7,7 +7,7 @@
 namespace mechgen::rr_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x211626c0df30ecb9ull,
+static_assert(generation_stamp == 0x85122798bed9a7fcull,
               "rr_masses.hpp and rr_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -27,7 +27,7 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x211626c0df30ecb9ull;
+inline constexpr unsigned long long generation_stamp = 0x85122798bed9a7fcull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "x1", "y1", "x2", "y2" };
 // Index into q of each independent coordinate, in the order of q#.
@@ -41,7 +41,7 @@ inline constexpr std::array<std::string_view, n_points> point_names{ "tip", "P1"
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "arm.P1 = cm1.at (x)", "arm.P1 = cm1.at (y)", "arm.P2 = cm2.at (x)", "arm.P2 = cm2.at (y)" };
 // The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
 // starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
-inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0, -0.15, 0.0, 0.2, 0.0 };
 
 // Parameters, SI units, with the description's defaults.
 struct Params {

@@ -513,6 +513,7 @@ class Reader {
   void read_distances(const Entry& e, const ExpressionParser& parser);
   void read_constraints(const Entry& e, const ExpressionParser& parser);
   void read_assembly(const Entry& e, const ExpressionParser& parser);
+  void require_assembly_guess(const Fields& f, const Mark& top);
   void read_balance(const Entry& e, const ExpressionParser& parser);
 
   std::string file_;
@@ -850,6 +851,7 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("distances")) read_distances(*e, everywhere);
   if (const Entry* e = f.find("constraints")) read_constraints(*e, everywhere);
   if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
+  require_assembly_guess(f, top);
   if (const Entry* e = f.find("balance")) read_balance(*e, everywhere);
   return std::move(d_);
 }
@@ -1447,6 +1449,32 @@ void Reader::read_assembly(const Entry& e, const ExpressionParser& parser) {
     guess.value = rational ? value : GiNaC::ex(*v);
     d_.assembly[entry.key] = std::move(guess);
   }
+}
+
+// A closed chain's guess selects its assembly mode (the runtime continues from it): every dependent
+// coordinate needs one. Reported at the first of the keys that close the chain.
+void Reader::require_assembly_guess(const Fields& f, const Mark& top) {
+  const Entry* closing = nullptr;
+  for (const char* key : {"couplings", "distances", "constraints"})
+    if (const Entry* e = f.find(key); e && (!closing || e->mark.line < closing->mark.line)) closing = e;
+  if (!closing || (d_.couplings.empty() && d_.distances.empty() && d_.constraints.empty())) return;
+  std::string missing;
+  int count = 0;
+  for (const auto& s : d_.subsystems)
+    for (const auto& c : s.coordinates) {
+      const bool independent =
+          std::find(d_.independent.begin(), d_.independent.end(), c.name) != d_.independent.end();
+      if (independent || d_.assembly.count(c.name)) continue;
+      missing += (count++ ? ", " : "") + quote(c.name);
+    }
+  if (count == 0) return;
+  const Entry* assembly = f.find("assembly");
+  fail(closing->mark.line > 0 ? closing->mark : top,
+       "the closed chain's dependent coordinate" + std::string(count == 1 ? " " : "s ") + missing +
+           (count == 1 ? " has" : " have") + " no assembly guess (" +
+           (assembly ? (count == 1 ? "add it to assembly" : "add them to assembly")
+                     : "add an assembly map") +
+           "; the guess selects the assembly mode)");
 }
 
 // balance: [P, ...] or {unknowns: [P, ...], fix: [expr, ...]}.

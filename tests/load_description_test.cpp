@@ -375,7 +375,7 @@ TEST_F(FiveBarLike, CouplingsConstraintsIndependentAssembly) {
   ASSERT_EQ(d().constraints.size(), 1u);
   EXPECT_TRUE(same(d().constraints[0].value, sym("s") - sym("x")));
   EXPECT_EQ(d().independent, (std::vector<std::string>{"x", "y"}));
-  ASSERT_EQ(d().assembly.size(), 6u);
+  ASSERT_EQ(d().assembly.size(), 7u);
   EXPECT_TRUE(d().assembly.at("x").value.is_zero());
   EXPECT_TRUE(d().assembly.at("y").value.is_equal(GiNaC::numeric(3, 10)));  // exact
   EXPECT_TRUE(d().assembly.at("th11").value.is_equal(GiNaC::numeric(2135, 1000)));

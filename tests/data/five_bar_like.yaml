@@ -54,3 +54,4 @@ assembly:
   th12: -d*8.86
   th21: pi/3
   s: 0
+  th22: 1.2

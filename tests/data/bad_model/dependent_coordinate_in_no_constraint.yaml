@@ -23,3 +23,4 @@ subsystems:
 couplings:
   - [a.P, b.Q]
 independent: [y, s, w]
+assembly: {x: 0, u: 0}

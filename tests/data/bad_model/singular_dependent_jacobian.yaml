@@ -12,3 +12,4 @@ subsystems:
 constraints:
   - x - 1
 independent: [x]
+assembly: {y: 0}

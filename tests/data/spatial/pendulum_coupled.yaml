@@ -26,3 +26,7 @@ couplings:
   - [load.P, arm.tip]
 actuators: {tau1: th1, tau2: th2}
 independent: [th1, th2]
+assembly:            # the tip at th1 = th2 = 0
+  x: l
+  y: 0
+  z: h
