@@ -298,11 +298,16 @@ void continuation(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::V
   ws.origin = ws.reached;  // closed; its fixed values unchanged
   bool moves = false;
   for (int k : ws.held) moves = moves || ws.target[k] != ws.origin[k];
+  if (!moves) {  // the request is the start: to rounding level, as a step would leave it
+    explain(newton_steps(model, ws, ws.reached, tolerance, max_iterations, r), max_iterations, r);
+    q = ws.reached;
+    return;
+  }
   const int mode = mode_of(ws);
   update_tangent(ws);
   double path_speed = 0;  // the largest |d q_fixed / d s|
   for (int k : ws.held) path_speed = std::max(path_speed, std::abs(ws.target[k] - ws.origin[k]));
-  for (double s = 0, h = 1; moves && s < 1;) {
+  for (double s = 0, h = 1; s < 1;) {
     // No coordinate moves by more than kMaxMove in one step: a longer step might converge on
     // the same branch a turn away, or beyond a gap in the reach (which det A_free cannot tell).
     h = std::min(h, kMaxMove / std::max(path_speed, max_abs(ws.tangent)));
