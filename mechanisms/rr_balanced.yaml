@@ -44,9 +44,9 @@ couplings:
   - [arm.P2, cm2.at]
 actuators: {tau1: th1, tau2: th2}
 independent: [th1, th2]
+balance: [L1, L2]    # L1, L2 such that gravity does no work in any posture
 assembly:            # the counter-masses where the arm puts them at th1 = th2 = 0
   x1: L1
   y1: 0
   x2: l1 + L2
   y2: 0
-balance: [L1, L2]    # L1, L2 such that gravity does no work in any posture

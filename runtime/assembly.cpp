@@ -231,7 +231,7 @@ bool corrected_within_step(const AssemblyWorkspace& ws) {
     moved = std::max(moved, std::abs(ws.start[k] - ws.reached[k]));
     corrected = std::max(corrected, std::abs(ws.trial[k] - ws.start[k]));
   }
-  return corrected <= moved;
+  return corrected <= moved + 1e-10 * (1 + max_abs(ws.trial));  // (and rounding)
 }
 
 std::string number_text(double x) {

@@ -114,7 +114,8 @@ TEST(Assembly, PositionsFromXYMatchCases) {
     EXPECT_EQ(r.status, AssemblyStatus::ok);
     EXPECT_LE(r.residual, 1e-13) << what;
     EXPECT_LE(max_phi(*model, q), 1e-13) << what;
-    EXPECT_LT(r.iterations, 10) << what;  // quadratic convergence
+    // Quadratic convergence: closing the guess, then the step(s) to the case, 2 to 5 iterations each.
+    EXPECT_LT(r.iterations, 20) << what;
     EXPECT_EQ(q(X), expected(X)) << what;  // held values are untouched
     EXPECT_EQ(q(Y), expected(Y)) << what;
     expect_matches_case(q, expected, what + " q");

@@ -575,6 +575,7 @@ distances:
   - {between: [leg1.E, leg2.E], length: 2*l}
 independent: [th1]
 balance: {unknowns: [L], subsystems: [leg2]}
+assembly: {th2: 0}
 )";
 
 TEST(LoadDescription, SpatialDescription) {

@@ -387,11 +387,11 @@ TEST(MechsimCliClosedChain, MissingIndependentRatesAreZero) {
 
 TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
   expect_rejected({"eval", "five_bar", "--q", "th11=2.1"}, "--q: the given coordinates do not determine the posture");
-  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.6"}, "--q: Newton's method did not converge");
+  expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.6"}, "--q: out of reach: the loops close only up to x = 0, y = 0.489898");
   // (x, y) at l1 + l2 from leg 1's base: the leg is stretched.
   expect_rejected({"eval", "five_bar", "--q", "x=" + number(-0.1 + 0.5 * std::cos(M_PI / 3)) + ",y=" +
                                                     number(0.5 * std::sin(M_PI / 3))},
-                  "--q: singular posture");
+                  "--q: the path from the start meets a singular posture");
   // A dependent rate alone leaves the motion free (x, y given alone would have their missing
   // partner at 0: MissingIndependentRatesAreZero).
   expect_rejected({"eval", "five_bar", "--q", "x=0,y=0.3", "--qd", "th11=1"},

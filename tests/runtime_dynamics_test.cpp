@@ -468,7 +468,8 @@ ConsistentState consistent_state(const Model& model, VectorXd guess, const Vecto
     fixed[static_cast<std::size_t>(model.independent_indices()[k])] = true;
   }
   mechgen::runtime::AssemblyWorkspace aws(model);
-  const auto r = mechgen::runtime::assemble(model, aws, guess, std::span<const bool>(fixed.get(), n));
+  // From the guess given (a random posture: its mode), not the description's.
+  const auto r = mechgen::runtime::assemble_from(model, aws, guess, std::span<const bool>(fixed.get(), n), guess);
   if (!r.ok) throw std::runtime_error("assembly failed: " + r.reason);
   RowMatrix C(model.n_coordinates(), model.n_independent());
   model.complement(guess.data(), C.data());
