@@ -114,7 +114,8 @@ TEST(Assembly, PositionsFromXYMatchCases) {
     EXPECT_EQ(r.status, AssemblyStatus::ok);
     EXPECT_LE(r.residual, 1e-13) << what;
     EXPECT_LE(max_phi(*model, q), 1e-13) << what;
-    EXPECT_LT(r.iterations, 10) << what;  // quadratic convergence
+    // Quadratic convergence: closing the guess, then the step(s) to the case, 2 to 5 iterations each.
+    EXPECT_LT(r.iterations, 20) << what;
     EXPECT_EQ(q(X), expected(X)) << what;  // held values are untouched
     EXPECT_EQ(q(Y), expected(Y)) << what;
     expect_matches_case(q, expected, what + " q");
@@ -290,7 +291,7 @@ TEST(Assembly, StretchedLegIsASingularPosture) {
   EXPECT_EQ(r.status, AssemblyStatus::singular) << r.reason;
 }
 
-TEST(Assembly, OutOfReachDoesNotConverge) {
+TEST(Assembly, OutOfReachIsReported) {
   const auto model = five_bar();
   AssemblyWorkspace ws(*model);
   VectorXd given = VectorXd::Zero(6);
@@ -298,8 +299,9 @@ TEST(Assembly, OutOfReachDoesNotConverge) {
   VectorXd q = start_from(*model, given, xy_fixed);
   const AssemblyResult r = mechgen::runtime::assemble(*model, ws, q, xy_fixed);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(r.status == AssemblyStatus::not_converged || r.status == AssemblyStatus::singular) << r.reason;
-  EXPECT_FALSE(r.reason.empty());
+  // The continuation from the guess stops where both legs stretch, at y = sqrt(0.5^2 - 0.1^2).
+  EXPECT_EQ(r.status, AssemblyStatus::out_of_reach) << r.reason;
+  EXPECT_NE(r.reason.find("0.110102 short"), std::string::npos) << r.reason;
 }
 
 // ---- hot paths under EIGEN_RUNTIME_NO_MALLOC --------------------------------------------------
