@@ -151,6 +151,7 @@ std::string geared_rr(const std::string& ratio) {
          "    points: {at: {frame: F}}\n"
          "couplings: [[arm.P1, cm1.at], [arm.P2, cm2.at]]\n"
          "independent: [th1, th2]\n"
+         "assembly: {x1: -0.15, y1: 0, x2: 0.2, y2: 0}\n"
          "balance: [L1, L2]\n";
 }
 
