@@ -19,7 +19,9 @@ find_package(yaml-cpp REQUIRED)
 set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 set(generator ${CMAKE_CURRENT_SOURCE_DIR}/../generator)
 # The loader and the parser, instrumented (fuzzer-no-link: coverage without a second main).
-add_library(fuzz_loader STATIC ${generator}/load_description.cpp ${generator}/expression_parser.cpp)
+include(${generator}/loader_sources.cmake)
+list(TRANSFORM MECHGEN_LOADER_SOURCES PREPEND ${generator}/)
+add_library(fuzz_loader STATIC ${MECHGEN_LOADER_SOURCES})
 target_include_directories(fuzz_loader PUBLIC ${generator})
 target_link_libraries(fuzz_loader PUBLIC PkgConfig::GINAC yaml-cpp)
 target_compile_options(fuzz_loader PRIVATE -fsanitize=fuzzer-no-link,address,undefined

@@ -1,9 +1,8 @@
 # The GiNaC program: description -> derivation -> CSE -> emitted text (and the derivation report).
+include(${CMAKE_CURRENT_SOURCE_DIR}/loader_sources.cmake)
 add_library(mechgen_core STATIC
-  expression_parser.cpp
-  expansion_bound.cpp
+  ${MECHGEN_LOADER_SOURCES}
   progress.cpp
-  load_description.cpp
   kinematics.cpp
   gibbs_appell.cpp
   mechanism_model.cpp
