@@ -309,7 +309,9 @@ YAML::Node load_yaml(const std::string& text, const std::string& file, std::stri
     throw DescriptionError(m, "invalid YAML: " + e.msg);
   }
   if (documents.empty() || documents[0].IsNull())
-    throw DescriptionError({file, 0, 0}, "file is empty: expected " + expected);
+    // At 1:1, where the missing document would begin: this comes from the text, and every error
+    // the text causes has a position (the fuzzers hold the loader to it).
+    throw DescriptionError({file, 1, 1}, "file is empty: expected " + expected);
   if (documents.size() > 1) {
     auto m = documents[1].Mark();
     throw DescriptionError(

@@ -226,7 +226,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/pipeline/zero_bytes.yaml "")
 add_test(NAME pipeline_special.zero_bytes
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DFILE=zero_bytes.yaml
-                 "-DEXPECT=error: file is empty: expected a mechanism description"
+                 "-DEXPECT=1:1: error: file is empty: expected a mechanism description"
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pipeline/special/zero_bytes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_description.cmake
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/pipeline)

@@ -1,1 +1,1 @@
-# expect: error: file is empty: expected a mechanism description
+# expect: 1:1: error: file is empty: expected a mechanism description
