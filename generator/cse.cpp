@@ -308,56 +308,103 @@ std::string ExpressionGraph::inline_text(int id) const {
   return emit({{"", id}}, ignored, false).back().rhs;
 }
 
-std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
-    const std::vector<std::pair<std::string, int>>& outputs, OperationCounts& counts, bool share) const {
-  // Uses of each node within this function's code.
-  std::map<int, int> uses;
-  std::set<int> forced;  // always a temporary: calls (sin and cos of one angle pair up) and pow bases
-  std::map<std::vector<int>, int> den_uses;  // products dividing by each denominator
-  std::function<void(int)> visit = [&](int id) {
-    if (uses[id]++ > 0) return;
-    const Node& n = node(id);
-    if (n.op == Op::sin || n.op == Op::cos || n.op == Op::call) forced.insert(id);
-    if (n.op == Op::pow && node(n.args[0]).op != Op::leaf) forced.insert(n.args[0]);
-    if (n.op == Op::mul && !n.den.empty()) ++den_uses[n.den];
-    for (int a : n.args) visit(a);
-    for (int a : n.den) visit(a);
-  };
-  for (const auto& o : outputs) visit(o.second);
-  // A denominator shared by several products (the five-bar's C has one per leg) is inverted once
-  // and multiplied: one division instead of one per use.
-  std::map<std::vector<int>, std::string> reciprocal;
+namespace {
 
-  std::vector<Statement> code;
-  std::map<int, std::string> temporary;
-  auto is_temporary = [&](int id) {
-    const Op op = node(id).op;
-    if (op == Op::number || op == Op::leaf || !share) return false;
-    return uses[id] > 1 || forced.count(id) > 0;
-  };
+// One function's straight-line code over the graph: the nodes used more than once (and calls,
+// and the bases of powers) become temporaries, defined right before their first use.
+class StatementWriter {
+ public:
+  using Statement = ExpressionGraph::Statement;
+  StatementWriter(const ExpressionGraph& g, OperationCounts& counts, bool share)
+      : g_(g), counts_(counts), share_(share) {}
 
-  // Text of a node; `negative` reports a leading minus that the caller may fold into a sum.
-  std::function<std::string(int, bool&)> text;
-  std::function<std::string(int)> factor;  // as an operand of * or /
-  std::function<void(int)> define;
-  auto value = [&](int id) {
+  std::vector<Statement> write(const std::vector<std::pair<std::string, int>>& outputs) {
+    for (const auto& o : outputs) count_uses(o.second);
+    for (const auto& o : outputs) {
+      define(o.second);
+      code_.push_back({o.first, value(o.second)});
+    }
+    return std::move(code_);
+  }
+
+ private:
+  void count_uses(int id) {
+    if (uses_[id]++ > 0) return;
+    const Node& n = g_.node(id);
+    if (n.op == Op::sin || n.op == Op::cos || n.op == Op::call) forced_.insert(id);  // sin/cos pair up
+    if (n.op == Op::pow && g_.node(n.args[0]).op != Op::leaf) forced_.insert(n.args[0]);
+    if (n.op == Op::mul && !n.den.empty()) ++den_uses_[n.den];
+    for (int a : n.args) count_uses(a);
+    for (int a : n.den) count_uses(a);
+  }
+
+  bool is_temporary(int id) {
+    const Op op = g_.node(id).op;
+    if (op == Op::number || op == Op::leaf || !share_) return false;
+    return uses_[id] > 1 || forced_.count(id) > 0;
+  }
+
+  std::string new_name() const { return "t" + std::to_string(temporary_.size() + reciprocal_.size()); }
+
+  // Post-order: a temporary is defined right before its first use.
+  void define(int id) {
+    if (temporary_.count(id)) return;
+    const Node& n = g_.node(id);
+    for (int a : n.args) define(a);
+    for (int a : n.den) define(a);
+    // A denominator shared by several products (the five-bar's C has one per leg) is inverted
+    // once and multiplied: one division instead of one per use.
+    if (share_ && n.op == Op::mul && !n.den.empty() && den_uses_[n.den] > 1 && !reciprocal_.count(n.den)) {
+      const std::string d = denominator(n.den);
+      const std::string name = new_name();
+      code_.push_back({"const double " + name, "1.0/" + d});
+      reciprocal_[n.den] = name;
+    }
+    if (is_temporary(id)) {
+      const std::string name = new_name();
+      code_.push_back({"const double " + name, value(id)});
+      temporary_[id] = name;
+    }
+  }
+
+  std::string value(int id) {
     bool negative = false;
     std::string s = text(id, negative);
     return negative ? "-" + s : s;
-  };
-  factor = [&](int id) {
-    if (auto it = temporary.find(id); it != temporary.end()) return it->second;
-    const Node& n = node(id);
+  }
+
+  // As an operand of * or /.
+  std::string factor(int id) {
+    if (auto it = temporary_.find(id); it != temporary_.end()) return it->second;
+    const Node& n = g_.node(id);
     bool negative = false;
     std::string s = text(id, negative);
     const bool compound = n.op == Op::add || (n.op == Op::mul && (!n.den.empty() || negative));
     if (negative) s = "-" + s;
     return (compound || (n.op == Op::number && negative)) ? "(" + s + ")" : s;
-  };
-  text = [&](int id, bool& negative) -> std::string {
+  }
+
+  // The divisor of a product, parenthesised when it has several factors; one division.
+  std::string denominator(const std::vector<int>& den) {
+    std::string d;
+    for (std::size_t i = 0; i < den.size(); ++i) {
+      if (i) d += '*';
+      d += factor(den[i]);
+    }
+    counts_.mul += static_cast<int>(den.size()) - 1;
+    ++counts_.div;
+    if (den.size() == 1) return d;
+    std::string grouped = "(";  // built in steps: GCC 12 warns falsely (-Wrestrict) on a + chain
+    grouped += d;
+    grouped += ')';
+    return grouped;
+  }
+
+  // Text of a node; `negative` reports a leading minus that the caller may fold into a sum.
+  std::string text(int id, bool& negative) {
     negative = false;
-    if (auto it = temporary.find(id); it != temporary.end()) return it->second;
-    const Node& n = node(id);
+    if (auto it = temporary_.find(id); it != temporary_.end()) return it->second;
+    const Node& n = g_.node(id);
     switch (n.op) {
       case Op::number:
         if (n.value < 0) {
@@ -365,95 +412,91 @@ std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
           return literal(-n.value);
         }
         return n.text;
-      case Op::leaf:
-        return n.text;
-      case Op::add: {
-        std::string s;
-        for (std::size_t i = 0; i < n.args.size(); ++i) {
-          bool neg = false;
-          const std::string t = text(n.args[i], neg);
-          if (i == 0) {
-            s = neg ? "-" + t : t;
-          } else {
-            s += neg ? " - " + t : " + " + t;
-            ++counts.add;
-          }
-        }
-        return s;
-      }
-      case Op::mul: {
-        std::string s;
-        double c = n.coefficient;
-        if (c < 0) {
-          negative = true;
-          c = -c;
-        }
-        std::vector<std::string> parts;
-        if (c != 1 || n.args.empty()) parts.push_back(literal(c));
-        for (int a : n.args) parts.push_back(factor(a));
-        for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? "*" : "") + parts[i];
-        counts.mul += static_cast<int>(parts.size()) - 1;
-        if (auto it = reciprocal.find(n.den); !n.den.empty() && it != reciprocal.end()) {
-          if (n.args.empty() && c == 1) return it->second;
-          s += "*" + it->second;
-          ++counts.mul;
-        } else if (!n.den.empty()) {
-          std::string d;
-          for (std::size_t i = 0; i < n.den.size(); ++i) d += (i ? "*" : "") + factor(n.den[i]);
-          counts.mul += static_cast<int>(n.den.size()) - 1;
-          ++counts.div;
-          s += "/" + (n.den.size() > 1 ? "(" + d + ")" : d);
-        }
-        return s;
-      }
-      case Op::pow: {
-        const std::string b = factor(n.args[0]);
-        if (n.exponent > 4) {
-          ++counts.call;
-          return "std::pow(" + b + ", " + std::to_string(n.exponent) + ")";
-        }
-        std::string s = b;
-        for (int i = 1; i < n.exponent; ++i) s += "*" + b;
-        counts.mul += n.exponent - 1;
-        return s;
-      }
+      case Op::leaf: return n.text;
+      case Op::add: return sum(n);
+      case Op::mul: return product(n, negative);
+      case Op::pow: return power(n);
       case Op::sin:
       case Op::cos:
-      case Op::call: {
-        std::string s = n.op == Op::sin ? "std::sin(" : n.op == Op::cos ? "std::cos(" : n.text + "(";
-        for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + value(n.args[i]);
-        if (n.op == Op::call) ++counts.call; else ++counts.trig;
-        return s + ")";
-      }
+      case Op::call: return call(n);
     }
     return {};
-  };
-  // Post-order: a temporary is defined right before its first use.
-  define = [&](int id) {
-    if (temporary.count(id)) return;
-    const Node& n = node(id);
-    for (int a : n.args) define(a);
-    for (int a : n.den) define(a);
-    if (share && n.op == Op::mul && !n.den.empty() && den_uses[n.den] > 1 && !reciprocal.count(n.den)) {
-      std::string d;
-      for (std::size_t i = 0; i < n.den.size(); ++i) d += (i ? "*" : "") + factor(n.den[i]);
-      counts.mul += static_cast<int>(n.den.size()) - 1;
-      ++counts.div;
-      const std::string name = "t" + std::to_string(temporary.size() + reciprocal.size());
-      code.push_back({"const double " + name, "1.0/" + (n.den.size() > 1 ? "(" + d + ")" : d)});
-      reciprocal[n.den] = name;
-    }
-    if (is_temporary(id)) {
-      const std::string name = "t" + std::to_string(temporary.size() + reciprocal.size());
-      code.push_back({"const double " + name, value(id)});
-      temporary[id] = name;
-    }
-  };
-  for (const auto& o : outputs) {
-    define(o.second);
-    code.push_back({o.first, value(o.second)});
   }
-  return code;
+
+  std::string sum(const Node& n) {
+    std::string s;
+    for (std::size_t i = 0; i < n.args.size(); ++i) {
+      bool neg = false;
+      const std::string t = text(n.args[i], neg);
+      if (i == 0) {
+        s = neg ? "-" + t : t;
+      } else {
+        s += neg ? " - " + t : " + " + t;
+        ++counts_.add;
+      }
+    }
+    return s;
+  }
+
+  std::string product(const Node& n, bool& negative) {
+    double c = n.coefficient;
+    if (c < 0) {
+      negative = true;
+      c = -c;
+    }
+    std::vector<std::string> parts;
+    if (c != 1 || n.args.empty()) parts.push_back(literal(c));
+    for (int a : n.args) parts.push_back(factor(a));
+    std::string s;
+    for (std::size_t i = 0; i < parts.size(); ++i) s += (i ? "*" : "") + parts[i];
+    counts_.mul += static_cast<int>(parts.size()) - 1;
+    if (auto it = reciprocal_.find(n.den); !n.den.empty() && it != reciprocal_.end()) {
+      if (n.args.empty() && c == 1) return it->second;
+      ++counts_.mul;
+      return s + "*" + it->second;
+    }
+    if (!n.den.empty()) s += "/" + denominator(n.den);
+    return s;
+  }
+
+  std::string power(const Node& n) {
+    const std::string b = factor(n.args[0]);
+    if (n.exponent > 4) {
+      ++counts_.call;
+      return "std::pow(" + b + ", " + std::to_string(n.exponent) + ")";
+    }
+    std::string s = b;
+    for (int i = 1; i < n.exponent; ++i) s += "*" + b;
+    counts_.mul += n.exponent - 1;
+    return s;
+  }
+
+  std::string call(const Node& n) {
+    std::string s = n.op == Op::sin ? "std::sin(" : n.op == Op::cos ? "std::cos(" : n.text + "(";
+    for (std::size_t i = 0; i < n.args.size(); ++i) s += (i ? ", " : "") + value(n.args[i]);
+    if (n.op == Op::call)
+      ++counts_.call;
+    else
+      ++counts_.trig;
+    return s + ")";
+  }
+
+  const ExpressionGraph& g_;
+  OperationCounts& counts_;
+  const bool share_;
+  std::map<int, int> uses_;                   // uses of each node within this function's code
+  std::set<int> forced_;                      // always a temporary: calls and pow bases
+  std::map<std::vector<int>, int> den_uses_;  // products dividing by each denominator
+  std::map<std::vector<int>, std::string> reciprocal_;
+  std::map<int, std::string> temporary_;
+  std::vector<Statement> code_;
+};
+
+}  // namespace
+
+std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(
+    const std::vector<std::pair<std::string, int>>& outputs, OperationCounts& counts, bool share) const {
+  return StatementWriter(*this, counts, share).write(outputs);
 }
 
 }  // namespace mechgen

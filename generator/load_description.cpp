@@ -471,6 +471,12 @@ class Reader {
     const Part* part = nullptr;
     std::vector<std::string> part_coordinates;  // instance: the part's name of each coordinate
   };
+  // The steps of read().
+  void read_header(const Fields& f);
+  std::vector<Entry> declare_parameters(const Fields& f);
+  std::vector<Source> declare_subsystems(const Entry& subsystems);
+  void read_subsystem_values(std::vector<Source>& sources, const ExpressionParser& everywhere);
+  void read_joining_sections(const Fields& f, const Mark& top, const ExpressionParser& everywhere);
   // Reads nodes of another file (a part's): marks and columns refer to it while alive.
   class InFile {
    public:
@@ -745,7 +751,7 @@ void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::strin
 // ---- the description -----------------------------------------------------------------------
 
 Description Reader::read(const YAML::Node& root) {
-  Mark top{file_, 1, 1};
+  const Mark top{file_, 1, 1};
   d_.file = file_;
   d_.mark = top;
   Fields f(*this, root, top, "the description",
@@ -753,7 +759,25 @@ Description Reader::read(const YAML::Node& root) {
             "actuators", "independent", "couplings", "distances", "constraints", "assembly",
             "balance"},
            {"mechanism", "subsystems"});
+  read_header(f);
+  // Pass 1: the names expressions may use.
+  const std::vector<Entry> parameters = declare_parameters(f);
+  if (const Entry* e = f.find("parts")) read_parts(*e);
+  std::vector<Source> sources = declare_subsystems(f.get("subsystems"));
+  // Pass 2: the values.
+  ExpressionParser everywhere(d_);
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    read_parameter_default(parameters[i], d_.parameters[i], everywhere);
+  for (const auto& p : d_.parameters) defaults_[p.symbol] = p.default_value;
+  const Entry* gravity = f.find("gravity");
+  d_.gravity = vector(gravity, gravity ? gravity->mark : top, "gravity", Allowed::parameters, everywhere);
+  read_subsystem_values(sources, everywhere);
+  read_joining_sections(f, top, everywhere);
+  return std::move(d_);
+}
 
+// mechanism, summary, dimensions.
+void Reader::read_header(const Fields& f) {
   const Entry& mechanism = f.get("mechanism");
   d_.name = scalar(mechanism.value, mechanism.mark, "mechanism");
   check_name(d_.name, mark(mechanism.value, mechanism.mark), "mechanism");
@@ -772,8 +796,10 @@ Description Reader::read(const YAML::Node& root) {
            "dimensions must be 2 (planar) or 3 (spatial), got " + quote(value));
     d_.planar = value == "2";
   }
+}
 
-  // Pass 1: the names expressions may use.
+// The parameters' names, as symbols (their defaults are read in pass 2); pi is the constant.
+std::vector<Entry> Reader::declare_parameters(const Fields& f) {
   d_.symbols["pi"] = GiNaC::Pi;
   std::vector<Entry> parameters;
   if (const Entry* e = f.find("parameters"))
@@ -783,10 +809,11 @@ Description Reader::read(const YAML::Node& root) {
     d_.parameters.push_back({p.key, GiNaC::symbol(p.key), 0, p.mark});
     d_.symbols[p.key] = d_.parameters.back().symbol;
   }
+  return parameters;
+}
 
-  if (const Entry* e = f.find("parts")) read_parts(*e);
-
-  const Entry& subsystems = f.get("subsystems");
+// Each subsystem's keys and coordinates (its values are read in pass 2).
+std::vector<Reader::Source> Reader::declare_subsystems(const Entry& subsystems) {
   auto subsystem_entries =
       map_entries(subsystems.value, subsystems.mark, "subsystems", "subsystem");
   if (subsystem_entries.empty())
@@ -818,18 +845,11 @@ Description Reader::read(const YAML::Node& root) {
     }
     d_.subsystems.push_back(std::move(s));
   }
+  return sources;
+}
 
-  // Pass 2: the values.
-  ExpressionParser everywhere(d_);
-  for (std::size_t i = 0; i < parameters.size(); ++i)
-    read_parameter_default(parameters[i], d_.parameters[i], everywhere);
-  for (const auto& p : d_.parameters) defaults_[p.symbol] = p.default_value;
-
-  if (const Entry* e = f.find("gravity"))
-    d_.gravity = vector(e, e->mark, "gravity", Allowed::parameters, everywhere);
-  else
-    d_.gravity = vector(nullptr, top, "gravity", Allowed::parameters, everywhere);
-
+// Speeds, frames, bodies, masses and points of each subsystem, or its part's.
+void Reader::read_subsystem_values(std::vector<Source>& sources, const ExpressionParser& everywhere) {
   for (std::size_t i = 0; i < d_.subsystems.size(); ++i) {
     Subsystem& s = d_.subsystems[i];
     ExpressionParser parser(d_, s);
@@ -841,7 +861,11 @@ Description Reader::read(const YAML::Node& root) {
     read_frames(*sources[i].fields, s, parser);
     read_elements(*sources[i].fields, s, parser);
   }
+}
 
+// What joins the subsystems into one mechanism: actuators, independent coordinates, the
+// constraints, the assembly guess and the balance.
+void Reader::read_joining_sections(const Fields& f, const Mark& top, const ExpressionParser& everywhere) {
   if (const Entry* e = f.find("actuators")) read_actuators(*e);
   if (const Entry* e = f.find("independent")) {
     read_independent(*e);
@@ -855,7 +879,6 @@ Description Reader::read(const YAML::Node& root) {
   if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
   require_assembly_guess(f, top);
   if (const Entry* e = f.find("balance")) read_balance(*e, everywhere);
-  return std::move(d_);
 }
 
 void Reader::read_parameter_default(const Entry& e, Parameter& p, const ExpressionParser& parser) {
