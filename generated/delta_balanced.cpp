@@ -7,7 +7,7 @@
 namespace mechgen::delta_balanced {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x2fccd0a09e49406full,
+static_assert(generation_stamp == 0xaa0db33b94ee27aaull,
               "delta_balanced.hpp and delta_balanced.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -66,65 +66,32 @@ void balance([[maybe_unused]] Params& P) noexcept {
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   const double t0 = P.mp + 1.5*P.mb;
   M[0] = t0;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
+  M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = 0.0;
   M[7] = t0;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = t0;
-  M[15] = 0.0;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
-  M[20] = 0.0;
+  M[15] = M[16] = M[17] = M[18] = M[19] = M[20] = 0.0;
   const double t1 = P.la*P.mb + 2.0*P.ma*P.lga;
   const double t2 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma + 0.25*t1*t1/P.mc;
   M[21] = t2;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   M[28] = t2;
-  M[29] = 0.0;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
-  M[34] = 0.0;
+  M[29] = M[30] = M[31] = M[32] = M[33] = M[34] = 0.0;
   M[35] = t2;
 }
 
 // v(q, q'), n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  v[0] = 0.0;
-  v[1] = 0.0;
-  v[2] = 0.0;
-  v[3] = 0.0;
-  v[4] = 0.0;
-  v[5] = 0.0;
+  v[0] = v[1] = v[2] = v[3] = v[4] = v[5] = 0.0;
 }
 
 // g(q), n_coordinates
 // operations: 1 add, 4 mul, 0 div, 0 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  g[0] = 0.0;
-  g[1] = 0.0;
+  g[0] = g[1] = 0.0;
   g[2] = 0.5*P.g*(3.0*P.mb + 2.0*P.mp);
-  g[3] = 0.0;
-  g[4] = 0.0;
-  g[5] = 0.0;
+  g[3] = g[4] = g[5] = 0.0;
 }
 
 // M, v and g together
@@ -132,55 +99,22 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   const double t0 = P.mp + 1.5*P.mb;
   M[0] = t0;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
+  M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = 0.0;
   M[7] = t0;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = t0;
-  M[15] = 0.0;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
-  M[20] = 0.0;
+  M[15] = M[16] = M[17] = M[18] = M[19] = M[20] = 0.0;
   const double t1 = P.la*P.mb + 2.0*P.ma*P.lga;
   const double t2 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma + 0.25*t1*t1/P.mc;
   M[21] = t2;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   M[28] = t2;
-  M[29] = 0.0;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
-  M[34] = 0.0;
+  M[29] = M[30] = M[31] = M[32] = M[33] = M[34] = 0.0;
   M[35] = t2;
-  v[0] = 0.0;
-  v[1] = 0.0;
-  v[2] = 0.0;
-  v[3] = 0.0;
-  v[4] = 0.0;
-  v[5] = 0.0;
-  g[0] = 0.0;
-  g[1] = 0.0;
+  g[0] = g[1] = 0.0;
   g[2] = 0.5*P.g*(3.0*P.mb + 2.0*P.mp);
-  g[3] = 0.0;
-  g[4] = 0.0;
-  g[5] = 0.0;
+  v[0] = v[1] = v[2] = v[3] = v[4] = v[5] = 0.0;
+  g[3] = g[4] = g[5] = 0.0;
 }
 
 // phi(q), n_constraints
@@ -223,8 +157,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[2] = t2 + 2.0*P.la*t3;
   const double t4 = -P.r;
   A[3] = 2.0*P.la*(t0*(q[2] + P.la*t3) - (P.R + t0*P.la - q[0] + t4)*t3);
-  A[4] = 0.0;
-  A[5] = 0.0;
+  A[4] = A[5] = 0.0;
   const double t5 = std::cos(q[4]);
   const double t6 = P.la*t5;
   const double t7 = 2.0*q[0];
@@ -244,8 +177,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[13] = t13;
   const double t14 = std::sin(q[5]);
   A[14] = t2 + 2.0*P.la*t14;
-  A[15] = 0.0;
-  A[16] = 0.0;
+  A[15] = A[16] = 0.0;
   A[17] = -(-2.0*P.la*t11*(q[2] + P.la*t14) + 0.5*P.la*(t12 + P.R + t7 + t8*t13 + t4)*t14);
 }
 
@@ -281,8 +213,7 @@ void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const 
   const double t21 = 2.0*q[2];
   A[2] = t21 + 2.0*P.la*t0;
   A[3] = 2.0*P.la*(t3*t1 - t5*t0);
-  A[4] = 0.0;
-  A[5] = 0.0;
+  A[4] = A[5] = 0.0;
   A[6] = t13;
   A[7] = -t11;
   A[8] = t21 + 2.0*P.la*t6;
@@ -292,8 +223,7 @@ void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const 
   A[12] = t16;
   A[13] = t18;
   A[14] = t21 + 2.0*P.la*t19;
-  A[15] = 0.0;
-  A[16] = 0.0;
+  A[15] = A[16] = 0.0;
   A[17] = -(-2.0*P.la*t14*t20 + 0.5*P.la*(t15 + P.R + t12 + t8*t18 + t4)*t19);
 }
 
@@ -321,13 +251,9 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 29 add, 40 mul, 3 div, 6 trig, 1 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
-  C[3] = 0.0;
+  C[1] = C[2] = C[3] = 0.0;
   C[4] = 1.0;
-  C[5] = 0.0;
-  C[6] = 0.0;
-  C[7] = 0.0;
+  C[5] = C[6] = C[7] = 0.0;
   C[8] = 1.0;
   const double t0 = std::cos(q[3]);
   const double t1 = -q[0];
@@ -363,15 +289,13 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 31 add, 59 mul, 3 div, 6 trig, 1 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
-  D[2] = 0.0;
   const double t0 = qd[1]*qd[1];
   const double t1 = P.R - q[0] - P.r;
   const double t2 = std::cos(q[3]);
   const double t3 = std::sin(q[3]);
   const double t4 = qd[2]*qd[2];
   const double t5 = qd[0]*qd[0];
+  D[0] = D[1] = D[2] = 0.0;
   D[3] = -(t0 + ((2.0*P.la*qd[2] - t1*P.la*qd[3])*t2 + P.la*t3*(2.0*qd[0] - q[2]*qd[3]))*qd[3] + t4 + t5)/(t2*q[2]*P.la - t1*P.la*t3);
   const double t6 = 2.0*t0;
   const double t7 = 2.0*t4;
@@ -522,8 +446,7 @@ void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] c
 // g# = C^T g, n_independent
 // operations: 1 add, 4 mul, 0 div, 0 trig, 0 other calls
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  gr[0] = 0.0;
-  gr[1] = 0.0;
+  gr[0] = gr[1] = 0.0;
   gr[2] = 0.5*P.g*(3.0*P.mb + 2.0*P.mp);
 }
 
@@ -591,8 +514,7 @@ void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const doub
   vr[0] = (-t25*t43*t30 + t6*t47*t14 + t17*t48*t22)*t1;
   vr[1] = -t1*(-q[1]*t43*t30 + t47*t32*t14 - t33*t48*t22);
   vr[2] = (2.0*t35*t48*t22 + 2.0*t36*t47*t14 + t37*t43*t30)*t1;
-  gr[0] = 0.0;
-  gr[1] = 0.0;
+  gr[0] = gr[1] = 0.0;
   gr[2] = 0.5*P.g*(3.0*P.mb + 2.0*P.mp);
 }
 
@@ -660,8 +582,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   vr[0] = (-t25*t43*t30 + t6*t47*t14 + t17*t48*t22)*t1;
   vr[1] = -t1*(-q[1]*t43*t30 + t47*t32*t14 - t33*t48*t22);
   vr[2] = (2.0*t35*t48*t22 + 2.0*t36*t47*t14 + t37*t43*t30)*t1;
-  gr[0] = 0.0;
-  gr[1] = 0.0;
+  gr[0] = gr[1] = 0.0;
   gr[2] = 0.5*P.g*(3.0*P.mb + 2.0*P.mp);
   const double t49 = 1.0/t28;
   const double t50 = t25*t49;
@@ -685,13 +606,9 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t60 = 2.0*t35*t53;
   Q[8] = t60;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
-  C[3] = 0.0;
+  C[1] = C[2] = C[3] = 0.0;
   C[4] = 1.0;
-  C[5] = 0.0;
-  C[6] = 0.0;
-  C[7] = 0.0;
+  C[5] = C[6] = C[7] = 0.0;
   C[8] = 1.0;
   C[9] = t50;
   C[10] = t55;
@@ -702,9 +619,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[15] = t54;
   C[16] = t57;
   C[17] = t60;
-  D[0] = 0.0;
-  D[1] = 0.0;
-  D[2] = 0.0;
+  D[0] = D[1] = D[2] = 0.0;
   D[3] = -t43*t49;
   D[4] = -t47*t51;
   D[5] = t48*t53;
@@ -747,118 +662,44 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 14 mul, 0 div, 6 trig, 1 other calls
 void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
-  J[1] = 0.0;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
-  J[6] = 0.0;
+  J[1] = J[2] = J[3] = J[4] = J[5] = J[6] = 0.0;
   J[7] = 1.0;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = 0.0;
-  J[11] = 0.0;
-  J[12] = 0.0;
-  J[13] = 0.0;
+  J[8] = J[9] = J[10] = J[11] = J[12] = J[13] = 0.0;
   J[14] = 1.0;
-  J[15] = 0.0;
-  J[16] = 0.0;
-  J[17] = 0.0;
+  J[15] = J[16] = J[17] = 0.0;
   J[18] = 1.0;
-  J[19] = 0.0;
-  J[20] = 0.0;
-  J[21] = 0.0;
-  J[22] = 0.0;
-  J[23] = 0.0;
-  J[24] = 0.0;
+  J[19] = J[20] = J[21] = J[22] = J[23] = J[24] = 0.0;
   J[25] = 1.0;
-  J[26] = 0.0;
-  J[27] = 0.0;
-  J[28] = 0.0;
-  J[29] = 0.0;
-  J[30] = 0.0;
-  J[31] = 0.0;
+  J[26] = J[27] = J[28] = J[29] = J[30] = J[31] = 0.0;
   J[32] = 1.0;
-  J[33] = 0.0;
-  J[34] = 0.0;
-  J[35] = 0.0;
+  J[33] = J[34] = J[35] = 0.0;
   J[36] = 1.0;
-  J[37] = 0.0;
-  J[38] = 0.0;
-  J[39] = 0.0;
-  J[40] = 0.0;
-  J[41] = 0.0;
-  J[42] = 0.0;
+  J[37] = J[38] = J[39] = J[40] = J[41] = J[42] = 0.0;
   J[43] = 1.0;
-  J[44] = 0.0;
-  J[45] = 0.0;
-  J[46] = 0.0;
-  J[47] = 0.0;
-  J[48] = 0.0;
-  J[49] = 0.0;
+  J[44] = J[45] = J[46] = J[47] = J[48] = J[49] = 0.0;
   J[50] = 1.0;
-  J[51] = 0.0;
-  J[52] = 0.0;
-  J[53] = 0.0;
-  J[54] = 0.0;
-  J[55] = 0.0;
-  J[56] = 0.0;
+  J[51] = J[52] = J[53] = J[54] = J[55] = J[56] = 0.0;
   const double t0 = std::sin(q[3]);
   J[57] = -P.la*t0;
-  J[58] = 0.0;
-  J[59] = 0.0;
-  J[60] = 0.0;
-  J[61] = 0.0;
-  J[62] = 0.0;
-  J[63] = 0.0;
-  J[64] = 0.0;
-  J[65] = 0.0;
-  J[66] = 0.0;
-  J[67] = 0.0;
-  J[68] = 0.0;
+  J[58] = J[59] = J[60] = J[61] = J[62] = J[63] = J[64] = J[65] = 0.0;
+  J[66] = J[67] = J[68] = 0.0;
   const double t1 = std::cos(q[3]);
   J[69] = -t1*P.la;
-  J[70] = 0.0;
-  J[71] = 0.0;
-  J[72] = 0.0;
-  J[73] = 0.0;
-  J[74] = 0.0;
-  J[75] = 0.0;
+  J[70] = J[71] = J[72] = J[73] = J[74] = J[75] = 0.0;
   const double t2 = std::sin(q[4]);
   J[76] = 0.5*P.la*t2;
-  J[77] = 0.0;
-  J[78] = 0.0;
-  J[79] = 0.0;
-  J[80] = 0.0;
-  J[81] = 0.0;
+  J[77] = J[78] = J[79] = J[80] = J[81] = 0.0;
   const double t3 = std::sqrt(3.0);
   J[82] = -0.5*P.la*t3*t2;
-  J[83] = 0.0;
-  J[84] = 0.0;
-  J[85] = 0.0;
-  J[86] = 0.0;
-  J[87] = 0.0;
+  J[83] = J[84] = J[85] = J[86] = J[87] = 0.0;
   const double t4 = std::cos(q[4]);
   J[88] = -P.la*t4;
-  J[89] = 0.0;
-  J[90] = 0.0;
-  J[91] = 0.0;
-  J[92] = 0.0;
-  J[93] = 0.0;
-  J[94] = 0.0;
+  J[89] = J[90] = J[91] = J[92] = J[93] = J[94] = 0.0;
   const double t5 = std::sin(q[5]);
   J[95] = 0.5*P.la*t5;
-  J[96] = 0.0;
-  J[97] = 0.0;
-  J[98] = 0.0;
-  J[99] = 0.0;
-  J[100] = 0.0;
+  J[96] = J[97] = J[98] = J[99] = J[100] = 0.0;
   J[101] = 0.5*P.la*t3*t5;
-  J[102] = 0.0;
-  J[103] = 0.0;
-  J[104] = 0.0;
-  J[105] = 0.0;
-  J[106] = 0.0;
+  J[102] = J[103] = J[104] = J[105] = J[106] = 0.0;
   const double t6 = std::cos(q[5]);
   J[107] = -P.la*t6;
 }
@@ -866,17 +707,10 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 0 add, 25 mul, 0 div, 6 trig, 1 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
-  c[0] = 0.0;
-  c[1] = 0.0;
-  c[2] = 0.0;
-  c[3] = 0.0;
-  c[4] = 0.0;
-  c[5] = 0.0;
-  c[6] = 0.0;
-  c[7] = 0.0;
-  c[8] = 0.0;
   const double t0 = std::cos(q[3]);
   const double t1 = qd[3]*qd[3];
+  c[0] = c[1] = c[2] = c[3] = c[4] = c[5] = c[6] = c[7] = 0.0;
+  c[8] = 0.0;
   c[9] = -t0*P.la*t1;
   c[10] = 0.0;
   const double t2 = std::sin(q[3]);

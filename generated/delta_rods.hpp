@@ -7,7 +7,10 @@
 //   phi(q) = 0,  A(q) q'' + b(q, q') = 0            constraints, A = dphi/dq
 //   q' = C(q) q#',  q'' = C(q) q#'' + D(q, q')      C spans the null space of A
 //   M#(q) q#'' + v#(q, q') + g#(q) = Q(q) u         reduced model, M# = C^T M C, Q = C^T E
-// Matrices are row-major. Every function is straight-line code: no loops, no allocation.
+// Matrices are row-major. Every function writes every entry of its outputs, in straight-line
+// code without allocation: entries that are zero for every posture are stored by chained
+// assignments, and a function whose outputs an earlier one computes exactly (an open chain's M#
+// is its M) calls it.
 // Output arrays must not overlap the inputs or each other (they are __restrict).
 #pragma once
 
@@ -27,7 +30,7 @@ inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x51c6cae02136d431ull;
+inline constexpr unsigned long long generation_stamp = 0x971d3a85e8bc4690ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3", "ex1", "ey1", "ez1", "a1", "b1", "ex2", "ey2", "ez2", "a2", "b2", "ex3", "ey3", "ez3", "a3", "b3" };
 // Index into q of each independent coordinate, in the order of q#.
@@ -39,8 +42,8 @@ inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "R"
 inline constexpr std::array<std::string_view, n_points> point_names{ "A1", "A2", "A3", "leg1.elbow", "leg2.elbow", "leg3.elbow", "rod1.top", "rod1.bottom", "rod2.top", "rod2.bottom", "rod3.top", "rod3.bottom" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "rod1.top = leg1.elbow (x)", "rod1.top = leg1.elbow (y)", "rod1.top = leg1.elbow (z)", "rod1.bottom = platform.A1 (x)", "rod1.bottom = platform.A1 (y)", "rod1.bottom = platform.A1 (z)", "rod2.top = leg2.elbow (x)", "rod2.top = leg2.elbow (y)", "rod2.top = leg2.elbow (z)", "rod2.bottom = platform.A2 (x)", "rod2.bottom = platform.A2 (y)", "rod2.bottom = platform.A2 (z)", "rod3.top = leg3.elbow (x)", "rod3.top = leg3.elbow (y)", "rod3.top = leg3.elbow (z)", "rod3.bottom = platform.A3 (x)", "rod3.bottom = platform.A3 (y)", "rod3.bottom = platform.A3 (z)" };
-// The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
-// starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
+// The description's assembly guess (0 where it gives none): the posture that assembly continues
+// from, and so the assembly mode (elbows up or down) a closed chain is solved in.
 inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0, -0.83, 0.5, 0.5, 0.5, 0.46, 0.0, -0.14, 0.0, 0.54, 0.46, 0.0, -0.14, 0.0, 0.54, 0.46, 0.0, -0.14, 0.0, 0.54 };
 
 // Parameters, SI units, with the description's defaults.

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_counter_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x69a31e1c21587559ull,
+static_assert(generation_stamp == 0x152494ec4de949ecull,
               "five_bar_counter_masses.hpp and five_bar_counter_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -70,19 +70,9 @@ void balance([[maybe_unused]] Params& P) noexcept {
 // operations: 28 add, 28 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.mP;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
+  M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = 0.0;
   M[7] = P.mP;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   const double t0 = P.lg1*P.lg1*P.m1;
   const double t1 = P.L12*P.L12*P.M12;
   const double t2 = std::cos(q[3]);
@@ -93,28 +83,17 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[14] = P.M11*P.L11*P.L11 + t0 + t1 + P.Jz1 + 2.0*t2*P.l1*t4 + (P.m2 + P.M12)*t5 + t6 + P.Jz2;
   const double t7 = t2*P.l1*t4 + t1 + t6 + P.Jz2;
   M[15] = t7;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
+  M[16] = M[17] = M[18] = M[19] = 0.0;
   M[20] = t7;
   M[21] = t1 + t6 + P.Jz2;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   const double t8 = std::cos(q[5]);
   const double t9 = t3 + P.M22*P.L22;
   const double t10 = P.M22*P.L22*P.L22;
   M[28] = t0 + 2.0*P.l1*t8*t9 + t5*(P.m2 + P.M22) + P.Jz1 + t10 + t6 + P.M21*P.L21*P.L21 + P.Jz2;
   const double t11 = P.l1*t8*t9 + t10 + t6 + P.Jz2;
   M[29] = t11;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
+  M[30] = M[31] = M[32] = M[33] = 0.0;
   M[34] = t11;
   M[35] = t10 + t6 + P.Jz2;
 }
@@ -122,11 +101,10 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 // v(q, q'), n_coordinates
 // operations: 4 add, 25 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  v[0] = 0.0;
-  v[1] = 0.0;
   const double t0 = P.m2*P.lg2;
   const double t1 = t0 + P.L12*P.M12;
   const double t2 = std::sin(q[3]);
+  v[0] = v[1] = 0.0;
   v[2] = -(P.l1*t1*qd[3] + 2.0*P.l1*qd[2]*t1)*t2*qd[3];
   v[3] = P.l1*qd[2]*qd[2]*t2*t1;
   const double t3 = t0 + P.M22*P.L22;
@@ -162,19 +140,9 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 // operations: 38 add, 68 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.mP;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
+  M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = 0.0;
   M[7] = P.mP;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   const double t0 = P.lg1*P.lg1*P.m1;
   const double t1 = P.L12*P.L12*P.M12;
   const double t2 = std::cos(q[3]);
@@ -186,18 +154,10 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[14] = P.M11*P.L11*P.L11 + t0 + t1 + P.Jz1 + 2.0*t2*P.l1*t4 + t5*t6 + t7 + P.Jz2;
   const double t8 = t2*P.l1*t4 + t1 + t7 + P.Jz2;
   M[15] = t8;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
+  M[16] = M[17] = M[18] = M[19] = 0.0;
   M[20] = t8;
   M[21] = t1 + t7 + P.Jz2;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   const double t9 = std::cos(q[5]);
   const double t10 = t3 + P.M22*P.L22;
   const double t11 = P.m2 + P.M22;
@@ -205,15 +165,11 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[28] = t0 + 2.0*P.l1*t9*t10 + t6*t11 + P.Jz1 + t12 + t7 + P.M21*P.L21*P.L21 + P.Jz2;
   const double t13 = P.l1*t9*t10 + t12 + t7 + P.Jz2;
   M[29] = t13;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
+  M[30] = M[31] = M[32] = M[33] = 0.0;
   M[34] = t13;
   M[35] = t12 + t7 + P.Jz2;
-  v[0] = 0.0;
-  v[1] = 0.0;
   const double t14 = std::sin(q[3]);
+  v[0] = v[1] = 0.0;
   v[2] = -(P.l1*t4*qd[3] + 2.0*P.l1*qd[2]*t4)*t14*qd[3];
   v[3] = P.l1*qd[2]*qd[2]*t14*t4;
   const double t15 = std::sin(q[5]);
@@ -264,19 +220,14 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t4 = P.l2*(t0*t1 + t2*t3);
   A[2] = t4 + P.l1*t1;
   A[3] = t4;
-  A[4] = 0.0;
-  A[5] = 0.0;
-  A[6] = 0.0;
+  A[4] = A[5] = A[6] = 0.0;
   A[7] = 1.0;
   const double t5 = t1*t3 - t0*t2;
   A[8] = -(P.l1*t2 - t5*P.l2);
   A[9] = t5*P.l2;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   A[12] = 1.0;
-  A[13] = 0.0;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[13] = A[14] = A[15] = 0.0;
   const double t6 = std::sin(q[4]);
   const double t7 = std::cos(q[5]);
   const double t8 = std::cos(q[4]);
@@ -286,8 +237,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[17] = t10;
   A[18] = 0.0;
   A[19] = 1.0;
-  A[20] = 0.0;
-  A[21] = 0.0;
+  A[20] = A[21] = 0.0;
   const double t11 = -t6*t9 + t8*t7;
   A[22] = -(P.l2*t11 + P.l1*t8);
   A[23] = -P.l2*t11;
@@ -321,25 +271,19 @@ void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const 
   const double t16 = P.l2*t7;
   A[2] = t16 + P.l1*t1;
   A[3] = t16;
-  A[4] = 0.0;
-  A[5] = 0.0;
-  A[6] = 0.0;
+  A[4] = A[5] = A[6] = 0.0;
   A[7] = 1.0;
   A[8] = -(P.l1*t4 - t5*P.l2);
   A[9] = t6;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   A[12] = 1.0;
-  A[13] = 0.0;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[13] = A[14] = A[15] = 0.0;
   const double t17 = P.l2*t15;
   A[16] = P.l1*t8 + t17;
   A[17] = t17;
   A[18] = 0.0;
   A[19] = 1.0;
-  A[20] = 0.0;
-  A[21] = 0.0;
+  A[20] = A[21] = 0.0;
   A[22] = -(t13 + t14);
   A[23] = -P.l2*t12;
 }
@@ -369,8 +313,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 10 add, 34 mul, 4 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -403,8 +346,6 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 34 add, 92 mul, 4 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
@@ -419,6 +360,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t11 = t4*t4 + t10;
   const double t12 = qd[3]*qd[3];
   const double t13 = t4*t0 + t3*t7;
+  D[0] = D[1] = 0.0;
   D[2] = (qd[2]*(-(t4*t6 - t9*t7)*qd[2] + 2.0*t11*P.l2*qd[3]) + t11*P.l2*t12)/(P.l1*t13);
   const double t14 = P.l1*P.l1;
   const double t15 = -t9*P.l2*t7 + t4*P.l2*t6;
@@ -804,8 +746,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t79 = t25*t30;
   Q[3] = t79;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   C[4] = t76;
   C[5] = t78;
@@ -815,8 +756,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[9] = t79;
   C[10] = -t24*t27;
   C[11] = -t40*t27;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
   D[2] = t65*t15;
   D[3] = t63*t11;
   D[4] = t57*t30;
@@ -847,19 +787,9 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 8 add, 18 mul, 0 div, 8 trig, 0 other calls
 void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
-  J[1] = 0.0;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
-  J[6] = 0.0;
+  J[1] = J[2] = J[3] = J[4] = J[5] = J[6] = 0.0;
   J[7] = 1.0;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = 0.0;
-  J[11] = 0.0;
-  J[12] = 0.0;
-  J[13] = 0.0;
+  J[8] = J[9] = J[10] = J[11] = J[12] = J[13] = 0.0;
   const double t0 = std::cos(q[3]);
   const double t1 = std::sin(q[2]);
   const double t2 = std::cos(q[2]);
@@ -867,19 +797,11 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t4 = t0*t1 + t2*t3;
   J[14] = -(P.l2*t4 + P.l1*t1);
   J[15] = -P.l2*t4;
-  J[16] = 0.0;
-  J[17] = 0.0;
-  J[18] = 0.0;
-  J[19] = 0.0;
+  J[16] = J[17] = J[18] = J[19] = 0.0;
   const double t5 = -(t1*t3 - t0*t2)*P.l2;
   J[20] = P.l1*t2 + t5;
   J[21] = t5;
-  J[22] = 0.0;
-  J[23] = 0.0;
-  J[24] = 0.0;
-  J[25] = 0.0;
-  J[26] = 0.0;
-  J[27] = 0.0;
+  J[22] = J[23] = J[24] = J[25] = J[26] = J[27] = 0.0;
   const double t6 = std::sin(q[4]);
   const double t7 = std::cos(q[5]);
   const double t8 = std::cos(q[4]);
@@ -887,10 +809,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t10 = t6*t7 + t8*t9;
   J[28] = -(P.l1*t6 + P.l2*t10);
   J[29] = -P.l2*t10;
-  J[30] = 0.0;
-  J[31] = 0.0;
-  J[32] = 0.0;
-  J[33] = 0.0;
+  J[30] = J[31] = J[32] = J[33] = 0.0;
   const double t11 = P.l2*(-t6*t9 + t8*t7);
   J[34] = t11 + P.l1*t8;
   J[35] = t11;
@@ -899,14 +818,13 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 18 add, 44 mul, 0 div, 8 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
-  c[0] = 0.0;
-  c[1] = 0.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[3]);
   const double t3 = std::cos(q[2]);
   const double t4 = t0*t1 - t2*t3;
   const double t5 = qd[2] + qd[3];
+  c[0] = c[1] = 0.0;
   c[2] = (t4*P.l2*qd[3] - (P.l1*t3 - t4*P.l2)*qd[2])*qd[2] + t4*P.l2*t5*qd[3];
   const double t6 = t2*t0 + t3*t1;
   c[3] = -(P.l2*t6*t5*qd[3] + (P.l2*t6*qd[3] + (P.l2*t6 + P.l1*t0)*qd[2])*qd[2]);

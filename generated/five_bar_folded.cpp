@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xa6c59f491e58b290ull,
+static_assert(generation_stamp == 0x675e476481489e5dull,
               "five_bar_folded.hpp and five_bar_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -53,44 +53,21 @@ void balance([[maybe_unused]] Params& P) noexcept {
 // M(q), n_coordinates x n_coordinates
 // operations: 4 add, 4 mul, 0 div, 2 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
-  M[0] = 0.0;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
-  M[7] = 0.0;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
   const double t0 = std::cos(q[3]);
+  M[0] = M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = M[7] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = 0.08252 + 0.048*t0;
   const double t1 = 0.024*t0 + 0.01652;
   M[15] = t1;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
+  M[16] = M[17] = M[18] = M[19] = 0.0;
   M[20] = t1;
   M[21] = 0.01652;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   const double t2 = std::cos(q[5]);
   M[28] = 0.08252 + 0.048*t2;
   const double t3 = 0.024*t2 + 0.01652;
   M[29] = t3;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
+  M[30] = M[31] = M[32] = M[33] = 0.0;
   M[34] = t3;
   M[35] = 0.01652;
 }
@@ -98,9 +75,8 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
 // v(q, q'), n_coordinates
 // operations: 2 add, 14 mul, 0 div, 2 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  v[0] = 0.0;
-  v[1] = 0.0;
   const double t0 = std::sin(q[3]);
+  v[0] = v[1] = 0.0;
   v[2] = -0.024*(2.0*qd[2] + qd[3])*t0*qd[3];
   v[3] = 0.024*qd[2]*qd[2]*t0;
   const double t1 = std::sin(q[5]);
@@ -111,12 +87,11 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // g(q), n_coordinates
 // operations: 6 add, 14 mul, 0 div, 8 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  g[0] = 0.0;
-  g[1] = 0.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = std::cos(q[2]);
   const double t3 = std::cos(q[3]);
+  g[0] = g[1] = 0.0;
   g[2] = -0.94176*t0*t1 + 2.943*t2 + 0.94176*t3*t2;
   g[3] = -(0.94176*t0*t1 - 0.94176*t3*t2);
   const double t4 = std::sin(q[4]);
@@ -132,58 +107,33 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 // M, v and g together
 // operations: 12 add, 32 mul, 0 div, 8 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
-  M[0] = 0.0;
-  M[1] = 0.0;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
-  M[6] = 0.0;
-  M[7] = 0.0;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
   const double t0 = std::cos(q[3]);
+  M[0] = M[1] = M[2] = M[3] = M[4] = M[5] = M[6] = M[7] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = 0.08252 + 0.048*t0;
   const double t1 = 0.024*t0 + 0.01652;
   M[15] = t1;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
+  M[16] = M[17] = M[18] = M[19] = 0.0;
   M[20] = t1;
   M[21] = 0.01652;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   const double t2 = std::cos(q[5]);
   M[28] = 0.08252 + 0.048*t2;
   const double t3 = 0.024*t2 + 0.01652;
   M[29] = t3;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
+  M[30] = M[31] = M[32] = M[33] = 0.0;
   M[34] = t3;
   M[35] = 0.01652;
-  v[0] = 0.0;
-  v[1] = 0.0;
   const double t4 = std::sin(q[3]);
+  v[0] = v[1] = 0.0;
   v[2] = -0.024*(2.0*qd[2] + qd[3])*t4*qd[3];
   v[3] = 0.024*qd[2]*qd[2]*t4;
   const double t5 = std::sin(q[5]);
   v[4] = -0.024*qd[5]*(2.0*qd[4] + qd[5])*t5;
   v[5] = 0.024*qd[4]*qd[4]*t5;
-  g[0] = 0.0;
-  g[1] = 0.0;
   const double t6 = std::sin(q[2]);
   const double t7 = std::cos(q[2]);
+  g[0] = g[1] = 0.0;
   g[2] = -0.94176*t6*t4 + 2.943*t7 + 0.94176*t0*t7;
   g[3] = -(0.94176*t6*t4 - 0.94176*t0*t7);
   const double t8 = std::sin(q[4]);
@@ -224,20 +174,15 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   const double t5 = 0.25*t3*t4;
   A[2] = t2 + t5 + 0.25*t1;
   A[3] = t2 + t5;
-  A[4] = 0.0;
-  A[5] = 0.0;
-  A[6] = 0.0;
+  A[4] = A[5] = A[6] = 0.0;
   A[7] = 1.0;
   const double t6 = -0.25*t0*t3;
   const double t7 = 0.25*t1*t4;
   A[8] = t6 + t7 - 0.25*t3;
   A[9] = t6 + t7;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   A[12] = 1.0;
-  A[13] = 0.0;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[13] = A[14] = A[15] = 0.0;
   const double t8 = std::sin(q[4]);
   const double t9 = std::cos(q[5]);
   const double t10 = 0.25*t8*t9;
@@ -248,8 +193,7 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[17] = t10 + t13;
   A[18] = 0.0;
   A[19] = 1.0;
-  A[20] = 0.0;
-  A[21] = 0.0;
+  A[20] = A[21] = 0.0;
   const double t14 = 0.25*t11*t9;
   const double t15 = -0.25*t8*t12;
   A[22] = -(t14 + t15 + 0.25*t11);
@@ -286,24 +230,18 @@ void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const 
   const double t18 = 0.25*t1*t4;
   A[2] = t17 + t18 + 0.25*t3;
   A[3] = t17 + t18;
-  A[4] = 0.0;
-  A[5] = 0.0;
-  A[6] = 0.0;
+  A[4] = A[5] = A[6] = 0.0;
   A[7] = 1.0;
   A[8] = t2 + t5 + t6;
   A[9] = t2 + t5;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   A[12] = 1.0;
-  A[13] = 0.0;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[13] = A[14] = A[15] = 0.0;
   A[16] = t14 + t15 + t16;
   A[17] = t15 + t16;
   A[18] = 0.0;
   A[19] = 1.0;
-  A[20] = 0.0;
-  A[21] = 0.0;
+  A[20] = A[21] = 0.0;
   A[22] = -(t9 + t12 + t13);
   A[23] = -(t9 + t12);
 }
@@ -333,8 +271,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 14 add, 28 mul, 2 div, 8 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
@@ -373,8 +310,6 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 40 add, 62 mul, 2 div, 8 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = t0*t1;
@@ -391,6 +326,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
   const double t13 = qd[3]*qd[3];
   const double t14 = t6*t0 + t4*t9;
   const double t15 = 1.0/t14;
+  D[0] = D[1] = 0.0;
   D[2] = ((2.0*t11*qd[3] + qd[2]*t12)*qd[2] + t11*t13)*t15;
   D[3] = (((t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t10)*qd[2] - 2.0*t12*qd[3])*qd[2] - t13*t12)*t15;
   const double t16 = std::sin(q[4]);
@@ -738,8 +674,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   const double t68 = 4.0*t30*t32;
   Q[3] = t68;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   C[4] = t65;
   C[5] = t67;
@@ -749,8 +684,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[9] = t68;
   C[10] = -4.0*t26*t32;
   C[11] = -4.0*t34*t32;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
   D[2] = t58*t15;
   D[3] = t56*t15;
   D[4] = t45*t32;
@@ -780,19 +714,9 @@ void point_positions([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 12 add, 20 mul, 0 div, 8 trig, 0 other calls
 void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict J) noexcept {
   J[0] = 1.0;
-  J[1] = 0.0;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
-  J[6] = 0.0;
+  J[1] = J[2] = J[3] = J[4] = J[5] = J[6] = 0.0;
   J[7] = 1.0;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = 0.0;
-  J[11] = 0.0;
-  J[12] = 0.0;
-  J[13] = 0.0;
+  J[8] = J[9] = J[10] = J[11] = J[12] = J[13] = 0.0;
   const double t0 = std::cos(q[3]);
   const double t1 = std::sin(q[2]);
   const double t2 = 0.25*t0*t1;
@@ -801,20 +725,12 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t5 = 0.25*t3*t4;
   J[14] = -(t2 + t5 + 0.25*t1);
   J[15] = -(t2 + t5);
-  J[16] = 0.0;
-  J[17] = 0.0;
-  J[18] = 0.0;
-  J[19] = 0.0;
+  J[16] = J[17] = J[18] = J[19] = 0.0;
   const double t6 = -0.25*t0*t3;
   const double t7 = 0.25*t1*t4;
   J[20] = -(t6 + t7 - 0.25*t3);
   J[21] = -(t6 + t7);
-  J[22] = 0.0;
-  J[23] = 0.0;
-  J[24] = 0.0;
-  J[25] = 0.0;
-  J[26] = 0.0;
-  J[27] = 0.0;
+  J[22] = J[23] = J[24] = J[25] = J[26] = J[27] = 0.0;
   const double t8 = std::sin(q[4]);
   const double t9 = std::cos(q[5]);
   const double t10 = 0.25*t8*t9;
@@ -823,10 +739,7 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t13 = 0.25*t11*t12;
   J[28] = -(0.25*t8 + t10 + t13);
   J[29] = -(t10 + t13);
-  J[30] = 0.0;
-  J[31] = 0.0;
-  J[32] = 0.0;
-  J[33] = 0.0;
+  J[30] = J[31] = J[32] = J[33] = 0.0;
   const double t14 = 0.25*t11*t9;
   const double t15 = -0.25*t8*t12;
   J[34] = t14 + t15 + 0.25*t11;
@@ -836,8 +749,6 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 // operations: 22 add, 36 mul, 0 div, 8 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
-  c[0] = 0.0;
-  c[1] = 0.0;
   const double t0 = std::sin(q[2]);
   const double t1 = std::sin(q[3]);
   const double t2 = t0*t1;
@@ -846,6 +757,7 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t5 = -t4*t3;
   const double t6 = t2 + t5;
   const double t7 = qd[2] + qd[3];
+  c[0] = c[1] = 0.0;
   c[2] = 0.25*qd[2]*(qd[2]*(t2 - t3 + t5) + t6*qd[3]) + 0.25*t6*t7*qd[3];
   const double t8 = t4*t0;
   const double t9 = t3*t1;

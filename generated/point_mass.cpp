@@ -7,7 +7,7 @@
 namespace mechgen::point_mass {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xeabf5a57c6aa3d53ull,
+static_assert(generation_stamp == 0x158c3bfdf4c395edull,
               "point_mass.hpp and point_mass.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -36,16 +36,14 @@ void balance([[maybe_unused]] Params& P) noexcept {
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict M) noexcept {
   M[0] = P.m;
-  M[1] = 0.0;
-  M[2] = 0.0;
+  M[1] = M[2] = 0.0;
   M[3] = P.m;
 }
 
 // v(q, q'), n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict v) noexcept {
-  v[0] = 0.0;
-  v[1] = 0.0;
+  v[0] = v[1] = 0.0;
 }
 
 // g(q), n_coordinates
@@ -59,13 +57,11 @@ void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q,
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
 void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict M, [[maybe_unused]] double* __restrict v, [[maybe_unused]] double* __restrict g) noexcept {
   M[0] = P.m;
-  M[1] = 0.0;
-  M[2] = 0.0;
+  M[1] = M[2] = 0.0;
   M[3] = P.m;
-  v[0] = 0.0;
-  v[1] = 0.0;
   g[0] = 0.0;
   g[1] = P.g*P.m;
+  v[0] = v[1] = 0.0;
 }
 
 // phi(q), n_constraints
@@ -96,84 +92,62 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls, by calling complement (the same outputs)
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
-  Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
-  Q[3] = 1.0;
+  complement(P, q, Q);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls, by calling mass_matrix (the same outputs)
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
-  Mr[0] = P.m;
-  Mr[1] = 0.0;
-  Mr[2] = 0.0;
-  Mr[3] = P.m;
+  mass_matrix(P, q, Mr);
 }
 
 // v# = C^T (M D + v), n_independent
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  vr[0] = 0.0;
-  vr[1] = 0.0;
+  vr[0] = vr[1] = 0.0;
 }
 
 // g# = C^T g, n_independent
-// operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls, by calling gravity (the same outputs)
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  gr[0] = 0.0;
-  gr[1] = P.g*P.m;
+  gravity(P, q, gr);
 }
 
 // M#, v# and g# together
-// operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls, by calling model (the same outputs)
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
-  Mr[0] = P.m;
-  Mr[1] = 0.0;
-  Mr[2] = 0.0;
-  Mr[3] = P.m;
-  vr[0] = 0.0;
-  vr[1] = 0.0;
-  gr[0] = 0.0;
-  gr[1] = P.g*P.m;
+  model(P, q, qd, Mr, vr, gr);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
 // operations: 0 add, 1 mul, 0 div, 0 trig, 0 other calls
 void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr, [[maybe_unused]] double* __restrict Q, [[maybe_unused]] double* __restrict C, [[maybe_unused]] double* __restrict D) noexcept {
   Mr[0] = P.m;
-  Mr[1] = 0.0;
-  Mr[2] = 0.0;
+  Mr[1] = Mr[2] = 0.0;
   Mr[3] = P.m;
-  vr[0] = 0.0;
-  vr[1] = 0.0;
   gr[0] = 0.0;
   gr[1] = P.g*P.m;
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
+  Q[1] = Q[2] = 0.0;
   Q[3] = 1.0;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  vr[0] = vr[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

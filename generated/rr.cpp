@@ -7,7 +7,7 @@
 namespace mechgen::rr {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x2e27125c0f5c31aeull,
+static_assert(generation_stamp == 0x7615dfc9d7a98864ull,
               "rr.hpp and rr.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -126,77 +126,44 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls, by calling complement (the same outputs)
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
-  Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
-  Q[3] = 1.0;
+  complement(P, q, Q);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 8 add, 11 mul, 0 div, 1 trig, 0 other calls, by calling mass_matrix (the same outputs)
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = P.lg2*P.lg2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
-  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
-  Mr[1] = t2;
-  Mr[2] = t2;
-  Mr[3] = P.m2*t1 + P.Jz2;
+  mass_matrix(P, q, Mr);
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 11 mul, 0 div, 1 trig, 0 other calls, by calling velocity_terms (the same outputs)
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  const double t0 = std::sin(q[1]);
-  vr[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
-  vr[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
+  velocity_terms(P, q, qd, vr);
 }
 
 // g# = C^T g, n_independent
-// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 9 mul, 0 div, 4 trig, 0 other calls, by calling gravity (the same outputs)
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[0]);
-  const double t1 = std::cos(q[1]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::sin(q[0]);
-  const double t4 = -P.g*P.m2*(-t1*t0 + t2*t3)*P.lg2;
-  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t0 + t4;
-  gr[1] = t4;
+  gravity(P, q, gr);
 }
 
 // M#, v# and g# together
-// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls
+// operations: 12 add, 31 mul, 0 div, 4 trig, 0 other calls, by calling model (the same outputs)
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = P.lg2*P.lg2;
-  Mr[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
-  const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
-  Mr[1] = t2;
-  Mr[2] = t2;
-  Mr[3] = P.m2*t1 + P.Jz2;
-  const double t3 = std::sin(q[1]);
-  vr[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
-  vr[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
-  const double t4 = std::cos(q[0]);
-  const double t5 = std::sin(q[0]);
-  const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
-  gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
-  gr[1] = t6;
+  model(P, q, qd, Mr, vr, gr);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
@@ -218,15 +185,12 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   gr[0] = P.g*(P.lg1*P.m1 + P.l1*P.m2)*t4 + t6;
   gr[1] = t6;
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
+  Q[1] = Q[2] = 0.0;
   Q[3] = 1.0;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

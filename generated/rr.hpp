@@ -7,7 +7,10 @@
 //   phi(q) = 0,  A(q) q'' + b(q, q') = 0            constraints, A = dphi/dq
 //   q' = C(q) q#',  q'' = C(q) q#'' + D(q, q')      C spans the null space of A
 //   M#(q) q#'' + v#(q, q') + g#(q) = Q(q) u         reduced model, M# = C^T M C, Q = C^T E
-// Matrices are row-major. Every function is straight-line code: no loops, no allocation.
+// Matrices are row-major. Every function writes every entry of its outputs, in straight-line
+// code without allocation: entries that are zero for every posture are stored by chained
+// assignments, and a function whose outputs an earlier one computes exactly (an open chain's M#
+// is its M) calls it.
 // Output arrays must not overlap the inputs or each other (they are __restrict).
 #pragma once
 
@@ -27,7 +30,7 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x2e27125c0f5c31aeull;
+inline constexpr unsigned long long generation_stamp = 0x7615dfc9d7a98864ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2" };
 // Index into q of each independent coordinate, in the order of q#.
@@ -39,8 +42,8 @@ inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1
 inline constexpr std::array<std::string_view, n_points> point_names{ "tip" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{  };
-// The description's assembly guess (0 where it gives none): where Newton's method on phi = 0
-// starts, and so which assembly mode (elbows up or down) a closed chain is solved in.
+// The description's assembly guess (0 where it gives none): the posture that assembly continues
+// from, and so the assembly mode (elbows up or down) a closed chain is solved in.
 inline constexpr std::array<double, n_coordinates> assembly_guess{ 0.0, 0.0 };
 
 // Parameters, SI units, with the description's defaults.

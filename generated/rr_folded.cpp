@@ -7,7 +7,7 @@
 namespace mechgen::rr_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x90e291a32e645c7full,
+static_assert(generation_stamp == 0xdc6744a68956e8d2ull,
               "rr_folded.hpp and rr_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -126,77 +126,44 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls, by calling complement (the same outputs)
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
-  Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
-  Q[3] = 1.0;
+  complement(P, q, Q);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 2 add, 2 mul, 0 div, 1 trig, 0 other calls
+// operations: 2 add, 2 mul, 0 div, 1 trig, 0 other calls, by calling mass_matrix (the same outputs)
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
-  const double t0 = std::cos(q[1]);
-  Mr[0] = 0.08252 + 0.048*t0;
-  const double t1 = 0.024*t0 + 0.01652;
-  Mr[1] = t1;
-  Mr[2] = t1;
-  Mr[3] = 0.01652;
+  mass_matrix(P, q, Mr);
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 1 add, 7 mul, 0 div, 1 trig, 0 other calls
+// operations: 1 add, 7 mul, 0 div, 1 trig, 0 other calls, by calling velocity_terms (the same outputs)
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  const double t0 = std::sin(q[1]);
-  vr[0] = -0.024*qd[1]*t0*(qd[1] + 2.0*qd[0]);
-  vr[1] = 0.024*t0*qd[0]*qd[0];
+  velocity_terms(P, q, qd, vr);
 }
 
 // g# = C^T g, n_independent
-// operations: 3 add, 5 mul, 0 div, 4 trig, 0 other calls
+// operations: 3 add, 5 mul, 0 div, 4 trig, 0 other calls, by calling gravity (the same outputs)
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::cos(q[0]);
-  const double t2 = 0.94176*t0*t1;
-  const double t3 = std::sin(q[1]);
-  const double t4 = std::sin(q[0]);
-  const double t5 = -0.94176*t3*t4;
-  gr[0] = t2 + 2.943*t1 + t5;
-  gr[1] = t2 + t5;
+  gravity(P, q, gr);
 }
 
 // M#, v# and g# together
-// operations: 6 add, 14 mul, 0 div, 4 trig, 0 other calls
+// operations: 6 add, 14 mul, 0 div, 4 trig, 0 other calls, by calling model (the same outputs)
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::cos(q[1]);
-  Mr[0] = 0.08252 + 0.048*t0;
-  const double t1 = 0.024*t0 + 0.01652;
-  Mr[1] = t1;
-  Mr[2] = t1;
-  Mr[3] = 0.01652;
-  const double t2 = std::sin(q[1]);
-  vr[0] = -0.024*qd[1]*t2*(qd[1] + 2.0*qd[0]);
-  vr[1] = 0.024*t2*qd[0]*qd[0];
-  const double t3 = std::cos(q[0]);
-  const double t4 = 0.94176*t0*t3;
-  const double t5 = std::sin(q[0]);
-  const double t6 = -0.94176*t2*t5;
-  gr[0] = t4 + 2.943*t3 + t6;
-  gr[1] = t4 + t6;
+  model(P, q, qd, Mr, vr, gr);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
@@ -218,15 +185,12 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   gr[0] = t4 + 2.943*t3 + t6;
   gr[1] = t4 + t6;
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
+  Q[1] = Q[2] = 0.0;
   Q[3] = 1.0;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

@@ -7,7 +7,7 @@
 namespace mechgen::rr_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x85122798bed9a7fcull,
+static_assert(generation_stamp == 0x4a8e45ab4c0c4c2bull,
               "rr_masses.hpp and rr_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -62,39 +62,16 @@ void mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
   const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
+  M[2] = M[3] = M[4] = M[5] = 0.0;
   M[6] = t2;
   M[7] = P.m2*t1 + P.Jz2;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = P.M1;
-  M[15] = 0.0;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
-  M[20] = 0.0;
+  M[15] = M[16] = M[17] = M[18] = M[19] = M[20] = 0.0;
   M[21] = P.M1;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   M[28] = P.M2;
-  M[29] = 0.0;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
-  M[34] = 0.0;
+  M[29] = M[30] = M[31] = M[32] = M[33] = M[34] = 0.0;
   M[35] = P.M2;
 }
 
@@ -104,10 +81,7 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t0 = std::sin(q[1]);
   v[0] = -qd[1]*P.l1*P.m2*t0*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t0*qd[0]*qd[0]*P.lg2;
-  v[2] = 0.0;
-  v[3] = 0.0;
-  v[4] = 0.0;
-  v[5] = 0.0;
+  v[2] = v[3] = v[4] = v[5] = 0.0;
 }
 
 // g(q), n_coordinates
@@ -134,47 +108,21 @@ void model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [
   M[0] = P.lg1*P.lg1*P.m1 + (P.l1*(P.l1 + 2.0*t0*P.lg2) + t1)*P.m2 + P.Jz1 + P.Jz2;
   const double t2 = P.m2*(P.l1*t0 + P.lg2)*P.lg2 + P.Jz2;
   M[1] = t2;
-  M[2] = 0.0;
-  M[3] = 0.0;
-  M[4] = 0.0;
-  M[5] = 0.0;
+  M[2] = M[3] = M[4] = M[5] = 0.0;
   M[6] = t2;
   M[7] = P.m2*t1 + P.Jz2;
-  M[8] = 0.0;
-  M[9] = 0.0;
-  M[10] = 0.0;
-  M[11] = 0.0;
-  M[12] = 0.0;
-  M[13] = 0.0;
+  M[8] = M[9] = M[10] = M[11] = M[12] = M[13] = 0.0;
   M[14] = P.M1;
-  M[15] = 0.0;
-  M[16] = 0.0;
-  M[17] = 0.0;
-  M[18] = 0.0;
-  M[19] = 0.0;
-  M[20] = 0.0;
+  M[15] = M[16] = M[17] = M[18] = M[19] = M[20] = 0.0;
   M[21] = P.M1;
-  M[22] = 0.0;
-  M[23] = 0.0;
-  M[24] = 0.0;
-  M[25] = 0.0;
-  M[26] = 0.0;
-  M[27] = 0.0;
+  M[22] = M[23] = M[24] = M[25] = M[26] = M[27] = 0.0;
   M[28] = P.M2;
-  M[29] = 0.0;
-  M[30] = 0.0;
-  M[31] = 0.0;
-  M[32] = 0.0;
-  M[33] = 0.0;
-  M[34] = 0.0;
+  M[29] = M[30] = M[31] = M[32] = M[33] = M[34] = 0.0;
   M[35] = P.M2;
   const double t3 = std::sin(q[1]);
   v[0] = -qd[1]*P.l1*P.m2*t3*P.lg2*(qd[1] + 2.0*qd[0]);
   v[1] = P.l1*P.m2*t3*qd[0]*qd[0]*P.lg2;
-  v[2] = 0.0;
-  v[3] = 0.0;
-  v[4] = 0.0;
-  v[5] = 0.0;
+  v[2] = v[3] = v[4] = v[5] = 0.0;
   const double t4 = std::cos(q[0]);
   const double t5 = std::sin(q[0]);
   const double t6 = -P.g*P.m2*(-t0*t4 + t3*t5)*P.lg2;
@@ -206,31 +154,24 @@ void constraint_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] cons
   A[0] = -P.L1*t0;
   A[1] = 0.0;
   A[2] = -1.0;
-  A[3] = 0.0;
-  A[4] = 0.0;
-  A[5] = 0.0;
+  A[3] = A[4] = A[5] = 0.0;
   const double t1 = std::cos(q[0]);
   A[6] = t1*P.L1;
-  A[7] = 0.0;
-  A[8] = 0.0;
+  A[7] = A[8] = 0.0;
   A[9] = -1.0;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   const double t2 = std::cos(q[1]);
   const double t3 = std::sin(q[1]);
   const double t4 = t2*t0 + t3*t1;
   A[12] = -(P.L2*t4 + P.l1*t0);
   A[13] = -P.L2*t4;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[14] = A[15] = 0.0;
   A[16] = -1.0;
   A[17] = 0.0;
   const double t5 = -t2*t1 + t3*t0;
   A[18] = -(t5*P.L2 - P.l1*t1);
   A[19] = -t5*P.L2;
-  A[20] = 0.0;
-  A[21] = 0.0;
-  A[22] = 0.0;
+  A[20] = A[21] = A[22] = 0.0;
   A[23] = -1.0;
 }
 
@@ -254,26 +195,19 @@ void constraint_system([[maybe_unused]] const Params& P, [[maybe_unused]] const 
   A[0] = t2;
   A[1] = 0.0;
   A[2] = -1.0;
-  A[3] = 0.0;
-  A[4] = 0.0;
-  A[5] = 0.0;
+  A[3] = A[4] = A[5] = 0.0;
   A[6] = t0*P.L1;
-  A[7] = 0.0;
-  A[8] = 0.0;
+  A[7] = A[8] = 0.0;
   A[9] = -1.0;
-  A[10] = 0.0;
-  A[11] = 0.0;
+  A[10] = A[11] = 0.0;
   A[12] = -(P.L2*t8 + P.l1*t1);
   A[13] = t9;
-  A[14] = 0.0;
-  A[15] = 0.0;
+  A[14] = A[15] = 0.0;
   A[16] = -1.0;
   A[17] = 0.0;
   A[18] = -(t6 + t7);
   A[19] = -t5*P.L2;
-  A[20] = 0.0;
-  A[21] = 0.0;
-  A[22] = 0.0;
+  A[20] = A[21] = A[22] = 0.0;
   A[23] = -1.0;
 }
 
@@ -298,8 +232,7 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 4 add, 12 mul, 0 div, 4 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   const double t0 = std::sin(q[0]);
   C[4] = -P.L1*t0;
@@ -320,10 +253,9 @@ void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 8 add, 28 mul, 0 div, 4 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
   const double t0 = qd[0]*qd[0];
   const double t1 = std::cos(q[0]);
+  D[0] = D[1] = 0.0;
   D[2] = -t0*t1*P.L1;
   const double t2 = std::sin(q[0]);
   D[3] = -t0*P.L1*t2;
@@ -340,8 +272,7 @@ void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
+  Q[1] = Q[2] = 0.0;
   Q[3] = 1.0;
 }
 
@@ -446,12 +377,10 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   gr[0] = P.g*(P.M1*P.L1 + P.lg1*P.m1 + P.l1*P.m2)*t4 - P.g*(t8*P.M2 + P.m2*t7*P.lg2);
   gr[1] = -P.g*t7*(P.m2*P.lg2 + P.M2*P.L2);
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
+  Q[1] = Q[2] = 0.0;
   Q[3] = 1.0;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
+  C[1] = C[2] = 0.0;
   C[3] = 1.0;
   C[4] = -P.L1*t2;
   C[5] = 0.0;
@@ -461,8 +390,7 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   C[9] = -P.L2*t5;
   C[10] = -t8;
   C[11] = -t7*P.L2;
-  D[0] = 0.0;
-  D[1] = 0.0;
+  D[0] = D[1] = 0.0;
   D[2] = -t13*t4*P.L1;
   D[3] = -t13*P.L1*t2;
   D[4] = t11;
@@ -503,65 +431,28 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
   const double t5 = P.l1*t1;
   J[0] = -(P.l2*t4 + t5);
   J[1] = -P.l2*t4;
-  J[2] = 0.0;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
+  J[2] = J[3] = J[4] = J[5] = 0.0;
   const double t6 = -t0*t3 + t2*t1;
   const double t7 = -P.l1*t3;
   J[6] = -(t6*P.l2 + t7);
   J[7] = -t6*P.l2;
-  J[8] = 0.0;
-  J[9] = 0.0;
-  J[10] = 0.0;
-  J[11] = 0.0;
+  J[8] = J[9] = J[10] = J[11] = 0.0;
   J[12] = -P.L1*t1;
-  J[13] = 0.0;
-  J[14] = 0.0;
-  J[15] = 0.0;
-  J[16] = 0.0;
-  J[17] = 0.0;
+  J[13] = J[14] = J[15] = J[16] = J[17] = 0.0;
   J[18] = t3*P.L1;
-  J[19] = 0.0;
-  J[20] = 0.0;
-  J[21] = 0.0;
-  J[22] = 0.0;
-  J[23] = 0.0;
+  J[19] = J[20] = J[21] = J[22] = J[23] = 0.0;
   J[24] = -(P.L2*t4 + t5);
   J[25] = -P.L2*t4;
-  J[26] = 0.0;
-  J[27] = 0.0;
-  J[28] = 0.0;
-  J[29] = 0.0;
+  J[26] = J[27] = J[28] = J[29] = 0.0;
   J[30] = -(t6*P.L2 + t7);
   J[31] = -t6*P.L2;
-  J[32] = 0.0;
-  J[33] = 0.0;
-  J[34] = 0.0;
-  J[35] = 0.0;
-  J[36] = 0.0;
-  J[37] = 0.0;
+  J[32] = J[33] = J[34] = J[35] = J[36] = J[37] = 0.0;
   J[38] = 1.0;
-  J[39] = 0.0;
-  J[40] = 0.0;
-  J[41] = 0.0;
-  J[42] = 0.0;
-  J[43] = 0.0;
-  J[44] = 0.0;
+  J[39] = J[40] = J[41] = J[42] = J[43] = J[44] = 0.0;
   J[45] = 1.0;
-  J[46] = 0.0;
-  J[47] = 0.0;
-  J[48] = 0.0;
-  J[49] = 0.0;
-  J[50] = 0.0;
-  J[51] = 0.0;
+  J[46] = J[47] = J[48] = J[49] = J[50] = J[51] = 0.0;
   J[52] = 1.0;
-  J[53] = 0.0;
-  J[54] = 0.0;
-  J[55] = 0.0;
-  J[56] = 0.0;
-  J[57] = 0.0;
-  J[58] = 0.0;
+  J[53] = J[54] = J[55] = J[56] = J[57] = J[58] = 0.0;
   J[59] = 1.0;
 }
 
@@ -584,10 +475,7 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[3] = -t9*P.L1*t3;
   c[4] = qd[1]*t4*t6*P.L2 + qd[0]*(qd[1]*t4*P.L2 + qd[0]*(t4*P.L2 + t5));
   c[5] = -(qd[0]*(qd[1]*P.L2*t7 + qd[0]*(P.L2*t7 + t8)) + qd[1]*t6*P.L2*t7);
-  c[6] = 0.0;
-  c[7] = 0.0;
-  c[8] = 0.0;
-  c[9] = 0.0;
+  c[6] = c[7] = c[8] = c[9] = 0.0;
 }
 
 }  // namespace mechgen::rr_masses

@@ -7,7 +7,7 @@
 namespace mechgen::spatial_arm {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x12d255ed08efeeb1ull,
+static_assert(generation_stamp == 0x99247e97ec53e374ull,
               "spatial_arm.hpp and spatial_arm.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -239,12 +239,12 @@ void velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // g(q), n_coordinates
 // operations: 6 add, 16 mul, 0 div, 4 trig, 0 other calls
 void gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict g) noexcept {
-  g[0] = 0.0;
   const double t0 = std::cos(q[1]);
   const double t1 = std::sin(q[2]);
   const double t2 = std::sin(q[1]);
   const double t3 = std::cos(q[2]);
   const double t4 = -(t1*t0 + t2*t3)*P.c3z + P.c3x*(t1*t2 - t0*t3);
+  g[0] = 0.0;
   g[1] = -(P.g*t0*(P.m2*P.c2x + P.m3*P.l2) - P.g*(P.m3*t4 - P.c2z*P.m2*t2));
   g[2] = P.g*P.m3*t4;
 }
@@ -387,301 +387,46 @@ void constraint_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const do
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict C) noexcept {
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
-  C[3] = 0.0;
+  C[1] = C[2] = C[3] = 0.0;
   C[4] = 1.0;
-  C[5] = 0.0;
-  C[6] = 0.0;
-  C[7] = 0.0;
+  C[5] = C[6] = C[7] = 0.0;
   C[8] = 1.0;
 }
 
 // D(q, q') with q'' = C q#'' + D, n_coordinates
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void complement_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict D) noexcept {
-  D[0] = 0.0;
-  D[1] = 0.0;
-  D[2] = 0.0;
+  D[0] = D[1] = D[2] = 0.0;
 }
 
 // Q(q) = C^T E, n_independent x n_actuators
-// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls, by calling complement (the same outputs)
 void actuation([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Q) noexcept {
-  Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
-  Q[3] = 0.0;
-  Q[4] = 1.0;
-  Q[5] = 0.0;
-  Q[6] = 0.0;
-  Q[7] = 0.0;
-  Q[8] = 1.0;
+  complement(P, q, Q);
 }
 
 // M# = C^T M C, n_independent x n_independent
-// operations: 105 add, 115 mul, 0 div, 22 trig, 0 other calls
+// operations: 105 add, 115 mul, 0 div, 22 trig, 0 other calls, by calling mass_matrix (the same outputs)
 void reduced_mass_matrix([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict Mr) noexcept {
-  const double t0 = std::sin(q[2]);
-  const double t1 = std::sin(q[1]);
-  const double t2 = std::cos(q[1]);
-  const double t3 = 2.0*t0*t1*t2;
-  const double t4 = std::cos(q[2]);
-  const double t5 = -t2*t2 + t1*t1;
-  const double t6 = t5*t4;
-  const double t7 = t0*t5;
-  const double t8 = -2.0*t1*t2*t4;
-  const double t9 = P.c3z*P.c3z;
-  const double t10 = t7 + t8;
-  const double t11 = t3 + t6;
-  const double t12 = P.c2x*P.c2x;
-  const double t13 = P.c2z*P.c2z;
-  const double t14 = 2.0*q[2];
-  const double t15 = -P.a3;
-  const double t16 = 2.0*q[1];
-  const double t17 = t14 + t15 + t16;
-  const double t18 = std::cos(t17);
-  const double t19 = t14 + t16 + P.a3;
-  const double t20 = std::cos(t19);
-  const double t21 = 2.0*P.a3;
-  const double t22 = t14 + t21 + t16;
-  const double t23 = std::cos(t22);
-  const double t24 = P.I3yy - P.I3zz;
-  const double t25 = std::cos(t21);
-  const double t26 = 1.0 + t25;
-  const double t27 = 1.0 - t25;
-  const double t28 = std::sin(t19);
-  const double t29 = std::sin(t17);
-  const double t30 = -2.0*P.a3;
-  const double t31 = t14 + t30 + t16;
-  const double t32 = std::cos(t31);
-  const double t33 = std::sin(t22);
-  const double t34 = std::sin(t31);
-  const double t35 = std::sin(t21);
-  const double t36 = P.c3x*P.c3x;
-  Mr[0] = 0.5*P.m3*(-P.l2*(2.0*P.c3x*(t3 - t4 + t6) + 2.0*(t7 + t8 - t0)*P.c3z - P.l2) + 2.0*P.c3y*P.c3y + t9 + P.c3x*(P.c3x - 2.0*P.c3z*(t10*t4 + t11*t0))) - 0.5*t5*(P.m3*P.l2*P.l2 + P.m2*(t12 - t13) - P.I2xx + P.I2zz) + 0.5*P.I2xx + 0.5*P.m2*(t12 + 2.0*P.c2y*P.c2y + t13) - 0.5*(t18 - t20)*P.I3xy - 0.125*t23*t24 + 0.25*t26*P.I3zz - 2.0*t1*t2*(P.I2xz - P.c2z*P.m2*P.c2x) + 0.25*t27*P.I3yy + 0.5*P.I2zz - 0.5*P.I3xz*(t28 + t29) + P.I1zz - 0.125*t24*t32 + 0.25*(t33 - t34 + 2.0*t35)*P.I3yz + 0.25*(P.I3yy - 2.0*P.I3xx + 2.0*P.m3*(t36 - t9) + P.I3zz)*(t0*t10 - t11*t4) + 0.5*P.I3xx;
-  const double t37 = P.m3*P.c3y*((t0*t1 - t2*t4)*P.c3z + P.c3x*(t0*t2 + t1*t4));
-  const double t38 = q[2] + q[1] + t30;
-  const double t39 = std::sin(t38);
-  const double t40 = -0.25*t24*t39;
-  const double t41 = t15 + q[2] + q[1];
-  const double t42 = std::sin(t41);
-  const double t43 = q[2] + q[1] + P.a3;
-  const double t44 = std::sin(t43);
-  const double t45 = -0.5*(t42 + t44)*P.I3xy;
-  const double t46 = q[2] + q[1] + t21;
-  const double t47 = std::sin(t46);
-  const double t48 = 0.25*t47*t24;
-  const double t49 = std::cos(t46);
-  const double t50 = std::cos(t38);
-  const double t51 = 0.5*P.I3yz*(t49 + t50);
-  const double t52 = std::cos(t43);
-  const double t53 = std::cos(t41);
-  const double t54 = 0.5*(-t52 + t53)*P.I3xz;
-  const double t55 = t37 + t1*(P.m2*P.c2y*P.c2x - P.I2xy + P.m3*P.l2*P.c3y) + t40 + t45 + t48 + t2*(P.I2yz - P.c2z*P.m2*P.c2y) + t51 + t54;
-  Mr[1] = t55;
-  const double t56 = t37 + t40 + t45 + t48 + t51 + t54;
-  Mr[2] = t56;
-  Mr[3] = t55;
-  const double t57 = 0.5*P.I3yy*t26;
-  const double t58 = -t35*P.I3yz;
-  const double t59 = 0.5*t27*P.I3zz;
-  Mr[4] = t57 + P.I2yy + P.m3*(t36 + P.l2*(P.l2 + 2.0*P.c3x*t4 + 2.0*t0*P.c3z) + t9) + P.m2*(t12 + t13) + t58 + t59;
-  const double t60 = t57 + P.m3*((P.c3z + t0*P.l2)*P.c3z + P.c3x*(P.c3x + P.l2*t4)) + t58 + t59;
-  Mr[5] = t60;
-  Mr[6] = t56;
-  Mr[7] = t60;
-  Mr[8] = t57 + P.m3*(t36 + t9) + t58 + t59;
+  mass_matrix(P, q, Mr);
 }
 
 // v# = C^T (M D + v), n_independent
-// operations: 85 add, 116 mul, 0 div, 20 trig, 0 other calls
+// operations: 85 add, 116 mul, 0 div, 20 trig, 0 other calls, by calling velocity_terms (the same outputs)
 void reduced_velocity_terms([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict vr) noexcept {
-  const double t0 = -P.a3;
-  const double t1 = t0 + q[2] + q[1];
-  const double t2 = std::cos(t1);
-  const double t3 = q[2] + q[1] + P.a3;
-  const double t4 = std::cos(t3);
-  const double t5 = 2.0*(t2 + t4)*P.I3xy;
-  const double t6 = std::sin(q[2]);
-  const double t7 = std::cos(q[1]);
-  const double t8 = std::sin(q[1]);
-  const double t9 = std::cos(q[2]);
-  const double t10 = 4.0*P.m3*P.c3y*(-(t6*t7 + t8*t9)*P.c3z + P.c3x*(t6*t8 - t7*t9));
-  const double t11 = P.I3yy - P.I3zz;
-  const double t12 = -2.0*P.a3;
-  const double t13 = q[2] + q[1] + t12;
-  const double t14 = std::cos(t13);
-  const double t15 = t11*t14;
-  const double t16 = 2.0*P.a3;
-  const double t17 = q[2] + q[1] + t16;
-  const double t18 = std::sin(t17);
-  const double t19 = std::sin(t13);
-  const double t20 = 2.0*(t18 + t19)*P.I3yz;
-  const double t21 = std::sin(t1);
-  const double t22 = std::sin(t3);
-  const double t23 = 2.0*(t21 - t22)*P.I3xz;
-  const double t24 = std::cos(t17);
-  const double t25 = -t24*t11;
-  const double t26 = t5 + t10 + t15 + t20 + t23 + t25;
-  const double t27 = -t7*t7 + t8*t8;
-  const double t28 = t6*t27;
-  const double t29 = -2.0*t8*t7*t9;
-  const double t30 = t28 + t29;
-  const double t31 = 2.0*t6*t8*t7;
-  const double t32 = t27*t9;
-  const double t33 = t31 + t32;
-  const double t34 = 2.0*(P.I3yy - 2.0*P.I3xx + 2.0*P.m3*(P.c3x*P.c3x - P.c3z*P.c3z) + P.I3zz)*(t30*t9 + t33*t6);
-  const double t35 = 2.0*q[2];
-  const double t36 = 2.0*q[1];
-  const double t37 = t35 + t16 + t36;
-  const double t38 = std::sin(t37);
-  const double t39 = t38*t11;
-  const double t40 = t6*t30 - t33*t9;
-  const double t41 = t35 + t12 + t36;
-  const double t42 = std::sin(t41);
-  const double t43 = t42*t11;
-  const double t44 = t35 + t36 + P.a3;
-  const double t45 = std::sin(t44);
-  const double t46 = t35 + t0 + t36;
-  const double t47 = std::sin(t46);
-  const double t48 = -4.0*(t45 - t47)*P.I3xy;
-  const double t49 = std::cos(t37);
-  const double t50 = std::cos(t41);
-  const double t51 = 2.0*P.I3yz*(t49 - t50);
-  const double t52 = std::cos(t46);
-  const double t53 = std::cos(t44);
-  const double t54 = -4.0*(t52 + t53)*P.I3xz;
-  const double t55 = t34 + t39 + 4.0*P.m3*(P.l2*(-P.c3z*(t31 - t9 + t32) + P.c3x*(t28 + t29 - t6)) + 2.0*P.c3x*t40*P.c3z) + t43 + t48 + t51 + t54;
-  const double t56 = -8.0*t8*t7*(P.m3*P.l2*P.l2 + P.m2*(P.c2x*P.c2x - P.c2z*P.c2z) - P.I2xx + P.I2zz) + 8.0*t27*(P.I2xz - P.c2z*P.m2*P.c2x) + t34 + t39 + t43 + t48 + 8.0*P.m3*(P.c3x*(t40*P.c3z + P.l2*t30) - t33*P.l2*P.c3z) + t51 + t54;
-  vr[0] = 0.25*(-t26*qd[2] + qd[0]*t55)*qd[2] - 0.25*qd[1]*(-qd[0]*t56 + qd[1]*(-4.0*t7*(P.m2*P.c2y*P.c2x - P.I2xy + P.m3*P.l2*P.c3y) + t5 + t10 + t15 + t20 + t23 + t25 + 4.0*t8*(P.I2yz - P.c2z*P.m2*P.c2y)) + 2.0*t26*qd[2]);
-  const double t57 = qd[0]*qd[0];
-  const double t58 = P.c3x*t6 - t9*P.c3z;
-  vr[1] = -(0.125*t57*t56 + (P.m3*P.l2*t58*qd[2] + 2.0*qd[1]*P.m3*P.l2*t58)*qd[2]);
-  vr[2] = qd[1]*qd[1]*P.m3*P.l2*t58 - 0.125*t57*t55;
+  velocity_terms(P, q, qd, vr);
 }
 
 // g# = C^T g, n_independent
-// operations: 6 add, 16 mul, 0 div, 4 trig, 0 other calls
+// operations: 6 add, 16 mul, 0 div, 4 trig, 0 other calls, by calling gravity (the same outputs)
 void reduced_gravity([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] double* __restrict gr) noexcept {
-  gr[0] = 0.0;
-  const double t0 = std::cos(q[1]);
-  const double t1 = std::sin(q[2]);
-  const double t2 = std::sin(q[1]);
-  const double t3 = std::cos(q[2]);
-  const double t4 = -(t1*t0 + t2*t3)*P.c3z + P.c3x*(t1*t2 - t0*t3);
-  gr[1] = -(P.g*t0*(P.m2*P.c2x + P.m3*P.l2) - P.g*(P.m3*t4 - P.c2z*P.m2*t2));
-  gr[2] = P.g*P.m3*t4;
+  gravity(P, q, gr);
 }
 
 // M#, v# and g# together
-// operations: 153 add, 201 mul, 0 div, 22 trig, 0 other calls
+// operations: 153 add, 201 mul, 0 div, 22 trig, 0 other calls, by calling model (the same outputs)
 void reduced_model([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict Mr, [[maybe_unused]] double* __restrict vr, [[maybe_unused]] double* __restrict gr) noexcept {
-  const double t0 = std::sin(q[2]);
-  const double t1 = std::sin(q[1]);
-  const double t2 = std::cos(q[1]);
-  const double t3 = 2.0*t0*t1*t2;
-  const double t4 = std::cos(q[2]);
-  const double t5 = -t2*t2 + t1*t1;
-  const double t6 = t5*t4;
-  const double t7 = t3 - t4 + t6;
-  const double t8 = t0*t5;
-  const double t9 = -2.0*t1*t2*t4;
-  const double t10 = t8 + t9 - t0;
-  const double t11 = P.c3z*P.c3z;
-  const double t12 = t8 + t9;
-  const double t13 = t3 + t6;
-  const double t14 = t12*t4 + t13*t0;
-  const double t15 = P.c2x*P.c2x;
-  const double t16 = P.c2z*P.c2z;
-  const double t17 = P.m3*P.l2*P.l2 + P.m2*(t15 - t16) - P.I2xx + P.I2zz;
-  const double t18 = 2.0*q[2];
-  const double t19 = -P.a3;
-  const double t20 = 2.0*q[1];
-  const double t21 = t18 + t19 + t20;
-  const double t22 = std::cos(t21);
-  const double t23 = t18 + t20 + P.a3;
-  const double t24 = std::cos(t23);
-  const double t25 = 2.0*P.a3;
-  const double t26 = t18 + t25 + t20;
-  const double t27 = std::cos(t26);
-  const double t28 = P.I3yy - P.I3zz;
-  const double t29 = std::cos(t25);
-  const double t30 = 1.0 + t29;
-  const double t31 = P.I2xz - P.c2z*P.m2*P.c2x;
-  const double t32 = 1.0 - t29;
-  const double t33 = std::sin(t23);
-  const double t34 = std::sin(t21);
-  const double t35 = -2.0*P.a3;
-  const double t36 = t18 + t35 + t20;
-  const double t37 = std::cos(t36);
-  const double t38 = std::sin(t26);
-  const double t39 = std::sin(t36);
-  const double t40 = std::sin(t25);
-  const double t41 = P.c3x*P.c3x;
-  const double t42 = P.I3yy - 2.0*P.I3xx + 2.0*P.m3*(t41 - t11) + P.I3zz;
-  const double t43 = t0*t12 - t13*t4;
-  Mr[0] = 0.5*P.m3*(-P.l2*(2.0*P.c3x*t7 + 2.0*t10*P.c3z - P.l2) + 2.0*P.c3y*P.c3y + t11 + P.c3x*(P.c3x - 2.0*P.c3z*t14)) - 0.5*t5*t17 + 0.5*P.I2xx + 0.5*P.m2*(t15 + 2.0*P.c2y*P.c2y + t16) - 0.5*(t22 - t24)*P.I3xy - 0.125*t27*t28 + 0.25*t30*P.I3zz - 2.0*t1*t2*t31 + 0.25*t32*P.I3yy + 0.5*P.I2zz - 0.5*P.I3xz*(t33 + t34) + P.I1zz - 0.125*t28*t37 + 0.25*(t38 - t39 + 2.0*t40)*P.I3yz + 0.25*t42*t43 + 0.5*P.I3xx;
-  const double t44 = t0*t1 - t2*t4;
-  const double t45 = t0*t2 + t1*t4;
-  const double t46 = P.m3*P.c3y*(t44*P.c3z + P.c3x*t45);
-  const double t47 = P.m2*P.c2y*P.c2x - P.I2xy + P.m3*P.l2*P.c3y;
-  const double t48 = q[2] + q[1] + t35;
-  const double t49 = std::sin(t48);
-  const double t50 = -0.25*t28*t49;
-  const double t51 = t19 + q[2] + q[1];
-  const double t52 = std::sin(t51);
-  const double t53 = q[2] + q[1] + P.a3;
-  const double t54 = std::sin(t53);
-  const double t55 = -0.5*(t52 + t54)*P.I3xy;
-  const double t56 = q[2] + q[1] + t25;
-  const double t57 = std::sin(t56);
-  const double t58 = 0.25*t57*t28;
-  const double t59 = P.I2yz - P.c2z*P.m2*P.c2y;
-  const double t60 = std::cos(t56);
-  const double t61 = std::cos(t48);
-  const double t62 = 0.5*P.I3yz*(t60 + t61);
-  const double t63 = std::cos(t53);
-  const double t64 = std::cos(t51);
-  const double t65 = 0.5*(-t63 + t64)*P.I3xz;
-  const double t66 = t46 + t1*t47 + t50 + t55 + t58 + t2*t59 + t62 + t65;
-  Mr[1] = t66;
-  const double t67 = t46 + t50 + t55 + t58 + t62 + t65;
-  Mr[2] = t67;
-  Mr[3] = t66;
-  const double t68 = 0.5*P.I3yy*t30;
-  const double t69 = -t40*P.I3yz;
-  const double t70 = 0.5*t32*P.I3zz;
-  Mr[4] = t68 + P.I2yy + P.m3*(t41 + P.l2*(P.l2 + 2.0*P.c3x*t4 + 2.0*t0*P.c3z) + t11) + P.m2*(t15 + t16) + t69 + t70;
-  const double t71 = t68 + P.m3*((P.c3z + t0*P.l2)*P.c3z + P.c3x*(P.c3x + P.l2*t4)) + t69 + t70;
-  Mr[5] = t71;
-  Mr[6] = t67;
-  Mr[7] = t71;
-  Mr[8] = t68 + P.m3*(t41 + t11) + t69 + t70;
-  const double t72 = 2.0*(t64 + t63)*P.I3xy;
-  const double t73 = -t45*P.c3z + P.c3x*t44;
-  const double t74 = 4.0*P.m3*P.c3y*t73;
-  const double t75 = t28*t61;
-  const double t76 = 2.0*(t57 + t49)*P.I3yz;
-  const double t77 = 2.0*(t52 - t54)*P.I3xz;
-  const double t78 = -t60*t28;
-  const double t79 = t72 + t74 + t75 + t76 + t77 + t78;
-  const double t80 = 2.0*t42*t14;
-  const double t81 = t38*t28;
-  const double t82 = t39*t28;
-  const double t83 = -4.0*(t33 - t34)*P.I3xy;
-  const double t84 = 2.0*P.I3yz*(t27 - t37);
-  const double t85 = -4.0*(t22 + t24)*P.I3xz;
-  const double t86 = t80 + t81 + 4.0*P.m3*(P.l2*(-P.c3z*t7 + P.c3x*t10) + 2.0*P.c3x*t43*P.c3z) + t82 + t83 + t84 + t85;
-  const double t87 = -8.0*t1*t2*t17 + 8.0*t5*t31 + t80 + t81 + t82 + t83 + 8.0*P.m3*(P.c3x*(t43*P.c3z + P.l2*t12) - t13*P.l2*P.c3z) + t84 + t85;
-  vr[0] = 0.25*(-t79*qd[2] + qd[0]*t86)*qd[2] - 0.25*qd[1]*(-qd[0]*t87 + qd[1]*(-4.0*t2*t47 + t72 + t74 + t75 + t76 + t77 + t78 + 4.0*t1*t59) + 2.0*t79*qd[2]);
-  const double t88 = qd[0]*qd[0];
-  const double t89 = P.c3x*t0 - t4*P.c3z;
-  vr[1] = -(0.125*t88*t87 + (P.m3*P.l2*t89*qd[2] + 2.0*qd[1]*P.m3*P.l2*t89)*qd[2]);
-  vr[2] = qd[1]*qd[1]*P.m3*P.l2*t89 - 0.125*t88*t86;
-  gr[0] = 0.0;
-  gr[1] = -(P.g*t2*(P.m2*P.c2x + P.m3*P.l2) - P.g*(P.m3*t73 - P.c2z*P.m2*t1));
-  gr[2] = P.g*P.m3*t73;
+  model(P, q, qd, Mr, vr, gr);
 }
 
 // M#, v#, g#, Q, C and D together: everything forward dynamics needs, its sines and cosines computed once
@@ -793,26 +538,16 @@ void reduced_dynamics([[maybe_unused]] const Params& P, [[maybe_unused]] const d
   gr[1] = -(P.g*t2*(P.m2*P.c2x + P.m3*P.l2) - P.g*(P.m3*t73 - P.c2z*P.m2*t1));
   gr[2] = P.g*P.m3*t73;
   Q[0] = 1.0;
-  Q[1] = 0.0;
-  Q[2] = 0.0;
-  Q[3] = 0.0;
+  Q[1] = Q[2] = Q[3] = 0.0;
   Q[4] = 1.0;
-  Q[5] = 0.0;
-  Q[6] = 0.0;
-  Q[7] = 0.0;
+  Q[5] = Q[6] = Q[7] = 0.0;
   Q[8] = 1.0;
   C[0] = 1.0;
-  C[1] = 0.0;
-  C[2] = 0.0;
-  C[3] = 0.0;
+  C[1] = C[2] = C[3] = 0.0;
   C[4] = 1.0;
-  C[5] = 0.0;
-  C[6] = 0.0;
-  C[7] = 0.0;
+  C[5] = C[6] = C[7] = 0.0;
   C[8] = 1.0;
-  D[0] = 0.0;
-  D[1] = 0.0;
-  D[2] = 0.0;
+  D[0] = D[1] = D[2] = 0.0;
 }
 
 // named points in ground coordinates, n_points x n_dimensions

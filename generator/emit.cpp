@@ -107,49 +107,177 @@ void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& o
 
 }
 
-// Each kernel's signature and straight-line body, and its operation counts.
+// How a kernel is declared, defined and called.
+struct KernelSignature {
+  std::string declaration, definition, arguments;
+};
+
+KernelSignature signature_of(const KernelSpec& s) {
+  KernelSignature sig{"const Params& P, const double* q", "[[maybe_unused]] const Params& P, [[maybe_unused]] const double* q",
+                      "P, q"};
+  if (s.uses_rates) {
+    sig.declaration += ", const double* qd";
+    sig.definition += ", [[maybe_unused]] const double* qd";
+    sig.arguments += ", qd";
+  }
+  for (std::string_view array_name : s.arrays) {
+    const std::string array(array_name);
+    sig.declaration += ", double* " + array;
+    // Outputs never overlap the inputs or each other: with __restrict the compiler keeps q and
+    // P in registers across the stores (and can fuse sin and cos of one angle into sincos).
+    sig.definition += ", [[maybe_unused]] double* __restrict " + array;
+    sig.arguments += ", " + array;
+  }
+  return sig;
+}
+
+// One kernel's code: its own straight-line body, or a call of a larger kernel that computes
+// its outputs too (`callee`, an index into the kernel list).
+struct KernelCode {
+  const KernelSpec* spec = nullptr;
+  std::vector<const std::vector<int>*> outputs;  // the nodes of each array, row-major
+  std::vector<std::string> body;
+  OperationCounts counts;
+  int callee = -1;
+};
+
+bool is_zero(const ExpressionGraph& graph, int id) {
+  const Node& n = graph.node(id);
+  return n.op == Op::number && n.exact.is_zero();
+}
+
+// A run of entries that are zero for every posture and parameter value: [first, end).
+struct ZeroRun {
+  std::size_t first, end;
+  std::vector<std::string> lines;
+};
+
+// The zero entries of one array as runs, up to eight entries per chained assignment (`A[4] = A[5] =
+// 0.0;`). Plain stores: std::fill_n compiles to `rep stos` on x86-64, and made the Delta with rods'
+// constraint Jacobian 15 % slower. Every kernel still writes every entry of its outputs, so callers
+// need not clear them (docs/runtime.md).
+std::vector<ZeroRun> zero_runs(const std::string& array, const std::vector<int>& ids, const ExpressionGraph& graph) {
+  std::vector<ZeroRun> runs;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (!is_zero(graph, ids[k])) continue;
+    std::size_t end = k;
+    while (end < ids.size() && is_zero(graph, ids[end])) ++end;
+    ZeroRun run{k, end, {}};
+    for (std::size_t z = k; z < end; ++z) {
+      if ((z - k) % 8 == 0) run.lines.emplace_back();
+      run.lines.back() += array + "[" + std::to_string(z) + "] = ";
+      if ((z - k) % 8 == 7 || z + 1 == end) run.lines.back() += "0.0;";
+    }
+    runs.push_back(std::move(run));
+    k = end;
+  }
+  return runs;
+}
+
+KernelCode own_code(const KernelSpec& s, const ExpressionGraph& graph,
+                    const std::map<std::string_view, const matrix*>& form,
+                    const std::map<const matrix*, std::vector<int>>& nodes) {
+  KernelCode code;
+  code.spec = &s;
+  std::vector<std::pair<std::string, int>> targets;
+  for (std::string_view array_name : s.arrays) {
+    const std::string array(array_name);
+    const std::vector<int>& ids = nodes.at(form.at(array_name));
+    code.outputs.push_back(&ids);
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (!is_zero(graph, ids[k])) targets.emplace_back(array + "[" + std::to_string(k) + "]", ids[k]);
+  }
+  const std::vector<ExpressionGraph::Statement> statements = graph.emit(targets, code.counts);
+  // Each zero run goes next to its array's neighbouring entries, so a matrix reads in index
+  // order: after the entry before it, or before the entry after it.
+  std::map<std::string, std::size_t> assigned;
+  for (std::size_t i = 0; i < statements.size(); ++i) assigned[statements[i].lhs] = i;
+  std::vector<std::vector<std::string>> zeros_before(statements.size() + 1);
+  for (std::size_t a = 0; a < s.arrays.size(); ++a) {
+    const std::string array(s.arrays[a]);
+    for (ZeroRun& run : zero_runs(array, *code.outputs[a], graph)) {
+      std::size_t slot = statements.size();
+      if (run.first > 0) slot = assigned.at(array + "[" + std::to_string(run.first - 1) + "]") + 1;
+      else if (run.end < code.outputs[a]->size()) slot = assigned.at(array + "[" + std::to_string(run.end) + "]");
+      for (std::string& line : run.lines) zeros_before[slot].push_back(std::move(line));
+    }
+  }
+  for (std::size_t i = 0; i <= statements.size(); ++i) {
+    for (std::string& line : zeros_before[i]) code.body.push_back(std::move(line));
+    if (i < statements.size()) code.body.push_back(statements[i].lhs + " = " + statements[i].rhs + ";");
+  }
+  return code;
+}
+
+// For each array of `k`, the array of `callee` with the same entries; empty unless `callee`
+// computes exactly the outputs of `k`, from no input `k` lacks.
+std::vector<std::size_t> same_outputs(const KernelCode& k, const KernelCode& callee) {
+  if (callee.outputs.size() != k.outputs.size() || (callee.spec->uses_rates && !k.spec->uses_rates)) return {};
+  std::vector<std::size_t> match;
+  std::vector<bool> taken(callee.outputs.size(), false);
+  for (const std::vector<int>* mine : k.outputs) {
+    std::size_t j = 0;
+    while (j < callee.outputs.size() && (taken[j] || *callee.outputs[j] != *mine)) ++j;
+    if (j == callee.outputs.size()) return {};
+    taken[j] = true;
+    match.push_back(j);
+  }
+  return match;
+}
+
+// The body of `k` as a call of `callee`, its outputs passed in the callee's order.
+std::string calling_body(const KernelCode& k, const KernelCode& callee) {
+  const std::vector<std::size_t> match = same_outputs(k, callee);
+  std::vector<std::string_view> arguments(match.size());
+  for (std::size_t i = 0; i < match.size(); ++i) arguments[match[i]] = k.spec->arrays[i];
+  std::string call = callee.spec->name + "(P, q" + (callee.spec->uses_rates ? ", qd" : "");
+  for (std::string_view a : arguments) call += ", " + std::string(a);
+  return call + ");";
+}
+
+// A kernel whose outputs an earlier kernel computes exactly calls it instead of repeating its code
+// (an open chain's M# is its M, and its reduced model its model). A kernel that computes more than
+// asked is not called: its extra outputs cost more than their operation counts tell (reduced_model
+// through reduced_dynamics took 30 % longer on the Delta with rods, for 6 % more operations).
+void choose_callees(std::vector<KernelCode>& kernels) {
+  for (std::size_t i = 0; i < kernels.size(); ++i)
+    for (std::size_t j = 0; j < i && kernels[i].callee < 0; ++j)
+      if (kernels[j].callee < 0 && !same_outputs(kernels[i], kernels[j]).empty() && kernels[i].body.size() > 1)
+        kernels[i].callee = static_cast<int>(j);
+}
+
+data function_data(const KernelCode& k, const std::vector<KernelCode>& kernels) {
+  const KernelSignature sig = signature_of(*k.spec);
+  const KernelCode* callee = k.callee < 0 ? nullptr : &kernels[static_cast<std::size_t>(k.callee)];
+  data body{data::type::list};
+  for (const std::string& text : callee ? std::vector<std::string>{calling_body(k, *callee)} : k.body) {
+    data line;
+    line.set("line", text);
+    body << line;
+  }
+  data f;
+  f.set("function", k.spec->name);
+  f.set("doc", k.spec->doc);
+  f.set("signature", sig.declaration);
+  f.set("definition", sig.definition);
+  f.set("arguments", sig.arguments);
+  f.set("operations", callee ? callee->counts.text() + ", by calling " + callee->spec->name + " (the same outputs)"
+                             : k.counts.text());
+  f.set("body", body);
+  return f;
+}
+
+// Each kernel's signature and body, and its operation counts (a calling kernel's are its callee's).
 data emit_functions(const ExpressionGraph& graph, const std::map<std::string_view, const matrix*>& form,
                     const std::map<const matrix*, std::vector<int>>& nodes, std::vector<FunctionStats>& stats) {
+  std::vector<KernelCode> kernels;
+  for (const KernelSpec& s : kernel_specs()) kernels.push_back(own_code(s, graph, form, nodes));
+  choose_callees(kernels);
   data functions{data::type::list};
-  for (const KernelSpec& s : kernel_specs()) {
-    std::string signature = "const Params& P, const double* q";
-    std::string definition = "[[maybe_unused]] const Params& P, [[maybe_unused]] const double* q";
-    std::string arguments = "P, q";
-    if (s.uses_rates) {
-      signature += ", const double* qd";
-      definition += ", [[maybe_unused]] const double* qd";
-      arguments += ", qd";
-    }
-    std::vector<std::pair<std::string, int>> targets;
-    for (std::string_view array_name : s.arrays) {
-      const std::string array(array_name);
-      signature += ", double* " + array;
-      // Outputs never overlap the inputs or each other: with __restrict the compiler keeps q and
-      // P in registers across the stores (and can fuse sin and cos of one angle into sincos).
-      definition += ", [[maybe_unused]] double* __restrict " + array;
-      arguments += ", " + array;
-      const std::vector<int>& ids = nodes.at(form.at(array_name));
-      for (std::size_t k = 0; k < ids.size(); ++k)
-        targets.emplace_back(array + "[" + std::to_string(k) + "]", ids[k]);
-    }
-    OperationCounts counts;
-    const auto code = graph.emit(targets, counts);
-    data body{data::type::list};
-    for (const auto& st : code) {
-      data line;
-      line.set("line", st.lhs + " = " + st.rhs + ";");
-      body << line;
-    }
-    data f;
-    f.set("function", s.name);
-    f.set("doc", s.doc);
-    f.set("signature", signature);
-    f.set("definition", definition);
-    f.set("arguments", arguments);
-    f.set("operations", counts.text());
-    f.set("body", body);
-    functions << f;
-    stats.push_back({s.name, counts});
+  for (const KernelCode& k : kernels) {
+    functions << function_data(k, kernels);
+    const KernelCode& work = k.callee < 0 ? k : kernels[static_cast<std::size_t>(k.callee)];
+    stats.push_back({k.spec->name, work.counts});
   }
   return functions;
 }

@@ -379,6 +379,12 @@ target_link_libraries(fixed_dynamics_test PRIVATE mechgen_builtin GTest::gtest_m
 target_link_libraries(fixed_dynamics_test PRIVATE mechgen_warnings)
 gtest_discover_tests(fixed_dynamics_test)
 
+# Every built-in kernel writes every entry of its outputs, and the kernels that compute one output agree.
+add_executable(kernel_contract_test kernel_contract_test.cpp)
+target_link_libraries(kernel_contract_test PRIVATE mechgen_builtin GTest::gtest_main)
+target_link_libraries(kernel_contract_test PRIVATE mechgen_warnings)
+gtest_discover_tests(kernel_contract_test)
+
 # ---- the installed package (cmake/, examples/) ----------------------------------------------
 
 # `cmake --install` into a prefix under the build folder, then examples/three_link_balanced built
