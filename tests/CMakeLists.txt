@@ -406,3 +406,28 @@ set_tests_properties(install_example.three_link_balanced install_walkthrough.doc
 # Every relative link of README.md and docs/*.md reaches an existing file (and heading).
 add_test(NAME docs_links COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake)
+
+# ---- balancing on the unbalanced plant (issue: checks that cannot fail) ---------------------
+
+# The balanced descriptions' unbalanced plants (--no-balance: counter-mass positions are plain
+# parameters) with the balancing solution put in: g# = 0, v# = 0 and rr's M# constant, evaluated,
+# against the reference case BAL. rr_counter_masses is a test-only kernel set (no generated/ copy);
+# the five-bar's plant is the built-in five_bar_counter_masses.
+mechgen_add_model(mechgen_test_model_rr_counter_masses ${PROJECT_SOURCE_DIR}/mechanisms/rr_balanced.yaml
+                  NAME rr_counter_masses OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates --no-balance)
+add_executable(balanced_plant_test balanced_plant_test.cpp)
+target_link_libraries(balanced_plant_test PRIVATE mechgen_builtin mechgen_test_model_rr_counter_masses
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(balanced_plant_test PRIVATE MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(balanced_plant_test PRIVATE mechgen_warnings)
+gtest_discover_tests(balanced_plant_test)
+
+# The statistics mechsim simulate and mechgen_study print, against the CSV each wrote, and the
+# study's claim (tests/summary_statistics_test.cpp).
+add_executable(summary_statistics_test summary_statistics_test.cpp)
+target_link_libraries(summary_statistics_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(summary_statistics_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>"
+                           MECHGEN_STUDY_PATH="$<TARGET_FILE:mechgen_study>")
+target_link_libraries(summary_statistics_test PRIVATE mechgen_warnings)
+add_dependencies(summary_statistics_test mechsim mechgen_study)
+gtest_discover_tests(summary_statistics_test)

@@ -1,6 +1,9 @@
 // balancing_test — the balanced kernels at run time: gravity does no work in any assembled
-// posture of the balanced five-bar, for several payloads, each after re-balancing; and the
-// balanced rr's counter-masses follow its parameters (adaptive balancing).
+// posture of the balanced five-bar, for several payloads, each after re-balancing (C^T g from its
+// stacked gravity and complement kernels, which do read the counter-masses); and the balanced
+// five-bar's counter-masses follow its parameters (adaptive balancing). The balanced kernels'
+// reduced g# (and rr_balanced's M#, v#) are emitted as constants: what is checked of them here is
+// consistency only; tests/balanced_plant_test.cpp checks the same claims on the unbalanced plants.
 #include "runtime/assembly.hpp"
 #include "runtime/registry.hpp"
 
@@ -59,6 +62,7 @@ TEST(Balancing, FiveBarGravityDoesNoWorkInAnyPostureForEveryPayload) {
       ASSERT_GT(g_plain.norm(), 1.0) << "payload " << payload;
       // Balanced: zero to rounding, 1e-12 relative to the unbalanced gravity vector.
       EXPECT_LE(g_balanced.norm(), 1e-12 * g_plain.norm()) << "payload " << payload << " at " << x << ", " << y;
+      // Consistency only: the balanced kernel emits g# as the literal 0 (it cannot fail).
       Eigen::VectorXd g_emitted(2);
       balanced->reduced_gravity(q.data(), g_emitted.data());
       EXPECT_EQ(g_emitted.norm(), 0.0);
@@ -81,7 +85,11 @@ TEST(Balancing, CounterMassesMoveWithThePayload) {
   EXPECT_DOUBLE_EQ(m->parameter(L12), m->parameter(L22));
 }
 
-TEST(Balancing, BalancedRRHasAConstantMassMatrixAndNoVelocityTerms) {
+// A consistency check, not one of the physics: the kernels emit the reduced forms the generator
+// decided (an M# that does not read q, v# and g# the literal 0), so they agree with the claims
+// whatever the counter-masses weigh. balanced_plant_test puts the solution into the unbalanced
+// plant (rr_balanced.yaml with --no-balance) and checks the claims there, against the case BAL.
+TEST(Balancing, BalancedRRKernelsAreTheConstantFormsTheyClaim) {
   auto m = mechgen::runtime::make_model("rr_balanced");
   ASSERT_TRUE(m);
   EXPECT_EQ(m->mass_matrix_constant(), 1);

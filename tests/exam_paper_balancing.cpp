@@ -61,6 +61,8 @@ TEST(ExamPaperBalancing, BalancedRRHasTheConstantMassMatrix58to59AndNoVelocityTe
   EXPECT_TRUE(equal(Mr(1, 1), M12));
   for (unsigned i = 0; i < 2; ++i) {
     EXPECT_TRUE(b.balanced.vr(i, 0).is_zero()) << b.balanced.vr(i, 0);  // (60)-(63): exactly 0
+    // Consistency only: a wholly balanced model's g# is set to 0 by construction (the check that
+    // can fail is the one below, on the unbalanced g#).
     EXPECT_TRUE(b.balanced.gr(i, 0).is_zero());
   }
   EXPECT_EQ(b.solution.mass_matrix_constant, std::optional<bool>(true));
@@ -84,6 +86,12 @@ TEST(ExamPaperBalancing, FiveBarSharesThePayloadEquallyBetweenTheLegs) {
   }
   ASSERT_EQ(b.solution.fixed_by.size(), 1u);
   EXPECT_NE(b.solution.fixed_by[0].find("shared equally"), std::string::npos);
+  // The balanced model's g# is 0 by construction; the unbalanced g# = C^T g with the closed forms
+  // put in must vanish identically (in every coordinate: C^T A^T = 0 holds off the constraints too).
+  GiNaC::exmap put_in;
+  for (const auto& u : b.solution.unknowns) put_in[u.symbol] = b.closed_form(u.name);
+  for (unsigned i = 0; i < b.model.gr.rows(); ++i)
+    EXPECT_TRUE(mechgen::is_identically_zero(b.model.gr(i, 0).subs(put_in), b.angles())) << "g#[" << i << "]";
 }
 
 std::string error_of(const std::string& file) {

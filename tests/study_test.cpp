@@ -1,7 +1,10 @@
 // study_test — the adaptive-balancing study's premises and its outcome (tools/study):
-//   (a) the balanced five-bar holds any posture at rest with zero torque: five_bar_balanced with
-//       mP = 0.5 (re-balanced), at 20 random assembled postures, u = 0, q' = 0 gives q'' = 0 to
-//       1e-12 (g# = 0), while the unbalanced five_bar falls (|q''| far from 0);
+//   (a) the re-balanced five-bar holds any posture at rest with zero torque: the plant
+//       five_bar_counter_masses (the balanced description without its balancing: counter-mass
+//       positions are parameters) carrying mP = 0.5 with the counter-masses five_bar_balanced
+//       puts there for it, at 20 random assembled postures, u = 0, q' = 0 gives q'' = 0 to 1e-12
+//       of the unbalanced five_bar's (which falls: |q''| far from 0). The balanced kernel set
+//       itself cannot be asked: its g# is the literal 0, so its q'' = 0 whatever the masses;
 //   (b) the model-based sliding mode with +-20 % mass errors in its model satisfies the sliding
 //       condition s_i s_i' <= -eta |s_i| outside the boundary layer (|s_i| > Phi), s_i' by central
 //       differences of s between samples (1 ms), eta stated below;
@@ -41,34 +44,35 @@ double rest_acceleration(const Model& m, const VectorXd& q) {
   return qdd.cwiseAbs().maxCoeff();
 }
 
-TEST(Balancing, TheBalancedFiveBarHoldsAnyPostureAtRestWithZeroTorque) {
-  auto balanced = mechgen::runtime::make_model("five_bar_balanced");
-  balanced->set_parameter("mP", 0.5);
-  balanced->balance();
+TEST(Balancing, TheReBalancedFiveBarHoldsAnyPostureAtRestWithZeroTorque) {
+  const double payload = 0.5;
+  auto plant = mechgen::runtime::make_model("five_bar_counter_masses");
+  plant->set_parameter("mP", payload);
+  for (const auto& [name, value] : mechgen::tools::balanced_counter_masses(payload)) plant->set_parameter(name, value);
   auto unbalanced = mechgen::runtime::make_model("five_bar");
-  unbalanced->set_parameter("mP", 0.5);
-  ASSERT_NE(balanced->parameter("L11"), -0.24);  // balance() moved the counter-masses for 0.5 kg
+  unbalanced->set_parameter("mP", payload);
+  ASSERT_NE(plant->parameter("L11"), plant->default_parameter(plant->parameter_index("L11")));  // moved for 0.5 kg
 
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> ux(-0.1, 0.1), uy(0.2, 0.4);  // the effector's workspace
-  const auto n_coordinates = static_cast<std::size_t>(balanced->n_coordinates());
+  const auto n_coordinates = static_cast<std::size_t>(plant->n_coordinates());
   std::unique_ptr<bool[]> held = std::make_unique<bool[]>(n_coordinates);  // q# held, the rest solved
-  for (int i : balanced->independent_indices()) held[static_cast<std::size_t>(i)] = true;
-  mechgen::runtime::AssemblyWorkspace aws(*balanced);
+  for (int i : plant->independent_indices()) held[static_cast<std::size_t>(i)] = true;
+  mechgen::runtime::AssemblyWorkspace aws(*plant);
   double worst_balanced = 0, least_unbalanced = INFINITY;
   for (int n = 0; n < 20; ++n) {
-    VectorXd q(balanced->n_coordinates());
-    for (int k = 0; k < q.size(); ++k) q(k) = balanced->assembly_guess()[static_cast<std::size_t>(k)];
-    q(balanced->independent_indices()[0]) = ux(rng);
-    q(balanced->independent_indices()[1]) = uy(rng);
-    const auto r = mechgen::runtime::assemble(*balanced, aws, q, {held.get(), n_coordinates});
+    VectorXd q(plant->n_coordinates());
+    for (int k = 0; k < q.size(); ++k) q(k) = plant->assembly_guess()[static_cast<std::size_t>(k)];
+    q(plant->independent_indices()[0]) = ux(rng);
+    q(plant->independent_indices()[1]) = uy(rng);
+    const auto r = mechgen::runtime::assemble(*plant, aws, q, {held.get(), n_coordinates});
     ASSERT_TRUE(r.ok) << r.reason;
-    worst_balanced = std::max(worst_balanced, rest_acceleration(*balanced, q));
+    worst_balanced = std::max(worst_balanced, rest_acceleration(*plant, q));
     least_unbalanced = std::min(least_unbalanced, rest_acceleration(*unbalanced, q));  // same geometry
   }
-  EXPECT_LE(worst_balanced, 1e-12);
   EXPECT_GE(least_unbalanced, 1.0);
-  std::printf("at rest, u = 0, 20 postures: balanced max |q''| %.3g, unbalanced min max|q''| %.3g\n",
+  EXPECT_LE(worst_balanced, 1e-12 * least_unbalanced);
+  std::printf("at rest, u = 0, 20 postures: re-balanced plant max |q''| %.3g, unbalanced min max|q''| %.3g\n",
               worst_balanced, least_unbalanced);
 }
 
