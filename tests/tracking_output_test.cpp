@@ -1,13 +1,15 @@
 // tracking_output_test — the files a run writes (tools/tracking_plot.hpp, tools/tracking_csv.hpp,
 // tools/atomic_file.hpp): a file name or a label can never run a command through gnuplot, an
 // output is whole or absent, and a planted symlink or a directory at the target is never written
-// through.
+// through; and the statistics of a series (runtime/tracking.cpp) are those of the columns written.
 #include "tools/atomic_file.hpp"
 #include "tools/tracking_csv.hpp"
 #include "tools/tracking_plot.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -152,4 +154,42 @@ TEST_F(TrackingOutput, AnUncommittedFileLeavesNothing) {
   EXPECT_EQ(slurp(dir / "out.csv"), "whole\n");
   EXPECT_EQ(slurp(victim), "precious\n");
   EXPECT_EQ(temporaries().size(), 4u);  // the planted links, untouched
+}
+
+// A worked series: the RMS is the root of the mean square (of the error and of each effort), the
+// peak is of |u|, a window holds both its ends, and the CSV gives back every value exactly (17
+// digits). 1e-12 relative: the sums here and in stats() may round in another order.
+TEST_F(TrackingOutput, StatisticsAreThoseOfTheWrittenColumns) {
+  series.t = {0.0, 0.1, 0.2, 0.3};
+  series.error = {3e-3, 4e-3, 0.0, 1e-3};
+  series.effort = {{-2.0, 1.0, 0.5, -0.5}};
+  const auto near = [](double actual, double expected) { return std::abs(actual - expected) <= 1e-12 * expected; };
+  const auto all = series.stats();
+  EXPECT_EQ(all.samples, 4);
+  EXPECT_PRED2(near, all.rms_error, std::sqrt((9.0 + 16.0 + 0.0 + 1.0) / 4) * 1e-3);
+  EXPECT_EQ(all.max_error, 4e-3);
+  EXPECT_EQ(all.final_error, 1e-3);
+  EXPECT_EQ(all.peak_effort(0), 2.0);
+  EXPECT_PRED2(near, all.rms_effort(0), std::sqrt((4.0 + 1.0 + 0.25 + 0.25) / 4));
+  const auto window = series.stats(0.1, 0.2);
+  EXPECT_EQ(window.samples, 2);
+  EXPECT_PRED2(near, window.rms_error, std::sqrt(16.0 / 2) * 1e-3);
+  EXPECT_EQ(window.final_error, 0.0);
+  EXPECT_EQ(window.peak_effort(0), 1.0);
+  EXPECT_PRED2(near, window.rms_effort(0), std::sqrt((1.0 + 0.25) / 2));
+
+  mechgen::tools::write_csv(dir / "run.csv", series, 1000.0, "error_mm");
+  std::istringstream csv(slurp(dir / "run.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t,error_mm,tau1");
+  for (std::size_t i = 0; i < series.t.size(); ++i) {
+    ASSERT_TRUE(std::getline(csv, line));
+    double t = 0, e = 0, u = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &e, &u), 3) << line;
+    EXPECT_EQ(t, series.t[i]);
+    EXPECT_EQ(e, series.error[i] * 1000.0);
+    EXPECT_EQ(u, series.effort[0][i]);
+  }
+  EXPECT_FALSE(std::getline(csv, line)) << "a row too many: " << line;
 }
