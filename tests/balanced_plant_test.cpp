@@ -6,7 +6,8 @@
 //   * rr: rr_counter_masses (rr_balanced.yaml, --no-balance; tests/CMakeLists.txt) with the L1, L2
 //     of rr_balanced's balance(), which equal the reference case BAL (tests/data/cases.json, an
 //     independent SymPy derivation): g# = 0 and v# = 0 at 200 random states, M# the same at all of
-//     them and equal to BAL's exact M#, and the torques of BAL-1..3;
+//     them and equal to BAL's exact M#, and the torques of BAL-1..3; with l2 = 0.3, the corrected
+//     L1 balances it and the paper's printed one leaves BAL-discriminating's g#;
 //   * five-bar: five_bar_counter_masses with five_bar_balanced's L11..L22 for five payloads (for no
 //     payload they are BAL's again: each leg the balanced rr): g# = 0 at 100 random postures each;
 //   * with the counter-masses somewhere else (the descriptions' defaults, or the positions for a
@@ -227,6 +228,30 @@ TEST(BalancedPlant, RRWithTheSolutionPutInGivesTheReferenceTorques) {
     ++checked;
   }
   EXPECT_EQ(checked, 3);
+}
+
+// BAL-discriminating: with l2 = 0.3 the paper's printed (57) gives another L1 than the corrected
+// one. The corrected solution balances the plant at RR-1's posture; the printed one leaves the
+// reference's g#.
+TEST(BalancedPlant, RRWithALongerForearmTellsTheCorrectedSolutionFromThePrinted) {
+  const auto& dis = cases()["cases"]["balance_discriminating"];
+  const VectorXd th = mechgen::check::to_vector(cases()["cases"]["RR"][0]["theta"]);
+  auto balanced = mechgen::runtime::make_model("rr_balanced");
+  auto plant = rr_plant();
+  ASSERT_TRUE(balanced);
+  balanced->set_parameter("l2", dis["l2"].get<double>());
+  balanced->balance();
+  const double L1 = dis["L1_correct"].get<double>(), L1_printed = dis["L1_printed"].get<double>();
+  EXPECT_NEAR(balanced->parameter("L1"), L1, kRelative * std::abs(L1));
+  plant->set_parameter("l2", dis["l2"].get<double>());
+  put_balance_into(*balanced, *plant);
+  const auto posture = [&](int) { return rr_posture(*plant, th(0), th(1)); };
+  const GravityCheck corrected = check_gravity(*plant, balanced->balance_unknowns(), 1, posture);
+  ASSERT_GT(corrected.cancelled, 1.0);
+  EXPECT_LE(corrected.largest, corrected.tolerance());
+  plant->set_parameter("L1", L1_printed);
+  mechgen::check::expect_matches_case(reduced_gravity(*plant, posture(0)),
+                                      mechgen::check::to_vector(dis["gh_printed_L1"]), "g# with the printed L1");
 }
 
 // The rest of the five-bar's coordinates by the closed-form inverse kinematics (not the runtime's

@@ -2,7 +2,7 @@
 // from (runtime/tracking.cpp's TrackingSeries::stats behind both):
 //   * `mechsim simulate ... --csv FILE`: the JSON summary's rms_error, max_error, final_error,
 //     peak_torque and rms_torque are those of FILE's error and effort columns, and FILE's error
-//     column is |q#_d - q#| of its own ref_ and coordinate columns;
+//     column is |q#_d - q#| of its own ref_ and coordinate columns (on a joint-space reference);
 //   * `mechgen_study --out DIR`: every number of its table is that of DIR/study_<case>.csv over the
 //     row's window, to the table's three decimals; and the table shows the study's claim: after
 //     the payload step the re-balanced five-bar needs less peak and RMS torque and tracks better
@@ -142,9 +142,12 @@ void check_simulate_summary(const fs::path& dir, const std::vector<std::string>&
             static_cast<std::size_t>(std::llround(summary["duration"].get<double>() / summary["dt"].get<double>())) + 1)
       << what;
 
-  // The error column is |q#_d - q#| of the row's own columns.
+  // The error column is |q#_d - q#| of the row's own columns (on a point path it is the point's
+  // |r - r_d|, which the CSV does not hold: only the statistics are checked then).
+  const bool point_path =
+      std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("point:", 0) == 0; });
   const std::vector<double> t = table.values("t"), error = table.values("error");
-  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+  for (std::size_t i = 0; i < table.rows.size() && !point_path; ++i) {
     double e2 = 0, size = 0;
     for (std::size_t c = 0; c < table.names.size(); ++c) {
       if (table.names[c].rfind("ref_", 0) != 0) continue;
@@ -171,8 +174,10 @@ void check_simulate_summary(const fs::path& dir, const std::vector<std::string>&
 
 TEST_F(SummaryStatistics, SimulateSummaryIsTheStatisticsOfItsCsv) {
   // rr on its sine (rad), the five-bar on its circle with a payload its controller does not know
-  // (m), and the computed-torque controller on rr_balanced: torques of several sizes and signs.
+  // (m), the computed-torque controller on rr_balanced, and rr's tip on a circle (the point's
+  // error): torques of several sizes and signs.
   check_simulate_summary(dir, {"rr", "--duration", "0.5"});
+  check_simulate_summary(dir, {"rr", "--duration", "0.5", "--trajectory", "point:tip,circle:cx=0.3,cy=0.1,r=0.05"});
   check_simulate_summary(dir, {"five_bar", "--duration", "0.5", "--param", "mP=0", "--plant-param", "mP=0.5",
                                "--phi", "0.05", "--k", "10"});
   check_simulate_summary(dir, {"rr_balanced", "--duration", "0.5", "--controller", "ctc"});
