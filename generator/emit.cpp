@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -28,9 +29,18 @@ using kainjow::mustache::mustache;
 
 namespace {
 
+// A template must be a regular file: a folder opens as an empty stream (an empty header, and
+// exit 0), a FIFO would wait for a writer.
 std::string read_template(const std::string& dir, const std::string& file) {
-  std::ifstream in(dir + "/" + file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read template " + dir + "/" + file);
+  const std::string path = dir + "/" + file;
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+    throw std::runtime_error("cannot read template " + path + ": it is a directory");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw std::runtime_error("cannot read template " + path + ": it is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read template " + path);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

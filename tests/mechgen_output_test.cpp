@@ -3,19 +3,24 @@
 // or the header) exits 1 with one line and touches nothing; planted symbolic links are never
 // written through; SIGINT, SIGTERM and SIGHUP before the renames leave the old set and no
 // temporary, and during them wait for the new set to be whole; a set left mixed by a kill between
-// two renames does not compile (the generation stamp).
+// two renames does not compile (the generation stamp). The options as documented (docs/cli.md):
+// a file whose content would not change is left as it is (inode and time), --stats reports and
+// changes nothing, a bad --templates or --name is one line and touches nothing.
 #include "file_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <poll.h>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <vector>
@@ -284,6 +289,116 @@ TEST_F(MechgenOutput, AKillBetweenTheRenamesLeavesASetThatDoesNotCompile) {
   // Regenerating mends it (SIGKILL cannot be handled: the source's temporary stays).
   ASSERT_EQ(mechgen({rr_, "-o", out_.string()}).exit_code, 0);
   EXPECT_EQ(compile_errors(out_), "");
+}
+
+// ---- options ------------------------------------------------------------------------------
+
+// A file as the file system knows it: a rewrite in place changes the time, a rename the inode.
+struct FileIdentity {
+  ino_t inode = 0;
+  long long mtime_ns = 0;
+  bool operator==(const FileIdentity&) const = default;
+  friend std::ostream& operator<<(std::ostream& out, const FileIdentity& f) {
+    return out << "inode " << f.inode << ", mtime " << f.mtime_ns << " ns";
+  }
+};
+
+FileIdentity identity(const fs::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return {};
+  return {st.st_ino, st.st_mtim.tv_sec * 1000000000LL + st.st_mtim.tv_nsec};
+}
+
+TEST_F(MechgenOutput, AFileWhoseContentWouldNotChangeIsLeftUntouched) {
+  const std::vector<std::string> args = {rr_, "-o", out_.string(), "--report", (out_ / "rr.md").string()};
+  ASSERT_EQ(mechgen(args).exit_code, 0);
+  const std::string fresh_source = slurp(out_ / "rr.cpp");
+  // A year back: a rewrite within the file system's clock tick would otherwise keep the time.
+  const auto long_ago = fs::file_time_type::clock::now() - std::chrono::hours(24 * 365);
+  for (const char* f : {"rr.hpp", "rr.cpp", "rr.md"}) fs::last_write_time(out_ / f, long_ago);
+  put(out_ / "rr.cpp", fresh_source + "// edited\n");
+  const FileIdentity header = identity(out_ / "rr.hpp"), report = identity(out_ / "rr.md");
+  ASSERT_EQ(mechgen(args).exit_code, 0);
+  EXPECT_EQ(identity(out_ / "rr.hpp"), header);
+  EXPECT_EQ(identity(out_ / "rr.md"), report);
+  EXPECT_EQ(slurp(out_ / "rr.cpp"), fresh_source);  // the changed one is written
+  // Nothing to change: a third run leaves all three as the second left them.
+  const FileIdentity source = identity(out_ / "rr.cpp");
+  const Outcome again = mechgen(args);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(identity(out_ / "rr.cpp"), source);
+  EXPECT_EQ(identity(out_ / "rr.hpp"), header);
+  EXPECT_TRUE(temporaries(work_).empty());
+}
+
+// --stats: the times of every step (and of the report) and one line of operation counts per
+// emitted function, on stderr; the files are those of a run without it.
+TEST_F(MechgenOutput, StatsPrintsTimesAndCountsAndWritesTheSameFiles) {
+  const fs::path plain = work_ / "plain";
+  const Outcome quiet = mechgen({rr_, "-o", plain.string()});
+  ASSERT_EQ(quiet.exit_code, 0);
+  EXPECT_EQ(quiet.err, "");
+  const Outcome r = mechgen({rr_, "-o", out_.string(), "--stats", "--report", (work_ / "rr.md").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"rr.hpp", "rr.cpp"}) EXPECT_EQ(slurp(out_ / f), slurp(plain / f)) << f;
+  std::istringstream lines(r.err);
+  std::string line;
+  std::getline(lines, line);
+  const std::string ms = " [0-9.e+-]+ ms";
+  EXPECT_TRUE(std::regex_match(line, std::regex("mechgen: rr: load" + ms + ", derive" + ms + ", cse" + ms +
+                                                ", emit" + ms + ", report" + ms)))
+      << line;
+  const std::regex counts("  ([a-z_]+): ([0-9]+) add, ([0-9]+) mul, ([0-9]+) div, ([0-9]+) trig, ([0-9]+) other calls");
+  const std::string source = slurp(out_ / "rr.cpp");
+  std::vector<std::string> named;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(line, m, counts)) << line;
+    named.push_back(m[1]);
+    EXPECT_NE(source.find("\nvoid " + m[1].str() + "("), std::string::npos) << m[1] << " is not emitted";
+    // rr is serial: its constraint kernels compute nothing; its mass matrix does.
+    if (m[1] == "constraints") {
+      EXPECT_EQ(line, "  constraints: 0 add, 0 mul, 0 div, 0 trig, 0 other calls");
+    }
+    if (m[1] == "mass_matrix") {
+      EXPECT_NE(m[3], "0") << line;
+    }
+  }
+  for (const char* f : {"mass_matrix", "constraints", "reduced_dynamics", "point_bias"})
+    EXPECT_NE(std::find(named.begin(), named.end(), f), named.end()) << f;
+}
+
+TEST_F(MechgenOutput, ABadTemplatesFolderIsOneLineAndTouchesNothing) {
+  put_old_set();
+  const std::string missing = (work_ / "no_templates").string();
+  expect_refused(mechgen({rr_, "-o", out_.string(), "--templates", missing}),
+                 "cannot read template " + missing + "/kernel.hpp.mustache");
+  // A folder where a template should be: it opens as an empty stream.
+  const fs::path templates = work_ / "templates";
+  fs::copy(fs::path(MECHGEN_SOURCE_DIR) / "templates", templates);
+  fs::remove(templates / "kernel.hpp.mustache");
+  fs::create_directory(templates / "kernel.hpp.mustache");
+  expect_refused(mechgen({rr_, "-o", out_.string(), "--templates", templates.string()}),
+                 "cannot read template " + templates.string() + "/kernel.hpp.mustache: it is a directory");
+  // A template that is not Mustache.
+  fs::remove(templates / "kernel.hpp.mustache");
+  put(templates / "kernel.hpp.mustache", "{{#open}}\n");
+  expect_refused(mechgen({rr_, "-o", out_.string(), "--templates", templates.string()}),
+                 "template error: Unclosed section \"open\" at 0");
+  expect_old_set();
+  EXPECT_TRUE(temporaries(work_).empty());
+}
+
+// --name renames the namespace and the files; a name that is no identifier is refused.
+TEST_F(MechgenOutput, NameRenamesTheMechanismAndABadOneTouchesNothing) {
+  put_old_set();
+  expect_refused(mechgen({rr_, "-o", out_.string(), "--name", "2arm"}),
+                 "--name: '2arm' is not a valid mechanism name (letters, digits and '_', not starting with a digit)");
+  expect_old_set();
+  ASSERT_EQ(mechgen({rr_, "-o", out_.string(), "--name", "arm2"}).exit_code, 0);
+  EXPECT_NE(slurp(out_ / "arm2.hpp").find("namespace mechgen::arm2 {"), std::string::npos);
+  EXPECT_NE(slurp(out_ / "arm2.cpp").find("#include \"arm2.hpp\""), std::string::npos);
+  expect_old_set();  // rr's files are not arm2's
 }
 
 }  // namespace
