@@ -406,3 +406,11 @@ set_tests_properties(install_example.three_link_balanced install_walkthrough.doc
 # Every relative link of README.md and docs/*.md reaches an existing file (and heading).
 add_test(NAME docs_links COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake)
+
+# ---- mechgen --check on stale files ---------------------------------------------------------
+# The check generated_is_fresh.* runs, shown to fail: a changed byte, a missing file and a stale
+# report each exit 1 naming the file (check_stale.cmake).
+add_test(NAME generated_is_fresh.check_finds_stale_files
+         COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DDESCRIPTION=${CMAKE_SOURCE_DIR}/mechanisms/rr.yaml
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_stale -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stale.cmake)
+

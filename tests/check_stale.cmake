@@ -1,0 +1,73 @@
+# mechgen --check, the command of the generated_is_fresh.* tests, on files that are not fresh: a
+# set just generated passes, and each of a changed byte (the size kept), a missing file and a
+# stale report exits 1, names that file on stderr and writes nothing.
+# cmake -DMECHGEN=... -DDESCRIPTION=... -DWORK=... -P check_stale.cmake
+file(REMOVE_RECURSE ${WORK})
+get_filename_component(stem ${DESCRIPTION} NAME_WE)
+set(header ${WORK}/${stem}.hpp)
+set(source ${WORK}/${stem}.cpp)
+set(report ${WORK}/${stem}.md)
+execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK} --report ${report} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "mechgen failed on ${DESCRIPTION}")
+endif()
+foreach(f IN ITEMS header source report)
+  file(READ ${${f}} fresh_${f})
+endforeach()
+
+# mechgen --check on WORK: its exit code in check_rc, its stderr in check_err.
+macro(run_check)
+  execute_process(COMMAND ${MECHGEN} ${DESCRIPTION} -o ${WORK} --report ${report} --check
+                  RESULT_VARIABLE check_rc ERROR_VARIABLE check_err)
+endmacro()
+
+run_check()
+if(NOT check_rc EQUAL 0 OR NOT check_err STREQUAL "")
+  message(FATAL_ERROR "--check on a fresh set: exit ${check_rc}, stderr '${check_err}' (expected 0 and nothing)")
+endif()
+
+# The set just made stale at `path`: exit 1, exactly one line naming `path`, and `path` left as
+# spoiled (--check writes nothing); then the fresh set again.
+macro(expect_stale what path)
+  set(spoiled "(missing)")
+  if(EXISTS ${path})
+    file(READ ${path} spoiled)
+  endif()
+  run_check()
+  if(NOT check_rc EQUAL 1)
+    message(FATAL_ERROR "--check with ${what}: exit ${check_rc} (expected 1), stderr '${check_err}'")
+  endif()
+  if(NOT check_err STREQUAL "${path}: stale (regenerate with mechgen)\n")
+    message(FATAL_ERROR "--check with ${what}: stderr '${check_err}' does not name ${path} alone")
+  endif()
+  set(after "(missing)")
+  if(EXISTS ${path})
+    file(READ ${path} after)
+  endif()
+  if(NOT after STREQUAL spoiled)
+    message(FATAL_ERROR "--check with ${what} wrote ${path}")
+  endif()
+  foreach(f IN ITEMS header source report)
+    file(WRITE ${${f}} "${fresh_${f}}")
+  endforeach()
+endmacro()
+
+# One byte in the middle of the source replaced by another: same size, different content.
+string(LENGTH "${fresh_source}" length)
+math(EXPR middle "${length} / 2")
+string(SUBSTRING "${fresh_source}" 0 ${middle} before)
+math(EXPR rest "${middle} + 1")
+string(SUBSTRING "${fresh_source}" ${rest} -1 after_middle)
+string(SUBSTRING "${fresh_source}" ${middle} 1 byte)
+if(byte STREQUAL "#")
+  set(other "%")
+else()
+  set(other "#")
+endif()
+file(WRITE ${source} "${before}${other}${after_middle}")
+expect_stale("a changed byte in the source" ${source})
+file(REMOVE ${header})
+expect_stale("the header missing" ${header})
+file(APPEND ${report} "\n")
+expect_stale("a stale report" ${report})
+message(STATUS "--check: fresh 0; a changed byte, a missing header and a stale report 1, each named")
