@@ -18,6 +18,7 @@
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace {
 
@@ -37,7 +38,13 @@ std::vector<State> states(const mechgen::runtime::Model& m, double lo, double hi
   const auto held = std::make_unique<bool[]>(n);  // the independent coordinates
   for (int i : m.independent_indices()) held[static_cast<std::size_t>(i)] = true;
   std::vector<State> out;
-  while (static_cast<int>(out.size()) < count) {
+  // Bounded: an assembly that always fails ends the test with a message instead of hanging it.
+  const int attempts = 10 * count;
+  for (int attempt = 0; static_cast<int>(out.size()) < count; ++attempt) {
+    if (attempt == attempts)
+      throw std::runtime_error(std::string(m.name()) + ": " + std::to_string(out.size()) + " of " +
+                               std::to_string(count) + " random states assembled in " + std::to_string(attempts) +
+                               " attempts");
     State s{VectorXd(m.n_coordinates()), VectorXd(m.n_coordinates()), VectorXd(m.n_actuators())};
     for (int k = 0; k < m.n_coordinates(); ++k) s.q(k) = m.assembly_guess()[static_cast<std::size_t>(k)];
     for (int i : m.independent_indices()) s.q(i) = coordinate(rng);

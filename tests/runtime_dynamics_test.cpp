@@ -26,6 +26,7 @@
 #include <fstream>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -196,13 +197,19 @@ State random_state(const Model& model, std::mt19937& rng) {
     std::unique_ptr<bool[]> fixed(new bool[n]());  // std::vector<bool> has no span
     for (int i : model.independent_indices()) fixed[static_cast<std::size_t>(i)] = true;
     const std::span<const bool> mask(fixed.get(), n);
-    for (int attempt = 0;; ++attempt) {
+    // Bounded: a broken assembly fails the test here instead of hanging it.
+    constexpr int kAttempts = 100;
+    int attempt = 0;
+    for (; attempt < kAttempts; ++attempt) {
       for (int i = 0; i < model.n_coordinates(); ++i) s.q(i) = model.assembly_guess()[static_cast<std::size_t>(i)];
       for (int i : model.independent_indices()) s.q(i) += nudge(rng), s.qd(i) = rate(rng);
-      if (!mechgen::runtime::assemble(model, aws, s.q, mask).ok) continue;
-      if (mechgen::runtime::complete_rates(model, aws, s.q, s.qd, mask).ok) break;
-      EXPECT_LT(attempt, 100) << model.name() << ": no consistent random state";
+      if (mechgen::runtime::assemble(model, aws, s.q, mask).ok &&
+          mechgen::runtime::complete_rates(model, aws, s.q, s.qd, mask).ok)
+        break;
     }
+    if (attempt == kAttempts)
+      throw std::runtime_error(std::string(model.name()) + ": no consistent random state in " +
+                               std::to_string(kAttempts) + " attempts near the assembly guess");
   } else {
     for (int i = 0; i < model.n_coordinates(); ++i) s.q(i) = angle(rng), s.qd(i) = rate(rng);
   }
