@@ -12,12 +12,15 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <span>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -403,6 +406,158 @@ TEST(MechsimCliClosedChain, UnsolvableInputExitsOneWithOneLine) {
                   "unknown coordinate 'th9' in --qdd (coordinates: x, y, th11, th12, th21, th22)");
 }
 
+// ---- balanced mechanisms: info's closed forms, eval's values --------------------------------
+
+// The value of a closed form's right-hand side as `info` prints it (numbers, names, + - * /,
+// parentheses), the names taken from `values`.
+class FormulaValue {
+ public:
+  FormulaValue(std::string_view text, const nlohmann::json& values) : text_(text), values_(values) {}
+  double value() {
+    const double v = sum();
+    if (pos_ != text_.size()) throw std::runtime_error("unexpected '" + std::string(text_.substr(pos_)) + "'");
+    return v;
+  }
+
+ private:
+  double sum() {
+    double v = product();
+    while (skip(), pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-'))
+      v = text_[pos_++] == '+' ? v + product() : v - product();
+    return v;
+  }
+  double product() {
+    double v = factor();
+    while (skip(), pos_ < text_.size() && (text_[pos_] == '*' || text_[pos_] == '/'))
+      v = text_[pos_++] == '*' ? v * factor() : v / factor();
+    return v;
+  }
+  double factor() {
+    skip();
+    if (text_[pos_] == '-') return ++pos_, -factor();
+    if (text_[pos_] == '(') {
+      ++pos_;
+      const double v = sum();
+      skip();
+      if (text_[pos_++] != ')') throw std::runtime_error("expected ')'");
+      return v;
+    }
+    const std::size_t start = pos_;
+    if (std::isdigit(static_cast<unsigned char>(text_[pos_]))) {
+      while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.')) ++pos_;
+      return std::stod(std::string(text_.substr(start, pos_ - start)));
+    }
+    while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) ++pos_;
+    if (pos_ == start) throw std::runtime_error("unexpected '" + std::string(text_.substr(pos_)) + "'");
+    return values_.at(std::string(text_.substr(start, pos_ - start))).get<double>();
+  }
+  void skip() {
+    while (pos_ < text_.size() && text_[pos_] == ' ') ++pos_;
+  }
+  std::string_view text_;
+  const nlohmann::json& values_;
+  std::size_t pos_ = 0;
+};
+
+// info's closed forms ("L1 = ...") evaluated at `params`, by unknown.
+std::map<std::string, double> closed_form_values(const nlohmann::json& info, const nlohmann::json& params) {
+  std::map<std::string, double> out;
+  for (const auto& form : info.at("balance").at("closed_forms")) {
+    const std::string text = form.get<std::string>();
+    const auto equals = text.find(" = ");
+    if (equals == std::string::npos) throw std::runtime_error("not NAME = FORM: " + text);
+    out[text.substr(0, equals)] = FormulaValue(std::string_view(text).substr(equals + 3), params).value();
+  }
+  return out;
+}
+
+// The balanced arm by the static moments about each joint (counter-mass Mi at Li on link i): link
+// 2's centre of mass at the elbow, link 1's and everything beyond it at the shoulder.
+std::map<std::string, double> rr_balance_by_hand(const nlohmann::json& p) {
+  auto v = [&](const char* n) { return p.at(n).get<double>(); };
+  return {{"L1", -(v("m1") * v("lg1") + (v("m2") + v("M2")) * v("l1")) / v("M1")},
+          {"L2", -v("m2") * v("lg2") / v("M2")}};
+}
+
+// The balanced five-bar: each leg the balanced arm carrying half the payload mP at its tip (the
+// share info's fixed_by names).
+std::map<std::string, double> five_bar_balance_by_hand(const nlohmann::json& p) {
+  auto v = [&](const std::string& n) { return p.at(n).get<double>(); };
+  std::map<std::string, double> out;
+  for (const std::string leg : {"1", "2"}) {
+    const double tip = v("mP") / 2, M2 = v("M" + leg + "2");
+    out["L" + leg + "2"] = -(v("m2") * v("lg2") + tip * v("l2")) / M2;
+    out["L" + leg + "1"] = -(v("m1") * v("lg1") + (v("m2") + M2 + tip) * v("l1")) / v("M" + leg + "1");
+  }
+  return out;
+}
+
+void expect_same_values(const std::map<std::string, double>& actual, const std::map<std::string, double>& expected,
+                        const std::string& where) {
+  ASSERT_EQ(actual.size(), expected.size()) << where;
+  for (const auto& [name, value] : expected) {
+    ASSERT_TRUE(actual.contains(name)) << where << ": " << name;
+    EXPECT_NEAR(actual.at(name), value, 1e-12 * std::abs(value)) << where << ": " << name;
+  }
+}
+
+std::map<std::string, double> balance_of(const nlohmann::json& eval) {
+  std::map<std::string, double> out;
+  for (const auto& [name, value] : eval.at("balance").items()) out[name] = value.get<double>();
+  return out;
+}
+
+// rr_balanced: the closed forms printed by info are the static moments, at the defaults the
+// reference case BAL (tests/data/cases.json: L1 = -6/25, L2 = -2/25, M# constant and exact);
+// eval re-balances after --param.
+TEST(MechsimCliBalance, RRBalancedClosedFormsAndValuesAreTheStaticMoments) {
+  const auto info = eval_ok({"info", "rr_balanced"});
+  ASSERT_FALSE(info.empty());
+  const auto& b = info.at("balance");
+  EXPECT_EQ(b.at("unknowns"), nlohmann::json({"L1", "L2"}));
+  EXPECT_TRUE(b.at("fixed_by").empty());  // a unique solution
+  EXPECT_EQ(b.at("mass_matrix_constant"), true);
+  EXPECT_EQ(b.at("velocity_terms_vanish"), true);
+  const auto& defaults = info.at("parameters");
+  expect_same_values(closed_form_values(info, defaults), {{"L1", -6.0 / 25}, {"L2", -2.0 / 25}}, "closed forms");
+  expect_same_values(closed_form_values(info, defaults), rr_balance_by_hand(defaults), "by hand");
+  const auto at_defaults = eval_ok({"eval", "rr_balanced", "--q", "th1=0.3,th2=-0.7"});
+  expect_same_values(balance_of(at_defaults), {{"L1", -6.0 / 25}, {"L2", -2.0 / 25}}, "eval");
+  const double exact_M[2][2] = {{773.0 / 2500, 121.0 / 5000}, {121.0 / 5000, 121.0 / 5000}};
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) EXPECT_NEAR(at_defaults["M"][r][c].get<double>(), exact_M[r][c], 1e-12 * 0.31);
+  // Other parameters: eval's values, the closed forms and the moments agree, and L1, L2 moved.
+  const auto moved = eval_ok({"eval", "rr_balanced", "--param", "M2=3,m1=1.4,lg2=0.1", "--q", "th1=0.4,th2=1.1",
+                              "--qd", "th1=1.5,th2=-2"});
+  ASSERT_FALSE(moved.empty());
+  expect_same_values(balance_of(moved), rr_balance_by_hand(moved.at("params")), "eval --param");
+  expect_same_values(closed_form_values(info, moved.at("params")), balance_of(moved), "closed forms --param");
+  EXPECT_NE(balance_of(moved).at("L1"), -6.0 / 25);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(moved["g"][i].get<double>(), 0.0, 1e-12 * 9.81) << i;  // balanced: no gravity torque
+    EXPECT_NEAR(moved["v"][i].get<double>(), 0.0, 1e-12) << i;           // M# constant: v# = 0 moving too
+  }
+}
+
+// five_bar_balanced: a one-parameter family, fixed by sharing the payload equally between the
+// legs; the closed forms and eval's values are each leg balanced with half the payload.
+TEST(MechsimCliBalance, FiveBarBalancedClosedFormsShareThePayloadBetweenTheLegs) {
+  const auto info = eval_ok({"info", "five_bar_balanced"});
+  ASSERT_FALSE(info.empty());
+  const auto& b = info.at("balance");
+  EXPECT_EQ(b.at("unknowns"), nlohmann::json({"L11", "L12", "L21", "L22"}));
+  ASSERT_EQ(b.at("fixed_by").size(), 1u);
+  EXPECT_NE(b.at("fixed_by")[0].get<std::string>().find("shared equally"), std::string::npos) << b.at("fixed_by");
+  const auto& defaults = info.at("parameters");
+  expect_same_values(closed_form_values(info, defaults), five_bar_balance_by_hand(defaults), "closed forms");
+  const auto moved = eval_ok({"eval", "five_bar_balanced", "--param", "mP=0.9,M12=2,M21=3", "--q", "x=0.02,y=0.28"});
+  ASSERT_FALSE(moved.empty());
+  expect_same_values(balance_of(moved), five_bar_balance_by_hand(moved.at("params")), "eval --param");
+  expect_same_values(closed_form_values(info, moved.at("params")), balance_of(moved), "closed forms --param");
+  for (int i = 0; i < 2; ++i)  // balanced: g# = 0 at any posture (the payload's weight included)
+    EXPECT_NEAR(moved["g"][i].get<double>(), 0.0, 1e-12 * 9.81 * 10) << i;
+}
+
 // ---- simulate ------------------------------------------------------------------------------
 
 nlohmann::json simulate(const std::vector<std::string>& extra) {
@@ -416,7 +571,7 @@ nlohmann::json simulate(const std::vector<std::string>& extra) {
 
 // The acceptance run: the balanced five-bar on its default circle (5 cm, 1 Hz about (0, 0.3),
 // starting 1 cm off it), model-based sliding mode at 1 kHz, RK4 at 1 ms.
-TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleFasterThanRealTime) {
+TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleAndReportsItsSpeed) {
   const auto j = simulate({"five_bar_balanced", "--controller", "smc", "--duration", "2"});
   for (const char* key : {"rms_error", "max_error", "final_error", "peak_torque", "rms_torque",
                           "max_constraint_residual", "steps", "wall_time_s", "realtime_factor", "cpu_time_s"})
@@ -425,18 +580,22 @@ TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleFasterThanReal
   EXPECT_EQ(j["error_unit"], "m");
   EXPECT_NEAR(j["max_error"].get<double>(), 0.01, 1e-12);  // the initial offset
   EXPECT_LE(j["final_error"].get<double>(), 1e-3);
-  EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-10);
-  // Speed: asserted on processor time, which other processes on a shared machine do not inflate
-  // (wall time there measures the scheduler: realtime_factor fell to 47 with two sanitizer runs
-  // on the two cores, against 120-180 otherwise); the wall-clock factor is printed.
+  EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-13);  // the assembly tolerance; measured 1.7e-16
+  // Speed is the benchmarks' (bench/control_bench.cpp): on a shared machine any bound on it is a
+  // bound on the load (the cpu factor measured 119-214 with two ctest jobs on two cores). The
+  // summary reports it: positive times, and the factor is simulated time over wall time.
+  const double wall = j["wall_time_s"].get<double>(), cpu = j["cpu_time_s"].get<double>();
   const double realtime = j["realtime_factor"].get<double>();
-  EXPECT_GE(2.0 / j["cpu_time_s"].get<double>(), 100.0);
+  EXPECT_GT(wall, 0.0);
+  EXPECT_GT(cpu, 0.0);
+  EXPECT_GT(realtime, 0.0);
+  EXPECT_NEAR(realtime, 2.0 / wall, 1e-12 * realtime);
   EXPECT_EQ(j["steps"], 2000);
   EXPECT_EQ(j["peak_torque"].size(), 2u);
   EXPECT_GT(j["rms_torque"]["tau1"].get<double>(), 0.0);
   std::printf("five_bar_balanced smc 2 s: final_error %.3g m, residual %.3g, realtime factor %.0f "
               "(wall), %.0f (cpu)\n", j["final_error"].get<double>(), j["max_constraint_residual"].get<double>(),
-              realtime, 2.0 / j["cpu_time_s"].get<double>());
+              realtime, 2.0 / cpu);
 }
 
 TEST(MechsimCliSimulate, EveryControllerOnEveryDefaultTask) {
@@ -458,7 +617,7 @@ TEST(MechsimCliSimulate, FreeMotionReportsEnergyDrift) {
   const auto j = simulate({"rr", "--controller", "none", "--duration", "1", "--integrator", "dp5",
                            "--tol", "1e-12", "--dt", "0.01"});
   ASSERT_TRUE(j.contains("energy_drift"));
-  EXPECT_LE(j["energy_drift"].get<double>(), 1e-9);
+  EXPECT_LE(j["energy_drift"].get<double>(), 4e-11);  // measured 3.7e-13
   EXPECT_EQ(j["peak_torque"]["tau1"], 0.0);
 }
 
@@ -710,7 +869,7 @@ TEST(MechsimCliSpatial, DeltaWithRodsAsBodies) {
   const auto free = simulate({"delta_rods", "--controller", "none", "--trajectory", "sine:amp=0,offset=0", "--duration",
                               "0.2", "--integrator", "dp5", "--tol", "1e-12"});
   ASSERT_FALSE(free.empty());
-  EXPECT_LE(free["energy_drift"].get<double>(), 1e-9);  // measured 8e-13
+  EXPECT_LE(free["energy_drift"].get<double>(), 1e-10);  // measured 8.2e-13
   EXPECT_LE(free["max_constraint_residual"].get<double>(), 1e-12);
   const auto rods = eval_ok({"eval", "delta_rods", "--q", "x=0.05,y=-0.02,z=-0.85"});
   const auto lumped = eval_ok({"eval", "delta", "--q", "x=0.05,y=-0.02,z=-0.85"});
@@ -751,7 +910,7 @@ TEST(MechsimCliSpatial, DeltaFreeFallConservesEnergy) {
                            "--integrator", "dp5", "--tol", "1e-12", "--dt", "0.01"});
   ASSERT_FALSE(j.empty());
   EXPECT_GT(j["final_error"].get<double>(), 0.1);  // |P - P(0)|: it really fell
-  EXPECT_LE(j["energy_drift"].get<double>(), 1e-9);
+  EXPECT_LE(j["energy_drift"].get<double>(), 1e-10);  // measured 1.4e-12
   EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-12);
   EXPECT_EQ(j["peak_torque"]["tau2"], 0.0);
 }
@@ -782,7 +941,7 @@ TEST(MechsimCliSpatial, SpatialArmTracksItsDefaultSine) {
                               "--tol", "1e-12", "--dt", "0.01"});
   ASSERT_FALSE(free.empty());
   EXPECT_GT(free["max_error"].get<double>(), 1.0);  // it swings far from the reference
-  EXPECT_LE(free["energy_drift"].get<double>(), 1e-9);
+  EXPECT_LE(free["energy_drift"].get<double>(), 1e-10);  // measured 1.1e-12
 }
 
 // Task-space paths in 3D: the arm's tip on a horizontal circle (cz its height) and the Delta's
