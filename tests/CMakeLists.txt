@@ -414,3 +414,16 @@ add_test(NAME generated_is_fresh.check_finds_stale_files
          COMMAND ${CMAKE_COMMAND} -DMECHGEN=$<TARGET_FILE:mechgen> -DDESCRIPTION=${CMAKE_SOURCE_DIR}/mechanisms/rr.yaml
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/check_stale -P ${CMAKE_CURRENT_SOURCE_DIR}/check_stale.cmake)
 
+# ---- mechsim simulate's options ---------------------------------------------------------------
+# Each option's documented effect (docs/cli.md), against closed forms of the control laws, the
+# quintic's polynomial and the CSV rows; --plot with and without gnuplot on PATH.
+add_executable(mechsim_options_test mechsim_options_test.cpp)
+target_link_libraries(mechsim_options_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(mechsim_options_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
+target_link_libraries(mechsim_options_test PRIVATE mechgen_warnings)
+add_dependencies(mechsim_options_test mechsim)
+gtest_discover_tests(mechsim_options_test)
+# The README's showcase simulate command, read from the README and run as printed.
+add_test(NAME readme_showcase.simulate
+         COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme_showcase -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_showcase.cmake)
