@@ -406,3 +406,7 @@ set_tests_properties(install_example.three_link_balanced install_walkthrough.doc
 # Every relative link of README.md and docs/*.md reaches an existing file (and heading).
 add_test(NAME docs_links COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_links.cmake)
+
+# The velocity terms that do no work (invisible to energy conservation) against hand formulas.
+mechgen_generator_test(work_free_terms_test)
+target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
