@@ -114,6 +114,9 @@ TEST(ExamPaperControl, PaperLawAtOneState) {
 
 // With an exact model the model-based law gives s#' = -k sgn(s#) (sign, and sat in the layer),
 // and computed torque e#'' + Kd e#' + Kp e# = 0; on the unbalanced five-bar, where v#, g# != 0.
+// Consistency check: the law and forward_dynamics use the same kernels, so this sees the laws'
+// algebra, not the model; the model's torques are checked independently by five_bar_dynamics_test
+// (the open tree with multipliers, computed torque on its reference included).
 TEST(ModelBasedControl, ReachingLawAndErrorDynamicsAreExact) {
   auto model = mechgen::runtime::make_model("five_bar");
   model->set_parameter("mP", 0.3);

@@ -7,11 +7,18 @@
 //     tensor moved to the hinge by parallel axes, the rod half at the elbow, a counter-mass,
 //     gravity), the platform's F = m (a - g) carried by the three rods (two-force members: their
 //     mass is lumped at their ends), and each actuator's torque from its leg's moment balance with
-//     its rod's force; against the runtime's inverse_dynamics, 1e-10 relative;
+//     its rod's force; against the runtime's inverse_dynamics, 1e-13 relative;
 //   * free motion (u = 0, RK4 at 1e-4 s): T + V conserved, V from every mass's height, T from the
 //     stacked mass matrix and from the hinge inertias; the drift falls as dt^4; loops closed;
 //   * delta_balanced: g# is the platform's weight alone and every leg's gravity torque vanishes, in
 //     any posture and after a parameter change; the balanced Lc against its closed form.
+// What these routes cannot see: each leg turns about a fixed hinge axis a (w = th' a) and the
+// platform only translates, so the gyroscopic a.(w x J w) and the centripetal a.(s x (w x (w x s)))
+// vanish identically, here and in the kernels alike: a wrong sign of either in the generator's
+// recursion changes neither the torques nor the energy. work_free_terms_test checks those terms
+// by hand (a gimbal, a turning slider), mujoco_spatial_arm_test against MuJoCo's bias forces.
+// The energy test, besides, cannot see any force that does no work (any term of v perpendicular
+// to q'); its T from the hinge inertias is independent of the kernels' M.
 #include "runtime/assembly.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/model.hpp"
@@ -272,6 +279,9 @@ std::vector<PlatformState> platform_states(std::uint32_t seed) {
   return s;
 }
 
+// Newton-Euler against the runtime's torques, relative to max |u| (why this much: see section 1).
+constexpr double kNewtonEulerBound = 1e-13;
+
 // The independent route against the runtime for one model, over platform_states(); returns the
 // largest deviation of u relative to max |u| of its state.
 double check_against_independent_route(const Model& model, std::uint32_t seed) {
@@ -319,7 +329,7 @@ double check_against_independent_route(const Model& model, std::uint32_t seed) {
     const double scale = ref.u.cwiseAbs().maxCoeff();
     const double dev = (u - ref.u).cwiseAbs().maxCoeff() / scale;
     worst = std::max(worst, dev);
-    EXPECT_LE(dev, 1e-10) << at << "\n  runtime      " << u.transpose() << "\n  Newton-Euler "
+    EXPECT_LE(dev, kNewtonEulerBound) << at << "\n  runtime      " << u.transpose() << "\n  Newton-Euler "
                           << ref.u.transpose();
   }
   std::printf("%s: %zu states, min transmission %.3f, min rods' rcond %.3f\n", std::string(model.name()).c_str(),
@@ -346,11 +356,12 @@ TEST(DeltaKinematics, ClosedFormInverseKinematicsIsTheAssemblyGuessBranch) {
   }
 }
 
-// 1e-10 relative: both routes are a few hundred double operations on the same state; rounding
-// (1e-16) amplified by the divisions by d.E_th and the rod-direction solve (their conditioning is
-// asserted above 0.2 and 0.05) stays below 1e-14 (measured: printed). A modelling slip is far
-// above 1e-10 (tried on this route): Jax for Ja about the hinge moves u by 9e-2 of max |u|, the
-// velocity term |d'|^2 left out of th'' by 0.16, the rod's moment with the wrong sign by 6.
+// kNewtonEulerBound (above), 1e-13 relative: both routes are a few hundred double operations on
+// the same state; rounding (1e-16) amplified by the divisions by d.E_th and the rod-direction
+// solve (their conditioning is asserted above 0.2 and 0.05) measures 8.5e-16 (delta) and 1.1e-15
+// (delta_balanced), printed: the bound is about 100 times that. A modelling slip is far above it
+// (tried on this route): Jax for Ja about the hinge moves u by 9e-2 of max |u|, the velocity term
+// |d'|^2 left out of th'' by 0.16, the rod's moment with the wrong sign by 6.
 TEST(DeltaDynamics, InverseDynamicsMatchesNewtonEuler) {
   auto model = mechgen::runtime::make_model("delta");
   ASSERT_TRUE(model);
@@ -383,7 +394,7 @@ TEST(DeltaDynamics, InverseDynamicsFollowsParameters) {
   ASSERT_TRUE(mechgen::runtime::inverse_dynamics(*model, ws, q, C * s.Pd, s.Pdd, u1));
   EXPECT_GT((u1 - u0).cwiseAbs().maxCoeff(), 0.5 * u0.cwiseAbs().maxCoeff());
   const IndependentSolution ref = independent_inverse_dynamics(Delta(*model), s.P, s.Pd, s.Pdd);
-  EXPECT_LE((u1 - ref.u).cwiseAbs().maxCoeff(), 1e-10 * ref.u.cwiseAbs().maxCoeff());
+  EXPECT_LE((u1 - ref.u).cwiseAbs().maxCoeff(), kNewtonEulerBound * ref.u.cwiseAbs().maxCoeff());
 }
 
 // ---- 2. energy in free motion ---------------------------------------------------------------------
@@ -435,9 +446,11 @@ FreeMotion free_motion(const Model& model, const Vector3d& P0, const Vector3d& P
 //
 // Bound: RK4's energy error grows as dt^4; the coarse runs below measure the constant (drift
 // 6.4e-9 of max T at dt = 2e-3, 3.8e-10 at 1e-3: ratio 16.6, order 4), which predicts 4e-14 at
-// dt = 1e-4 (measured 3.6e-14: printed). 1e-10 leaves a factor of 1000 above it, while any
-// inconsistency between the kernels' model and the description's masses (a weight missed, an
-// inertia about the wrong axis) drifts by 1e-3 of max T or more, whatever the step.
+// dt = 1e-4 (measured 3.65e-14, |W - dV| 1.85e-14: printed). 4e-12 and 2e-12 are about 100 times
+// those, while any inconsistency between the kernels' model and the description's masses (a
+// weight missed, an inertia about the wrong axis) drifts by 1e-3 of max T or more, whatever the
+// step. T three ways agree to rounding (measured 6.6e-16; bound 1e-13). The loops: the
+// simulator's projection closes them to its assembly tolerance, 1e-13 (measured 3.9e-16).
 TEST(DeltaFreeMotion, ConservesEnergyAndKeepsItsLoopsClosed) {
   auto model = mechgen::runtime::make_model("delta");
   const Vector3d P0(0.05, -0.04, -1.0), Pd0(0.6, -0.3, 2.5);
@@ -448,11 +461,11 @@ TEST(DeltaFreeMotion, ConservesEnergyAndKeepsItsLoopsClosed) {
   EXPECT_GT(f.max_platform_travel, 0.2);
   EXPECT_GT(f.max_kinetic, 1.0);
   EXPECT_GT(f.min_transmission, 0.3);
-  EXPECT_LE(f.max_drift / f.max_kinetic, 1e-10);
-  EXPECT_LE(f.max_work_gap / f.max_kinetic, 1e-10);
+  EXPECT_LE(f.max_drift / f.max_kinetic, 4e-12);
+  EXPECT_LE(f.max_work_gap / f.max_kinetic, 2e-12);
   // T three ways agree: the stacked M, M# with the independent rates, the hinge inertias.
-  EXPECT_LE(f.max_T_mismatch, 1e-12);
-  EXPECT_LE(f.stats.max_constraint_residual, 1e-12);
+  EXPECT_LE(f.max_T_mismatch, 1e-13);
+  EXPECT_LE(f.stats.max_constraint_residual, 1e-13);
   std::printf("delta free motion %.2f s: travel %.3f m, T max %.3g J, min transmission %.3f, energy drift %.3g "
               "(of max T), |W - dV| %.3g, T mismatch %.3g, max |phi| %.3g\n",
               duration, f.max_platform_travel, f.max_kinetic, f.min_transmission, f.max_drift / f.max_kinetic,
@@ -477,9 +490,9 @@ TEST(DeltaFreeMotion, BalancedConservesEnergy) {
   const FreeMotion f = free_motion(*model, P0, Pd0, 0.4, 1e-4);
   EXPECT_GT(f.max_platform_travel, 0.1);
   EXPECT_GT(f.min_transmission, 0.3);
-  EXPECT_LE(f.max_drift / f.max_kinetic, 1e-10);
-  EXPECT_LE(f.max_T_mismatch, 1e-12);
-  EXPECT_LE(f.stats.max_constraint_residual, 1e-12);
+  EXPECT_LE(f.max_drift / f.max_kinetic, 4e-12);  // measured 3.58e-14; bounds as above
+  EXPECT_LE(f.max_T_mismatch, 1e-13);
+  EXPECT_LE(f.stats.max_constraint_residual, 1e-13);
   std::printf("delta_balanced free motion: travel %.3f m, min transmission %.3f, energy drift %.3g, max |phi| %.3g\n",
               f.max_platform_travel, f.min_transmission, f.max_drift / f.max_kinetic, f.stats.max_constraint_residual);
 }

@@ -4,9 +4,12 @@
 //     (The 5R cases are for balanced legs; q, C, A, b, D depend on the kinematics only, which
 //     five_bar shares: l1 = l2 = 0.25, bases at (-0.1, 0) and (0.1, 0).)
 //   * check: inverse dynamics against the open tree with Lagrange multipliers (docs/method.md §4.1's rr
-//     closed forms for each leg, a point mass for the effector), 1e-10 relative, with mP = 0 and
-//     mP = 0.3.
+//     closed forms for each leg, a point mass for the effector), 1e-13 relative, with mP = 0 and
+//     mP = 0.3; computed torque on its reference gives the same torques. Both routes are some
+//     hundred double operations and one small solve: measured 3.5e-16 and 7.3e-16 (printed), the
+//     bound about 100 times that; a modelling slip (a mass or length wrong) is order 1e-2 or more.
 #include "runtime/assembly.hpp"
+#include "runtime/control.hpp"
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
 
@@ -19,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -149,8 +153,10 @@ void check_inverse_dynamics_against_open_tree(Model& model, std::uint32_t seed) 
   for (int k = 0; k < 8; ++k) states.push_back({x(rng), y(rng), rate(rng), rate(rng), acc(rng), acc(rng)});
 
   mechgen::runtime::Workspace ws(model);
+  mechgen::runtime::ComputedTorque ctc(model);
   RowMatrix C(6, 2);
-  VectorXd u(2);
+  VectorXd u(2), u_ctc(2);
+  double worst = 0, worst_ctc = 0;
   for (const auto& s : states) {
     const VectorXd q = assemble_five_bar(model, s[0], s[1]);
     const Vector2d Pd(s[2], s[3]), Pdd(s[4], s[5]);
@@ -159,11 +165,20 @@ void check_inverse_dynamics_against_open_tree(Model& model, std::uint32_t seed) 
     ASSERT_TRUE(mechgen::runtime::inverse_dynamics(model, ws, q, qd, Pdd, u));
     const VectorXd z = open_tree_torques(model, q, Pd, Pdd);
     const double scale = z.head(2).cwiseAbs().maxCoeff();
-    EXPECT_LE((u - z.head(2)).cwiseAbs().maxCoeff(), 1e-10 * scale)
+    worst = std::max(worst, (u - z.head(2)).cwiseAbs().maxCoeff() / scale);
+    EXPECT_LE((u - z.head(2)).cwiseAbs().maxCoeff(), 1e-13 * scale)
         << "mP = " << model.parameter("mP") << ", P = (" << s[0] << ", " << s[1] << "), P' = " << Pd.transpose()
         << ", P'' = " << Pdd.transpose() << "\n  runtime   " << u.transpose() << "\n  open tree "
         << z.head(2).transpose();
+    // Computed torque on its reference (no error to correct) asks for the same torques: the law
+    // itself against the open tree (simulation_test's exact tracking only checks it against its
+    // own plant).
+    ASSERT_TRUE(ctc.compute(q, qd, q.head(2), qd.head(2), Pdd, u_ctc));
+    EXPECT_LE((u_ctc - z.head(2)).cwiseAbs().maxCoeff(), 1e-13 * scale) << "computed torque";
+    worst_ctc = std::max(worst_ctc, (u_ctc - z.head(2)).cwiseAbs().maxCoeff() / scale);
   }
+  std::printf("five_bar (mP = %g) vs the open tree, %zu states: inverse dynamics %.3g, computed torque %.3g "
+              "(relative to max |u|)\n", model.parameter("mP"), states.size(), worst, worst_ctc);
 }
 
 TEST(CheckFiveBar, InverseDynamicsMatchesOpenTreeWithMultipliers) {

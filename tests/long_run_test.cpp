@@ -10,6 +10,8 @@
 
 #include <malloc.h>
 
+#include <cstdio>
+
 namespace {
 
 using Eigen::VectorXd;
@@ -43,8 +45,11 @@ TEST(LongRun, SixtySecondsAtTenKilohertzKeepsTheLoopClosedAndTheHeapFlat) {
   const std::size_t heap_after = heap_in_use();
 
   EXPECT_EQ(stats.steps, 600000);
-  EXPECT_LE(stats.max_constraint_residual, 1e-12);
+  EXPECT_LE(stats.max_constraint_residual, 1e-13);  // the projection's assembly tolerance
+  // Consistency check: plant and controller are the same kernels; this bound is the behaviour
+  // asked of a long run (the error never grows past where it started), not a measure of accuracy.
   EXPECT_LT(worst_error, 0.011);  // never further than the initial 1 cm offset
+  std::printf("long run: max |phi| %.3g, worst tracking error %.3g m\n", stats.max_constraint_residual, worst_error);
   // Flat memory over the last 59 s;
   // 64 KiB of slack covers allocator bookkeeping, not a leak of a few bytes per step
   // (600000 steps would show as megabytes).

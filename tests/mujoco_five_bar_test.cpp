@@ -183,7 +183,7 @@ TEST(MujocoFiveBar, ReleaseFromRestUnderGravityAgrees) {
   const Comparison c = run(*model, 0.02, 0.3, Vector2d::Zero(), 0.25);
   EXPECT_GT(c.travel, 0.3) << "the mechanism barely moved: the comparison would prove little";
   EXPECT_GT(c.min_sin, 0.1);
-  EXPECT_LE(c.worst_our_residual, 1e-10);
+  EXPECT_LE(c.worst_our_residual, 1e-13);  // the assembly tolerance (measured 1.4e-16)
   EXPECT_LE(c.worst_mujoco_gap, kGapBound);
   EXPECT_LE(c.worst_angle, kAngleBound);
 }
@@ -201,7 +201,7 @@ TEST(MujocoFiveBar, PartlyHeldUnderGravityAgreesForHalfASecond) {
   const Comparison c = run(*model, x0, y0, 0.98 * hold, 0.5);
   EXPECT_GT(c.travel, 0.1) << "the mechanism barely moved: the comparison would prove little";
   EXPECT_GT(c.min_sin, 0.1);
-  EXPECT_LE(c.worst_our_residual, 1e-10);
+  EXPECT_LE(c.worst_our_residual, 1e-13);  // the assembly tolerance (measured 1.4e-16)
   EXPECT_LE(c.worst_mujoco_gap, kGapBound);
   EXPECT_LE(c.worst_angle, kAngleBound);
 }

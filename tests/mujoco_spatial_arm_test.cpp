@@ -1,23 +1,23 @@
 // mujoco_spatial_arm_test — the spatial_arm kernels against MuJoCo, an independent engine
 // (an independent engine): MuJoCo's joint-space mass matrix (mj_fullM) against M#, its bias forces
 // (qfrc_bias) against v# + g#, and its forward accelerations (qacc under qfrc_applied) against
-// runtime::forward_dynamics, at several states, to 1e-10 relative; the tip against MuJoCo's site.
+// runtime::forward_dynamics, at several states, to 5e-13 relative; the tip against MuJoCo's site.
 //
 // The MJCF arm is built from the model's own parameter values (tests/mujoco_models.hpp): hinges
 // about z, y, y; full inertia tensors; the forearm's tensor turned by a3 about x by MuJoCo itself
 // (a welded child body with axisangle), not by us, so the orientation handling of the generator
 // is checked against an independent implementation.
 //
-// Tolerance, 1e-10 relative (to the largest entry): both sides evaluate the same quantities in
+// Tolerance, 5e-13 relative (to the largest entry): both sides evaluate the same quantities in
 // double precision, each entry through a few hundred operations on values of order 1e-3..10, the
 // accelerations through a 3 x 3 solve whose condition number is below 1e3 at these states, so
-// rounding differences stay near 1e-13 relative at most (measured: below 1e-14). 1e-10 leaves a
-// wide margin and is far below what a modelling difference makes: MuJoCo's forearm without its
-// turn (a3 = 0 in the MJCF only) is off by more than 1e-3 (ComparisonSeesTheForearmTurn).
+// rounding differences stay near 1e-13 relative at most (measured: 4.5e-15 at most, printed;
+// 5e-13 is about 100 times that), far below what a modelling difference makes: MuJoCo's forearm
+// without its turn (a3 = 0 in the MJCF only) is off by more than 1e-3 (ComparisonSeesTheForearmTurn).
 // The tensors go to MuJoCo as principal moments and axes (Eigen's eigen-decomposition): MuJoCo
 // 2.2.2's own decomposition of fullinertia (mju_eig3) is only good to about 3e-7 relative of the
 // moments, which puts M off by about 2e-8 relative (FullInertiaAgreesToMujocosDecomposition,
-// MujocosEig3IsWhereFullInertiaLosesDigits). The fullinertia form is compared at 1e-10 too, with
+// MujocosEig3IsWhereFullInertiaLosesDigits). The fullinertia form is compared at 5e-13 too, with
 // our parameters set to the tensors MuJoCo loaded (FullInertiaAgreesWithTheTensorsMujocoLoaded).
 #include "runtime/dynamics.hpp"
 #include "runtime/registry.hpp"
@@ -45,7 +45,7 @@ using Eigen::VectorXd;
 
 using mechgen::mujoco::spatial_arm_mjcf;
 
-constexpr double kRelative = 1e-10;
+constexpr double kRelative = 5e-13;
 
 class MujocoArm {
  public:
@@ -263,7 +263,7 @@ TEST(MujocoSpatialArm, FullInertiaAgreesToMujocosDecomposition) {
               d.bias, d.qacc);
 }
 
-// The fullinertia model to 1e-10 after all: the tensors MuJoCo holds (rebuilt from its compiled
+// The fullinertia model to kRelative after all: the tensors MuJoCo holds (rebuilt from its compiled
 // body_inertia and body_iquat, i.e. after its own decomposition) put into our parameters, and
 // the same fullinertia MJCF compared at kRelative. What is left of the 1e-6 above is then only
 // the decomposition's error in the tensors (bounded here by 1e-8 kg m^2, so that the tensors
@@ -301,7 +301,7 @@ TEST(MujocoSpatialArm, FullInertiaAgreesWithTheTensorsMujocoLoaded) {
               "M# %.2g, v# + g# %.2g, qdd %.2g\n", moved, d.M, d.bias, d.qacc);
 }
 
-// Why fullinertia gets 1e-6 and not 1e-10: MuJoCo's own mju_eig3, which its compiler uses on a
+// Why fullinertia gets 1e-6 and not kRelative: MuJoCo's own mju_eig3, which its compiler uses on a
 // fullinertia, stops while the tensor it rebuilds from its moments and axes is still off by
 // 6e-10..2.5e-9 kg m^2 (measured; 5 iterations each) on these tensors, far above rounding (1e-18).
 // If a MuJoCo release decomposes to rounding, this fails and the fullinertia bound above should

@@ -2,8 +2,11 @@
 //   * free motion under gravity (no input) conserves E = T + Ep, with Ep in closed form from the
 //     bodies' heights (rr; the five-bar's two rr legs and its effector), and also T + W with W the
 //     simulator's integrated work of g# (independent of any closed form): DP5 at 1e-12;
-//   * the five-bar's loops stay closed (max |phi| <= 1e-12 over every evaluation);
-//   * computed torque with the exact model tracks the effector circle to 1e-8 (continuous law);
+//   * the five-bar's loops stay closed (max |phi| <= 1e-13, the assembly tolerance, over every
+//     evaluation);
+//   * computed torque with the exact model tracks the effector circle to 4e-10 m (RK4) and 2e-13 m
+//     (DP5) (continuous law; a
+//     consistency check: the plant is the controller's own model);
 //   * the model-based sliding mode with a boundary layer and +-20 % mass errors in its model brings
 //     the five-bar's s# into the layer and keeps it there (sampled, zero-order hold at 1 kHz);
 //   * the zero-order hold: the controller runs at its rate, not at the integrator's stages.
@@ -37,6 +40,9 @@ struct EnergyRecord {
   double max_kinetic = 0;
 };
 
+// What the simulator's projection guarantees of the loops: SimulationOptions::assembly_tolerance.
+constexpr double kAssemblyTolerance = 1e-13;
+
 template <class Potential>
 EnergyRecord free_motion(const Model& model, const VectorXd& q0, const VectorXd& qd0, double duration,
                          Potential potential, mechgen::runtime::SimulationStats& stats) {
@@ -60,8 +66,21 @@ EnergyRecord free_motion(const Model& model, const VectorXd& q0, const VectorXd&
   return rec;
 }
 
+// What these energy tests cannot see (each is checked elsewhere):
+//   * a force that does no work changes neither T nor W: the gyroscopic w x I w (identically 0 in
+//     the plane, and w . (w x I w) = 0 in space), the centripetal pull on a link turning about a
+//     fixed joint, any velocity term perpendicular to q'. work_free_terms_test checks them
+//     against hand formulas; exam_paper_rr the whole v exactly; mujoco_rr_test and
+//     mujoco_five_bar_test against MuJoCo's bias forces and motion.
+//   * a wrong mass or inertia that M and v follow alike: T is the kernels' own q#'^T M# q#' / 2,
+//     and the wrong energy is conserved (exam_paper_rr, exam_paper_five_bar, the MuJoCo tests).
+//   * T + W: W is the simulator's own integral of g#, a consistency check; the closed-form Ep is
+//     the independent one (and sees a wrong g#).
 // Relative drift: against the largest kinetic energy of the motion (the energy that moves between
-// T and Ep; E itself depends on the arbitrary datum of Ep).
+// T and Ep; E itself depends on the arbitrary datum of Ep). Bounds: about 100 times the drift
+// measured (printed) with DP5 at 1e-12; a mass or an inertia the kernels and the closed form
+// disagree on drifts by 1e-3 of max T or more. The loops: the simulator's projection closes them
+// to its assembly tolerance (measured 1.1e-16).
 TEST(FreeMotion, RrConservesEnergy) {
   auto model = mechgen::runtime::make_model("rr");
   mechgen::runtime::SimulationStats stats;
@@ -70,8 +89,8 @@ TEST(FreeMotion, RrConservesEnergy) {
     return rr_potential(*model, q(0), q(1));
   }, stats);
   ASSERT_GT(rec.max_kinetic, 0.1);  // it really moves
-  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-9);
-  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-9);
+  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-10);  // measured 9.8e-13
+  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-10);         // measured 9.0e-13
   std::printf("rr: drift %.3g (closed form), %.3g (work), steps %ld\n",
               rec.max_drift_closed_form / rec.max_kinetic, rec.max_drift_work / rec.max_kinetic, stats.steps);
 }
@@ -101,9 +120,9 @@ TEST(FreeMotion, FiveBarConservesEnergyAndKeepsItsLoopsClosed) {
   const VectorXd q0 = (VectorXd(2) << 0.02, 0.3).finished();
   const EnergyRecord rec = free_motion(*model, q0, VectorXd::Zero(2), 0.25, potential, stats);
   ASSERT_GT(rec.max_kinetic, 0.1);  // it really moves
-  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-9);
-  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-9);
-  EXPECT_LE(stats.max_constraint_residual, 1e-12);
+  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-10);  // measured 1.4e-12
+  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-10);         // measured 1.2e-12
+  EXPECT_LE(stats.max_constraint_residual, kAssemblyTolerance);
   std::printf("five_bar 0.25 s: T max %.3g J, drift %.3g (closed form), %.3g (work), max |phi| %.3g, steps %ld\n",
               rec.max_kinetic, rec.max_drift_closed_form / rec.max_kinetic,
               rec.max_drift_work / rec.max_kinetic, stats.max_constraint_residual, stats.steps);
@@ -128,9 +147,9 @@ TEST(FreeMotion, FiveBarBalancedOverTwoSeconds) {
     return potential(q);
   }, stats);
   EXPECT_GT(x_max - x_min, 0.05);  // it really moves
-  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-9);
-  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-9);
-  EXPECT_LE(stats.max_constraint_residual, 1e-12);
+  EXPECT_LE(rec.max_drift_closed_form / rec.max_kinetic, 1e-12);  // measured 1.2e-14
+  EXPECT_LE(rec.max_drift_work / rec.max_kinetic, 1e-12);         // measured 7.6e-15
+  EXPECT_LE(stats.max_constraint_residual, kAssemblyTolerance);
   std::printf("five_bar_balanced 2 s: x in [%.3f, %.3f], y in [%.3f, %.3f], T max %.3g J, drift %.3g "
               "(closed form), %.3g (work), max |phi| %.3g, steps %ld\n",
               x_min, x_max, y_min, y_max, rec.max_kinetic, rec.max_drift_closed_form / rec.max_kinetic,
@@ -146,6 +165,11 @@ double planar_error(const mechgen::runtime::Sample& s) {
   return std::hypot(s.q_ref(0) - s.q(0), s.q_ref(1) - s.q(1));
 }
 
+// Consistency check: the plant and the controller's model are the same kernels, so exact tracking
+// shows that computed torque inverts the model the simulator integrates (and how well DP5 and RK4
+// integrate it), not that the model is right. Independent checks: the model by
+// five_bar_dynamics_test (the open tree with multipliers, computed torque's law on its reference
+// included) and mujoco_five_bar_test; the law's error dynamics by control_test.
 TEST(ClosedLoop, ComputedTorqueWithTheExactModelTracksTheCircle) {
   auto model = mechgen::runtime::make_model("five_bar");
   model->set_parameter("mP", 0.3);
@@ -167,10 +191,12 @@ TEST(ClosedLoop, ComputedTorqueWithTheExactModelTracksTheCircle) {
     const auto stats = sim.run(&ctc, &circle, [&](const mechgen::runtime::Sample& s) {
       max_error = std::max(max_error, planar_error(s));
     });
-    EXPECT_LE(max_error, 1e-8);
-    EXPECT_LE(stats.max_constraint_residual, 1e-12);
-    std::printf("ctc exact (%s): max error %.3g m\n",
-                integrator == mechgen::runtime::Integrator::rk4 ? "rk4" : "dp5", max_error);
+    // About 100 times what each integrator measures (printed): RK4's error at 1 ms (3.6e-12 m),
+    // DP5's at its default tolerance (1.9e-15 m).
+    const bool rk4 = integrator == mechgen::runtime::Integrator::rk4;
+    EXPECT_LE(max_error, rk4 ? 4e-10 : 2e-13);
+    EXPECT_LE(stats.max_constraint_residual, kAssemblyTolerance);
+    std::printf("ctc exact (%s): max error %.3g m\n", rk4 ? "rk4" : "dp5", max_error);
   }
 }
 

@@ -1,13 +1,13 @@
 // trajectory_test — runtime/trajectory's PointPath: task-space paths of a named point through
 // inverse kinematics.
 //   * rr's tip on a circle (centre (0.3, 0.1), r 0.05, 1 Hz) and on a line (back and forth,
-//     quintic): r(q#) = r_d to 1e-12, and q#', q#'' (analytic in PointPath) against central finite
+//     quintic): r(q#) = r_d to 2e-14, and q#', q#'' (analytic in PointPath) against central finite
 //     differences of the IK positions taken here (h = 1e-5: an independent check);
 //   * the five-bar's effector point P (a closed chain: dependent coordinates assembled);
 //   * spatial: spatial_arm's tip on a horizontal circle and a slanted line, the Delta's platform
 //     joint on a circle (a closed spatial chain);
 //   * computed torque with the exact model (continuous law, DP5 at 1e-12) keeps rr's tip on the
-//     circle to 1e-8 m;
+//     circle to 2e-13 m (a consistency check: the plant is the controller's own model);
 //   * a point / dimension mismatch, an unknown point and an unreachable circle: clear errors.
 #include "runtime/control.hpp"
 #include "runtime/registry.hpp"
@@ -50,7 +50,10 @@ VectorXd point_of(const Model& m, const VectorXd& q_full, int point) {
 
 // IK positions against the target, and the analytic rates against central differences of the IK
 // positions: q#' with h = 1e-5, q#'' with h = 1e-4 (the second difference's rounding, ~eps/h^2,
-// would swamp h = 1e-5; its truncation h^2 q#''''/12 stays below 1e-6 at 1e-4).
+// would swamp h = 1e-5). Bounds: r(q#) to 2e-14 m, about 100 times the 1.7e-16 measured (printed);
+// the differences' own errors set the others: q#' to 1e-6 (measured up to 8.6e-9), q#'' to 1e-5
+// (measured up to 5.3e-6, on the quintic line: the truncation h^2 q#''''/12), not the analytic
+// rates (exact formulas, rounding only).
 void check_path(const Model& m, const char* point, const PointTarget& target, double t_end) {
   PointPath path(m, point, target);
   const int n = path.size();
@@ -72,7 +75,7 @@ void check_path(const Model& m, const char* point, const PointTarget& target, do
     worst_rate = std::max(worst_rate, ((qp - qm) / (2 * h) - qd).cwiseAbs().maxCoeff());
     worst_acc = std::max(worst_acc, ((qp2 - 2 * q + qm2) / (h2 * h2) - qdd).cwiseAbs().maxCoeff());
   }
-  EXPECT_LE(worst_pos, 1e-12);
+  EXPECT_LE(worst_pos, 2e-14);
   EXPECT_LE(worst_rate, 1e-6);
   EXPECT_LE(worst_acc, 1e-5);
   std::printf("%s %s: |r - r_d| %.3g m, q#' %.3g, q#'' %.3g (vs finite differences)\n",
@@ -163,6 +166,10 @@ TEST(PointPath, DeltaPlatformJointCircle) {
   check_path(*delta, "A1", PointTarget::circle(vec3(0.05, 0.0, -0.83), 0.05, 1.0), 1.0);
 }
 
+// Consistency check: plant and controller are the same rr kernels; what it sees is PointPath's
+// inverse kinematics and rates feeding the law through a whole run. Independent checks: rr's
+// model by exam_paper_rr (the paper's equations) and mujoco_rr_test; the path's rates by the
+// finite differences above.
 TEST(PointPath, ComputedTorqueTracksRrTipCircle) {
   auto plant = mechgen::runtime::make_model("rr");
   auto controller_model = mechgen::runtime::make_model("rr");
@@ -188,7 +195,7 @@ TEST(PointPath, ComputedTorqueTracksRrTipCircle) {
   });
   EXPECT_TRUE(path.failure().empty()) << path.failure();
   EXPECT_GT(samples, 900);
-  EXPECT_LE(max_error, 1e-8);
+  EXPECT_LE(max_error, 2e-13);  // about 100 times the 2.1e-15 m measured (printed)
   std::printf("ctc exact, rr tip circle: max |r - r_d| %.3g m\n", max_error);
 }
 
