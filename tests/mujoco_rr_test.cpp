@@ -1,6 +1,9 @@
 // mujoco_rr_test — the rr kernels against MuJoCo, an independent engine:
 // MuJoCo's joint-space mass matrix (mj_fullM), bias forces (qfrc_bias = v# + g#) and forward
-// accelerations (qacc under qfrc_applied) against ours, at several states, 1e-10 relative.
+// accelerations (qacc under qfrc_applied) against ours, at several states, 3e-13 relative: both
+// sides are rounding apart (measured 4.4e-16 for M# and v# + g#, 3e-15 for the accelerations,
+// printed; the bound is about 100 times that), while a length or mass the two arms disagree on
+// moves them by its own relative size.
 //
 // The MJCF arm is built from the rr model's own parameter values, so the two always describe the
 // same arm: hinges about z at the base and at l1 along link 1, each link's CoM at lg along its x
@@ -12,7 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <random>
@@ -63,6 +68,8 @@ class MujocoArm {
   mjData* data_;
 };
 
+constexpr double kRelative = 3e-13;
+
 // |actual - expected| <= rel * max|expected|, entry by entry.
 void expect_close(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected, double rel,
                   const std::string& what) {
@@ -71,6 +78,11 @@ void expect_close(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected
   const double tol = rel * expected.cwiseAbs().maxCoeff();
   EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tol)
       << what << "\n  ours\n" << actual << "\n  MuJoCo\n" << expected;
+}
+
+// max |actual - expected| / max |expected|: what expect_close bounds.
+double deviation(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {
+  return (actual - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff();
 }
 
 TEST(MujocoRR, LoadsTheArmWeDescribe) {
@@ -98,6 +110,7 @@ TEST(MujocoRR, MassMatrixBiasAndAccelerationsAgree) {
 
   RowMatrix Mr(2, 2);
   VectorXd vr(2), gr(2), qdd(2);
+  double worst_M = 0, worst_bias = 0, worst_qdd = 0;
   for (const auto& s : states) {
     const VectorXd q = (VectorXd(2) << s[0], s[1]).finished();
     const VectorXd qd = (VectorXd(2) << s[2], s[3]).finished();
@@ -109,10 +122,15 @@ TEST(MujocoRR, MassMatrixBiasAndAccelerationsAgree) {
     rr->reduced_model(q.data(), qd.data(), Mr.data(), vr.data(), gr.data());
     ASSERT_TRUE(mechgen::runtime::forward_dynamics(*rr, ws, q, qd, tau, qdd));
 
-    expect_close(Mr, mujoco.M, 1e-10, "M# vs mj_fullM at " + label.str());
-    expect_close(vr + gr, mujoco.bias, 1e-10, "v# + g# vs qfrc_bias at " + label.str());
-    expect_close(qdd, mujoco.qacc, 1e-10, "forward_dynamics vs qacc at " + label.str());
+    expect_close(Mr, mujoco.M, kRelative, "M# vs mj_fullM at " + label.str());
+    expect_close(vr + gr, mujoco.bias, kRelative, "v# + g# vs qfrc_bias at " + label.str());
+    expect_close(qdd, mujoco.qacc, kRelative, "forward_dynamics vs qacc at " + label.str());
+    worst_M = std::max(worst_M, deviation(Mr, mujoco.M));
+    worst_bias = std::max(worst_bias, deviation(vr + gr, mujoco.bias));
+    worst_qdd = std::max(worst_qdd, deviation(qdd, mujoco.qacc));
   }
+  std::printf("rr vs MuJoCo, %zu states: max relative error M# %.2g, v# + g# %.2g, qdd %.2g\n", states.size(),
+              worst_M, worst_bias, worst_qdd);
 }
 
 }  // namespace
