@@ -290,6 +290,7 @@ double check_against_independent_route(const Model& model, std::uint32_t seed) {
   RowMatrix C(6, 3);
   VectorXd D(6), u(3);
   double worst = 0, min_transmission = 1, min_rods = 1;
+  double worst_th = 0, worst_thd = 0, worst_thdd = 0, worst_point = 0;  // printed: the bounds' measure
   for (const auto& s : platform_states(seed)) {
     const std::string at = std::string(model.name()) + " at P = (" + std::to_string(s.P.x()) + ", " +
                            std::to_string(s.P.y()) + ", " + std::to_string(s.P.z()) + ")";
@@ -303,16 +304,20 @@ double check_against_independent_route(const Model& model, std::uint32_t seed) {
     min_rods = std::min(min_rods, cond.rods_rcond);
 
     // Positions, rates and accelerations of the legs: the runtime's assembly and C, D against the
-    // closed form and its derivatives.
+    // closed form and its derivatives. Bounds about 100 times the worst measured (printed): th
+    // 6.7e-16, th' 8.6e-16, th'' 1.2e-14 (relative to 1 + |value|), the elbows 3.0e-16 m.
     model.complement(q.data(), C.data());
     const VectorXd qd = C * s.Pd;
     model.complement_bias(q.data(), qd.data(), D.data());
     const VectorXd qdd = C * s.Pdd + D;
     for (int i = 0; i < 3; ++i) {
       const LegMotion& m = ref.legs[static_cast<std::size_t>(i)];
-      EXPECT_NEAR(q(3 + i), m.th, 1e-12) << at << ": th" << i + 1;
-      EXPECT_NEAR(qd(3 + i), m.thd, 1e-12 * (1 + std::abs(m.thd))) << at << ": th" << i + 1 << "'";
-      EXPECT_NEAR(qdd(3 + i), m.thdd, 1e-11 * (1 + std::abs(m.thdd))) << at << ": th" << i + 1 << "''";
+      EXPECT_NEAR(q(3 + i), m.th, 1e-13) << at << ": th" << i + 1;
+      EXPECT_NEAR(qd(3 + i), m.thd, 1e-13 * (1 + std::abs(m.thd))) << at << ": th" << i + 1 << "'";
+      EXPECT_NEAR(qdd(3 + i), m.thdd, 1e-12 * (1 + std::abs(m.thdd))) << at << ": th" << i + 1 << "''";
+      worst_th = std::max(worst_th, std::abs(q(3 + i) - m.th));
+      worst_thd = std::max(worst_thd, std::abs(qd(3 + i) - m.thd) / (1 + std::abs(m.thd)));
+      worst_thdd = std::max(worst_thdd, std::abs(qdd(3 + i) - m.thdd) / (1 + std::abs(m.thdd)));
     }
     // The elbows the kernels place (point_positions) are where the closed form puts them, at rod
     // length from the platform joints.
@@ -320,9 +325,11 @@ double check_against_independent_route(const Model& model, std::uint32_t seed) {
     model.point_positions(q.data(), r.data());
     for (int i = 0; i < 3; ++i) {
       const Vector3d elbow = r.segment<3>(3 * (3 + i)), A = r.segment<3>(3 * i);
-      EXPECT_LE((elbow - ref.legs[static_cast<std::size_t>(i)].pose.elbow).norm(), 1e-12) << at;
+      EXPECT_LE((elbow - ref.legs[static_cast<std::size_t>(i)].pose.elbow).norm(), 3e-14) << at;
       EXPECT_LE((A - platform_joint(d, i, s.P)).norm(), 1e-15) << at;
-      EXPECT_NEAR((elbow - A).norm(), d.lb, 1e-12) << at;
+      EXPECT_NEAR((elbow - A).norm(), d.lb, 3e-14) << at;
+      worst_point = std::max({worst_point, (elbow - ref.legs[static_cast<std::size_t>(i)].pose.elbow).norm(),
+                              std::abs((elbow - A).norm() - d.lb)});
     }
 
     EXPECT_TRUE(mechgen::runtime::inverse_dynamics(model, ws, q, qd, s.Pdd, u)) << at;
@@ -332,8 +339,9 @@ double check_against_independent_route(const Model& model, std::uint32_t seed) {
     EXPECT_LE(dev, kNewtonEulerBound) << at << "\n  runtime      " << u.transpose() << "\n  Newton-Euler "
                           << ref.u.transpose();
   }
-  std::printf("%s: %zu states, min transmission %.3f, min rods' rcond %.3f\n", std::string(model.name()).c_str(),
-              platform_states(seed).size(), min_transmission, min_rods);
+  std::printf("%s: %zu states, min transmission %.3f, min rods' rcond %.3f; closed form vs runtime: th %.3g, "
+              "th' %.3g, th'' %.3g, elbows %.3g\n", std::string(model.name()).c_str(), platform_states(seed).size(),
+              min_transmission, min_rods, worst_th, worst_thd, worst_thdd, worst_point);
   return worst;
 }
 
