@@ -458,3 +458,7 @@ gtest_discover_tests(mechsim_options_test)
 add_test(NAME readme_showcase.simulate
          COMMAND ${CMAKE_COMMAND} -DREADME=${CMAKE_SOURCE_DIR}/README.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/readme_showcase -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_showcase.cmake)
+
+# The velocity terms that do no work (invisible to energy conservation) against hand formulas.
+mechgen_generator_test(work_free_terms_test)
+target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
