@@ -1,4 +1,8 @@
 # The loader and its expression parser: the sources the generator's library and the fuzzers'
 # instrumented copy (fuzz/CMakeLists.txt) both build, listed once so that the two cannot drift
 # (a file added to one list only linked in one build).
-set(MECHGEN_LOADER_SOURCES load_description.cpp expression_parser.cpp expansion_bound.cpp)
+set(MECHGEN_LOADER_SOURCES
+    load_description.cpp
+    description_text.cpp
+    expression_parser.cpp
+    expansion_bound.cpp)
