@@ -4,5 +4,6 @@
 set(MECHGEN_LOADER_SOURCES
     load_description.cpp
     description_text.cpp
+    yaml_document.cpp
     expression_parser.cpp
     expansion_bound.cpp)
