@@ -26,6 +26,8 @@
 
 #include "cpp_names.hpp"
 #include "description_text.hpp"
+#include "description_values.hpp"
+#include "reader_messages.hpp"
 #include "yaml_document.hpp"
 #include "expression_parser.hpp"
 #include "message_text.hpp"
@@ -33,102 +35,6 @@
 namespace mechgen {
 
 namespace loader {
-
-// ---- names ---------------------------------------------------------------------------------
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
-std::string at(const Mark& m) { return std::to_string(m.line) + ":" + std::to_string(m.column); }
-
-std::string kind_of(const YAML::Node& n) {
-  switch (n.Type()) {
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Sequence:
-      return "a sequence";
-    case YAML::NodeType::Scalar:
-      return "a scalar";
-    default:
-      return "nothing";
-  }
-}
-
-// True when e contains no symbol (numbers, pi, functions of them).
-bool is_constant(const GiNaC::ex& e) {
-  for (auto it = e.preorder_begin(); it != e.preorder_end(); ++it)
-    if (GiNaC::is_a<GiNaC::symbol>(*it)) return false;
-  return true;
-}
-
-// The value of a constant expression when it is a finite real number. Evaluated bottom-up with
-// every step bounded: CLN silently returns nonsense for, e.g., exp(exp(1000)).
-std::optional<GiNaC::numeric> finite_value(const GiNaC::ex& e) {
-  struct Bounded : GiNaC::map_function {
-    GiNaC::ex operator()(const GiNaC::ex& x) override {
-      GiNaC::ex v = x.map(*this).evalf();
-      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::abs(GiNaC::ex_to<GiNaC::numeric>(v)) > 1e300)
-        throw std::overflow_error("too large");
-      return v;
-    }
-  };
-  try {
-    Bounded bounded;
-    GiNaC::ex v = bounded(e);
-    if (!GiNaC::is_a<GiNaC::numeric>(v) || !GiNaC::ex_to<GiNaC::numeric>(v).is_real())
-      return std::nullopt;
-    return GiNaC::ex_to<GiNaC::numeric>(v);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
-// A value for a message, as a double prints it ("-1", "0.25").
-std::string number_text(const GiNaC::numeric& v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v.to_double());
-  return buf;
-}
-
-// Whether a symmetric 3x3 matrix of numbers is positive semidefinite: no principal minor
-// negative beyond rounding (relative to the trace's scale). Null when an entry is no number.
-std::optional<bool> positive_semidefinite(const GiNaC::matrix& m) {
-  const auto trace = finite_value(m(0, 0) + m(1, 1) + m(2, 2));
-  if (!trace) return std::nullopt;
-  const double scale = std::max(1.0, std::fabs(trace->to_double()));
-  // Each principal minor with its order (the power of the scale it goes with).
-  const std::vector<std::pair<GiNaC::ex, int>> minors = {
-      {m(0, 0), 1},
-      {m(1, 1), 1},
-      {m(2, 2), 1},
-      {m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1), 2},
-      {m(0, 0) * m(2, 2) - m(0, 2) * m(0, 2), 2},
-      {m(1, 1) * m(2, 2) - m(1, 2) * m(1, 2), 2},
-      {m.determinant(), 3}};
-  for (const auto& [minor, order] : minors) {
-    const auto v = finite_value(minor);
-    if (!v) return std::nullopt;
-    if (v->to_double() < -1e-12 * std::pow(scale, order)) return false;
-  }
-  return true;
-}
-
-Expr zero(const Mark& m) { return {0, m}; }
-Vec3 vec(Expr x, Expr y, Expr z, const Mark& m) {
-  return {std::move(x), std::move(y), std::move(z), m};
-}
 
 // ---- reading -------------------------------------------------------------------------------
 
@@ -281,16 +187,8 @@ Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
     Mark m = r.mark(it->first, where);
     if (!it->first.IsScalar()) r.fail(m, "keys must be names, got " + kind_of(it->first));
     std::string key = it->first.Scalar();
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string best;
-      std::size_t best_distance = 3;
-      for (const auto& k : known) {
-        auto dist = edit_distance(key, k);
-        if (dist < best_distance && dist < k.size()) best = k, best_distance = dist;
-      }
-      r.fail(m, "unknown key " + quote(key) + " in " + owner +
-                    (best.empty() ? "" : " (did you mean '" + best + "'?)"));
-    }
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      r.fail(m, "unknown key " + quote(key) + " in " + owner + did_you_mean(key, known));
     if (const Entry* first = find(key))
       r.fail(m, "duplicate key '" + key + "' in " + owner + " (first at " + at(first->mark) + ")");
     entries_.push_back({key, m, it->second});
@@ -903,12 +801,6 @@ void Reader::read_independent(const Entry& e) {
 
 // ---- parts and instances ----------------------------------------------------------------
 
-std::string names_list(const std::vector<std::string>& names) {
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  return list;
-}
-
 // parts: name -> {include: FILE} or an inline subsystem body. Only the keys and the
 // coordinates are read here; the expressions are read for each instance, in its symbols.
 void Reader::read_parts(const Entry& e) {
@@ -1276,14 +1168,9 @@ void Reader::read_balance(const Entry& e, const ExpressionParser& parser) {
       if (declared != symbols_.end())
         fail(m, "balance unknown " + quote(name) + " is a " + declared->second.kind +
                     ", not a parameter; balance solves for parameters");
-      std::string best;
-      std::size_t best_distance = 3;
-      for (const auto& x : d_.parameters) {
-        auto dist = edit_distance(name, x.name);
-        if (dist < best_distance && dist < x.name.size()) best = x.name, best_distance = dist;
-      }
-      fail(m, "balance unknown " + quote(name) + " is not a parameter" +
-                  (best.empty() ? "" : " (did you mean '" + best + "'?)"));
+      std::vector<std::string> parameters;
+      for (const auto& x : d_.parameters) parameters.push_back(x.name);
+      fail(m, "balance unknown " + quote(name) + " is not a parameter" + did_you_mean(name, parameters));
     }
     for (std::size_t i = 0; i < b.unknowns.size(); ++i)
       if (b.unknowns[i] == name)

@@ -5,5 +5,7 @@ set(MECHGEN_LOADER_SOURCES
     load_description.cpp
     description_text.cpp
     yaml_document.cpp
+    description_values.cpp
+    reader_messages.cpp
     expression_parser.cpp
     expansion_bound.cpp)
