@@ -5,314 +5,27 @@
 // unknown name from one used where it is not allowed.
 #include "load_description.hpp"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <set>
-#include <sstream>
-#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cpp_names.hpp"
+#include "description_reader.hpp"
 #include "description_text.hpp"
 #include "description_values.hpp"
+#include "message_text.hpp"
 #include "reader_messages.hpp"
 #include "yaml_document.hpp"
-#include "expression_parser.hpp"
-#include "message_text.hpp"
 
 namespace mechgen {
 
 namespace loader {
-
-// ---- reading -------------------------------------------------------------------------------
-
-// One key: value pair of a YAML map.
-struct Entry {
-  std::string key;
-  Mark mark;  // of the key
-  YAML::Node value;
-};
-
-// What a name is, for the clash checks of one namespace.
-struct Declared {
-  std::string kind;  // "parameter", "coordinate", ...
-  Mark mark;
-};
-
-class Reader {
- public:
-  Reader(std::string file, std::string source)
-      : file_(std::move(file)), source_(std::move(source)) {}
-
-  Description read(const YAML::Node& root);
-
- private:
-  // The keys of one map, checked against the ones it may have.
-  class Fields {
-   public:
-    Fields(Reader& r, const YAML::Node& map, const Mark& where, const std::string& owner,
-           const std::vector<std::string>& known, const std::vector<std::string>& required);
-    const Entry* find(const std::string& key) const {
-      for (const auto& e : entries_)
-        if (e.key == key) return &e;
-      return nullptr;
-    }
-    const Entry& get(const std::string& key) const { return *find(key); }  // for required keys
-   private:
-    std::vector<Entry> entries_;
-  };
-
-  // A node's place; `fallback` (the key's) for an empty value, which yaml-cpp marks at the
-  // next token.
-  Mark mark(const YAML::Node& n, const Mark& fallback) const {
-    auto m = n.Mark();
-    if (m.line < 0 || n.IsNull()) return fallback;
-    return {file_, m.line + 1, m.column + 1};
-  }
-  [[noreturn]] void fail(const Mark& m, const std::string& message) const {
-    throw DescriptionError(m, message);
-  }
-
-  std::vector<Entry> map_entries(const YAML::Node& map, const Mark& where, const std::string& what,
-                                 const std::string& item);
-  std::string scalar(const YAML::Node& n, const Mark& where, const std::string& what);
-  void check_name(const std::string& name, const Mark& m, const std::string& kind);
-  void declare_symbol(const std::string& name, const Mark& m, const std::string& kind);
-  Expr expression(const YAML::Node& n, const Mark& where, const std::string& what, Allowed allowed,
-                  const ExpressionParser& parser);
-  Vec3 vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
-              const ExpressionParser& parser);
-  void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
-  Vec3 unit_vector(const Entry& e, const std::string& what, const ExpressionParser& parser);
-  void read_inertia(const Entry& e, const std::string& owner, RigidBody& b,
-                    const ExpressionParser& parser);
-  void read_orientation(const Entry& e, const std::string& owner, RigidBody& b,
-                        const ExpressionParser& parser);
-  std::string point_name(const YAML::Node& item, const Mark& where, const std::string& what);
-
-  // A subsystem body defined once under parts: (inline or in its own file).
-  struct Part {
-    std::string name;
-    Mark mark;
-    std::string file;    // the file the body is written in
-    std::string source;  // that file's text
-    std::optional<Fields> fields;
-    std::vector<std::pair<std::string, Mark>> coordinates;  // the part's own names
-  };
-  // Where a subsystem's content comes from: its own keys, or an instance of a part.
-  struct Source {
-    std::optional<Fields> fields;  // the subsystem's keys (an instance's keys for an instance)
-    const Part* part = nullptr;
-    std::vector<std::string> part_coordinates;  // instance: the part's name of each coordinate
-  };
-  // The steps of read().
-  void read_header(const Fields& f);
-  std::vector<Entry> declare_parameters(const Fields& f);
-  std::vector<Source> declare_subsystems(const Entry& subsystems);
-  void read_subsystem_values(std::vector<Source>& sources, const ExpressionParser& everywhere);
-  void read_joining_sections(const Fields& f, const Mark& top, const ExpressionParser& everywhere);
-  // Reads nodes of another file (a part's): marks and columns refer to it while alive.
-  class InFile {
-   public:
-    InFile(Reader& r, const std::string& file, const std::string& source)
-        : r_(r), file_(std::move(r.file_)), source_(std::move(r.source_)) {
-      r.file_ = file;
-      r.source_ = source;
-    }
-    ~InFile() {
-      r_.file_ = std::move(file_);
-      r_.source_ = std::move(source_);
-    }
-    InFile(const InFile&) = delete;
-    InFile& operator=(const InFile&) = delete;
-
-   private:
-    Reader& r_;
-    std::string file_, source_;
-  };
-
-  // A mark as "LINE:COL", or "FILE:LINE:COL" in another file (relative to the current one's).
-  std::string where(const Mark& m) const {
-    if (m.file == file_) return at(m);
-    auto relative = std::filesystem::path(m.file).lexically_relative(
-        std::filesystem::path(file_).parent_path());
-    return (relative.empty() ? m.file : relative.string()) + ":" + at(m);
-  }
-  void add_coordinate(const std::string& name, const Mark& m, Subsystem& s);
-  void read_parts(const Entry& e);
-  void read_parameter_default(const Entry& e, Parameter& p, const ExpressionParser& parser);
-  void read_coordinates(const Fields& f, Subsystem& s);
-  void read_instance_coordinates(const Entry& e, Source& src, Subsystem& s);
-  void read_instance(Source& src, Subsystem& s, const ExpressionParser& everywhere,
-                     const ExpressionParser& own);
-  void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser,
-                   const std::string& prefix = "");
-  void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
-  void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);
-  void read_actuators(const Entry& e);
-  void read_independent(const Entry& e);
-  void read_couplings(const Entry& e);
-  void read_distances(const Entry& e, const ExpressionParser& parser);
-  void read_constraints(const Entry& e, const ExpressionParser& parser);
-  void read_assembly(const Entry& e, const ExpressionParser& parser);
-  void require_assembly_guess(const Fields& f, const Mark& top);
-  void read_balance(const Entry& e, const ExpressionParser& parser);
-
-  std::string file_;
-  std::string source_;
-  Description d_;
-  std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
-  std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem
-  std::vector<Part> parts_;  // stable: reserved before filling (Sources point into it)
-  GiNaC::exmap defaults_;    // parameter -> default value, once pass 2 has read them
-};
-
-Reader::Fields::Fields(Reader& r, const YAML::Node& map, const Mark& where,
-                       const std::string& owner, const std::vector<std::string>& known,
-                       const std::vector<std::string>& required) {
-  if (!map.IsMap()) r.fail(r.mark(map, where), owner + " must be a map, got " + kind_of(map));
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    Mark m = r.mark(it->first, where);
-    if (!it->first.IsScalar()) r.fail(m, "keys must be names, got " + kind_of(it->first));
-    std::string key = it->first.Scalar();
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      r.fail(m, "unknown key " + quote(key) + " in " + owner + did_you_mean(key, known));
-    if (const Entry* first = find(key))
-      r.fail(m, "duplicate key '" + key + "' in " + owner + " (first at " + at(first->mark) + ")");
-    entries_.push_back({key, m, it->second});
-  }
-  for (const auto& k : required)
-    if (!find(k)) r.fail(r.mark(map, where), owner + " is missing the key '" + k + "'");
-}
-
-// The entries of a map of named items (parameters, frames, ...); null is an empty map.
-std::vector<Entry> Reader::map_entries(const YAML::Node& map, const Mark& where,
-                                       const std::string& what, const std::string& item) {
-  std::vector<Entry> entries;
-  if (map.IsNull()) return entries;
-  if (!map.IsMap()) fail(mark(map, where), what + " must be a map, got " + kind_of(map));
-  std::map<std::string, std::size_t> index;  // key -> entry: O(n log n), for 1.25 M parameters
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    Mark m = mark(it->first, where);
-    if (!it->first.IsScalar())
-      fail(m, "a " + item + " name must be a name, got " + kind_of(it->first));
-    const std::string& key = it->first.Scalar();
-    auto [first, inserted] = index.emplace(key, entries.size());
-    if (!inserted)
-      fail(m, "duplicate " + item + " " + quote(key) + " (first at " +
-                  at(entries[first->second].mark) + ")");
-    entries.push_back({key, m, it->second});
-  }
-  return entries;
-}
-
-std::string Reader::scalar(const YAML::Node& n, const Mark& where, const std::string& what) {
-  if (n.IsNull()) fail(where, what + " has no value");
-  if (!n.IsScalar()) fail(mark(n, where), what + " must be a scalar, got " + kind_of(n));
-  return n.Scalar();
-}
-
-void Reader::check_name(const std::string& name, const Mark& m, const std::string& kind) {
-  if (const std::string problem = name_problem(name, kind); !problem.empty()) fail(m, problem);
-}
-
-// Parameters, coordinates and speeds share one namespace, free of the expression language's
-// own names.
-void Reader::declare_symbol(const std::string& name, const Mark& m, const std::string& kind) {
-  check_name(name, m, kind);
-  static const std::set<std::string> reserved = {"pi", "t", "e", "I"};
-  if (reserved.count(name) || ExpressionParser::functions().count(name))
-    fail(m, "'" + name + "' is reserved in expressions and cannot name a " + kind);
-  auto [it, inserted] = symbols_.emplace(name, Declared{kind, m});
-  if (!inserted && it->second.kind == kind)
-    fail(m, "duplicate " + kind + " '" + name + "' (first at " + where(it->second.mark) + ")");
-  if (!inserted)
-    fail(m, kind + " '" + name + "' has the same name as the " + it->second.kind + " at " +
-                where(it->second.mark));
-}
-
-Expr Reader::expression(const YAML::Node& n, const Mark& where, const std::string& what,
-                        Allowed allowed, const ExpressionParser& parser) {
-  std::string text = scalar(n, where, what);
-  Mark start = mark(n, where);
-  // yaml-cpp marks a quoted scalar at its quote. Columns inside the text are exact only when the
-  // scalar is written verbatim (no escapes, no line folding); otherwise point at its start.
-  auto pos = static_cast<std::size_t>(std::max(n.Mark().pos, 0));
-  bool quoted = pos < source_.size() && (source_[pos] == '"' || source_[pos] == '\'');
-  std::size_t text_pos = pos + (quoted ? 1 : 0);
-  bool verbatim = n.Mark().pos >= 0 && text_pos <= source_.size() &&
-                  source_.compare(text_pos, text.size(), text) == 0;
-  if (verbatim && quoted) ++start.column;
-  try {
-    GiNaC::ex value = parser.parse(text, start, allowed, what);
-    // What depends on parameters only is computed at their defaults too: acos(l1) with l1 = 2
-    // would make the kernels compute NaN with the description's own values.
-    if (!defaults_.empty()) check_values(value, defaults_, start, " at the parameters' defaults");
-    return {value, start};
-  } catch (const DescriptionError& e) {
-    if (verbatim) throw;
-    throw DescriptionError(mark(n, where), e.what());
-  }
-}
-
-// A vector [x, y] (planar) or [x, y, z] (spatial); absent: zero.
-Vec3 Reader::vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
-                    const ExpressionParser& parser) {
-  if (!e) return vec(zero(where), zero(where), zero(where), where);
-  const YAML::Node& n = e->value;
-  Mark m = mark(n, e->mark);
-  const std::string shape = d_.planar ? "[x, y]" : "[x, y, z]";
-  if (n.IsNull()) fail(e->mark, what + " has no value");
-  if (!n.IsSequence()) fail(m, what + " must be a vector " + shape + ", got " + kind_of(n));
-  if (d_.planar && n.size() == 3)
-    fail(m, what + " has 3 components, but the description is planar; write 'dimensions: 3' "
-                   "at the top for a spatial mechanism");
-  const std::size_t size = d_.planar ? 2 : 3;
-  if (n.size() != size)
-    fail(m, what + " must have " + std::to_string(size) + " components " + shape + ", got " +
-                std::to_string(n.size()));
-  Expr x = expression(n[0], m, what, allowed, parser);
-  Expr y = expression(n[1], m, what, allowed, parser);
-  Expr z = d_.planar ? zero(m) : expression(n[2], m, what, allowed, parser);
-  return vec(std::move(x), std::move(y), std::move(z), m);
-}
-
-// An axis or a direction: x, y or z, or a vector. A numeric vector is normalised; a symbolic
-// one must already be a unit vector (it cannot be checked for every value of the parameters).
-Vec3 Reader::unit_vector(const Entry& e, const std::string& what, const ExpressionParser& parser) {
-  Mark m = mark(e.value, e.mark);
-  if (e.value.IsScalar()) {
-    const std::string name = e.value.Scalar();
-    const int axis = name == "x" ? 0 : name == "y" ? 1 : name == "z" ? 2 : -1;
-    if (axis < 0)
-      fail(m, what + " must be x, y, z or a vector, got " + quote(name));
-    if (d_.planar && axis == 2)
-      fail(m, what + " is z, but the description is planar; write 'dimensions: 3' at the top "
-                     "for a spatial mechanism");
-    return vec({axis == 0 ? 1 : 0, m}, {axis == 1 ? 1 : 0, m}, {axis == 2 ? 1 : 0, m}, m);
-  }
-  Vec3 v = vector(&e, e.mark, what, Allowed::parameters, parser);
-  GiNaC::ex n2 = (v.x.value * v.x.value + v.y.value * v.y.value + v.z.value * v.z.value).expand();
-  if (is_constant(n2)) {
-    auto value = finite_value(n2);
-    if (!value || *value <= 0) fail(v.mark, what + " must be a nonzero real vector");
-    if (!(n2 - 1).is_zero() && abs(*value - 1) > 1e-14)
-      for (Expr* c : {&v.x, &v.y, &v.z}) c->value = c->value / sqrt(n2);
-  }
-  return v;
-}
 
 // Planar: the moment of inertia about z. Spatial: the central tensor {xx, yy, zz, xy, xz, yz}
 // (products of inertia default to 0), positive definite when it is numeric.
@@ -369,21 +82,6 @@ void Reader::read_orientation(const Entry& e, const std::string& owner, RigidBod
   const Entry& angle = k.get("angle");
   b.orientation_angle = expression(angle.value, angle.mark, "the angle of " + what,
                                    Allowed::parameters, parser);
-}
-
-// A mass or an inertia that is a plain number must be positive; one written with parameters
-// must not be negative at their defaults (a default of -1 for a mass made M indefinite).
-void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
-  if (!is_constant(e.value)) {
-    auto v = finite_value(e.value.subs(defaults_));
-    if (v && v->is_negative())
-      fail(e.mark, what + " must not be negative, but is " + number_text(*v) +
-                       " at the parameters' defaults");
-    return;
-  }
-  auto v = finite_value(e.value);
-  if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
-  if (*v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
 }
 
 // ---- the description -----------------------------------------------------------------------

@@ -7,5 +7,6 @@ set(MECHGEN_LOADER_SOURCES
     yaml_document.cpp
     description_values.cpp
     reader_messages.cpp
+    description_reader.cpp
     expression_parser.cpp
     expansion_bound.cpp)
