@@ -117,6 +117,13 @@ class Reader {
 
   // ---- read_elements.cpp: bodies, point masses, points ----
   void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  using ElementNames = std::map<std::string, Declared>;  // a subsystem's bodies, masses, points
+  void declare_element(ElementNames& names, const Entry& e, const std::string& kind);
+  std::string element_frame(const Fields& k, const std::string& owner, bool ground_ok,
+                            const Subsystem& s);
+  RigidBody read_body(const Entry& entry, const Subsystem& s, const ExpressionParser& parser);
+  PointMass read_point_mass(const Entry& entry, const Subsystem& s, const ExpressionParser& parser);
+  Point read_point(const Entry& entry, const Subsystem& s, const ExpressionParser& parser);
   void read_inertia(const Entry& e, const std::string& owner, RigidBody& b,
                     const ExpressionParser& parser);
   void read_orientation(const Entry& e, const std::string& owner, RigidBody& b,
