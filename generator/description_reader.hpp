@@ -114,6 +114,7 @@ class Reader {
   void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser,
                    const std::string& prefix = "");
   void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
+  Frame read_frame(const Entry& entry, const ExpressionParser& parser, Mark& parent_mark);
 
   // ---- read_elements.cpp: bodies, point masses, points ----
   void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);

@@ -8,6 +8,7 @@ set(MECHGEN_LOADER_SOURCES
     description_values.cpp
     reader_messages.cpp
     description_reader.cpp
+    read_subsystem.cpp
     read_elements.cpp
     expression_parser.cpp
     expansion_bound.cpp)
