@@ -167,6 +167,10 @@ class Reader {
 
   // ---- read_balance.cpp ----
   void read_balance(const Entry& e, const ExpressionParser& parser);
+  void read_balance_unknowns(const Entry& unknowns, const std::string& what, Balance& b);
+  void require_balance_parameter(const std::string& name, const Mark& m);
+  void read_balance_fixes(const Entry& fix, const ExpressionParser& parser, Balance& b);
+  void read_balanced_subsystems(const Entry& only, Balance& b);
 
   std::string file_;
   std::string source_;
