@@ -151,9 +151,18 @@ class Reader {
     std::string file_, source_;
   };
   void read_parts(const Entry& e);
+  Part read_part(const Entry& entry);
+  YAML::Node include_part(const YAML::Node& body, const Mark& where, const std::string& owner,
+                          Part& part);
+  void refuse_nested_parts(const YAML::Node& body, const Mark& body_mark, const std::string& owner);
+  void read_part_coordinates(Part& part, const std::string& owner);
   void read_instance_coordinates(const Entry& e, Source& src, Subsystem& s);
   void read_instance(Source& src, Subsystem& s, const ExpressionParser& everywhere,
                      const ExpressionParser& own);
+  Description instance_symbols(const Source& src, const Subsystem& s,
+                               const ExpressionParser& everywhere);
+  void place_on_base(const Entry& b, const Part& part, Subsystem& s,
+                     const ExpressionParser& everywhere);
 
   // ---- read_joining.cpp: what joins the subsystems ----
   void read_actuators(const Entry& e);

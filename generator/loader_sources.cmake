@@ -9,6 +9,7 @@ set(MECHGEN_LOADER_SOURCES
     reader_messages.cpp
     description_reader.cpp
     read_subsystem.cpp
+    read_parts.cpp
     read_joining.cpp
     read_balance.cpp
     read_elements.cpp
