@@ -1,33 +1,22 @@
-// load_description.cpp — YAML -> Description, validated, with file:line:col errors.
-//
-// Reading happens in two passes: first every name that expressions can use (parameters,
-// coordinates of all subsystems), then the values, so that an expression's error can tell an
-// unknown name from one used where it is not allowed.
+// load_description.cpp — a description file -> a validated Description: the file read and its
+// YAML loaded (description_text, yaml_document), then the Reader's two passes (read() and its
+// steps, here; the sections each in the file of their job, see description_reader.hpp).
 #include "load_description.hpp"
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <map>
-#include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
-#include "cpp_names.hpp"
 #include "description_reader.hpp"
 #include "description_text.hpp"
 #include "description_values.hpp"
 #include "message_text.hpp"
-#include "reader_messages.hpp"
 #include "yaml_document.hpp"
 
 namespace mechgen {
 
 namespace loader {
-
-// ---- the description -----------------------------------------------------------------------
 
 Description Reader::read(const YAML::Node& root) {
   const Mark top{file_, 1, 1};
