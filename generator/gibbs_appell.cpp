@@ -1,6 +1,5 @@
 #include "gibbs_appell.hpp"
 
-#include "diagnostic.hpp"
 #include "trig.hpp"
 
 namespace mechgen {
@@ -83,14 +82,10 @@ void independent_speeds(SubsystemModel& m, const Subsystem& sub) {
     qv.p_rate = symbol("p_" + qv.name + "'");
     m.p.push_back(qv);
   }
+  // Invertible: the loader refuses speeds whose Jacobian with respect to the rates is singular.
   m.Psi = matrix(n, n);
   for (unsigned i = 0; i < n; ++i)
     for (unsigned j = 0; j < n; ++j) m.Psi(i, j) = m.p[i].definition.diff(coords[j].rate);
-  if (GiNaC::normal(m.Psi.determinant()).is_zero()) {
-    const Mark at = sub.speeds.empty() ? sub.mark : sub.speeds.front().definition.mark;
-    throw DescriptionError(at, "speeds of subsystem '" + sub.name +
-                                   "' are not independent: Psi = d(speeds)/d(rates) is singular");
-  }
   m.Psi_inv = map_entries(m.Psi.inverse(), [](const ex& e) { return GiNaC::normal(e); });
 }
 

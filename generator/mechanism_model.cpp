@@ -106,25 +106,22 @@ std::map<std::string, matrix> point_positions(const MechanismModel& m, const Des
 // The rows of phi (docs/method.md §1.6): each coupling equates two points (one row per dimension),
 // each distance fixes one, then the free-form expressions.
 std::vector<ConstraintRow> constraint_rows(const MechanismModel& m, const Description& d) {
+  // Every point named exists: the loader refuses a coupling or a distance to an unknown point.
   const std::map<std::string, matrix> position = point_positions(m, d);
-  auto point = [&](const std::string& name, const Mark& mark, const char* what) -> const matrix& {
-    auto it = position.find(name);
-    if (it == position.end()) throw DescriptionError(mark, std::string(what) + " names unknown point '" + name + "'");
-    return it->second;
-  };
+  auto point = [&](const std::string& name) -> const matrix& { return position.at(name); };
   using Origin = ConstraintRow::Origin;
   std::vector<ConstraintRow> rows;
   for (std::size_t i = 0; i < d.couplings.size(); ++i) {
     const Coupling& c = d.couplings[i];
-    const matrix& ra = point(c.point_a, c.mark, "coupling");
-    const matrix& rb = point(c.point_b, c.mark, "coupling");
+    const matrix& ra = point(c.point_a);
+    const matrix& rb = point(c.point_b);
     for (unsigned k = 0; k < m.dimensions; ++k)
       rows.push_back({ra(k, 0) - rb(k, 0), c.point_a + " = " + c.point_b + " (" + "xyz"[k] + ")", c.mark,
                       Origin::coupling, i, k, c.point_a, c.point_b});
   }
   for (std::size_t i = 0; i < d.distances.size(); ++i) {
     const Distance& c = d.distances[i];
-    const matrix ab = point(c.point_a, c.mark, "distance").sub(point(c.point_b, c.mark, "distance"));
+    const matrix ab = point(c.point_a).sub(point(c.point_b));
     ex squared = 0;
     for (unsigned k = 0; k < m.dimensions; ++k) squared += ab(k, 0) * ab(k, 0);
     rows.push_back({squared - c.length.value * c.length.value, "|" + c.point_a + " - " + c.point_b + "| = length",
