@@ -110,11 +110,13 @@ class Reader {
 
   // ---- read_subsystem.cpp: coordinates, speeds, frames ----
   void read_coordinates(const Fields& f, Subsystem& s);
+  const YAML::Node& coordinate_list(const Entry& e, const std::string& owner);
   void add_coordinate(const std::string& name, const Mark& m, Subsystem& s);
   void read_speeds(const Fields& f, Subsystem& s, const ExpressionParser& parser,
                    const std::string& prefix = "");
   void read_frames(const Fields& f, Subsystem& s, const ExpressionParser& parser);
   Frame read_frame(const Entry& entry, const ExpressionParser& parser, Mark& parent_mark);
+  void refuse_axis_if_planar(const Fields& k, const std::string& owner);
 
   // ---- read_elements.cpp: bodies, point masses, points ----
   void read_elements(const Fields& f, Subsystem& s, const ExpressionParser& parser);

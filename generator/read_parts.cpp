@@ -83,11 +83,7 @@ void Reader::refuse_nested_parts(const YAML::Node& body, const Mark& body_mark,
 // The part's coordinates, named as its expressions use them.
 void Reader::read_part_coordinates(Part& part, const std::string& owner) {
   const Entry& c = part.fields->get("coordinates");
-  if (!c.value.IsNull() && !c.value.IsSequence())
-    fail(mark(c.value, c.mark), "the coordinates of " + owner +
-                                    " must be a sequence [q1, q2, ...], got " + kind_of(c.value));
-  if (c.value.IsNull() || c.value.size() == 0) fail(c.mark, owner + " has no coordinates");
-  for (const auto& item : c.value) {
+  for (const auto& item : coordinate_list(c, owner)) {
     Mark m = mark(item, c.mark);
     std::string name = scalar(item, m, "a coordinate");
     check_name(name, m, "coordinate");
@@ -208,9 +204,7 @@ void Reader::place_on_base(const Entry& b, const Part& part, Subsystem& s,
   const std::string owner = "subsystem '" + s.name + "'";
   std::string what = "the base of " + owner;
   Fields k(*this, b.value, b.mark, what, {"origin", "angle", "axis"}, {});
-  if (const Entry* axis = k.find("axis"); axis && d_.planar)
-    fail(axis->mark, what + " has an axis, but the description is planar (every frame rotates "
-                            "about z); write 'dimensions: 3' at the top for a spatial mechanism");
+  refuse_axis_if_planar(k, what);
   for (const Frame& fr : s.frames)
     if (fr.name == "base")
       fail(fr.mark, "frame 'base' of part '" + part.name + "' clashes with the base frame of " +

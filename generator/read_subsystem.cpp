@@ -12,16 +12,19 @@ namespace mechgen::loader {
 
 void Reader::read_coordinates(const Fields& f, Subsystem& s) {
   const Entry& e = f.get("coordinates");
-  const YAML::Node& list = e.value;
-  std::string owner = "the coordinates of subsystem '" + s.name + "'";
-  if (!list.IsNull() && !list.IsSequence())
-    fail(mark(list, e.mark), owner + " must be a sequence [q1, q2, ...], got " + kind_of(list));
-  if (list.IsNull() || list.size() == 0)
-    fail(e.mark, "subsystem '" + s.name + "' has no coordinates");
-  for (const auto& item : list) {
+  for (const auto& item : coordinate_list(e, "subsystem '" + s.name + "'")) {
     Mark m = mark(item, e.mark);
     add_coordinate(scalar(item, m, "a coordinate"), m, s);
   }
+}
+
+// The coordinates [q1, q2, ...] of `owner` (a subsystem or a part): a sequence, not empty.
+const YAML::Node& Reader::coordinate_list(const Entry& e, const std::string& owner) {
+  if (!e.value.IsNull() && !e.value.IsSequence())
+    fail(mark(e.value, e.mark), "the coordinates of " + owner +
+                                    " must be a sequence [q1, q2, ...], got " + kind_of(e.value));
+  if (e.value.IsNull() || e.value.size() == 0) fail(e.mark, owner + " has no coordinates");
+  return e.value;
 }
 
 void Reader::add_coordinate(const std::string& name, const Mark& m, Subsystem& s) {
@@ -144,9 +147,7 @@ Frame Reader::read_frame(const Entry& entry, const ExpressionParser& parser, Mar
   std::string owner = "frame '" + entry.key + "'";
   Fields k(*this, entry.value, entry.mark, owner,
            {"parent", "origin", "angle", "offset", "direction", "axis"}, {"parent"});
-  if (const Entry* axis = k.find("axis"); axis && d_.planar)
-    fail(axis->mark, owner + " has an axis, but the description is planar (every frame rotates "
-                             "about z); write 'dimensions: 3' at the top for a spatial mechanism");
+  refuse_axis_if_planar(k, owner);
   Frame fr;
   fr.name = entry.key;
   fr.mark = entry.mark;
@@ -172,6 +173,13 @@ Frame Reader::read_frame(const Entry& entry, const ExpressionParser& parser, Mar
   else
     fr.direction = vec({1, entry.mark}, zero(entry.mark), zero(entry.mark), entry.mark);
   return fr;
+}
+
+// A planar description's frames all rotate about z: an axis is refused at its key.
+void Reader::refuse_axis_if_planar(const Fields& k, const std::string& owner) {
+  if (const Entry* axis = k.find("axis"); axis && d_.planar)
+    fail(axis->mark, owner + " has an axis, but the description is planar (every frame rotates "
+                             "about z); write 'dimensions: 3' at the top for a spatial mechanism");
 }
 
 }  // namespace mechgen::loader
