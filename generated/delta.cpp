@@ -7,7 +7,7 @@
 namespace mechgen::delta {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x7cf1102cf31e80daull,
+static_assert(generation_stamp == 0x88daa2b12644d6f7ull,
               "delta.hpp and delta.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

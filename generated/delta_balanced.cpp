@@ -7,7 +7,7 @@
 namespace mechgen::delta_balanced {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xaa0db33b94ee27aaull,
+static_assert(generation_stamp == 0xd2ee9d9839cef414ull,
               "delta_balanced.hpp and delta_balanced.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

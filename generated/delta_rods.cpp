@@ -7,7 +7,7 @@
 namespace mechgen::delta_rods {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x971d3a85e8bc4690ull,
+static_assert(generation_stamp == 0x9039d5894c6c09cbull,
               "delta_rods.hpp and delta_rods.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

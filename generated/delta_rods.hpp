@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x971d3a85e8bc4690ull;
+inline constexpr unsigned long long generation_stamp = 0x9039d5894c6c09cbull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3", "ex1", "ey1", "ez1", "a1", "b1", "ex2", "ey2", "ez2", "a2", "b2", "ex3", "ey3", "ez3", "a3", "b3" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "m", "m", "m", "rad", "rad", "rad", "m", "m", "m", "rad", "rad", "m", "m", "m", "rad", "rad", "m", "m", "m", "rad", "rad" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1, 2 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1", "tau2", "tau3" };
@@ -133,6 +136,7 @@ struct Kernels {
   static constexpr int n_points = delta_rods::n_points;
   static constexpr int n_dimensions = delta_rods::n_dimensions;
   static constexpr const auto& coordinate_names = delta_rods::coordinate_names;
+  static constexpr const auto& coordinate_units = delta_rods::coordinate_units;
   static constexpr const auto& independent_indices = delta_rods::independent_indices;
   static constexpr const auto& actuator_names = delta_rods::actuator_names;
   static constexpr const auto& actuator_coordinates = delta_rods::actuator_coordinates;

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x6d014bbddf055dccull,
+static_assert(generation_stamp == 0x352c02feba85539bull,
               "five_bar.hpp and five_bar.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_balanced {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x7485e02144df60acull,
+static_assert(generation_stamp == 0x5117434f43d6b280ull,
               "five_bar_balanced.hpp and five_bar_balanced.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x7485e02144df60acull;
+inline constexpr unsigned long long generation_stamp = 0x5117434f43d6b280ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "th11", "th12", "th21", "th22" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "m", "m", "rad", "rad", "rad", "rad" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1", "tau2" };
@@ -140,6 +143,7 @@ struct Kernels {
   static constexpr int n_points = five_bar_balanced::n_points;
   static constexpr int n_dimensions = five_bar_balanced::n_dimensions;
   static constexpr const auto& coordinate_names = five_bar_balanced::coordinate_names;
+  static constexpr const auto& coordinate_units = five_bar_balanced::coordinate_units;
   static constexpr const auto& independent_indices = five_bar_balanced::independent_indices;
   static constexpr const auto& actuator_names = five_bar_balanced::actuator_names;
   static constexpr const auto& actuator_coordinates = five_bar_balanced::actuator_coordinates;

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_counter_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x152494ec4de949ecull,
+static_assert(generation_stamp == 0xe8764ad668aebf63ull,
               "five_bar_counter_masses.hpp and five_bar_counter_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x675e476481489e5dull,
+static_assert(generation_stamp == 0xf77927e0a4b12789ull,
               "five_bar_folded.hpp and five_bar_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x158c3bfdf4c395edull;
+inline constexpr unsigned long long generation_stamp = 0xf54fe6359adc354full;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "m", "m" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "fx", "fy" };
@@ -123,6 +126,7 @@ struct Kernels {
   static constexpr int n_points = point_mass::n_points;
   static constexpr int n_dimensions = point_mass::n_dimensions;
   static constexpr const auto& coordinate_names = point_mass::coordinate_names;
+  static constexpr const auto& coordinate_units = point_mass::coordinate_units;
   static constexpr const auto& independent_indices = point_mass::independent_indices;
   static constexpr const auto& actuator_names = point_mass::actuator_names;
   static constexpr const auto& actuator_coordinates = point_mass::actuator_coordinates;

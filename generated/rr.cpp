@@ -7,7 +7,7 @@
 namespace mechgen::rr {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x7615dfc9d7a98864ull,
+static_assert(generation_stamp == 0x1ad86163b7e65925ull,
               "rr.hpp and rr.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -7,7 +7,7 @@
 namespace mechgen::rr_balanced {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x84b271bcf5dca97dull,
+static_assert(generation_stamp == 0xcc080e1e5df02cd5ull,
               "rr_balanced.hpp and rr_balanced.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

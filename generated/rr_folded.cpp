@@ -7,7 +7,7 @@
 namespace mechgen::rr_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xdc6744a68956e8d2ull,
+static_assert(generation_stamp == 0x2bbbeaf7e6ac1098ull,
               "rr_folded.hpp and rr_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xdc6744a68956e8d2ull;
+inline constexpr unsigned long long generation_stamp = 0x2bbbeaf7e6ac1098ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "rad", "rad" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1", "tau2" };
@@ -130,6 +133,7 @@ struct Kernels {
   static constexpr int n_points = rr_folded::n_points;
   static constexpr int n_dimensions = rr_folded::n_dimensions;
   static constexpr const auto& coordinate_names = rr_folded::coordinate_names;
+  static constexpr const auto& coordinate_units = rr_folded::coordinate_units;
   static constexpr const auto& independent_indices = rr_folded::independent_indices;
   static constexpr const auto& actuator_names = rr_folded::actuator_names;
   static constexpr const auto& actuator_coordinates = rr_folded::actuator_coordinates;

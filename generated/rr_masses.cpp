@@ -7,7 +7,7 @@
 namespace mechgen::rr_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x4a8e45ab4c0c4c2bull,
+static_assert(generation_stamp == 0xd9e3ff79f4c3195full,
               "rr_masses.hpp and rr_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x4a8e45ab4c0c4c2bull;
+inline constexpr unsigned long long generation_stamp = 0xd9e3ff79f4c3195full;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "x1", "y1", "x2", "y2" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "rad", "rad", "m", "m", "m", "m" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1", "tau2" };
@@ -134,6 +137,7 @@ struct Kernels {
   static constexpr int n_points = rr_masses::n_points;
   static constexpr int n_dimensions = rr_masses::n_dimensions;
   static constexpr const auto& coordinate_names = rr_masses::coordinate_names;
+  static constexpr const auto& coordinate_units = rr_masses::coordinate_units;
   static constexpr const auto& independent_indices = rr_masses::independent_indices;
   static constexpr const auto& actuator_names = rr_masses::actuator_names;
   static constexpr const auto& actuator_coordinates = rr_masses::actuator_coordinates;

@@ -7,7 +7,7 @@
 namespace mechgen::spatial_arm {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x99247e97ec53e374ull,
+static_assert(generation_stamp == 0xc192f93975f69ba5ull,
               "spatial_arm.hpp and spatial_arm.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -30,9 +30,12 @@ inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x99247e97ec53e374ull;
+inline constexpr unsigned long long generation_stamp = 0xc192f93975f69ba5ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "th3" };
+// Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
+// (used as both, or only in constraints).
+inline constexpr std::array<std::string_view, n_coordinates> coordinate_units{ "rad", "rad", "rad" };
 // Index into q of each independent coordinate, in the order of q#.
 inline constexpr std::array<int, n_independent> independent_indices{ 0, 1, 2 };
 inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1", "tau2", "tau3" };
@@ -154,6 +157,7 @@ struct Kernels {
   static constexpr int n_points = spatial_arm::n_points;
   static constexpr int n_dimensions = spatial_arm::n_dimensions;
   static constexpr const auto& coordinate_names = spatial_arm::coordinate_names;
+  static constexpr const auto& coordinate_units = spatial_arm::coordinate_units;
   static constexpr const auto& independent_indices = spatial_arm::independent_indices;
   static constexpr const auto& actuator_names = spatial_arm::actuator_names;
   static constexpr const auto& actuator_coordinates = spatial_arm::actuator_coordinates;

@@ -17,6 +17,7 @@ add_library(mechgen_core STATIC
   c_text.cpp
   model_outputs.cpp
   model_values.cpp
+  coordinate_units.cpp
   generate.cpp
   generation_stamp.cpp
   latex.cpp

@@ -82,6 +82,9 @@ void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& o
   std::vector<std::string> names;
   for (const ModelCoordinate& c : m.coordinates) names.push_back(c.name);
   ctx.set("coordinate_names", quoted_list(names));
+  names.clear();
+  for (const ModelCoordinate& c : m.coordinates) names.push_back(c.unit);
+  ctx.set("coordinate_units", quoted_list(names));
   ctx.set("independent_indices", int_list(m.independent));
   names.clear();
   std::vector<int> driven;

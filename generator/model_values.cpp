@@ -1,6 +1,8 @@
 // model_values.cpp — see model_values.hpp.
 #include "model_values.hpp"
 
+#include "coordinate_units.hpp"
+
 #include <stdexcept>
 
 namespace mechgen {
@@ -17,7 +19,8 @@ std::vector<ModelCoordinate> model_coordinates(const Description& d) {
     for (const Coordinate& c : d.subsystems[si].coordinates) {
       const auto guess = d.assembly.find(c.name);
       out.push_back({c.name, c.symbol, c.rate, si,
-                     guess == d.assembly.end() ? std::nullopt : std::optional<GiNaC::ex>(guess->second.value)});
+                     guess == d.assembly.end() ? std::nullopt : std::optional<GiNaC::ex>(guess->second.value),
+                     coordinate_unit(d.subsystems[si], c.symbol)});
     }
   return out;
 }

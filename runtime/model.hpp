@@ -9,6 +9,7 @@
 // given by the accessors below; q and qd always hold every coordinate, q# = q[independent_indices()].
 #pragma once
 
+#include <array>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,8 @@ class Model {
   int n_dimensions() const noexcept { return n_dimensions_; }
 
   std::span<const std::string_view> coordinate_names() const noexcept { return coordinate_names_; }
+  // "rad", "m" or "" per coordinate, as the generator read them from the kinematics.
+  std::span<const std::string_view> coordinate_units() const noexcept { return coordinate_units_; }
   std::span<const int> independent_indices() const noexcept { return independent_indices_; }
   std::span<const std::string_view> actuator_names() const noexcept { return actuator_names_; }
   std::span<const int> actuator_coordinates() const noexcept { return actuator_coordinates_; }
@@ -99,6 +102,7 @@ class Model {
     std::span<const std::string_view> point_names;
     std::span<const double> assembly_guess;
     std::span<const std::string_view> constraint_names;
+    std::span<const std::string_view> coordinate_units;
   };
   struct BalanceInfo {
     std::span<const std::string_view> unknowns, closed_forms, fixed_by;
@@ -111,7 +115,8 @@ class Model {
         coordinate_names_(d.coordinate_names), independent_indices_(d.independent_indices),
         actuator_names_(d.actuator_names), actuator_coordinates_(d.actuator_coordinates),
         parameter_names_(d.parameter_names), point_names_(d.point_names),
-        assembly_guess_(d.assembly_guess), constraint_names_(d.constraint_names) {}
+        assembly_guess_(d.assembly_guess), constraint_names_(d.constraint_names),
+        coordinate_units_(d.coordinate_units) {}
 
   void check_parameter_index(int index) const {
     if (index < 0 || index >= n_parameters())
@@ -131,6 +136,7 @@ class Model {
   std::span<const std::string_view> point_names_;
   std::span<const double> assembly_guess_;
   std::span<const std::string_view> constraint_names_;
+  std::span<const std::string_view> coordinate_units_;
   BalanceInfo balance_;
 };
 
@@ -160,7 +166,7 @@ class GeneratedModel final : public Model {
       : Model(Description{K::mechanism_name, K::n_constraints, K::n_dimensions, K::coordinate_names,
                           K::independent_indices, K::actuator_names, K::actuator_coordinates,
                           K::parameter_names, K::point_names, K::assembly_guess,
-                          K::constraint_names}),
+                          K::constraint_names, units()}),
         params_(params) {
     set_balance_info({K::balance_unknowns, K::balance_closed_forms, K::balance_fixed_by,
                       K::mass_matrix_constant, K::velocity_terms_vanish});
@@ -182,6 +188,11 @@ class GeneratedModel final : public Model {
     return K::get_parameter(Params{}, index);
   }
   // Hand-written kernel sets (tests) may lack what later generators added.
+  static constexpr std::array<std::string_view, K::n_coordinates> no_units{};
+  static constexpr std::span<const std::string_view> units() {
+    if constexpr (requires { K::coordinate_units; }) return K::coordinate_units;
+    return no_units;
+  }
   static constexpr bool folded = [] {
     if constexpr (requires { K::parameters_folded; }) return K::parameters_folded;
     return false;

@@ -462,3 +462,5 @@ add_test(NAME readme_showcase.simulate
 # The velocity terms that do no work (invisible to energy conservation) against hand formulas.
 mechgen_generator_test(work_free_terms_test)
 target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
+# A coordinate's unit, read from the kinematics (generator/coordinate_units.hpp).
+mechgen_generator_test(coordinate_units_test)

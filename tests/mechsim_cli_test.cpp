@@ -95,6 +95,17 @@ TEST(MechsimCli, InfoGivesNamesAndDefaults) {
   EXPECT_EQ(j["parameters"]["l1"], 0.25);
   EXPECT_EQ(j["parameters"]["g"], 9.81);
   EXPECT_EQ(j["parameters"].size(), 9u);
+  EXPECT_EQ(j["coordinate_units"], nlohmann::json({"rad", "rad"}));
+}
+
+// Units come from the kinematics (docs/format.md "Coordinate units"): the five-bar's effector
+// coordinates are lengths, its joint angles angles.
+TEST(MechsimCli, InfoGivesTheCoordinatesUnits) {
+  const RunResult r = mechsim({"info", "five_bar"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["coordinates"], nlohmann::json({"x", "y", "th11", "th12", "th21", "th22"}));
+  EXPECT_EQ(j["coordinate_units"], nlohmann::json({"m", "m", "rad", "rad", "rad", "rad"}));
 }
 
 TEST(MechsimCli, EvalInverseDynamicsMatchesCaseRR1) {

@@ -124,7 +124,7 @@ class StubModel final : public Model {
   static constexpr double guess_[1] = {0.0};
   static Description description() {
     return Description{"stub", 0, 2, coordinates_, independent_, coordinates_, independent_, {}, points_,
-                       guess_, {}};
+                       guess_, {}, {}};
   }
 };
 

@@ -18,6 +18,7 @@ Json names_of(const runtime::Model& model) {
   Json out;
   out["mechanism"] = std::string(model.name());
   out["coordinates"] = names_json(model.coordinate_names());
+  out["coordinate_units"] = names_json(model.coordinate_units());
   out["independent"] = names_json(independent_names(model));
   out["actuators"] = names_json(model.actuator_names());
   return out;

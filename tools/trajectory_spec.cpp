@@ -134,8 +134,10 @@ TrajectorySpec parse_point_spec(const Model& model, const std::string& spec) {
 
 bool effector_position(const Model& model) {
   if (model.n_independent() < 2) return false;
-  const std::vector<std::string_view> names = independent_names(model);
-  return names[0] == "x" && names[1] == "y";
+  const std::span<const std::string_view> units = model.coordinate_units();
+  if (units.empty()) return false;  // a hand-written kernel set that does not say
+  const std::span<const int> independent = model.independent_indices();
+  return units[static_cast<std::size_t>(independent[0])] == "m" && units[static_cast<std::size_t>(independent[1])] == "m";
 }
 
 TrajectorySpec parse_trajectory_spec(const Model& model, const std::string& spec_in) {

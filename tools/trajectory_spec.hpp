@@ -45,9 +45,9 @@ struct TrajectorySpec {
   std::variant<CircleSpec, SineSpec, QuinticSpec, PointSpec> shape;
 };
 
-// Independent coordinates that are an effector's position (named x, y first: the five-bar family,
-// the Delta), not joint angles: the trajectories' defaults and the error's unit follow. Guessed
-// from the names until models carry their units.
+// Independent coordinates that are an effector's position, not joint angles: the first two are
+// lengths (unit "m" in the model, as the generator read it from the kinematics: the five-bar's
+// x, y, the Delta's platform). The trajectories' defaults and the error's unit follow.
 bool effector_position(const runtime::Model& model);
 
 TrajectorySpec parse_trajectory_spec(const runtime::Model& model, const std::string& spec);
