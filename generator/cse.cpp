@@ -216,86 +216,98 @@ int ExpressionGraph::convert(const ex& e) {
   } else if (is_a<GiNaC::constant>(e)) {
     id = number(ex_to<numeric>(e.evalf()));
   } else if (is_a<GiNaC::symbol>(e)) {
-    auto it = spelling_.find(e);
-    if (it == spelling_.end())
-      throw std::runtime_error("symbol '" + ex_to<GiNaC::symbol>(e).get_name() +
-                               "' has no spelling in the emitted code");
-    Node n;
-    n.op = Op::leaf;
-    n.text = it->second;
-    id = intern(n);
+    id = convert_symbol(e);
   } else if (is_a<GiNaC::add>(e)) {
     std::vector<int> terms;
     for (std::size_t i = 0; i < e.nops(); ++i) terms.push_back(convert(e.op(i)));
     id = signed_sum(terms);
   } else if (is_a<GiNaC::mul>(e)) {
-    numeric coefficient = 1;
-    std::vector<int> num, den;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const ex f = e.op(i);
-      if (is_a<numeric>(f)) {
-        coefficient *= ex_to<numeric>(f);
-      } else if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative()) {
-        den.push_back(convert(GiNaC::pow(f.op(0), -f.op(1))));
-      } else {
-        num.push_back(convert(f));
-      }
-    }
-    id = product(coefficient, num, den);
+    id = convert_product(e);
   } else if (is_a<GiNaC::power>(e)) {
-    const ex base = e.op(0), exponent = e.op(1);
-    const numeric k = is_a<numeric>(exponent) ? ex_to<numeric>(exponent) : numeric(0);
-    if (is_a<numeric>(exponent) && k.is_negative()) {
-      id = product(1, {}, {convert(GiNaC::pow(base, -exponent))});
-    } else if (is_a<numeric>(exponent) && k.is_pos_integer()) {
-      // (-x)^n: the sign of a sum was pulled out; put it back outside the power.
-      int b = convert(base);
-      bool negative = false;
-      const Node& bn = node(b);
-      if (bn.op == Op::mul && bn.exact == -1 && bn.den.empty() && bn.args.size() == 1) {
-        b = bn.args.front();
-        negative = k.is_odd();
-      }
-      Node n;
-      n.op = Op::pow;
-      n.exponent = k.to_int();
-      n.args.push_back(b);
-      id = intern(n);
-      if (negative) id = negate(id);
-    } else if (is_a<numeric>(exponent) && k == numeric(1, 2)) {
-      Node n;
-      n.op = Op::call;
-      n.text = "std::sqrt";
-      n.args.push_back(convert(base));
-      id = intern(n);
-    } else {
-      Node n;
-      n.op = Op::call;
-      n.text = "std::pow";
-      n.args = {convert(base), convert(exponent)};
-      id = intern(n);
-    }
+    id = convert_power(e.op(0), e.op(1));
   } else if (is_shared(e)) {
     id = convert(e.op(0));  // only a wrapper (shared_expressions.hpp)
   } else if (is_a<GiNaC::function>(e)) {
-    const std::string name = ex_to<GiNaC::function>(e).get_name();
-    Node n;
-    for (std::size_t i = 0; i < e.nops(); ++i) n.args.push_back(convert(e.op(i)));
-    if (name == "sin" || name == "cos") {
-      n.op = name == "sin" ? Op::sin : Op::cos;
-    } else {
-      auto it = c_functions().find(name);
-      if (it == c_functions().end())
-        throw std::runtime_error("function '" + name + "' cannot be emitted as C++");
-      n.op = Op::call;
-      n.text = it->second;
-    }
-    id = intern(n);
+    id = convert_function(e);
   } else {
     throw std::runtime_error("expression of an unsupported kind in emission");
   }
   memo_[e] = id;
   return id;
+}
+
+int ExpressionGraph::convert_symbol(const ex& e) {
+  auto it = spelling_.find(e);
+  if (it == spelling_.end())
+    throw std::runtime_error("symbol '" + ex_to<GiNaC::symbol>(e).get_name() + "' has no spelling in the emitted code");
+  Node n;
+  n.op = Op::leaf;
+  n.text = it->second;
+  return intern(n);
+}
+
+// A product as coefficient * numerator / denominator: factors with a negative exponent go below.
+int ExpressionGraph::convert_product(const ex& e) {
+  numeric coefficient = 1;
+  std::vector<int> num, den;
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    const ex f = e.op(i);
+    if (is_a<numeric>(f)) {
+      coefficient *= ex_to<numeric>(f);
+    } else if (is_a<GiNaC::power>(f) && is_a<numeric>(f.op(1)) && ex_to<numeric>(f.op(1)).is_negative()) {
+      den.push_back(convert(GiNaC::pow(f.op(0), -f.op(1))));
+    } else {
+      num.push_back(convert(f));
+    }
+  }
+  return product(coefficient, num, den);
+}
+
+// base^exponent: a reciprocal, a positive integer power (multiplied out when printed), a square
+// root, or std::pow.
+int ExpressionGraph::convert_power(const ex& base, const ex& exponent) {
+  const numeric k = is_a<numeric>(exponent) ? ex_to<numeric>(exponent) : numeric(0);
+  Node n;
+  if (is_a<numeric>(exponent) && k.is_negative()) return product(1, {}, {convert(GiNaC::pow(base, -exponent))});
+  if (is_a<numeric>(exponent) && k.is_pos_integer()) {
+    // (-x)^n: the sign of a sum was pulled out; put it back outside the power.
+    int b = convert(base);
+    bool negative = false;
+    const Node& bn = node(b);
+    if (bn.op == Op::mul && bn.exact == -1 && bn.den.empty() && bn.args.size() == 1) {
+      b = bn.args.front();
+      negative = k.is_odd();
+    }
+    n.op = Op::pow;
+    n.exponent = k.to_int();
+    n.args.push_back(b);
+    const int id = intern(n);
+    return negative ? negate(id) : id;
+  }
+  n.op = Op::call;
+  if (is_a<numeric>(exponent) && k == numeric(1, 2)) {
+    n.text = "std::sqrt";
+    n.args.push_back(convert(base));
+  } else {
+    n.text = "std::pow";
+    n.args = {convert(base), convert(exponent)};
+  }
+  return intern(n);
+}
+
+int ExpressionGraph::convert_function(const ex& e) {
+  const std::string name = ex_to<GiNaC::function>(e).get_name();
+  Node n;
+  for (std::size_t i = 0; i < e.nops(); ++i) n.args.push_back(convert(e.op(i)));
+  if (name == "sin" || name == "cos") {
+    n.op = name == "sin" ? Op::sin : Op::cos;
+  } else {
+    auto it = c_functions().find(name);
+    if (it == c_functions().end()) throw std::runtime_error("function '" + name + "' cannot be emitted as C++");
+    n.op = Op::call;
+    n.text = it->second;
+  }
+  return intern(n);
 }
 
 std::vector<ExpressionGraph::Statement> ExpressionGraph::emit(

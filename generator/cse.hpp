@@ -64,6 +64,10 @@ class ExpressionGraph {
                               OperationCounts& counts, bool share) const;
   int intern(Node n);
   int convert(const GiNaC::ex& e);
+  int convert_symbol(const GiNaC::ex& e);
+  int convert_product(const GiNaC::ex& e);
+  int convert_power(const GiNaC::ex& base, const GiNaC::ex& exponent);
+  int convert_function(const GiNaC::ex& e);
   int number(const GiNaC::numeric& v);
   int negate(int id);                 // -x, as a number, a mul with flipped sign, or -1 * x
   int signed_sum(std::vector<int> terms);
