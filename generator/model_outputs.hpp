@@ -1,10 +1,11 @@
 // model_outputs.hpp — the one list of the matrices a derived mechanism hands to the kernels, and
 // the list of the kernels that emit them.
 //
-// Balancing (balancing.cpp), folding (fold_parameters.cpp) and emission (emit.cpp) all walk this
-// list, so an output cannot be emitted and forgotten by one of them. A new output is a field of
-// MechanismModel (and of its Evaluation when a recursion gives a cheaper form), its derivation,
-// one entry in model_outputs() and its kernel in kernel_specs().
+// Balancing (balancing.cpp), folding (fold_parameters.cpp), emission (emit.cpp) and the
+// derivation report (report.cpp) all walk this list, so an output cannot be emitted and forgotten
+// by one of them. A new output is a field of MechanismModel (and of its Evaluation when a
+// recursion gives a cheaper form), its derivation, one entry in model_outputs() (with where the
+// report shows it) and its kernel in kernel_specs().
 #pragma once
 
 #include "mechanism_model.hpp"
@@ -26,11 +27,21 @@ enum class BalanceRule {
   reduced_gravity,   // g# = C^T g: exactly 0 when the whole mechanism is balanced
 };
 
+// Where the derivation report (report.cpp) shows an output of the whole mechanism.
+enum class ReportPlace {
+  none,      // not shown (M, v, g are the subsystems' stacked; the points' kinematics are per subsystem)
+  coupling,  // the constraints and their complement
+  reduced,   // the reduced model (and the balanced one)
+};
+
 struct ModelOutput {
   std::string_view array;  // its name in the kernels: "M", "vr", "point_jacobian" as "J"
   GiNaC::matrix MechanismModel::*exact;
   GiNaC::matrix MechanismModel::Evaluation::*nested;  // a cheaper equal form, or nullptr
   BalanceRule balance;
+  ReportPlace report = ReportPlace::none;
+  std::string_view tex = {};           // its symbol in the report
+  std::string_view report_intro = {};  // the sentence the report puts before it, if any
 };
 
 const std::vector<ModelOutput>& model_outputs();

@@ -3,6 +3,7 @@
 #include "cse.hpp"
 #include "kinematics.hpp"
 #include "latex.hpp"
+#include "model_outputs.hpp"
 #include "trig.hpp"
 
 #include <algorithm>
@@ -526,15 +527,18 @@ class Report {
     for (std::size_t i = 0; i < m_.constraints.size(); ++i)
       list += (i ? "\n" : "") + std::to_string(i + 1) + ". " + code(m_.constraints[i].name);
     line("Constraints $\\phi(q) = 0$:\n\n" + list);
-    show("\\phi", m_.phi);
-    line("Their Jacobian and bias, $A = \\partial \\phi / \\partial q$ and $b = \\dot{A} \\dot{q}$ "
-         "($A \\ddot{q} + b = 0$):");
-    show("A", m_.A);
-    show("b", m_.b);
-    line("The orthogonal complement over the independent coordinates, $A C = 0$ with the identity on "
-         "$q^{\\#}$ ($\\dot{q} = C \\dot{q}^{\\#}$), and $\\ddot{q} = C \\ddot{q}^{\\#} + D$:");
-    show("C", m_.C);
-    show("D", m_.D);
+    outputs(ReportPlace::coupling, m_);
+  }
+
+  // The model outputs the report shows at `place` (model_outputs.hpp), in the list's order; an
+  // output without entries (Q of a mechanism without actuators) is left out.
+  void outputs(ReportPlace place, const MechanismModel& m) {
+    for (const ModelOutput& o : model_outputs()) {
+      const matrix& value = m.*o.exact;
+      if (o.report != place || value.rows() * value.cols() == 0) continue;
+      if (!o.report_intro.empty()) line(std::string(o.report_intro));
+      show(std::string(o.tex), value);
+    }
   }
 
   void reduced(const std::string& title, const MechanismModel& m, const std::string& intro) {
@@ -546,10 +550,7 @@ class Report {
     line("$M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = Q u$ with $M^{\\#} = C^T M C$, "
          "$v^{\\#} = C^T (M D + v)$, $g^{\\#} = C^T g$ and $Q = C^T E$ ($E$ puts each actuator on its "
          "coordinate)" + (u.empty() ? std::string(".") : ", $u = " + row_transposed(u) + "$:"));
-    show("M^{\\#}", m.Mr);
-    show("v^{\\#}", m.vr);
-    show("g^{\\#}", m.gr);
-    if (!u.empty()) show("Q", m.Q);
+    outputs(ReportPlace::reduced, m);
   }
 
   void balancing() {
