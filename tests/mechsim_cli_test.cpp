@@ -531,6 +531,9 @@ TEST(MechsimCliBalance, RRBalancedClosedFormsAndValuesAreTheStaticMoments) {
   EXPECT_EQ(b.at("velocity_terms_vanish"), true);
   const auto& defaults = info.at("parameters");
   expect_same_values(closed_form_values(info, defaults), {{"L1", -6.0 / 25}, {"L2", -2.0 / 25}}, "closed forms");
+  // The unknowns are printed solved, not as the description's placeholders (L1: -0.15).
+  expect_same_values(b.at("values").get<std::map<std::string, double>>(), {{"L1", -6.0 / 25}, {"L2", -2.0 / 25}}, "info values");
+  EXPECT_NEAR(defaults.at("L1").get<double>(), -6.0 / 25, 1e-15);
   expect_same_values(closed_form_values(info, defaults), rr_balance_by_hand(defaults), "by hand");
   const auto at_defaults = eval_ok({"eval", "rr_balanced", "--q", "th1=0.3,th2=-0.7"});
   expect_same_values(balance_of(at_defaults), {{"L1", -6.0 / 25}, {"L2", -2.0 / 25}}, "eval");

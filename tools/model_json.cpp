@@ -40,10 +40,13 @@ Json balance_json(const runtime::Model& model) {
 
 Json info_json(const runtime::Model& model) {
   Json out = names_of(model);
-  out["parameters"] = parameters_json(model, /*defaults=*/true);
+  // The values the kernels compute with: the description's defaults, and a balanced mechanism's
+  // unknowns solved from them (the description's number for an unknown is only a placeholder).
+  out["parameters"] = parameters_json(model, /*defaults=*/false);
   if (!model.balance_unknowns().empty()) {
     Json b;
     b["unknowns"] = names_json(model.balance_unknowns());
+    b["values"] = balance_json(model);
     b["closed_forms"] = names_json(model.balance_closed_forms());
     b["fixed_by"] = names_json(model.balance_fixed_by());
     b["mass_matrix_constant"] = tristate(model.mass_matrix_constant());
