@@ -10,7 +10,9 @@
 #include <kainjow/mustache.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,8 +41,11 @@ std::string read_template(const std::string& dir, const std::string& file) {
     throw std::runtime_error("cannot read template " + path + ": it is a directory");
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
     throw std::runtime_error("cannot read template " + path + ": it is not a regular file");
+  if (!std::filesystem::exists(status))
+    throw std::runtime_error("cannot read template " + path + ": no such file (--templates names the folder of " +
+                             "kernel.hpp.mustache and kernel.cpp.mustache)");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read template " + path);
+  if (!in) throw std::runtime_error("cannot read template " + path + ": " + std::strerror(errno));
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();

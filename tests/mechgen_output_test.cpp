@@ -372,7 +372,9 @@ TEST_F(MechgenOutput, ABadTemplatesFolderIsOneLineAndTouchesNothing) {
   put_old_set();
   const std::string missing = (work_ / "no_templates").string();
   expect_refused(mechgen({rr_, "-o", out_.string(), "--templates", missing}),
-                 "cannot read template " + missing + "/kernel.hpp.mustache");
+                 "cannot read template " + missing +
+                     "/kernel.hpp.mustache: no such file (--templates names the folder of kernel.hpp.mustache "
+                     "and kernel.cpp.mustache)");
   // A folder where a template should be: it opens as an empty stream.
   const fs::path templates = work_ / "templates";
   fs::copy(fs::path(MECHGEN_SOURCE_DIR) / "templates", templates);
