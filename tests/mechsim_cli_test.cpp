@@ -593,6 +593,9 @@ TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleAndReportsItsS
   EXPECT_FALSE(j.contains("energy_drift"));  // only in free motion
   EXPECT_EQ(j["error_unit"], "m");
   EXPECT_NEAR(j["max_error"].get<double>(), 0.01, 1e-12);  // the initial offset
+  // A behaviour bound, not an accuracy one: 1 mm at the end of the run, measured 9.2e-5 m (the
+  // sign law's chattering about the surface at a 1 kHz hold; the closed-form error of each law is
+  // mechsim_options_test's).
   EXPECT_LE(j["final_error"].get<double>(), 1e-3);
   EXPECT_LE(j["max_constraint_residual"].get<double>(), 1e-13);  // the assembly tolerance; measured 1.7e-16
   // Speed is the benchmarks' (bench/control_bench.cpp): on a shared machine any bound on it is a
@@ -612,6 +615,10 @@ TEST(MechsimCliSimulate, FiveBarBalancedSlidingModeTracksTheCircleAndReportsItsS
               realtime, 2.0 / cpu);
 }
 
+// Behaviour bounds (each controller converges on each default task): final errors measured 7.6e-6
+// to 4.7e-4 (rad or m; the largest is computed torque on rr's sine, the lag of the 1 kHz
+// zero-order hold), so 1e-3 only says "converged"; accuracy is checked in closed form by
+// mechsim_options_test.
 TEST(MechsimCliSimulate, EveryControllerOnEveryDefaultTask) {
   for (const char* c : {"smc", "smc-paper", "ctc"}) {
     const auto fb = simulate({"five_bar_balanced", "--controller", c});
