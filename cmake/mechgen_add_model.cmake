@@ -1,4 +1,5 @@
-# mechgen_add_model(<target> <description.yaml> [NAME <name>] [OPTIONS <mechgen option>...])
+# mechgen_add_model(<target> <description.yaml> [NAME <name>] [DEBUG_KERNELS]
+#                   [OPTIONS <mechgen option>...])
 #
 # A static library <target> holding the kernels mechgen emits from the description (a path
 # relative to the current source folder, or absolute). The generator runs at build time, into
@@ -10,8 +11,14 @@
 #
 #   NAME     the mechanism's name (mechgen --name: namespace and file names); default: the
 #            description's `mechanism:` key.
+#   DEBUG_KERNELS  compile the kernels with the consumer's own flags only (see below), e.g. to
+#            step into them in a debugger.
 #   OPTIONS  further mechgen options, e.g. --no-balance (not -o, --check or --name). With
 #            --templates DIR, the templates in DIR instead of mechgen_TEMPLATE_DIR's.
+#
+# The kernels are compiled optimised (-O2, GCC and Clang) whatever the consumer's build type:
+# they are long straight-line functions, 2.8 times slower unoptimised, and a consumer debugging
+# its own code (Debug, or no CMAKE_BUILD_TYPE) rarely means to debug them. DEBUG_KERNELS opts out.
 #
 # The target's properties MECHGEN_MECHANISM and MECHGEN_HEADER give the name and the header's path.
 #
@@ -20,10 +27,10 @@
 include_guard(GLOBAL)
 
 function(mechgen_add_model target description)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "NAME" "OPTIONS")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "DEBUG_KERNELS" "NAME" "OPTIONS")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "mechgen_add_model(${target}): unexpected arguments '${arg_UNPARSED_ARGUMENTS}' "
-                        "(usage: mechgen_add_model(<target> <description.yaml> [NAME name] [OPTIONS ...]))")
+                        "(usage: mechgen_add_model(<target> <description.yaml> [NAME name] [DEBUG_KERNELS] [OPTIONS ...]))")
   endif()
   if(NOT TARGET mechgen::mechgen OR NOT TARGET mechgen::runtime)
     message(FATAL_ERROR "mechgen_add_model(${target}): call find_package(mechgen CONFIG REQUIRED) first")
@@ -114,5 +121,13 @@ function(mechgen_add_model target description)
   add_library(${target} STATIC "${source}" "${header}")
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out}>")
   target_link_libraries(${target} PUBLIC mechgen::runtime)
+  if(NOT arg_DEBUG_KERNELS)
+    # -O2 only where the consumer's configuration does not optimise already: Release (-O3),
+    # RelWithDebInfo (-O2) and MinSizeRel (-Os) keep their own choice; Debug, no build type or a
+    # custom one get -O2, after their own flags (target options come last, and the last -O wins),
+    # so that -g, sanitizers and the rest still apply. Other compilers keep their flags.
+    target_compile_options(${target} PRIVATE
+      "$<$<AND:$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>,$<NOT:$<CONFIG:Release,RelWithDebInfo,MinSizeRel>>>:-O2>")
+  endif()
   set_target_properties(${target} PROPERTIES MECHGEN_MECHANISM "${name}" MECHGEN_HEADER "${header}")
 endfunction()
