@@ -403,10 +403,16 @@ add_test(NAME install_walkthrough.docs
          COMMAND ${CMAKE_COMMAND} -DPAGE=${CMAKE_SOURCE_DIR}/docs/runtime.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/walkthrough ${MECHGEN_OUTSIDE_ARGS}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_walkthrough.cmake)
-# Both install from this build folder (cmake --install writes its install_manifest.txt here): one
-# at a time. Each builds a small project of its own: seconds in Release, install_example about a
-# minute in the sanitized build (Debug).
-set_tests_properties(install_example.three_link_balanced install_walkthrough.docs PROPERTIES
+# The closed-chain walk-through (a four-bar crank-rocker), read from docs/closed_chain.md.
+add_test(NAME closed_chain_walkthrough.docs
+         COMMAND ${CMAKE_COMMAND} -DPAGE=${CMAKE_SOURCE_DIR}/docs/closed_chain.md -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/closed_chain_walkthrough ${MECHGEN_OUTSIDE_ARGS}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_walkthrough.cmake)
+# All three install from this build folder (cmake --install writes its install_manifest.txt
+# here): one at a time. Each builds a small project of its own: seconds in Release, install_example
+# about a minute in the sanitized build (Debug).
+set_tests_properties(install_example.three_link_balanced install_walkthrough.docs
+                     closed_chain_walkthrough.docs PROPERTIES
                      LABELS install RESOURCE_LOCK mechgen_install TIMEOUT 900)
 
 # Every relative link of README.md and docs/*.md reaches an existing file (and heading).

@@ -1,7 +1,8 @@
-# The "Add your own mechanism" walk-through of docs/runtime.md, run as written: its commands, its
-# files and its shown output are read from the page, so that the two cannot drift apart.
+# A walk-through of a docs page, run as written: its commands, its files and its shown output are
+# read from the page, so that the two cannot drift apart. Used for docs/runtime.md ("Add your own
+# mechanism") and docs/closed_chain.md.
 #
-#   cmake -DPAGE=<docs/runtime.md> -DBUILD_DIR=<mechgen build> -DWORK=<scratch folder>
+#   cmake -DPAGE=<docs/page.md> -DBUILD_DIR=<mechgen build> -DWORK=<scratch folder>
 #         [-DCXX_COMPILER=...] [-DCXX_FLAGS=...] [-DLINKER_FLAGS=...] -P check_walkthrough.cmake
 #
 # Between `<!-- walkthrough:begin -->` and `<!-- walkthrough:end -->`, each marker applies to the
