@@ -464,3 +464,12 @@ mechgen_generator_test(work_free_terms_test)
 target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
 # A coordinate's unit, read from the kinematics (generator/coordinate_units.hpp).
 mechgen_generator_test(coordinate_units_test)
+
+# ---- constraint forces (runtime/reactions.hpp, mechsim eval's reactions) ---------------------
+add_executable(reactions_test reactions_test.cpp)
+target_link_libraries(reactions_test PRIVATE mechgen_runtime_checked mechgen_test_model_four_bar
+                      mechgen_test_model_slider_crank nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(reactions_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
+target_link_libraries(reactions_test PRIVATE mechgen_warnings)
+add_dependencies(reactions_test mechsim)
+gtest_discover_tests(reactions_test)

@@ -7,6 +7,7 @@
 
 #include "runtime/assembly.hpp"
 #include "runtime/dynamics.hpp"
+#include "runtime/reactions.hpp"
 #include "runtime/singularity.hpp"
 
 #include <algorithm>
@@ -63,6 +64,8 @@ struct EvalState {
   Eigen::VectorXd q, qd;
   double constraint_residual = 0;
   std::optional<Eigen::VectorXd> qdd, tau;
+  Eigen::VectorXd u;                          // the efforts of the dynamics solved (given or tau)
+  std::optional<Eigen::VectorXd> reactions;  // closed chains, once qdd and u are known
 };
 
 // Positions: a serial mechanism needs every coordinate; a closed chain any set that fixes the
@@ -129,6 +132,7 @@ void solve_inverse_dynamics(const Model& model, runtime::AssemblyWorkspace& aws,
     throw InputError("the actuation matrix Q is singular at this q: no unique tau");
   if (closed) s.qdd = all;  // serial: the input, as given (the existing contract)
   s.tau = u;
+  s.u = u;
 }
 
 void solve_forward_dynamics(const Model& model, runtime::Workspace& ws, const EvalOptions& opt, EvalState& s) {
@@ -138,6 +142,19 @@ void solve_forward_dynamics(const Model& model, runtime::Workspace& ws, const Ev
   if (!runtime::forward_dynamics(model, ws, s.q, s.qd, u, all))
     throw InputError("the reduced mass matrix M# is not positive definite at this q");
   s.qdd = all;
+  s.u = u;
+}
+
+// The constraint multipliers (runtime/reactions.hpp) at the state just solved, one per row.
+void solve_reactions(const Model& model, EvalState& s) {
+  runtime::ReactionWorkspace rws(model);
+  Eigen::VectorXd lambda(model.n_constraints());
+  try {
+    runtime::constraint_multipliers(model, rws, s.q, s.qd, *s.qdd, s.u, lambda);
+  } catch (const runtime::SingularPosture& e) {
+    throw InputError(std::string("singular posture: ") + e.what());
+  }
+  s.reactions = lambda;
 }
 
 Json eval_json(const Model& model, const runtime::Workspace& ws, const EvalState& s) {
@@ -152,6 +169,7 @@ Json eval_json(const Model& model, const runtime::Workspace& ws, const EvalState
   out["v"] = vector_json(ws.vr);
   out["g"] = vector_json(ws.gr);
   if (s.tau) out["tau"] = named_values_json(model.actuator_names(), *s.tau);
+  if (s.reactions) out["reactions"] = named_values_json(model.constraint_names(), *s.reactions);
   return out;
 }
 
@@ -176,6 +194,7 @@ Json eval_command(const EvalOptions& opt) {
   model->reduced_model(s.q.data(), s.qd.data(), ws.Mr.data(), ws.vr.data(), ws.gr.data());
   if (!opt.qdd.empty()) solve_inverse_dynamics(*model, aws, ws, opt, s);
   if (!opt.tau.empty()) solve_forward_dynamics(*model, ws, opt, s);
+  if (model->n_constraints() > 0 && s.qdd) solve_reactions(*model, s);
   return eval_json(*model, ws, s);
 }
 
