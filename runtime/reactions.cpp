@@ -37,8 +37,8 @@ void reflect(Eigen::Ref<Eigen::VectorXd> x, const Essential& e, double tau) {
   x.tail(n - 1) -= w * e;
 }
 
-// |R(n-1,n-1)| / |R(0,0)| of the column-pivoting QR: its diagonal decreases, so this estimates
-// the reciprocal condition number of A (of A^T) from below within a modest factor.
+// Smallest over largest |R(k,k)| of the column-pivoting QR: the usual rank-revealing estimate of
+// A's reciprocal condition number (pivoting makes R's diagonal decrease).
 double pivot_ratio(const Eigen::ColPivHouseholderQR<Eigen::MatrixXd>& qr) {
   const auto diagonal = qr.matrixQR().diagonal().cwiseAbs();
   const double largest = diagonal.maxCoeff();

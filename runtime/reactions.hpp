@@ -12,8 +12,8 @@
 // lambda solves A^T lambda = r, r = M q'' + v + g - E u, by a column-pivoting Householder QR of
 // A^T (as well conditioned as A itself, unlike a factorisation of A A^T). When (q'', u) satisfy
 // the model, C^T r = 0 and r lies in the range of A^T, so the solution is exact; otherwise it is
-// the least-squares one. A singular posture that loses A's row rank (the R factor's reciprocal
-// condition below kConstraintRcond) has no unique lambda: SingularPosture is thrown.
+// the least-squares one. A singular posture that loses A's row rank (the QR's smallest pivot
+// below kConstraintRcond of its largest) has no unique lambda: SingularPosture is thrown.
 //
 // Like dynamics.hpp, a ReactionWorkspace is built once for a model; the functions never allocate.
 #pragma once
