@@ -1,8 +1,9 @@
 // reactions_test — the constraint multipliers of runtime/reactions.hpp and `mechsim eval`'s
 // `reactions` (docs/runtime.md, docs/cli.md):
 //   - against the maximal-coordinate Lagrange system [M -A^T; A 0][q''; lambda] = [E u - v - g; -b],
-//     solved densely here (five_bar, and the test-only four_bar_test and slider_crank_test), for
-//     forward and inverse dynamics at consistent random states, 1e-12 relative;
+//     solved densely here (five_bar, the test-only four_bar_test and slider_crank_test, and the
+//     Delta, whose rows are distances), for forward and inverse dynamics at consistent random
+//     states, 1e-12 relative;
 //   - statics by hand: the five-bar at rest holding a payload, the coupling forces at its
 //     effector from the two distal links' moment balances; the slider-crank's slider normal force;
 //   - a posture where A loses its row rank throws SingularPosture; the solves never allocate;
@@ -122,12 +123,12 @@ void expect_close(const VectorXd& actual, const VectorXd& expected, const char* 
                                                                       << expected.transpose();
 }
 
-void check_against_lagrange(const Model& model, unsigned seed) {
+void check_against_lagrange(const Model& model, unsigned seed, double spread = 0.2) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(-2, 2);
   mechgen::runtime::ReactionWorkspace ws(model);
   for (int trial = 0; trial < 20; ++trial) {
-    const State s = random_state(model, rng, 0.2);
+    const State s = random_state(model, rng, spread);
     VectorXd u(model.n_actuators());
     for (int a = 0; a < u.size(); ++a) u(a) = uniform(rng);
     VectorXd qdd(model.n_coordinates()), lambda(model.n_constraints());
@@ -149,6 +150,10 @@ void check_against_lagrange(const Model& model, unsigned seed) {
 TEST(Reactions, FiveBarAgreesWithTheLagrangeSystem) { check_against_lagrange(*five_bar(0.4), 1); }
 TEST(Reactions, FourBarAgreesWithTheLagrangeSystem) { check_against_lagrange(FourBar(), 2); }
 TEST(Reactions, SliderCrankAgreesWithTheLagrangeSystem) { check_against_lagrange(SliderCrank(), 3); }
+// The Delta's legs close by distances (|r_a - r_b|^2 - l^2 rows): spatial, with multipliers in N/m.
+TEST(Reactions, DeltaAgreesWithTheLagrangeSystem) {
+  check_against_lagrange(*mechgen::runtime::make_model("delta"), 7, 0.02);
+}
 
 // The five-bar at rest with gravity-compensating torques, payload mP at the effector P. Each
 // distal link j (mass m2, centre lg2 from its elbow, length l2, absolute angle a_j = th_j1 + th_j2)
