@@ -1,4 +1,5 @@
 #include "runtime/dynamics.hpp"
+#include "runtime/detail/linear_algebra.hpp"
 
 #include <utility>
 #include <limits>
@@ -8,12 +9,8 @@
 namespace mechgen::runtime {
 namespace {
 
-void check_size(const char* function, const char* what, Eigen::Index actual, int expected) {
-  if (actual != expected)
-    throw std::invalid_argument(std::string(function) + ": " + what + " has " +
-                                std::to_string(actual) + " entries, the model needs " +
-                                std::to_string(expected));
-}
+using detail::check_size;
+using detail::reflect;
 
 void check_workspace(const char* function, const Model& model, const Workspace& ws) {
   if (ws.Mr.rows() != model.n_independent() || ws.Q.cols() != model.n_actuators() ||
@@ -33,20 +30,6 @@ bool lu_is_invertible(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu) {
   const double threshold =
       pivots.maxCoeff() * std::numeric_limits<double>::epsilon() * static_cast<double>(pivots.size());
   return pivots.minCoeff() > threshold;
-}
-
-// x <- (I - tau [1; e] [1; e]^T) x, a Householder reflection of a vector. Eigen's
-// applyHouseholderOnTheLeft evaluates tau * e into a heap temporary for dynamic sizes.
-template <class Essential>
-void reflect(Eigen::Ref<Eigen::VectorXd> x, const Essential& e, double tau) {
-  const Eigen::Index n = x.size();
-  if (n == 1) {
-    x(0) *= 1 - tau;
-    return;
-  }
-  const double w = tau * (x(0) + e.dot(x.tail(n - 1)));
-  x(0) -= w;
-  x.tail(n - 1) -= w * e;
 }
 
 // x = argmin |A x - b| of minimum norm, from ws.Q_cod: A P = Q [T 0; 0 0] Z. The steps of

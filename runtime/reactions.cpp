@@ -1,4 +1,5 @@
 #include "runtime/reactions.hpp"
+#include "runtime/detail/linear_algebra.hpp"
 
 #include "runtime/singularity.hpp"
 
@@ -11,30 +12,13 @@
 namespace mechgen::runtime {
 namespace {
 
-void check_size(const char* function, const char* what, Eigen::Index actual, int expected) {
-  if (actual != expected)
-    throw std::invalid_argument(std::string(function) + ": " + what + " has " + std::to_string(actual) +
-                                " entries, the model needs " + std::to_string(expected));
-}
+using detail::check_size;
+using detail::reflect;
 
 void check_workspace(const char* function, const Model& model, const ReactionWorkspace& ws) {
   if (ws.M.rows() != model.n_coordinates() || ws.A.rows() != model.n_constraints() ||
       ws.dynamics.Q.cols() != model.n_actuators())
     throw std::invalid_argument(std::string(function) + ": workspace was built for another model");
-}
-
-// x <- (I - tau [1; e] [1; e]^T) x: one Householder reflection, applied without the heap
-// temporary Eigen's applyHouseholderOnTheLeft makes for dynamic sizes (as in dynamics.cpp).
-template <class Essential>
-void reflect(Eigen::Ref<Eigen::VectorXd> x, const Essential& e, double tau) {
-  const Eigen::Index n = x.size();
-  if (n == 1) {
-    x(0) *= 1 - tau;
-    return;
-  }
-  const double w = tau * (x(0) + e.dot(x.tail(n - 1)));
-  x(0) -= w;
-  x.tail(n - 1) -= w * e;
 }
 
 // Smallest over largest |R(k,k)| of the column-pivoting QR: the usual rank-revealing estimate of

@@ -7,6 +7,7 @@
 // a file whose content would not change is left as it is (inode and time), --stats reports and
 // changes nothing, a bad --templates or --name is one line and touches nothing.
 #include "file_support.hpp"
+#include "process_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,11 +34,7 @@ using file_support::put;
 using file_support::slurp;
 using file_support::temporaries;
 
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using process_support::quoted;
 
 struct Outcome {
   int exit_code = -1;  // -1: killed

@@ -1,5 +1,7 @@
 // mechsim_cli_test — the mechsim binary as users and scripts call it (tools/mechsim.cpp): JSON with
 // the documented keys on stdout and exit 0; on bad input exit 1 and exactly one line on stderr.
+#include "file_support.hpp"
+#include "process_support.hpp"
 #include "tools/message_text.hpp"
 
 #include "runtime/dynamics.hpp"
@@ -30,37 +32,12 @@
 
 namespace {
 
-struct RunResult {
-  int exit_code;
-  std::string out, err;
-};
+using file_support::slurp;
+using process_support::quoted;
+using process_support::RunResult;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// timeout_s > 0: the call is killed after that many seconds (exit 124), so that a test of a bound
-// on work fails instead of hanging when the bound breaks.
 RunResult mechsim(const std::vector<std::string>& args, int timeout_s = 0) {
-  const std::string base = "/tmp/mechsim_cli_test_" + std::to_string(getpid());
-  std::string command = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
-  command.append(quoted(MECHSIM_PATH));
-  for (const auto& a : args) command.append(" ").append(quoted(a));  // append: GCC 12's -Wrestrict
-  command.append(" >").append(base).append(".out 2>").append(base).append(".err");  // misfires on +
-  const int status = std::system(command.c_str());
-  RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
+  return process_support::run(MECHSIM_PATH, args, "", timeout_s);
 }
 
 // Bad input: exit 1, nothing on stdout, one line "mechsim: error: ..." on stderr.

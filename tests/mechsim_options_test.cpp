@@ -3,6 +3,9 @@
 // closed-form error dynamics their law gives with an exact model (runtime/control.hpp), the
 // torque limit and the control rate in the summary and in every CSV row, the quintic against its
 // polynomial, --plot with and without gnuplot on PATH.
+#include "file_support.hpp"
+#include "process_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -23,36 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+using file_support::slurp;
+using process_support::RunResult;
 
 // mechsim with `env` (shell assignments, e.g. "PATH=/nowhere") set for it alone.
 RunResult mechsim(const std::vector<std::string>& args, const std::string& env = "") {
-  const std::string base = "/tmp/mechsim_options_test_" + std::to_string(::getpid());
-  std::string command = env.empty() ? "" : env + " ";
-  command.append(quoted(MECHSIM_PATH));
-  for (const auto& a : args) command.append(" ").append(quoted(a));
-  command.append(" >").append(base).append(".out 2>").append(base).append(".err");
-  const int status = std::system(command.c_str());
-  RunResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(base + ".out"), slurp(base + ".err")};
-  std::remove((base + ".out").c_str());
-  std::remove((base + ".err").c_str());
-  return r;
+  return process_support::run(MECHSIM_PATH, args, env);
 }
 
 // A CSV of numbers by column name.

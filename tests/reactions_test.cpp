@@ -16,6 +16,8 @@
 #include "four_bar_test.hpp"
 #include "slider_crank_test.hpp"
 
+#include "process_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -255,21 +257,14 @@ TEST(Reactions, SolvesWithoutAllocating) {
 
 // ---- mechsim eval ----------------------------------------------------------------------------
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// `mechsim eval ARGS` (ARGS: words separated by spaces), its JSON.
 nlohmann::json mechsim_eval(const std::string& args) {
-  const std::string out = "/tmp/reactions_test_" + std::to_string(getpid()) + ".out";
-  const std::string command = std::string("'") + MECHSIM_PATH + "' eval " + args + " >" + out;
-  const int status = std::system(command.c_str());
-  const std::string text = slurp(out);
-  std::remove(out.c_str());
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
-  return nlohmann::json::parse(text);
+  std::vector<std::string> words{"eval"};
+  std::istringstream in(args);
+  for (std::string w; in >> w;) words.push_back(w);
+  const process_support::RunResult r = process_support::run(MECHSIM_PATH, words);
+  EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+  return nlohmann::json::parse(r.out);
 }
 
 VectorXd values(const nlohmann::json& object, std::span<const std::string_view> names) {

@@ -12,6 +12,8 @@
 // statistic recomputed here differs from the printed one only by the order of a sum: 1e-12
 // relative. The error column recomputed from q#_d and q# loses the digits the subtraction
 // cancels: 1e-12 of |q#|'s size, absolute. The study's table prints %.3f: half its last digit.
+#include "process_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -89,25 +91,11 @@ ColumnStats column_stats(const std::vector<double>& t, const std::vector<double>
   return s;
 }
 
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // Runs `program args...`; its stdout, and its exit code in `exit_code`.
 std::string run(const std::string& program, const std::vector<std::string>& args, int& exit_code) {
-  const std::string out = "/tmp/summary_statistics_test_" + std::to_string(getpid()) + ".out";
-  std::string command = quoted(program);
-  for (const auto& a : args) command.append(" ").append(quoted(a));
-  command.append(" >").append(out);
-  const int status = std::system(command.c_str());
-  exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(out);
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::remove(out.c_str());
-  return s.str();
+  const process_support::RunResult r = process_support::run(program, args);
+  exit_code = r.exit_code;
+  return r.out;
 }
 
 // A fresh folder per test, removed afterwards.
