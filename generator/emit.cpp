@@ -172,8 +172,8 @@ struct ZeroRun {
 
 // The zero entries of one array as runs, up to eight entries per chained assignment (`A[4] = A[5] =
 // 0.0;`). Plain stores: std::fill_n compiles to `rep stos` on x86-64, and made the Delta with rods'
-// constraint Jacobian 15 % slower. Every kernel still writes every entry of its outputs, so callers
-// need not clear them (docs/runtime.md).
+// constraint Jacobian 12 % slower (162 to 182 ns; plain stores 166 ns). Every kernel still writes
+// every entry of its outputs, so callers need not clear them (docs/runtime.md).
 std::vector<ZeroRun> zero_runs(const std::string& array, const std::vector<int>& ids, const ExpressionGraph& graph) {
   std::vector<ZeroRun> runs;
   for (std::size_t k = 0; k < ids.size(); ++k) {
