@@ -7,7 +7,7 @@ if(NOT benchmark_FOUND)
                       "installs); configure with -DMECHGEN_BUILD_BENCHMARKS=OFF to build without them.")
 endif()
 find_package(MuJoCo MODULE REQUIRED)  # the reference engine (cmake/FindMuJoCo.cmake)
-add_executable(mechgen_bench forward_dynamics_bench.cpp control_bench.cpp generation_bench.cpp)
+add_executable(mechgen_bench forward_dynamics_bench.cpp control_bench.cpp generation_bench.cpp regressor_bench.cpp)
 target_include_directories(mechgen_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_include_directories(mechgen_bench SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(mechgen_bench PRIVATE mechgen_builtin mechgen_core ${MUJOCO_LIBRARY} benchmark::benchmark_main

@@ -7,7 +7,7 @@
 namespace mechgen::delta_balanced {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xd2ee9d9839cef414ull,
+static_assert(generation_stamp == 0x79dfc4a2061a1672ull,
               "delta_balanced.hpp and delta_balanced.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -728,6 +728,101 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[16] = 0.5*P.la*t5*t7*t8;
   const double t9 = std::sin(q[5]);
   c[17] = P.la*t7*t9;
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 59 add, 162 mul, 6 div, 6 trig, 1 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::cos(q[3]);
+  const double t1 = -q[0];
+  const double t2 = -P.r;
+  const double t3 = P.R + t0*P.la + t1 + t2;
+  const double t4 = std::sin(q[3]);
+  const double t5 = q[2] + P.la*t4;
+  const double t6 = qd[2]*qd[2];
+  const double t7 = qd[0]*qd[0];
+  const double t8 = P.R + t1 + t2;
+  const double t9 = qd[1]*qd[1];
+  const double t10 = t3*qdd[0] - qdd[2]*t5 - t6 - t7 - q[1]*qdd[1] - ((2.0*P.la*qd[2] - t8*P.la*qd[3])*t0 + P.la*t4*(2.0*qd[0] - q[2]*qd[3]))*qd[3] - t9;
+  const double t11 = t0*q[2]*P.la - t8*P.la*t4;
+  const double t12 = t11*t11;
+  const double t13 = 1.0/t12;
+  Y[1] = t10*t3*t13;
+  const double t14 = 1.0/t11;
+  Y[2] = -t0*P.g*t3*t14;
+  Y[3] = -P.g*t3*t4*t14;
+  const double t15 = std::sqrt(3.0);
+  const double t16 = std::cos(q[4]);
+  const double t17 = P.la*t16;
+  const double t18 = -2.0*q[1] + t15*(t17 + P.R + t2);
+  const double t19 = 2.0*q[0];
+  const double t20 = t17 + P.R + t19 + t2;
+  const double t21 = std::sin(q[4]);
+  const double t22 = q[2] + P.la*t21;
+  const double t23 = 2.0*t9;
+  const double t24 = 2.0*t6;
+  const double t25 = 2.0*t7;
+  const double t26 = 2.0*P.R;
+  const double t27 = -2.0*P.r;
+  const double t28 = t26 - t15*q[1] + t27 + q[0];
+  const double t29 = -qdd[1]*t18 + t20*qdd[0] + 2.0*t22*qdd[2] + t23 + t24 + t25 + ((-P.la*t28*qd[4] + 4.0*P.la*qd[2])*t16 - 2.0*(qd[0] - qd[1]*t15 + q[2]*qd[4])*P.la*t21)*qd[4];
+  const double t30 = 2.0*q[2]*P.la*t16 - P.la*t21*t28;
+  const double t31 = t30*t30;
+  const double t32 = 1.0/t31;
+  Y[4] = t29*t20*t32;
+  const double t33 = 1.0/t30;
+  Y[5] = P.g*t16*t20*t33;
+  Y[6] = P.g*t21*t20*t33;
+  const double t34 = std::cos(q[5]);
+  const double t35 = P.la*t34;
+  const double t36 = t35 + P.R + t19 + t2;
+  const double t37 = std::sin(q[5]);
+  const double t38 = q[2] + P.la*t37;
+  const double t39 = t26 + t27 + q[0] + t15*q[1];
+  const double t40 = t15*(t35 + P.R + t2) + 2.0*q[1];
+  const double t41 = qdd[0]*t36 + 2.0*qdd[2]*t38 + t23 + (4.0*P.la*qd[2]*t34 - 2.0*P.la*(qd[0] + qd[1]*t15)*t37 - qd[5]*(2.0*q[2]*P.la*t37 + P.la*t39*t34))*qd[5] + t24 + t40*qdd[1] + t25;
+  const double t42 = P.la*t39*t37 - 2.0*q[2]*P.la*t34;
+  const double t43 = t42*t42;
+  const double t44 = 1.0/t43;
+  Y[7] = t41*t36*t44;
+  const double t45 = 1.0/t42;
+  Y[8] = -P.g*t34*t36*t45;
+  Y[9] = -P.g*t36*t37*t45;
+  Y[10] = qdd[1];
+  Y[11] = -q[1]*t10*t13;
+  Y[12] = t0*P.g*q[1]*t14;
+  Y[13] = P.g*q[1]*t4*t14;
+  Y[14] = -t29*t18*t32;
+  Y[15] = -P.g*t16*t18*t33;
+  Y[16] = -P.g*t21*t18*t33;
+  Y[17] = t40*t41*t44;
+  Y[18] = -P.g*t40*t34*t45;
+  Y[19] = -P.g*t40*t37*t45;
+  Y[20] = P.g + qdd[2];
+  Y[21] = -t10*t5*t13;
+  Y[22] = t0*P.g*t5*t14;
+  Y[23] = P.g*t5*t4*t14;
+  Y[24] = 2.0*t29*t22*t32;
+  Y[25] = 2.0*P.g*t16*t22*t33;
+  Y[26] = 2.0*P.g*t21*t22*t33;
+  Y[27] = 2.0*t41*t38*t44;
+  Y[28] = -2.0*P.g*t34*t38*t45;
+  Y[29] = -2.0*P.g*t37*t38*t45;
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 5 add, 11 mul, 1 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = P.mp + 1.5*P.mb;
+  const double t0 = P.la*P.mb + 2.0*P.ma*P.lga;
+  const double t1 = 0.5*P.la*P.la*P.mb + P.Ja + P.lga*P.lga*P.ma + 0.25*t0*t0/P.mc;
+  theta_b[1] = t1;
+  theta_b[2] = theta_b[3] = 0.0;
+  theta_b[4] = t1;
+  theta_b[5] = theta_b[6] = 0.0;
+  theta_b[7] = t1;
+  theta_b[8] = theta_b[9] = 0.0;
 }
 
 }  // namespace mechgen::delta_balanced

@@ -27,10 +27,11 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 15;
 inline constexpr int n_points = 6;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+inline constexpr int n_base_parameters = 10;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xd2ee9d9839cef414ull;
+inline constexpr unsigned long long generation_stamp = 0x79dfc4a2061a1672ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -43,6 +44,10 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 3, 4, 5 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "R", "r", "la", "lb", "ma", "lga", "Jax", "Ja", "mb", "mp", "mc", "Lc1", "Lc2", "Lc3", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "A1", "A2", "A3", "leg1.elbow", "leg2.elbow", "leg3.elbow" };
+// Each base inertial parameter by the standard one it leads: "subsystem.body.Izz" (about the
+// frame's origin, in its basis), ".hx" (first moment m c_x), ".m" (mass); base_parameters() gives
+// their values, with the parameters merged into them (docs/method.md §9).
+inline constexpr std::array<std::string_view, n_base_parameters> base_parameter_names{ "platform.body.m", "leg1.link.Iyy", "leg1.link.hx", "leg1.link.hz", "leg2.link.Iyy", "leg2.link.hx", "leg2.link.hz", "leg3.link.Iyy", "leg3.link.hx", "leg3.link.hz" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "|leg1.elbow - platform.A1| = length", "|leg2.elbow - platform.A2| = length", "|leg3.elbow - platform.A3| = length" };
 // The description's assembly guess (0 where it gives none): the posture that assembly continues
@@ -126,6 +131,10 @@ void point_positions(const Params& P, const double* q, double* r) noexcept;
 void point_jacobian(const Params& P, const double* q, double* J) noexcept;
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept;
+// theta_b(P), the base inertial parameters, n_base
+void base_parameters(const Params& P, double* theta_b) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -145,6 +154,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = delta_balanced::actuator_coordinates;
   static constexpr const auto& parameter_names = delta_balanced::parameter_names;
   static constexpr const auto& point_names = delta_balanced::point_names;
+  static constexpr int n_base_parameters = delta_balanced::n_base_parameters;
+  static constexpr const auto& base_parameter_names = delta_balanced::base_parameter_names;
   static constexpr const auto& assembly_guess = delta_balanced::assembly_guess;
   static constexpr const auto& constraint_names = delta_balanced::constraint_names;
   static constexpr int n_balance_unknowns = delta_balanced::n_balance_unknowns;
@@ -176,6 +187,8 @@ struct Kernels {
   static void point_positions(const Params& P, const double* q, double* r) noexcept { delta_balanced::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { delta_balanced::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { delta_balanced::point_bias(P, q, qd, c); }
+  static void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept { delta_balanced::regressor(P, q, qd, qdd, Y); }
+  static void base_parameters(const Params& P, double* theta_b) noexcept { delta_balanced::base_parameters(P, theta_b); }
 };
 
 }  // namespace mechgen::delta_balanced

@@ -27,10 +27,11 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 12;
 inline constexpr int n_points = 12;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+inline constexpr int n_base_parameters = 40;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x9039d5894c6c09cbull;
+inline constexpr unsigned long long generation_stamp = 0x6e7b029f145e332cull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3", "ex1", "ey1", "ez1", "a1", "b1", "ex2", "ey2", "ez2", "a2", "b2", "ex3", "ey3", "ez3", "a3", "b3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -43,6 +44,10 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 3, 4, 5 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "R", "r", "la", "lb", "ma", "lga", "Jax", "Ja", "mb", "rb", "mp", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "A1", "A2", "A3", "leg1.elbow", "leg2.elbow", "leg3.elbow", "rod1.top", "rod1.bottom", "rod2.top", "rod2.bottom", "rod3.top", "rod3.bottom" };
+// Each base inertial parameter by the standard one it leads: "subsystem.body.Izz" (about the
+// frame's origin, in its basis), ".hx" (first moment m c_x), ".m" (mass); base_parameters() gives
+// their values, with the parameters merged into them (docs/method.md §9).
+inline constexpr std::array<std::string_view, n_base_parameters> base_parameter_names{ "platform.body.m", "leg1.link.Iyy", "leg1.link.hx", "leg1.link.hz", "leg2.link.Iyy", "leg2.link.hx", "leg2.link.hz", "leg3.link.Iyy", "leg3.link.hx", "leg3.link.hz", "rod1.rod.Ixx", "rod1.rod.Ixy", "rod1.rod.Ixz", "rod1.rod.Iyy", "rod1.rod.Iyz", "rod1.rod.Izz", "rod1.rod.hx", "rod1.rod.hy", "rod1.rod.hz", "rod1.rod.m", "rod2.rod.Ixx", "rod2.rod.Ixy", "rod2.rod.Ixz", "rod2.rod.Iyy", "rod2.rod.Iyz", "rod2.rod.Izz", "rod2.rod.hx", "rod2.rod.hy", "rod2.rod.hz", "rod2.rod.m", "rod3.rod.Ixx", "rod3.rod.Ixy", "rod3.rod.Ixz", "rod3.rod.Iyy", "rod3.rod.Iyz", "rod3.rod.Izz", "rod3.rod.hx", "rod3.rod.hy", "rod3.rod.hz", "rod3.rod.m" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "rod1.top = leg1.elbow (x)", "rod1.top = leg1.elbow (y)", "rod1.top = leg1.elbow (z)", "rod1.bottom = platform.A1 (x)", "rod1.bottom = platform.A1 (y)", "rod1.bottom = platform.A1 (z)", "rod2.top = leg2.elbow (x)", "rod2.top = leg2.elbow (y)", "rod2.top = leg2.elbow (z)", "rod2.bottom = platform.A2 (x)", "rod2.bottom = platform.A2 (y)", "rod2.bottom = platform.A2 (z)", "rod3.top = leg3.elbow (x)", "rod3.top = leg3.elbow (y)", "rod3.top = leg3.elbow (z)", "rod3.bottom = platform.A3 (x)", "rod3.bottom = platform.A3 (y)", "rod3.bottom = platform.A3 (z)" };
 // The description's assembly guess (0 where it gives none): the posture that assembly continues
@@ -123,6 +128,10 @@ void point_positions(const Params& P, const double* q, double* r) noexcept;
 void point_jacobian(const Params& P, const double* q, double* J) noexcept;
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept;
+// theta_b(P), the base inertial parameters, n_base
+void base_parameters(const Params& P, double* theta_b) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -142,6 +151,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = delta_rods::actuator_coordinates;
   static constexpr const auto& parameter_names = delta_rods::parameter_names;
   static constexpr const auto& point_names = delta_rods::point_names;
+  static constexpr int n_base_parameters = delta_rods::n_base_parameters;
+  static constexpr const auto& base_parameter_names = delta_rods::base_parameter_names;
   static constexpr const auto& assembly_guess = delta_rods::assembly_guess;
   static constexpr const auto& constraint_names = delta_rods::constraint_names;
   static constexpr int n_balance_unknowns = delta_rods::n_balance_unknowns;
@@ -173,6 +184,8 @@ struct Kernels {
   static void point_positions(const Params& P, const double* q, double* r) noexcept { delta_rods::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { delta_rods::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { delta_rods::point_bias(P, q, qd, c); }
+  static void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept { delta_rods::regressor(P, q, qd, qdd, Y); }
+  static void base_parameters(const Params& P, double* theta_b) noexcept { delta_rods::base_parameters(P, theta_b); }
 };
 
 }  // namespace mechgen::delta_rods

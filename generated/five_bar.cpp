@@ -7,7 +7,7 @@
 namespace mechgen::five_bar {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x352c02feba85539bull,
+static_assert(generation_stamp == 0x8f33479a67f4a517ull,
               "five_bar.hpp and five_bar.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -753,6 +753,118 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[4] = -((P.l2*qd[5]*t11 + (P.l2*t11 + P.l1*t9)*qd[4])*qd[4] + P.l2*qd[5]*t12*t11);
   const double t13 = t7*t10 + t9*t8;
   c[5] = -(P.l2*t13*qd[5]*t12 + qd[4]*(P.l2*t13*qd[5] + (P.l1*t7 + P.l2*t13)*qd[4]));
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 77 add, 235 mul, 6 div, 8 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::sin(q[2]);
+  const double t1 = std::sin(q[3]);
+  const double t2 = std::cos(q[3]);
+  const double t3 = std::cos(q[2]);
+  const double t4 = t0*t1 - t2*t3;
+  const double t5 = -t4*P.l2;
+  const double t6 = P.l1*t3 + t5;
+  const double t7 = t2*t0 + t3*t1;
+  const double t8 = P.l1*t0;
+  const double t9 = P.l2*t7 + t8;
+  const double t10 = t7*t7;
+  const double t11 = t4*t4 + t10;
+  const double t12 = qd[3]*qd[3];
+  const double t13 = qd[2]*(-(t4*t6 - t9*t7)*qd[2] + 2.0*t11*P.l2*qd[3]) + t11*P.l2*t12 + qdd[1]*t7 - t4*qdd[0];
+  const double t14 = P.l1*P.l1;
+  const double t15 = t4*t0 + t3*t7;
+  const double t16 = t15*t15;
+  const double t17 = 1.0/(t14*t16);
+  Y[1] = -t4*t13*t17;
+  const double t18 = 1.0/(P.l1*t15);
+  Y[2] = -P.g*t4*t3*t18;
+  Y[3] = P.g*t4*t0*t18;
+  const double t19 = -t9*P.l2*t7 + t4*P.l2*t6;
+  const double t20 = 1.0/(P.l1*P.l2*t15);
+  const double t21 = ((-(t3*t3*t14 + P.l1*t0*(2.0*P.l2*t7 + t8) + P.l2*P.l2*t10 - t4*P.l2*(2.0*P.l1*t3 + t5))*qd[2] + 2.0*t19*qd[3])*qd[2] - t6*qdd[0] + t19*t12 - t9*qdd[1])*t20;
+  const double t22 = t13*t18 + t21;
+  Y[4] = -t22*(t6*t20 + t4*t18);
+  const double t23 = qd[2]*qd[2];
+  const double t24 = -P.g*t4;
+  const double t25 = P.l1*(t2*t13*t18 + t23*t1) + t24;
+  const double t26 = 2.0*t13*t18 + t21;
+  const double t27 = 2.0*qd[2] + qd[3];
+  const double t28 = t2*P.l1*t26 + t24 - t27*P.l1*t1*qd[3];
+  Y[5] = -(t25*t6*t20 + t4*t28*t18);
+  const double t29 = t2*t27*P.l1*qd[3] + P.l1*t26*t1 + P.g*t7;
+  const double t30 = P.l1*(t2*t23 - t13*t1*t18) - P.g*t7;
+  Y[6] = t4*t29*t18 - t6*t30*t20;
+  const double t31 = std::sin(q[4]);
+  const double t32 = std::cos(q[5]);
+  const double t33 = std::cos(q[4]);
+  const double t34 = std::sin(q[5]);
+  const double t35 = t31*t32 + t33*t34;
+  const double t36 = -t31*t34 + t33*t32;
+  const double t37 = t36*t36 + t35*t35;
+  const double t38 = qd[5]*qd[5];
+  const double t39 = P.l2*t36;
+  const double t40 = t39 + P.l1*t33;
+  const double t41 = P.l2*t35;
+  const double t42 = P.l1*t31 + t41;
+  const double t43 = t35*qdd[1] + qdd[0]*t36 + P.l2*t37*t38 + ((t40*t36 + t42*t35)*qd[4] + 2.0*P.l2*qd[5]*t37)*qd[4];
+  const double t44 = t35*t33 - t31*t36;
+  const double t45 = t44*t44;
+  const double t46 = 1.0/(t14*t45);
+  Y[7] = t43*t36*t46;
+  const double t47 = 1.0/(P.l1*t44);
+  Y[8] = P.g*t33*t36*t47;
+  Y[9] = -P.g*t31*t36*t47;
+  const double t48 = P.l2*t40*t36 + t42*P.l2*t35;
+  const double t49 = 1.0/(P.l1*P.l2*t44);
+  const double t50 = (t42*qdd[1] + (qd[4]*((2.0*P.l1*t33 + t39)*P.l2*t36 + t14*(t31*t31 + t33*t33) + P.l2*t35*(2.0*P.l1*t31 + t41)) + 2.0*qd[5]*t48)*qd[4] + qdd[0]*t40 + t38*t48)*t49;
+  const double t51 = t50 - t43*t47;
+  Y[10] = -t51*(t36*t47 - t40*t49);
+  const double t52 = t50 - 2.0*t43*t47;
+  const double t53 = 2.0*qd[4] + qd[5];
+  const double t54 = P.l1*t52*t32 + P.l1*qd[5]*t53*t34 - P.g*t36;
+  const double t55 = qd[4]*qd[4];
+  const double t56 = P.l1*(t55*t34 + t43*t32*t47) + P.g*t36;
+  Y[11] = -(t54*t36*t47 + t56*t40*t49);
+  const double t57 = P.g*t35 - P.l1*t52*t34 + P.l1*qd[5]*t53*t32;
+  const double t58 = P.l1*(t55*t32 - t43*t34*t47) - P.g*t35;
+  Y[12] = -(t57*t36*t47 + t58*t40*t49);
+  Y[13] = P.g + qdd[1];
+  Y[14] = t13*t7*t17;
+  Y[15] = P.g*t3*t7*t18;
+  Y[16] = -P.g*t0*t7*t18;
+  Y[17] = -(t9*t20 - t7*t18)*t22;
+  Y[18] = -(t9*t25*t20 - t28*t7*t18);
+  Y[19] = -(t9*t30*t20 + t29*t7*t18);
+  Y[20] = t35*t43*t46;
+  Y[21] = P.g*t35*t33*t47;
+  Y[22] = -P.g*t35*t31*t47;
+  Y[23] = -t51*(-t42*t49 + t35*t47);
+  Y[24] = -(t54*t35*t47 + t42*t56*t49);
+  Y[25] = -(t35*t57*t47 + t42*t58*t49);
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 4 add, 9 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = P.mP;
+  const double t0 = P.lg1*P.lg1*P.m1 + P.Jz1 + P.m2*P.l1*P.l1;
+  theta_b[1] = t0;
+  const double t1 = P.lg1*P.m1 + P.l1*P.m2;
+  theta_b[2] = t1;
+  theta_b[3] = 0.0;
+  const double t2 = P.m2*P.lg2*P.lg2 + P.Jz2;
+  theta_b[4] = t2;
+  const double t3 = P.m2*P.lg2;
+  theta_b[5] = t3;
+  theta_b[6] = 0.0;
+  theta_b[7] = t0;
+  theta_b[8] = t1;
+  theta_b[9] = 0.0;
+  theta_b[10] = t2;
+  theta_b[11] = t3;
+  theta_b[12] = 0.0;
 }
 
 }  // namespace mechgen::five_bar

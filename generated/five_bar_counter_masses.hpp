@@ -27,10 +27,11 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 19;
 inline constexpr int n_points = 3;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+inline constexpr int n_base_parameters = 13;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xe8764ad668aebf63ull;
+inline constexpr unsigned long long generation_stamp = 0xc765c61ba0e76198ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "th11", "th12", "th21", "th22" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -43,6 +44,10 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 2, 4 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1", "l2", "lg1", "lg2", "m1", "m2", "Jz1", "Jz2", "mP", "M11", "M12", "L11", "L12", "M21", "M22", "L21", "L22", "d", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "P", "leg1.tip", "leg2.tip" };
+// Each base inertial parameter by the standard one it leads: "subsystem.body.Izz" (about the
+// frame's origin, in its basis), ".hx" (first moment m c_x), ".m" (mass); base_parameters() gives
+// their values, with the parameters merged into them (docs/method.md §9).
+inline constexpr std::array<std::string_view, n_base_parameters> base_parameter_names{ "effector.mass.m", "leg1.link1.Izz", "leg1.link1.hx", "leg1.link1.hy", "leg1.link2.Izz", "leg1.link2.hx", "leg1.link2.hy", "leg2.link1.Izz", "leg2.link1.hx", "leg2.link1.hy", "leg2.link2.Izz", "leg2.link2.hx", "leg2.link2.hy" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "effector.P = leg1.tip (x)", "effector.P = leg1.tip (y)", "effector.P = leg2.tip (x)", "effector.P = leg2.tip (y)" };
 // The description's assembly guess (0 where it gives none): the posture that assembly continues
@@ -130,6 +135,10 @@ void point_positions(const Params& P, const double* q, double* r) noexcept;
 void point_jacobian(const Params& P, const double* q, double* J) noexcept;
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept;
+// theta_b(P), the base inertial parameters, n_base
+void base_parameters(const Params& P, double* theta_b) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -149,6 +158,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = five_bar_counter_masses::actuator_coordinates;
   static constexpr const auto& parameter_names = five_bar_counter_masses::parameter_names;
   static constexpr const auto& point_names = five_bar_counter_masses::point_names;
+  static constexpr int n_base_parameters = five_bar_counter_masses::n_base_parameters;
+  static constexpr const auto& base_parameter_names = five_bar_counter_masses::base_parameter_names;
   static constexpr const auto& assembly_guess = five_bar_counter_masses::assembly_guess;
   static constexpr const auto& constraint_names = five_bar_counter_masses::constraint_names;
   static constexpr int n_balance_unknowns = five_bar_counter_masses::n_balance_unknowns;
@@ -180,6 +191,8 @@ struct Kernels {
   static void point_positions(const Params& P, const double* q, double* r) noexcept { five_bar_counter_masses::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { five_bar_counter_masses::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { five_bar_counter_masses::point_bias(P, q, qd, c); }
+  static void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept { five_bar_counter_masses::regressor(P, q, qd, qdd, Y); }
+  static void base_parameters(const Params& P, double* theta_b) noexcept { five_bar_counter_masses::base_parameters(P, theta_b); }
 };
 
 }  // namespace mechgen::five_bar_counter_masses

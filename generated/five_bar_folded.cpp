@@ -7,7 +7,7 @@
 namespace mechgen::five_bar_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xf77927e0a4b12789ull,
+static_assert(generation_stamp == 0x1caa4f40229a2facull,
               "five_bar_folded.hpp and five_bar_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -776,6 +776,122 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t20 = t15*t13;
   const double t21 = t19 + t20;
   c[5] = -(0.25*(t21*qd[5] + (t19 + t12 + t20)*qd[4])*qd[4] + 0.25*t21*qd[5]*t11);
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 95 add, 242 mul, 4 div, 8 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::sin(q[2]);
+  const double t1 = std::sin(q[3]);
+  const double t2 = t0*t1;
+  const double t3 = std::cos(q[3]);
+  const double t4 = std::cos(q[2]);
+  const double t5 = -t3*t4;
+  const double t6 = t2 + t5;
+  const double t7 = t3*t0;
+  const double t8 = t4*t1;
+  const double t9 = t7 + t8;
+  const double t10 = t9*t9;
+  const double t11 = t6*t6 + t10;
+  const double t12 = t0 + t7 + t8;
+  const double t13 = t2 - t4 + t5;
+  const double t14 = t12*t9 + t6*t13;
+  const double t15 = (2.0*t11*qd[3] + qd[2]*t14)*qd[2];
+  const double t16 = qd[3]*qd[3];
+  const double t17 = t11*t16;
+  const double t18 = -4.0*t6*qdd[0] + t15 + 4.0*qdd[1]*t9 + t17;
+  const double t19 = t6*t0 + t4*t9;
+  const double t20 = t19*t19;
+  const double t21 = 1.0/t20;
+  Y[1] = -4.0*t6*t18*t21;
+  const double t22 = 1.0/t19;
+  Y[2] = -39.24*t6*t4*t22;
+  Y[3] = 39.24*t6*t0*t22;
+  const double t23 = (t6*(2.0*t4 - t0*t1 + t3*t4) - t4*t4 - t0*(t0 + 2.0*t4*t1 + 2.0*t3*t0) - t10)*qd[2] - 2.0*t14*qd[3];
+  const double t24 = t15 + t23*qd[2] - 4.0*t4*qdd[0] - t16*t14 + t17 - 4.0*t0*qdd[1];
+  Y[4] = -4.0*t4*t24*t21;
+  const double t25 = qd[2]*qd[2];
+  const double t26 = 25.0*t3*t18*t22 - 981.0*t0*t1 + 981.0*t3*t4 + 25.0*t25*t1;
+  const double t27 = 2.0*qd[2] + qd[3];
+  const double t28 = -(4.0*qdd[1]*t12 - t23*qd[2] + t16*t14 - 4.0*t13*qdd[0])*t22 + 2.0*t18*t22;
+  const double t29 = 981.0*t0*t1 - 981.0*t3*t4 + 25.0*t27*t1*qd[3] - 25.0*t3*t28;
+  Y[5] = 0.04*(t26*t13 + t6*t29)*t22;
+  const double t30 = 981.0*t4*t1;
+  const double t31 = 981.0*t3*t0;
+  const double t32 = t30 - 25.0*t3*t25 + t31 + 25.0*t18*t1*t22;
+  const double t33 = t30 + 25.0*t28*t1 + 25.0*t3*t27*qd[3] + t31;
+  Y[6] = 0.04*(-t32*t13 + t6*t33)*t22;
+  const double t34 = std::sin(q[4]);
+  const double t35 = std::sin(q[5]);
+  const double t36 = -t34*t35;
+  const double t37 = std::cos(q[4]);
+  const double t38 = std::cos(q[5]);
+  const double t39 = t37*t38;
+  const double t40 = t36 + t39;
+  const double t41 = t34*t38;
+  const double t42 = t37*t35;
+  const double t43 = t41 + t42;
+  const double t44 = t40*t40 + t43*t43;
+  const double t45 = t36 + t37 + t39;
+  const double t46 = t41 + t34 + t42;
+  const double t47 = t40*t45 + t46*t43;
+  const double t48 = (2.0*qd[5]*t44 + t47*qd[4])*qd[4];
+  const double t49 = qd[5]*qd[5];
+  const double t50 = t44*t49;
+  const double t51 = t48 + 4.0*t43*qdd[1] + t50 + 4.0*qdd[0]*t40;
+  const double t52 = t43*t37 - t34*t40;
+  const double t53 = t52*t52;
+  const double t54 = 1.0/t53;
+  Y[7] = 4.0*t40*t51*t54;
+  const double t55 = 1.0/t52;
+  Y[8] = 39.24*t37*t40*t55;
+  Y[9] = -39.24*t34*t40*t55;
+  const double t56 = 2.0*qd[5]*t47 + qd[4]*(t34*t34 + t37*t37 + t43*(t41 + 2.0*t34 + t42) + (t36 + 2.0*t37 + t39)*t40);
+  const double t57 = t48 - t47*t49 + t50 - t56*qd[4] - 4.0*t37*qdd[0] - 4.0*qdd[1]*t34;
+  Y[10] = -4.0*t37*t57*t54;
+  const double t58 = qd[4]*qd[4];
+  const double t59 = 25.0*t38*t51*t55 + 25.0*t58*t35 - 981.0*t34*t35 + 981.0*t37*t38;
+  const double t60 = 2.0*qd[4] + qd[5];
+  const double t61 = -2.0*t51*t55 + (t47*t49 + t56*qd[4] + 4.0*t46*qdd[1] + 4.0*qdd[0]*t45)*t55;
+  const double t62 = 25.0*qd[5]*t60*t35 + 981.0*t34*t35 - 981.0*t37*t38 + 25.0*t61*t38;
+  Y[11] = -0.04*(t59*t45 + t62*t40)*t55;
+  const double t63 = 981.0*t34*t38;
+  const double t64 = 981.0*t37*t35;
+  const double t65 = t63 + 25.0*qd[5]*t60*t38 - 25.0*t61*t35 + t64;
+  const double t66 = t63 + 25.0*t35*t51*t55 + t64 - 25.0*t58*t38;
+  Y[12] = 0.04*(-t65*t40 + t66*t45)*t55;
+  Y[13] = qdd[1] + 9.81;
+  Y[14] = 4.0*t18*t9*t21;
+  Y[15] = 39.24*t4*t9*t22;
+  Y[16] = -39.24*t0*t9*t22;
+  Y[17] = -4.0*t0*t24*t21;
+  Y[18] = -0.04*(t12*t26 + t9*t29)*t22;
+  Y[19] = 0.04*(-t33*t9 + t12*t32)*t22;
+  Y[20] = 4.0*t43*t51*t54;
+  Y[21] = 39.24*t43*t37*t55;
+  Y[22] = -39.24*t43*t34*t55;
+  Y[23] = -4.0*t34*t57*t54;
+  Y[24] = -0.04*(t46*t59 + t43*t62)*t55;
+  Y[25] = 0.04*(t46*t66 - t65*t43)*t55;
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = 0.0;
+  theta_b[1] = 0.066;
+  theta_b[2] = 0.3;
+  theta_b[3] = 0.0;
+  theta_b[4] = 0.01652;
+  theta_b[5] = 0.096;
+  theta_b[6] = 0.0;
+  theta_b[7] = 0.066;
+  theta_b[8] = 0.3;
+  theta_b[9] = 0.0;
+  theta_b[10] = 0.01652;
+  theta_b[11] = 0.096;
+  theta_b[12] = 0.0;
 }
 
 }  // namespace mechgen::five_bar_folded

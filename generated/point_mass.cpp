@@ -7,7 +7,7 @@
 namespace mechgen::point_mass {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xf54fe6359adc354full,
+static_assert(generation_stamp == 0x378ab26f4127c24aull,
               "point_mass.hpp and point_mass.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -166,6 +166,19 @@ void point_jacobian([[maybe_unused]] const Params& P, [[maybe_unused]] const dou
 // operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
 void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] double* __restrict c) noexcept {
 
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 1 add, 0 mul, 0 div, 0 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  Y[1] = P.g + qdd[1];
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = P.m;
 }
 
 }  // namespace mechgen::point_mass

@@ -7,7 +7,7 @@
 namespace mechgen::rr {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x1ad86163b7e65925ull,
+static_assert(generation_stamp == 0x7eec9a45124ac449ull,
               "rr.hpp and rr.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -231,6 +231,42 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[0] = qd[0]*(qd[1]*t4*P.l2 + qd[0]*(t4*P.l2 - P.l1*t1)) + qd[1]*t4*P.l2*t5;
   const double t6 = t0*t3 + t2*t1;
   c[1] = -(qd[1]*P.l2*t5*t6 + qd[0]*(qd[1]*P.l2*t6 + qd[0]*(P.l2*t6 + P.l1*t3)));
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 13 add, 27 mul, 0 div, 4 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::cos(q[0]);
+  Y[1] = P.g*t0;
+  const double t1 = std::sin(q[0]);
+  Y[2] = -P.g*t1;
+  const double t2 = qdd[1] + qdd[0];
+  Y[3] = t2;
+  const double t3 = std::cos(q[1]);
+  const double t4 = std::sin(q[1]);
+  const double t5 = P.g*(-t3*t0 + t4*t1);
+  const double t6 = qdd[1] + 2.0*qdd[0];
+  const double t7 = qd[1] + 2.0*qd[0];
+  Y[4] = -(t5 - P.l1*t3*t6 + qd[1]*P.l1*t4*t7);
+  const double t8 = P.g*(t3*t1 + t4*t0);
+  Y[5] = -(t8 + qd[1]*P.l1*t3*t7 + P.l1*t4*t6);
+  Y[6] = Y[7] = Y[8] = 0.0;
+  Y[9] = t2;
+  const double t9 = qd[0]*qd[0];
+  Y[10] = -(t5 - (t4*t9 + t3*qdd[0])*P.l1);
+  Y[11] = -(t8 - P.l1*(t3*t9 - t4*qdd[0]));
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 4 add, 9 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + P.m2*P.l1*P.l1;
+  theta_b[1] = P.lg1*P.m1 + P.l1*P.m2;
+  theta_b[2] = 0.0;
+  theta_b[3] = P.m2*P.lg2*P.lg2 + P.Jz2;
+  theta_b[4] = P.m2*P.lg2;
+  theta_b[5] = 0.0;
 }
 
 }  // namespace mechgen::rr

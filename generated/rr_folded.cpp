@@ -7,7 +7,7 @@
 namespace mechgen::rr_folded {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x2bbbeaf7e6ac1098ull,
+static_assert(generation_stamp == 0xdc6c466fb35b0a05ull,
               "rr_folded.hpp and rr_folded.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -237,6 +237,42 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   const double t9 = t3*t1;
   const double t10 = t8 + t9;
   c[1] = -(0.25*qd[0]*(qd[1]*t10 + qd[0]*(t8 + t9 + t4)) + 0.25*qd[1]*t7*t10);
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 15 add, 35 mul, 0 div, 4 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::cos(q[0]);
+  Y[1] = 9.81*t0;
+  const double t1 = std::sin(q[0]);
+  Y[2] = -9.81*t1;
+  const double t2 = qdd[1] + qdd[0];
+  Y[3] = t2;
+  const double t3 = std::sin(q[1]);
+  const double t4 = qd[1] + 2.0*qd[0];
+  const double t5 = std::cos(q[1]);
+  const double t6 = qdd[1] + 2.0*qdd[0];
+  Y[4] = -(0.25*qd[1]*t3*t4 - 0.25*t5*t6 - 9.81*t5*t0 + 9.81*t3*t1);
+  const double t7 = 9.81*t3*t0;
+  const double t8 = 9.81*t5*t1;
+  Y[5] = -(t7 + t8 + 0.25*t3*t6 + 0.25*qd[1]*t5*t4);
+  Y[6] = Y[7] = Y[8] = 0.0;
+  Y[9] = t2;
+  const double t9 = qd[0]*qd[0];
+  Y[10] = 0.25*t3*t9 + 9.81*t5*t0 - 9.81*t3*t1 + 0.25*t5*qdd[0];
+  Y[11] = -(t7 + t8 - 0.25*t5*t9 + 0.25*t3*qdd[0]);
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 0 add, 0 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = 0.066;
+  theta_b[1] = 0.3;
+  theta_b[2] = 0.0;
+  theta_b[3] = 0.01652;
+  theta_b[4] = 0.096;
+  theta_b[5] = 0.0;
 }
 
 }  // namespace mechgen::rr_folded

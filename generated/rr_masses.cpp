@@ -7,7 +7,7 @@
 namespace mechgen::rr_masses {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xd9e3ff79f4c3195full,
+static_assert(generation_stamp == 0xb569c57388d6b172ull,
               "rr_masses.hpp and rr_masses.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -476,6 +476,55 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[4] = qd[1]*t4*t6*P.L2 + qd[0]*(qd[1]*t4*P.L2 + qd[0]*(t4*P.L2 + t5));
   c[5] = -(qd[0]*(qd[1]*P.L2*t7 + qd[0]*(P.L2*t7 + t8)) + qd[1]*t6*P.L2*t7);
   c[6] = c[7] = c[8] = c[9] = 0.0;
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 30 add, 64 mul, 0 div, 4 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::cos(q[0]);
+  Y[1] = P.g*t0;
+  const double t1 = std::sin(q[0]);
+  Y[2] = -P.g*t1;
+  const double t2 = qdd[1] + qdd[0];
+  Y[3] = t2;
+  const double t3 = std::cos(q[1]);
+  const double t4 = std::sin(q[1]);
+  const double t5 = -t3*t0 + t4*t1;
+  const double t6 = P.g*t5;
+  const double t7 = qdd[1] + 2.0*qdd[0];
+  const double t8 = qd[1] + 2.0*qd[0];
+  Y[4] = -(t6 - P.l1*t3*t7 + qd[1]*P.l1*t4*t8);
+  const double t9 = t3*t1 + t4*t0;
+  const double t10 = P.g*t9;
+  Y[5] = -(t10 + qd[1]*P.l1*t3*t8 + P.l1*t4*t7);
+  const double t11 = qd[0]*qd[0];
+  Y[6] = P.L1*(t0*(P.g + (qdd[0]*t0 - t11*t1)*P.L1) + (t11*t0 + qdd[0]*t1)*P.L1*t1);
+  const double t12 = t5*P.L2 - P.l1*t0;
+  const double t13 = P.L2*t9 + P.l1*t1;
+  const double t14 = qd[1]*qd[1];
+  const double t15 = P.g - qd[0]*(qd[0]*t13 + 2.0*qd[1]*P.L2*t9) - t12*qdd[0] - P.L2*(t14*t9 + t5*qdd[1]);
+  const double t16 = (qdd[1]*t9 - t14*t5)*P.L2 + t13*qdd[0] - qd[0]*(2.0*qd[1]*t5*P.L2 + qd[0]*t12);
+  Y[7] = -t12*t15 + t16*t13;
+  Y[8] = Y[9] = Y[10] = 0.0;
+  Y[11] = t2;
+  Y[12] = -(t6 - (t4*t11 + t3*qdd[0])*P.l1);
+  Y[13] = -(t10 - P.l1*(t3*t11 - t4*qdd[0]));
+  Y[14] = 0.0;
+  Y[15] = (-t5*t15 + t16*t9)*P.L2;
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 4 add, 9 mul, 0 div, 0 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  theta_b[0] = P.lg1*P.lg1*P.m1 + P.Jz1 + P.m2*P.l1*P.l1;
+  theta_b[1] = P.lg1*P.m1 + P.l1*P.m2;
+  theta_b[2] = 0.0;
+  theta_b[3] = P.m2*P.lg2*P.lg2 + P.Jz2;
+  theta_b[4] = P.m2*P.lg2;
+  theta_b[5] = 0.0;
+  theta_b[6] = P.M1;
+  theta_b[7] = P.M2;
 }
 
 }  // namespace mechgen::rr_masses

@@ -27,10 +27,11 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 13;
 inline constexpr int n_points = 5;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+inline constexpr int n_base_parameters = 8;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xd9e3ff79f4c3195full;
+inline constexpr unsigned long long generation_stamp = 0xb569c57388d6b172ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "x1", "y1", "x2", "y2" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -43,6 +44,10 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 0, 1 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "l1", "l2", "lg1", "lg2", "m1", "m2", "Jz1", "Jz2", "M1", "M2", "L1", "L2", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "tip", "P1", "P2", "cm1.at", "cm2.at" };
+// Each base inertial parameter by the standard one it leads: "subsystem.body.Izz" (about the
+// frame's origin, in its basis), ".hx" (first moment m c_x), ".m" (mass); base_parameters() gives
+// their values, with the parameters merged into them (docs/method.md §9).
+inline constexpr std::array<std::string_view, n_base_parameters> base_parameter_names{ "arm.link1.Izz", "arm.link1.hx", "arm.link1.hy", "arm.link2.Izz", "arm.link2.hx", "arm.link2.hy", "cm1.mass.m", "cm2.mass.m" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{ "arm.P1 = cm1.at (x)", "arm.P1 = cm1.at (y)", "arm.P2 = cm2.at (x)", "arm.P2 = cm2.at (y)" };
 // The description's assembly guess (0 where it gives none): the posture that assembly continues
@@ -124,6 +129,10 @@ void point_positions(const Params& P, const double* q, double* r) noexcept;
 void point_jacobian(const Params& P, const double* q, double* J) noexcept;
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept;
+// theta_b(P), the base inertial parameters, n_base
+void base_parameters(const Params& P, double* theta_b) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -143,6 +152,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = rr_masses::actuator_coordinates;
   static constexpr const auto& parameter_names = rr_masses::parameter_names;
   static constexpr const auto& point_names = rr_masses::point_names;
+  static constexpr int n_base_parameters = rr_masses::n_base_parameters;
+  static constexpr const auto& base_parameter_names = rr_masses::base_parameter_names;
   static constexpr const auto& assembly_guess = rr_masses::assembly_guess;
   static constexpr const auto& constraint_names = rr_masses::constraint_names;
   static constexpr int n_balance_unknowns = rr_masses::n_balance_unknowns;
@@ -174,6 +185,8 @@ struct Kernels {
   static void point_positions(const Params& P, const double* q, double* r) noexcept { rr_masses::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { rr_masses::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { rr_masses::point_bias(P, q, qd, c); }
+  static void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept { rr_masses::regressor(P, q, qd, qdd, Y); }
+  static void base_parameters(const Params& P, double* theta_b) noexcept { rr_masses::base_parameters(P, theta_b); }
 };
 
 }  // namespace mechgen::rr_masses

@@ -7,7 +7,7 @@
 namespace mechgen::spatial_arm {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xc192f93975f69ba5ull,
+static_assert(generation_stamp == 0x709c0a1c320c8579ull,
               "spatial_arm.hpp and spatial_arm.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {
@@ -651,6 +651,111 @@ void point_bias([[maybe_unused]] const Params& P, [[maybe_unused]] const double*
   c[1] = 0.5*qd[2]*(t21*P.l3*t27 + qd[0]*t28*P.l3) + 0.5*qd[0]*(qd[1]*t29 + qd[0]*t30 + t28*qd[2]*P.l3) + 0.5*qd[1]*(qd[0]*t29 + qd[2]*P.l3*t27 + qd[1]*t30);
   const double t31 = t14*t4 + t5*t0;
   c[2] = t21*qd[2]*P.l3*t31 + qd[1]*(qd[2]*P.l3*t31 + qd[1]*(P.l3*t31 + P.l2*t5));
+}
+
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+// operations: 45 add, 111 mul, 0 div, 4 trig, 0 other calls
+void regressor([[maybe_unused]] const Params& P, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] double* __restrict Y) noexcept {
+  Y[0] = qdd[0];
+  const double t0 = std::sin(q[1]);
+  const double t1 = std::cos(q[1]);
+  const double t2 = -t1*t1;
+  const double t3 = t0*t0;
+  Y[1] = 2.0*qd[0]*qd[1]*t0*t1 + 0.5*(t2 + 1.0 + t3)*qdd[0];
+  const double t4 = qd[1]*qd[1];
+  Y[2] = -(t0*qdd[1] + t4*t1);
+  const double t5 = t2 + t3;
+  Y[3] = 2.0*qd[0]*qd[1]*t5 - 2.0*t0*t1*qdd[0];
+  Y[4] = 0.0;
+  Y[5] = -t4*t0 + t1*qdd[1];
+  Y[6] = Y[7] = 0.0;
+  const double t6 = std::sin(q[2]);
+  const double t7 = t6*t5;
+  const double t8 = std::cos(q[2]);
+  const double t9 = -2.0*t0*t1*t8;
+  const double t10 = t7 + t9;
+  const double t11 = 2.0*t6*t0*t1;
+  const double t12 = t5*t8;
+  const double t13 = t11 + t12;
+  const double t14 = qd[1] + qd[2];
+  const double t15 = t10*t8 + t13*t6;
+  Y[8] = 0.5*(1.0 - t6*t10 + t13*t8)*qdd[0] - qd[0]*t14*t15;
+  const double t16 = qdd[1] + qdd[2];
+  const double t17 = t6*t1 + t0*t8;
+  const double t18 = qd[1]*(qd[1] + 2.0*qd[2]) + qd[2]*qd[2];
+  const double t19 = t6*t0 - t1*t8;
+  Y[9] = -(t16*t17 - t18*t19);
+  const double t20 = t6*t10 - t13*t8;
+  Y[10] = -(2.0*qd[0]*t14*t20 - qdd[0]*t15);
+  Y[11] = 0.0;
+  Y[12] = -(t18*t17 + t16*t19);
+  const double t21 = t7 + t9 - t6;
+  const double t22 = t11 - t8 + t12;
+  Y[13] = qd[0]*(2.0*qd[1]*P.l2*t10 + P.l2*qd[2]*t21) - P.l2*qdd[0]*t22;
+  const double t23 = 2.0*qd[1] + qd[2];
+  Y[14] = -(P.l2*qdd[0]*t21 + qd[0]*(-P.l2*t8*qd[2] + t13*P.l2*t23));
+  Y[15] = 0.0;
+  const double t24 = qd[0]*qd[0];
+  Y[16] = -t0*t1*t24;
+  Y[17] = -t0*qdd[0];
+  Y[18] = -t5*t24;
+  Y[19] = qdd[1];
+  Y[20] = t1*qdd[0];
+  Y[21] = -P.g*t1;
+  Y[22] = -P.g*t0;
+  const double t25 = 0.5*t24*t15;
+  Y[23] = t25;
+  const double t26 = -t17*qdd[0];
+  Y[24] = t26;
+  const double t27 = t20*t24;
+  Y[25] = t27;
+  Y[26] = t16;
+  const double t28 = -qdd[0]*t19;
+  Y[27] = t28;
+  const double t29 = 2.0*qdd[1] + qdd[2];
+  const double t30 = -P.g*t19;
+  Y[28] = -(P.l2*t10*t24 - P.l2*t8*t29 + t6*P.l2*qd[2]*t23 + t30);
+  Y[29] = t6*P.l2*t29 - P.g*t17 + t13*P.l2*t24 + P.l2*t8*qd[2]*t23;
+  Y[30] = Y[31] = Y[32] = Y[33] = Y[34] = Y[35] = Y[36] = Y[37] = 0.0;
+  Y[38] = t25;
+  Y[39] = t26;
+  Y[40] = t27;
+  Y[41] = t16;
+  Y[42] = t28;
+  Y[43] = -(0.5*P.l2*t24*t21 - (t4*t6 + qdd[1]*t8)*P.l2 + t30);
+  Y[44] = -(P.l2*(-t6*qdd[1] + t4*t8) - 0.5*P.l2*t24*t22 + P.g*t17);
+}
+
+// theta_b(P), the base inertial parameters, n_base
+// operations: 37 add, 50 mul, 0 div, 2 trig, 0 other calls
+void base_parameters([[maybe_unused]] const Params& P, [[maybe_unused]] double* __restrict theta_b) noexcept {
+  const double t0 = std::sin(P.a3);
+  const double t1 = std::cos(P.a3);
+  const double t2 = 2.0*P.I3yz*t1;
+  const double t3 = (P.I3yy*t0 + t2)*t0;
+  const double t4 = P.c3x*P.c3x;
+  const double t5 = P.l2*P.l2;
+  const double t6 = P.c2x*P.c2x;
+  const double t7 = t1*t1;
+  const double t8 = t7*P.I3zz;
+  theta_b[0] = t3 + P.m3*(t4 + t5 + P.c3y*P.c3y) + P.I1zz + P.m2*(P.c2y*P.c2y + t6) + t8 + P.I2zz;
+  const double t9 = P.m3*t5;
+  const double t10 = P.c2z*P.c2z;
+  theta_b[1] = -(t9 + P.m2*(t6 - t10) - P.I2xx + P.I2zz);
+  theta_b[2] = -(P.m2*P.c2y*P.c2x - P.I2xy + P.m3*P.l2*P.c3y);
+  theta_b[3] = P.I2xz - P.c2z*P.m2*P.c2x;
+  theta_b[4] = P.I2yy + t9 + P.m2*(t6 + t10);
+  theta_b[5] = P.I2yz - P.c2z*P.m2*P.c2y;
+  theta_b[6] = P.m2*P.c2x + P.m3*P.l2;
+  theta_b[7] = P.c2z*P.m2;
+  const double t11 = P.c3z*P.c3z;
+  theta_b[8] = -(P.m3*(t4 - t11) + t3 - P.I3xx + t8);
+  theta_b[9] = -(P.c3x*P.m3*P.c3y + P.I3xz*t0 - t1*P.I3xy);
+  theta_b[10] = P.I3xz*t1 - P.c3x*P.m3*P.c3z + t0*P.I3xy;
+  theta_b[11] = -(t2 - P.I3zz*t0)*t0 + P.I3yy*t7 + P.m3*(t4 + t11);
+  theta_b[12] = -P.m3*P.c3y*P.c3z + t7*P.I3yz - (P.I3yz*t0 - (P.I3yy - P.I3zz)*t1)*t0;
+  theta_b[13] = P.c3x*P.m3;
+  theta_b[14] = P.m3*P.c3z;
 }
 
 }  // namespace mechgen::spatial_arm

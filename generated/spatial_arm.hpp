@@ -27,10 +27,11 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 33;
 inline constexpr int n_points = 1;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+inline constexpr int n_base_parameters = 15;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xc192f93975f69ba5ull;
+inline constexpr unsigned long long generation_stamp = 0x709c0a1c320c8579ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "th3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -43,6 +44,10 @@ inline constexpr std::array<std::string_view, n_actuators> actuator_names{ "tau1
 inline constexpr std::array<int, n_actuators> actuator_coordinates{ 0, 1, 2 };
 inline constexpr std::array<std::string_view, n_parameters> parameter_names{ "h", "l2", "l3", "m1", "c1z", "I1xx", "I1yy", "I1zz", "I1xy", "I1xz", "I1yz", "m2", "c2x", "c2y", "c2z", "I2xx", "I2yy", "I2zz", "I2xy", "I2xz", "I2yz", "m3", "c3x", "c3y", "c3z", "I3xx", "I3yy", "I3zz", "I3xy", "I3xz", "I3yz", "a3", "g" };
 inline constexpr std::array<std::string_view, n_points> point_names{ "tip" };
+// Each base inertial parameter by the standard one it leads: "subsystem.body.Izz" (about the
+// frame's origin, in its basis), ".hx" (first moment m c_x), ".m" (mass); base_parameters() gives
+// their values, with the parameters merged into them (docs/method.md §9).
+inline constexpr std::array<std::string_view, n_base_parameters> base_parameter_names{ "arm.column.Izz", "arm.upper_arm.Ixx", "arm.upper_arm.Ixy", "arm.upper_arm.Ixz", "arm.upper_arm.Iyy", "arm.upper_arm.Iyz", "arm.upper_arm.hx", "arm.upper_arm.hz", "arm.forearm.Ixx", "arm.forearm.Ixy", "arm.forearm.Ixz", "arm.forearm.Iyy", "arm.forearm.Iyz", "arm.forearm.hx", "arm.forearm.hz" };
 // What each row of phi, A and b says, for messages.
 inline constexpr std::array<std::string_view, n_constraints> constraint_names{  };
 // The description's assembly guess (0 where it gives none): the posture that assembly continues
@@ -144,6 +149,10 @@ void point_positions(const Params& P, const double* q, double* r) noexcept;
 void point_jacobian(const Params& P, const double* q, double* J) noexcept;
 // c = J' q' with r'' = J q'' + c, n_points n_dimensions
 void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept;
+// Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base
+void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept;
+// theta_b(P), the base inertial parameters, n_base
+void base_parameters(const Params& P, double* theta_b) noexcept;
 
 // All of the above as static members, so that code can be written once for any model.
 struct Kernels {
@@ -163,6 +172,8 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = spatial_arm::actuator_coordinates;
   static constexpr const auto& parameter_names = spatial_arm::parameter_names;
   static constexpr const auto& point_names = spatial_arm::point_names;
+  static constexpr int n_base_parameters = spatial_arm::n_base_parameters;
+  static constexpr const auto& base_parameter_names = spatial_arm::base_parameter_names;
   static constexpr const auto& assembly_guess = spatial_arm::assembly_guess;
   static constexpr const auto& constraint_names = spatial_arm::constraint_names;
   static constexpr int n_balance_unknowns = spatial_arm::n_balance_unknowns;
@@ -194,6 +205,8 @@ struct Kernels {
   static void point_positions(const Params& P, const double* q, double* r) noexcept { spatial_arm::point_positions(P, q, r); }
   static void point_jacobian(const Params& P, const double* q, double* J) noexcept { spatial_arm::point_jacobian(P, q, J); }
   static void point_bias(const Params& P, const double* q, const double* qd, double* c) noexcept { spatial_arm::point_bias(P, q, qd, c); }
+  static void regressor(const Params& P, const double* q, const double* qd, const double* qdd, double* Y) noexcept { spatial_arm::regressor(P, q, qd, qdd, Y); }
+  static void base_parameters(const Params& P, double* theta_b) noexcept { spatial_arm::base_parameters(P, theta_b); }
 };
 
 }  // namespace mechgen::spatial_arm

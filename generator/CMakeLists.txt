@@ -12,6 +12,7 @@ add_library(mechgen_core STATIC
   nesting.cpp
   fold_parameters.cpp
   recursive_dynamics.cpp
+  regressor.cpp
   shared_expressions.cpp
   emit.cpp
   c_text.cpp

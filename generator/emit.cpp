@@ -112,6 +112,8 @@ void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& o
   ctx.set("parameter_names", quoted_list(names));
   ctx.set("parameters", params);
   ctx.set("point_names", quoted_list(m.point_names));
+  ctx.set("n_base_parameters", std::to_string(m.base_parameter_names.size()));
+  ctx.set("base_parameter_names", quoted_list(m.base_parameter_names));
   names.clear();
   for (const ConstraintRow& row : m.constraints) names.push_back(row.name);
   ctx.set("constraint_names", quoted_list(names));
@@ -131,12 +133,21 @@ struct KernelSignature {
 };
 
 KernelSignature signature_of(const KernelSpec& s) {
-  KernelSignature sig{"const Params& P, const double* q", "[[maybe_unused]] const Params& P, [[maybe_unused]] const double* q",
-                      "P, q"};
+  KernelSignature sig{"const Params& P", "[[maybe_unused]] const Params& P", "P"};
+  if (s.uses_coordinates) {
+    sig.declaration += ", const double* q";
+    sig.definition += ", [[maybe_unused]] const double* q";
+    sig.arguments += ", q";
+  }
   if (s.uses_rates) {
     sig.declaration += ", const double* qd";
     sig.definition += ", [[maybe_unused]] const double* qd";
     sig.arguments += ", qd";
+  }
+  if (s.uses_accelerations) {
+    sig.declaration += ", const double* qdd";
+    sig.definition += ", [[maybe_unused]] const double* qdd";
+    sig.arguments += ", qdd";
   }
   for (std::string_view array_name : s.arrays) {
     const std::string array(array_name);
@@ -230,7 +241,10 @@ KernelCode own_code(const KernelSpec& s, const ExpressionGraph& graph,
 // For each array of `k`, the array of `callee` with the same entries; empty unless `callee`
 // computes exactly the outputs of `k`, from no input `k` lacks.
 std::vector<std::size_t> same_outputs(const KernelCode& k, const KernelCode& callee) {
-  if (callee.outputs.size() != k.outputs.size() || (callee.spec->uses_rates && !k.spec->uses_rates)) return {};
+  if (callee.outputs.size() != k.outputs.size() || (callee.spec->uses_rates && !k.spec->uses_rates) ||
+      (callee.spec->uses_accelerations && !k.spec->uses_accelerations) ||
+      (callee.spec->uses_coordinates && !k.spec->uses_coordinates))
+    return {};
   std::vector<std::size_t> match;
   std::vector<bool> taken(callee.outputs.size(), false);
   for (const std::vector<int>* mine : k.outputs) {
@@ -248,7 +262,8 @@ std::string calling_body(const KernelCode& k, const KernelCode& callee) {
   const std::vector<std::size_t> match = same_outputs(k, callee);
   std::vector<std::string_view> arguments(match.size());
   for (std::size_t i = 0; i < match.size(); ++i) arguments[match[i]] = k.spec->arrays[i];
-  std::string call = callee.spec->name + "(P, q" + (callee.spec->uses_rates ? ", qd" : "");
+  std::string call = callee.spec->name + "(P" + (callee.spec->uses_coordinates ? ", q" : "") +
+                     (callee.spec->uses_rates ? ", qd" : "") + (callee.spec->uses_accelerations ? ", qdd" : "");
   for (std::string_view a : arguments) call += ", " + std::string(a);
   return call + ");";
 }
@@ -349,6 +364,8 @@ class KernelGraph {
       graph.bind(m.coordinates[i].symbol, "q[" + std::to_string(i) + "]");
       graph.bind(m.coordinates[i].rate, "qd[" + std::to_string(i) + "]");
     }
+    for (std::size_t j = 0; j < m.independent.size(); ++j)
+      graph.bind(m.coordinates[static_cast<std::size_t>(m.independent[j])].acceleration, "qdd[" + std::to_string(j) + "]");
     for (const ModelParameter& p : m.parameters) {
       graph.bind(p.symbol, "P." + p.name);
       parameter_names_.insert(p.name);

@@ -3,6 +3,7 @@
 #include "diagnostic.hpp"
 #include "kinematics.hpp"
 #include "recursive_dynamics.hpp"
+#include "regressor.hpp"
 
 #include <algorithm>
 #include <map>
@@ -340,6 +341,7 @@ MechanismModel derive_mechanism(const Description& d) {
   orthogonal_complement(m, d);
   reduce(m);
   named_points(m, d);
+  derive_regressor(m, d);
   return m;
 }
 

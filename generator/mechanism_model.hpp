@@ -54,6 +54,11 @@ struct MechanismModel {
   // Point velocities and accelerations: r' = J q', r'' = J q'' + c (rows: point-major, then x, y).
   GiNaC::matrix point_jacobian;   // (n_points n_dimensions) x n_coordinates
   GiNaC::matrix point_bias;       // (n_points n_dimensions) x 1, c = J' q' 
+  // The inverse dynamics linear in the base inertial parameters (regressor.hpp):
+  // M# q#'' + v# + g# = Y(q, q', q#'') theta_b, Y n_independent x n_base, theta_b n_base x 1 in
+  // the parameters, each base parameter named after the standard one it leads ("leg1.link2.Izz").
+  GiNaC::matrix regressor, base_parameters;
+  std::vector<std::string> base_parameter_names;
   unsigned dimensions = 2;
   bool planar() const { return dimensions == 2; }
 

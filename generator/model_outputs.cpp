@@ -30,6 +30,11 @@ const std::vector<ModelOutput>& model_outputs() {
       {"r", &MM::points, nullptr, BalanceRule::substitute},
       {"J", &MM::point_jacobian, nullptr, BalanceRule::substitute},
       {"c", &MM::point_bias, nullptr, BalanceRule::substitute},
+      {"Y", &MM::regressor, nullptr, BalanceRule::substitute},
+      {"theta_b", &MM::base_parameters, nullptr, BalanceRule::substitute, ReportPlace::reduced, "\\theta_b",
+       "Linear in the base inertial parameters, $M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = "
+       "Y(q, \\dot{q}, \\ddot{q}^{\\#}) \\, \\theta_b$, with the base parameters (in the order of "
+       "`base_parameter_names`):"},
   };
   return outputs;
 }
@@ -66,6 +71,8 @@ const std::vector<KernelSpec>& kernel_specs() {
       {"point_positions", "named points in ground coordinates, n_points x n_dimensions", false, {"r"}},
       {"point_jacobian", "J = dr/dq with r' = J q', (n_points n_dimensions) x n_coordinates", false, {"J"}},
       {"point_bias", "c = J' q' with r'' = J q'' + c, n_points n_dimensions", true, {"c"}},
+      {"regressor", "Y(q, q', q#'') with M# q#'' + v# + g# = Y theta_b, n_independent x n_base", true, {"Y"}, true},
+      {"base_parameters", "theta_b(P), the base inertial parameters, n_base", false, {"theta_b"}, false, false},
   };
   return specs;
 }

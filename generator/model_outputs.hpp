@@ -56,6 +56,8 @@ struct KernelSpec {
   std::string name, doc;
   bool uses_rates = false;
   std::vector<std::string_view> arrays;
+  bool uses_accelerations = false;  // takes q#'' (qdd, n_independent)
+  bool uses_coordinates = true;     // takes q (not a function of the parameters alone)
 };
 
 // Every emitted function, in the order of the files. An output alone has its own kernel; the

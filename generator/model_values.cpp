@@ -20,7 +20,7 @@ std::vector<ModelCoordinate> model_coordinates(const Description& d) {
       const auto guess = d.assembly.find(c.name);
       out.push_back({c.name, c.symbol, c.rate, si,
                      guess == d.assembly.end() ? std::nullopt : std::optional<GiNaC::ex>(guess->second.value),
-                     coordinate_unit(d.subsystems[si], c.symbol)});
+                     coordinate_unit(d.subsystems[si], c.symbol), c.acceleration});
     }
   return out;
 }

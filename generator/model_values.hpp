@@ -27,6 +27,7 @@ struct ModelCoordinate {
   std::size_t subsystem = 0;  // index of the subsystem it belongs to
   std::optional<GiNaC::ex> assembly_guess;  // the description's number, when it gives one
   std::string unit;  // "rad", "m" or "" (coordinate_units.hpp)
+  GiNaC::symbol acceleration;  // q''
 };
 
 struct ModelActuator {

@@ -385,6 +385,11 @@ target_link_libraries(kernel_contract_test PRIVATE mechgen_builtin GTest::gtest_
 target_link_libraries(kernel_contract_test PRIVATE mechgen_warnings)
 gtest_discover_tests(kernel_contract_test)
 
+add_executable(regressor_test regressor_test.cpp)
+target_link_libraries(regressor_test PRIVATE mechgen_builtin GTest::gtest_main)
+target_link_libraries(regressor_test PRIVATE mechgen_warnings)
+gtest_discover_tests(regressor_test)
+
 # ---- the installed package (cmake/, examples/) ----------------------------------------------
 
 # `cmake --install` into a prefix under the build folder, then examples/three_link_balanced built

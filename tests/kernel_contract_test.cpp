@@ -7,7 +7,7 @@
 // The agreement is to 1e-14 relative to the array's largest entry: every function evaluates the
 // same expression graph (one form per output, docs/method.md §8), so only the order in which a
 // compiler contracts or reassociates the same operations could differ.
-#include "runtime/assembly.hpp"
+#include "posture_support.hpp"
 #include "runtime/model.hpp"
 
 #include "delta.hpp"
@@ -29,9 +29,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <random>
-#include <span>
 #include <string>
 #include <vector>
 
@@ -59,28 +57,6 @@ void expect_same(const std::string& what, const Output& a, const Output& b) {
     EXPECT_NEAR(a.values[k], b.values[k], 1e-14 * scale) << what << "[" << k << "]";
 }
 
-// Assembled postures: the independent coordinates within 0.3 of the assembly guess, the others
-// solved for; at most 200 tries, so a broken assembly fails instead of looping.
-template <class K>
-std::vector<VectorXd> postures(const mechgen::runtime::Model& m, int count) {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> offset(-0.3, 0.3);
-  mechgen::runtime::AssemblyWorkspace ws(m);
-  const auto n = static_cast<std::size_t>(K::n_coordinates);
-  const auto held = std::make_unique<bool[]>(n);
-  for (int i : K::independent_indices) held[static_cast<std::size_t>(i)] = true;
-  std::vector<VectorXd> out;
-  for (int tries = 0; tries < 200 && static_cast<int>(out.size()) < count; ++tries) {
-    VectorXd q(K::n_coordinates);
-    for (std::size_t k = 0; k < n; ++k) q(static_cast<Eigen::Index>(k)) = K::assembly_guess[k];
-    for (int i : K::independent_indices) q(i) += offset(rng);
-    if (K::n_constraints == 0 || mechgen::runtime::assemble(m, ws, q, std::span<const bool>(held.get(), n)).ok)
-      out.push_back(q);
-  }
-  EXPECT_EQ(static_cast<int>(out.size()), count) << "could not assemble " << count << " postures in 200 tries";
-  return out;
-}
-
 template <class K>
 void check_kernels() {
   const mechgen::runtime::GeneratedModel<K> model;
@@ -89,7 +65,7 @@ void check_kernels() {
   constexpr int np = K::n_points * K::n_dimensions;
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> rate(-1, 1);
-  for (const VectorXd& q : postures<K>(model, 4)) {
+  for (const VectorXd& q : mechgen::check::postures<K>(model, 4)) {
     std::vector<double> qd(static_cast<std::size_t>(n));
     for (double& x : qd) x = rate(rng);
     const double* qp = q.data();
