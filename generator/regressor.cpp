@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <random>
 
 namespace mechgen {
@@ -25,6 +27,7 @@ struct StandardColumn {
   std::string name;
   std::vector<ex> y;
   ex value;
+  std::size_t group = 0;  // the body's (or point mass's) index in the subsystem
 };
 
 ex dot(const matrix& a, const matrix& b) {
@@ -86,7 +89,8 @@ exmap body_values(const BodySymbols& s, const RigidBody& b, bool planar) {
 // + h x a; the generalized force on coordinate j is J_v,j . F + J_omega,j . N_O. Linear in the
 // standard parameters: the columns are its derivatives with respect to them.
 void body_columns(std::vector<StandardColumn>& out, const Subsystem& sub, const SubsystemKinematics& kin,
-                  const RigidBody& b, const matrix& gravity, bool planar, const std::vector<symbol>& angles) {
+                  const RigidBody& b, std::size_t group, const matrix& gravity, bool planar,
+                  const std::vector<symbol>& angles) {
   const FrameState& f = kin.frames.at(b.frame);
   const auto& coords = sub.coordinates;
   const matrix alpha = time_derivative(f.omega, coords);
@@ -101,7 +105,7 @@ void body_columns(std::vector<StandardColumn>& out, const Subsystem& sub, const 
   for (const Coordinate& c : coords) tau.push_back((dot(rate_column(f.v, c), F) + dot(rate_column(f.omega, c), N)).expand());
   const exmap values = body_values(s, b, planar);
   for (const auto& [name, p] : s.order(planar)) {
-    StandardColumn col{sub.name + "." + b.name + "." + name, {}, values.at(p)};
+    StandardColumn col{sub.name + "." + b.name + "." + name, {}, values.at(p), group};
     for (const ex& t : tau) col.y.push_back(linearize_trig(t.diff(p), angles));
     out.push_back(std::move(col));
   }
@@ -109,10 +113,10 @@ void body_columns(std::vector<StandardColumn>& out, const Subsystem& sub, const 
 
 // A point mass: J^T (r'' - g), with r its position in ground coordinates.
 void mass_column(std::vector<StandardColumn>& out, const Subsystem& sub, const SubsystemKinematics& kin,
-                 const PointMass& pm, const matrix& gravity, const std::vector<symbol>& angles) {
+                 const PointMass& pm, std::size_t group, const matrix& gravity, const std::vector<symbol>& angles) {
   const matrix r = kin.position(pm.frame, column(pm.at));
   const matrix a = time_derivative(time_derivative(r, sub.coordinates), sub.coordinates).sub(gravity);
-  StandardColumn col{sub.name + "." + pm.name + ".m", {}, pm.mass.value};
+  StandardColumn col{sub.name + "." + pm.name + ".m", {}, pm.mass.value, group};
   for (const Coordinate& c : sub.coordinates) {
     matrix Jc(3, 1);
     for (unsigned k = 0; k < 3; ++k) Jc(k, 0) = r(k, 0).diff(c.symbol);
@@ -136,40 +140,77 @@ class ExactDraws {
   std::mt19937 rng_{20261225u};
 };
 
-// A state of one subsystem as exact rationals: each coordinate's sine and cosine on the unit
-// circle (t = tan(q/2) rational), the coordinate itself where it appears bare, rates, accelerations.
-exmap exact_state(const TrigBasis& basis, const std::vector<Coordinate>& coords, ExactDraws& draws) {
-  exmap s;
-  for (std::size_t i = 0; i < coords.size(); ++i) {
-    const numeric t = draws.small();
-    s[basis.s[i]] = 2 * t / (1 + t * t);
-    s[basis.c[i]] = (1 - t * t) / (1 + t * t);
-    s[coords[i].symbol] = draws.small();
-    s[coords[i].rate] = draws.small();
-    s[coords[i].acceleration] = draws.small();
+// A state of one subsystem as exact rationals: each coordinate's sine and cosine a rational point
+// of the unit circle (t = tan(q/2) rational), the coordinate itself where it appears bare (a
+// slider), its rate and acceleration. Sines and cosines of integer combinations of the
+// coordinates are evaluated exactly from the points' complex powers, without expanding them into
+// polynomials of the single angles (2^k terms for link k of a chain).
+struct ExactState {
+  std::vector<symbol> angles;
+  std::vector<numeric> unit;  // cos + i sin of each coordinate
+  exmap symbols;              // bare coordinates, rates, accelerations
+
+  ExactState(const std::vector<Coordinate>& coords, ExactDraws& draws) {
+    for (const Coordinate& c : coords) {
+      const numeric t = draws.small();
+      angles.push_back(c.symbol);
+      unit.push_back((1 - t * t) / (1 + t * t) + GiNaC::I * (2 * t / (1 + t * t)));
+      symbols[c.symbol] = draws.small();
+      symbols[c.rate] = draws.small();
+      symbols[c.acceleration] = draws.small();
+    }
   }
-  return s;
-}
+
+  // cos + i sin of x, when x is an integer combination of the coordinates.
+  std::optional<numeric> unit_of(const ex& x) const {
+    numeric z = 1;
+    ex rest = x;
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+      const ex k = x.diff(angles[i]);
+      if (!GiNaC::is_a<numeric>(k) || !GiNaC::ex_to<numeric>(k).is_integer()) return std::nullopt;
+      z *= unit[i].power(GiNaC::ex_to<numeric>(k));
+      rest -= k * angles[i];
+    }
+    if (!rest.expand().is_zero()) return std::nullopt;
+    return z;
+  }
+
+  ex operator()(const ex& e) const {
+    struct Trig : GiNaC::map_function {
+      const ExactState& state;
+      explicit Trig(const ExactState& s) : state(s) {}
+      ex operator()(const ex& x) override {
+        if (GiNaC::is_a<GiNaC::function>(x) && x.nops() == 1) {
+          const std::string name = GiNaC::ex_to<GiNaC::function>(x).get_name();
+          if (name == "sin" || name == "cos")
+            if (const std::optional<numeric> z = state.unit_of(x.op(0)))
+              return name == "sin" ? GiNaC::imag(*z) : GiNaC::real(*z);
+        }
+        return x.map(*this);
+      }
+    } trig(*this);
+    return trig(e).subs(symbols).expand();
+  }
+};
 
 // The regrouping of one subsystem's columns (see regressor.hpp).
 class Regrouping {
  public:
   Regrouping(const Subsystem& sub, std::vector<StandardColumn> columns, const std::vector<ModelParameter>& parameters)
       : columns_(std::move(columns)) {
-    for (const Coordinate& c : sub.coordinates) angles_.push_back(c.symbol);
-    const TrigBasis basis = make_trig_basis(angles_);
     ExactDraws draws;
     for (const ModelParameter& p : parameters) at_random_[p.symbol] = draws.near(p.default_value);
     const std::size_t n = sub.coordinates.size();
-    std::vector<std::vector<ex>> polynomial(n);  // entry i of each column, in s_k and c_k
-    for (std::size_t i = 0; i < n; ++i)
-      for (const StandardColumn& col : columns_) polynomial[i].push_back(trig_reduce(col.y[i], basis));
     const std::size_t states = n == 0 ? 0 : (columns_.size() + n - 1) / n + 3;
-    for (std::size_t k = 0; k < states; ++k) {
-      const exmap state = exact_state(basis, sub.coordinates, draws);
+    for (std::size_t k = 0; k < states + kCheckStates; ++k) {
+      const ExactState state(sub.coordinates, draws);
       for (std::size_t i = 0; i < n; ++i) {
         std::vector<ex> row;
-        for (const ex& e : polynomial[i]) row.push_back(e.subs(state).expand());
+        for (const StandardColumn& col : columns_) row.push_back(state(col.y[i]));
+        if (k >= states) {
+          check_rows_.push_back(row);
+          continue;
+        }
         symbolic_rows_.push_back(row);
         std::vector<ex> numeric_row;
         for (const ex& e : row) numeric_row.push_back(e.subs(at_random_).expand());
@@ -180,14 +221,26 @@ class Regrouping {
   }
 
   // Each column in order: dropped when it vanishes, merged when earlier base columns give it.
+  // The merge is looked for among the nearest columns first (the column's own body, then its
+  // predecessors one at a time) and composed through their own merges: a chain link's mass is
+  // the previous link's Izz, hx and mass, not ten base columns solved for at once (a symbolic
+  // solve that took a 6-link chain 40 s).
   void run() {
     for (std::size_t j = 0; j < columns_.size(); ++j) {
+      expressed_.emplace_back();
       if (vanishes(j)) continue;
-      std::vector<ex> beta;
-      if (!base_.empty() && rank_of(with(base_, j)) == base_.size() && merge_coefficients(j, beta)) {
-        for (std::size_t b = 0; b < base_.size(); ++b) theta_[b] += beta[b] * columns_[j].value;
-        continue;
+      if (!base_.empty() && rank_of(with(base_, j)) == base_.size()) {
+        std::map<std::size_t, ex> total;
+        if (merged_nearby(j, total)) {
+          for (auto& [b, coefficient] : total) {
+            coefficient = canonical(coefficient);
+            theta_[b] += coefficient * columns_[j].value;
+          }
+          expressed_[j] = std::move(total);
+          continue;
+        }
       }
+      expressed_[j] = {{base_.size(), ex(1)}};
       base_.push_back(j);
       theta_.push_back(columns_[j].value);
     }
@@ -210,25 +263,51 @@ class Regrouping {
     return a;
   }
 
-  std::size_t rank_of(const std::vector<std::size_t>& cols) const { return sampled(random_rows_, cols).rank(); }
+  std::size_t rank_of(const std::vector<std::size_t>& cols) const {
+    return sampled(random_rows_, cols).rank(GiNaC::solve_algo::gauss);
+  }
 
+  // Zero at every sampled state, the geometry symbolic.
   bool vanishes(std::size_t j) const {
     for (const std::vector<ex>& row : random_rows_)
       if (!row[j].is_zero()) return false;
-    for (const ex& e : columns_[j].y)
-      if (!is_identically_zero(e, angles_)) return false;
+    for (const auto* rows : {&symbolic_rows_, &check_rows_})
+      for (const std::vector<ex>& row : *rows)
+        if (!row[j].is_zero()) return false;
     return true;
   }
 
-  // y_j = sum beta_b y_base[b] for every state and geometry: the support of beta from the random
-  // geometry, beta itself from as many sampled rows with the geometry symbolic, then checked on
-  // the columns themselves. False when the check fails (the column is then kept).
-  bool merge_coefficients(std::size_t j, std::vector<ex>& beta) const {
-    const matrix at_random = solve_rows(random_rows_, base_, j);
+  // Earlier columns of the groups from `first` on that are independent of each other.
+  std::vector<std::size_t> independent_window(std::size_t j, std::size_t first) const {
+    std::vector<std::size_t> window;
+    for (std::size_t c = 0; c < j; ++c)
+      if (columns_[c].group >= first && !expressed_[c].empty() && rank_of(with(window, c)) == window.size() + 1)
+        window.push_back(c);
+    return window;
+  }
+
+  bool merged_nearby(std::size_t j, std::map<std::size_t, ex>& total) const {
+    for (std::size_t first = columns_[j].group + 1; first-- > 0;) {
+      const std::vector<std::size_t> window = independent_window(j, first);
+      std::vector<ex> beta;
+      if (window.empty() || rank_of(with(window, j)) > window.size() || !merge_coefficients(j, window, beta)) continue;
+      for (std::size_t k = 0; k < window.size(); ++k)
+        for (const auto& [b, coefficient] : expressed_[window[k]]) total[b] += beta[k] * coefficient;
+      return true;
+    }
+    return false;
+  }
+
+  // y_j = sum beta_k y_set[k] for every state and geometry: the support of beta from the random
+  // geometry, beta itself from as many sampled rows with the geometry symbolic, then checked
+  // exactly, the geometry symbolic, on every sampled row and on kCheckStates states drawn for the
+  // check alone. False when the check fails.
+  bool merge_coefficients(std::size_t j, const std::vector<std::size_t>& set, std::vector<ex>& beta) const {
+    const matrix at_random = solve_rows(random_rows_, set, j, GiNaC::solve_algo::gauss);
     std::vector<std::size_t> support, support_index;
-    for (std::size_t b = 0; b < base_.size(); ++b)
+    for (std::size_t b = 0; b < set.size(); ++b)
       if (!at_random(static_cast<unsigned>(b), 0).is_zero()) {
-        support.push_back(base_[b]);
+        support.push_back(set[b]);
         support_index.push_back(b);
       }
     std::vector<std::size_t> rows;  // rows that determine beta on the support
@@ -236,24 +315,28 @@ class Regrouping {
       rows.push_back(i);
       std::vector<std::vector<ex>> chosen;
       for (std::size_t r : rows) chosen.push_back(random_rows_[r]);
-      if (sampled(chosen, support).rank() < rows.size()) rows.pop_back();
+      if (sampled(chosen, support).rank(GiNaC::solve_algo::gauss) < rows.size()) rows.pop_back();
     }
     if (rows.size() < support.size()) return false;
     std::vector<std::vector<ex>> chosen;
     for (std::size_t r : rows) chosen.push_back(symbolic_rows_[r]);
     const matrix coefficients = solve_rows(chosen, support, j);
-    beta.assign(base_.size(), 0);
+    beta.assign(set.size(), 0);
     for (std::size_t k = 0; k < support.size(); ++k)
       beta[support_index[k]] = canonical(coefficients(static_cast<unsigned>(k), 0));
-    for (std::size_t i = 0; i < columns_[j].y.size(); ++i) {
-      ex residual = columns_[j].y[i];
-      for (std::size_t k = 0; k < support.size(); ++k) residual -= beta[support_index[k]] * columns_[support[k]].y[i];
-      if (!is_identically_zero(residual, angles_)) return false;
-    }
+    for (const auto* sampled_rows : {&symbolic_rows_, &check_rows_})
+      for (const std::vector<ex>& row : *sampled_rows) {
+        ex residual = row[j];
+        for (std::size_t k = 0; k < support.size(); ++k) residual -= beta[support_index[k]] * row[support[k]];
+        if (!GiNaC::normal(residual).is_zero()) return false;
+      }
     return true;
   }
 
-  static matrix solve_rows(const std::vector<std::vector<ex>>& rows, const std::vector<std::size_t>& cols, std::size_t j) {
+  // Gauss for rational rows (fraction-free elimination took seconds on them), the default for
+  // symbolic ones.
+  static matrix solve_rows(const std::vector<std::vector<ex>>& rows, const std::vector<std::size_t>& cols, std::size_t j,
+                           unsigned algorithm = GiNaC::solve_algo::automatic) {
     matrix a(static_cast<unsigned>(rows.size()), static_cast<unsigned>(cols.size()));
     matrix rhs(static_cast<unsigned>(rows.size()), 1), vars(static_cast<unsigned>(cols.size()), 1);
     for (unsigned i = 0; i < a.rows(); ++i) {
@@ -261,7 +344,7 @@ class Regrouping {
       rhs(i, 0) = rows[i][j];
     }
     for (unsigned k = 0; k < vars.rows(); ++k) vars(k, 0) = symbol("beta" + std::to_string(k));
-    return a.solve(vars, rhs);
+    return a.solve(vars, rhs, algorithm);
   }
 
   // Numerator and denominator multiplied out: one printed form in every run.
@@ -270,13 +353,15 @@ class Regrouping {
     return nd.op(0).expand() / nd.op(1).expand();
   }
 
+  static constexpr std::size_t kCheckStates = 4;
+
   std::vector<StandardColumn> columns_;
-  std::vector<symbol> angles_;
   exmap at_random_;
-  std::vector<std::vector<ex>> symbolic_rows_, random_rows_;  // sampled states x columns
+  std::vector<std::vector<ex>> symbolic_rows_, random_rows_, check_rows_;  // sampled rows x columns
   std::size_t rows_ = 0;
   std::vector<std::size_t> base_;
   std::vector<ex> theta_;
+  std::vector<std::map<std::size_t, ex>> expressed_;  // each column so far in the base columns (empty: vanishes)
 };
 
 std::vector<StandardColumn> standard_columns(const Subsystem& sub, const SubsystemKinematics& kin,
@@ -284,8 +369,9 @@ std::vector<StandardColumn> standard_columns(const Subsystem& sub, const Subsyst
   std::vector<symbol> angles;
   for (const Coordinate& c : sub.coordinates) angles.push_back(c.symbol);
   std::vector<StandardColumn> columns;
-  for (const RigidBody& b : sub.bodies) body_columns(columns, sub, kin, b, gravity, planar, angles);
-  for (const PointMass& pm : sub.masses) mass_column(columns, sub, kin, pm, gravity, angles);
+  std::size_t group = 0;
+  for (const RigidBody& b : sub.bodies) body_columns(columns, sub, kin, b, group++, gravity, planar, angles);
+  for (const PointMass& pm : sub.masses) mass_column(columns, sub, kin, pm, group++, gravity, angles);
   return columns;
 }
 
