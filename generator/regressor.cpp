@@ -128,10 +128,11 @@ void mass_column(std::vector<StandardColumn>& out, const Subsystem& sub, const S
 // Rational values drawn from a fixed seed: the same in every run.
 class ExactDraws {
  public:
-  // p / 100 with p in [-99, 99] \ {0}.
+  // p / 8 with p in [-11, 11] \ {0}: small heights keep the exact eliminations cheap (with p / 100
+  // a 6-link chain's ranks took seconds).
   numeric small() {
-    const int p = static_cast<int>(rng_() % 199) - 99;
-    return numeric(p == 0 ? 37 : p, 100);
+    const int p = static_cast<int>(rng_() % 23) - 11;
+    return numeric(p == 0 ? 5 : p, 8);
   }
   // A parameter near its default, so that a geometry stays generic but plausible.
   numeric near(const numeric& value) { return value * (1 + small() / 3) + small() / 10; }
@@ -226,9 +227,17 @@ class Regrouping {
   // the previous link's Izz, hx and mass, not ten base columns solved for at once (a symbolic
   // solve that took a 6-link chain 40 s).
   void run() {
+    std::size_t groups = 0;
+    for (const StandardColumn& col : columns_) groups = std::max(groups, col.group + 1);
+    windows_.assign(groups, {});
     for (std::size_t j = 0; j < columns_.size(); ++j) {
       expressed_.emplace_back();
       if (vanishes(j)) continue;
+      struct Extend {
+        Regrouping& r;
+        std::size_t j;
+        ~Extend() { r.extend_windows(j); }
+      } extend{*this, j};
       if (!base_.empty() && rank_of(with(base_, j)) == base_.size()) {
         std::map<std::size_t, ex> total;
         if (merged_nearby(j, total)) {
@@ -277,18 +286,16 @@ class Regrouping {
     return true;
   }
 
-  // Earlier columns of the groups from `first` on that are independent of each other.
-  std::vector<std::size_t> independent_window(std::size_t j, std::size_t first) const {
-    std::vector<std::size_t> window;
-    for (std::size_t c = 0; c < j; ++c)
-      if (columns_[c].group >= first && !expressed_[c].empty() && rank_of(with(window, c)) == window.size() + 1)
-        window.push_back(c);
-    return window;
+  // After column j: each window of the groups from `first` on (first <= j's group) keeps its
+  // earlier columns that are independent of each other, j too if it adds to their rank.
+  void extend_windows(std::size_t j) {
+    for (std::size_t first = 0; first <= columns_[j].group; ++first)
+      if (rank_of(with(windows_[first], j)) == windows_[first].size() + 1) windows_[first].push_back(j);
   }
 
   bool merged_nearby(std::size_t j, std::map<std::size_t, ex>& total) const {
     for (std::size_t first = columns_[j].group + 1; first-- > 0;) {
-      const std::vector<std::size_t> window = independent_window(j, first);
+      const std::vector<std::size_t>& window = windows_[first];
       std::vector<ex> beta;
       if (window.empty() || rank_of(with(window, j)) > window.size() || !merge_coefficients(j, window, beta)) continue;
       for (std::size_t k = 0; k < window.size(); ++k)
@@ -362,6 +369,7 @@ class Regrouping {
   std::vector<std::size_t> base_;
   std::vector<ex> theta_;
   std::vector<std::map<std::size_t, ex>> expressed_;  // each column so far in the base columns (empty: vanishes)
+  std::vector<std::vector<std::size_t>> windows_;     // per first group: independent columns of it and after
 };
 
 std::vector<StandardColumn> standard_columns(const Subsystem& sub, const SubsystemKinematics& kin,
