@@ -203,11 +203,15 @@ class Regrouping {
     for (const ModelParameter& p : parameters) at_random_[p.symbol] = draws.near(p.default_value);
     const std::size_t n = sub.coordinates.size();
     const std::size_t states = n == 0 ? 0 : (columns_.size() + n - 1) / n + 3;
-    for (std::size_t k = 0; k < states + kCheckStates; ++k) {
+    for (std::size_t k = 0; k < states + kCheckStates && exact_; ++k) {
       const ExactState state(sub.coordinates, draws);
-      for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t i = 0; i < n && exact_; ++i) {
         std::vector<ex> row;
         for (const StandardColumn& col : columns_) row.push_back(state(col.y[i]));
+        // A sine of a coordinate plus a parameter (an angle offset, an axis in parameters) stays
+        // a function of the geometry: exact elimination on such entries is too slow, and the
+        // subsystem keeps its standard parameters.
+        for (const ex& e : row) exact_ = exact_ && !e.has(GiNaC::sin(GiNaC::wild())) && !e.has(GiNaC::cos(GiNaC::wild()));
         if (k >= states) {
           check_rows_.push_back(row);
           continue;
@@ -227,6 +231,16 @@ class Regrouping {
   // the previous link's Izz, hx and mass, not ten base columns solved for at once (a symbolic
   // solve that took a 6-link chain 40 s).
   void run() {
+    if (!exact_) {
+      for (std::size_t j = 0; j < columns_.size(); ++j) {
+        bool zero = true;
+        for (const ex& e : columns_[j].y) zero = zero && e.is_zero();
+        if (zero) continue;
+        base_.push_back(j);
+        theta_.push_back(columns_[j].value);
+      }
+      return;
+    }
     std::size_t groups = 0;
     for (const StandardColumn& col : columns_) groups = std::max(groups, col.group + 1);
     windows_.assign(groups, {});
@@ -361,6 +375,8 @@ class Regrouping {
   }
 
   static constexpr std::size_t kCheckStates = 4;
+
+  bool exact_ = true;  // the sampled entries are free of sines of the geometry
 
   std::vector<StandardColumn> columns_;
   exmap at_random_;
