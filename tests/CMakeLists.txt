@@ -472,9 +472,16 @@ target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
 mechgen_generator_test(coordinate_units_test)
 
 # ---- constraint forces (runtime/reactions.hpp, mechsim eval's reactions) ---------------------
-add_executable(reactions_test reactions_test.cpp)
+# A loop closed by free-form constraint rows (tests/data/reactions/): test-only kernels.
+mechgen_add_model(mechgen_test_model_four_bar_free_form data/reactions/four_bar_free_form.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+# mechsim simulate's ReactionLog and the units, compiled here against the checked runtime (the
+# log's add() must not allocate).
+add_executable(reactions_test reactions_test.cpp ${PROJECT_SOURCE_DIR}/tools/reaction_log.cpp
+                              ${PROJECT_SOURCE_DIR}/tools/reaction_units.cpp)
 target_link_libraries(reactions_test PRIVATE mechgen_runtime_checked mechgen_test_model_four_bar
-                      mechgen_test_model_slider_crank nlohmann_json::nlohmann_json GTest::gtest_main)
+                      mechgen_test_model_slider_crank mechgen_test_model_four_bar_free_form
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(reactions_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
 target_link_libraries(reactions_test PRIVATE mechgen_warnings)
 add_dependencies(reactions_test mechsim)

@@ -6,16 +6,26 @@
 //     states, 1e-12 relative;
 //   - statics by hand: the five-bar at rest holding a payload, the coupling forces at its
 //     effector from the two distal links' moment balances; the slider-crank's slider normal force;
+//   - a loop closed by free-form constraint rows (tests/data/reactions/four_bar_free_form.yaml):
+//     against the Lagrange system, the same forces as the four-bar closed by a coupling, and the
+//     statics of its coupler and rocker by hand;
 //   - a posture where A loses its row rank throws SingularPosture; the solves never allocate;
-//   - mechsim eval's `reactions`: one entry per constraint name, the runtime's values.
+//   - mechsim eval's `reactions` and `reaction_unit`: one entry per constraint name, the runtime's
+//     values; mechsim simulate's reaction_ columns of the CSV against the Lagrange system at the
+//     rows' own states and efforts; its ReactionLog never allocates and keeps the peaks.
 #include "runtime/assembly.hpp"
 #include "runtime/reactions.hpp"
 #include "runtime/registry.hpp"
 #include "runtime/singularity.hpp"
 
+#include "tools/reaction_log.hpp"
+#include "tools/reaction_units.hpp"
+
+#include "four_bar_free_form_test.hpp"
 #include "four_bar_test.hpp"
 #include "slider_crank_test.hpp"
 
+#include "csv_support.hpp"
 #include "process_support.hpp"
 
 #include <gtest/gtest.h>
@@ -23,13 +33,16 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
 #include <random>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,6 +55,7 @@ namespace {
 using mechgen::runtime::Model;
 using FourBar = mechgen::runtime::GeneratedModel<mechgen::four_bar_test::Kernels>;
 using SliderCrank = mechgen::runtime::GeneratedModel<mechgen::slider_crank_test::Kernels>;
+using FreeFormFourBar = mechgen::runtime::GeneratedModel<mechgen::four_bar_free_form_test::Kernels>;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -230,6 +244,62 @@ TEST(Reactions, SliderCrankAtRestAsStaticsSays) {
   }
 }
 
+// ---- a loop closed by free-form rows ---------------------------------------------------------
+
+TEST(Reactions, FreeFormRowsAgreeWithTheLagrangeSystem) { check_against_lagrange(FreeFormFourBar(), 8); }
+
+// The free-form rows are the pin's x and y, coupler's end minus rocker's, as the coupling
+// [crank.B, rocker.B] of four_bar_test writes them (same links and masses): the same multipliers
+// at the same states, 1e-12 (rounding of two different kernel sets).
+TEST(Reactions, FreeFormRowsCarryTheCouplingsForces) {
+  FourBar coupled;
+  FreeFormFourBar free_form;
+  ASSERT_EQ(std::string(free_form.constraint_names()[0]).rfind("constraint 1 (line ", 0), 0u);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uniform(-2, 2);
+  mechgen::runtime::ReactionWorkspace ws_coupled(coupled), ws_free(free_form);
+  for (int trial = 0; trial < 10; ++trial) {
+    const State s = random_state(coupled, rng, 3.0);  // th1 anywhere: the crank turns fully
+    const VectorXd u = VectorXd::Constant(1, uniform(rng));
+    VectorXd qdd(3), lambda_coupled(2), lambda_free(2);
+    ASSERT_TRUE(mechgen::runtime::forward_reactions(coupled, ws_coupled, s.q, s.qd, u, qdd, lambda_coupled));
+    ASSERT_TRUE(mechgen::runtime::forward_reactions(free_form, ws_free, s.q, s.qd, u, qdd, lambda_free));
+    expect_close(lambda_free, lambda_coupled, "free-form rows against the coupling");
+  }
+}
+
+// At rest, crank held by its torque, with three different masses. The pin force F = lambda acts
+// on the coupler (the rows are its end minus the rocker's), -F on the rocker. The coupler (angle
+// th2, centre at b/2) turns freely about the crank pin, the rocker (th3, centre at c/2) about its
+// pivot; their moment balances, p x w = p_x w_y - p_y w_x:
+//   b (cos th2, sin th2) x F + (b/2)(cos th2, sin th2) x (0, -m2 g) = 0
+//        => -sin th2 F_x + cos th2 F_y =  m2 g cos th2 / 2
+//   c (cos th3, sin th3) x (-F) + (c/2)(cos th3, sin th3) x (0, -m3 g) = 0
+//        => -sin th3 F_x + cos th3 F_y = -m3 g cos th3 / 2
+// solved by Cramer's rule (determinant sin(th3 - th2), away from zero off the dead points).
+TEST(Reactions, FreeFormRowsAtRestAsStaticsSays) {
+  FreeFormFourBar model;
+  model.params().m1 = 0.4;
+  model.params().m2 = 0.7;
+  model.params().m3 = 1.3;
+  const double g = model.params().g, m2 = model.params().m2, m3 = model.params().m3;
+  std::mt19937 rng(10);
+  mechgen::runtime::ReactionWorkspace ws(model);
+  for (int trial = 0; trial < 10; ++trial) {
+    State s = random_state(model, rng, 3.0);
+    s.qd.setZero();
+    VectorXd u(1), lambda(2);
+    ASSERT_TRUE(mechgen::runtime::inverse_reactions(model, ws, s.q, s.qd, VectorXd::Zero(1), u, lambda));
+    const double th2 = s.q(1), th3 = s.q(2);
+    const Eigen::Matrix2d K{{-std::sin(th2), std::cos(th2)}, {-std::sin(th3), std::cos(th3)}};
+    const Eigen::Vector2d w(m2 * g * std::cos(th2) / 2, -m3 * g * std::cos(th3) / 2);
+    const double det = K.determinant();
+    ASSERT_GT(std::abs(det), 0.05) << "near a dead point";
+    const Eigen::Vector2d F((w(0) * K(1, 1) - K(0, 1) * w(1)) / det, (K(0, 0) * w(1) - w(0) * K(1, 0)) / det);
+    expect_close(lambda, F, "pin force at rest");
+  }
+}
+
 // The four-bar's A (2 x 3) at th = 0 for crank, coupler and rocker: every column along y, rank 1.
 TEST(Reactions, LostRowRankThrowsSingularPosture) {
   FourBar model;
@@ -253,6 +323,46 @@ TEST(Reactions, SolvesWithoutAllocating) {
   const bool inverse = mechgen::runtime::inverse_reactions(*model, ws, s.q, s.qd, rest, u, lambda);
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_TRUE(forward && inverse);
+}
+
+// ---- mechsim simulate's log of the reactions ----------------------------------------------------
+
+// A sample as the simulator hands it over.
+struct SampleData {
+  double t = 0;
+  VectorXd q, qd, u, q_ref, qd_ref;
+  mechgen::runtime::Sample view() const { return {t, q, qd, u, q_ref, qd_ref, 0.0, 0.0}; }
+};
+
+TEST(ReactionLog, GivesTheMultipliersAndTheirPeaksWithoutAllocating) {
+  auto model = five_bar(0.3);
+  std::mt19937 rng(11);
+  mechgen::tools::ReactionLog log(*model);
+  mechgen::runtime::ReactionWorkspace ws(*model);
+  VectorXd peak = VectorXd::Zero(model->n_constraints()), qdd(model->n_coordinates());
+  for (int k = 0; k < 5; ++k) {
+    const State s = random_state(*model, rng, 0.1);
+    const SampleData sample{0.1 * k, s.q, s.qd, VectorXd::Constant(2, 0.4 - 0.2 * k), VectorXd::Zero(2),
+                            VectorXd::Zero(2)};
+    Eigen::internal::set_is_malloc_allowed(false);
+    log.add(sample.view());
+    Eigen::internal::set_is_malloc_allowed(true);
+    VectorXd lambda(model->n_constraints());
+    ASSERT_TRUE(mechgen::runtime::forward_reactions(*model, ws, s.q, s.qd, sample.u, qdd, lambda));
+    EXPECT_EQ(log.lambda(), lambda);  // the same computation
+    peak = peak.cwiseMax(lambda.cwiseAbs());
+    EXPECT_EQ(log.peak(), peak);
+  }
+}
+
+// The unit follows the kind of row: couplings N, distances N/m, free-form rows none.
+TEST(ReactionUnits, FollowTheKindOfRow) {
+  for (std::string_view name : five_bar(0)->constraint_names())
+    EXPECT_STREQ(mechgen::tools::reaction_unit(name), "N") << name;
+  for (std::string_view name : mechgen::runtime::make_model("delta")->constraint_names())
+    EXPECT_STREQ(mechgen::tools::reaction_unit(name), "N/m") << name;
+  for (std::string_view name : FreeFormFourBar().constraint_names())
+    EXPECT_EQ(mechgen::tools::reaction_unit(name), nullptr) << name;
 }
 
 // ---- mechsim eval ----------------------------------------------------------------------------
@@ -292,9 +402,54 @@ TEST(ReactionsCli, EvalGivesOneMultiplierPerConstraintRow) {
     mechgen::runtime::constraint_multipliers(*model, ws, q, qd, qdd, u, lambda);
     expect_close(values(reactions, model->constraint_names()), lambda, dynamics.c_str());
   }
+  EXPECT_EQ(mechsim_eval("five_bar --q x=0.02,y=0.3 --qdd x=0,y=0")["reaction_unit"]["effector.P = leg1.tip (x)"],
+            "N");
   // Without dynamics there is no q'' and no multiplier; a serial mechanism has no constraint.
   EXPECT_FALSE(mechsim_eval("five_bar --q x=0.02,y=0.3").contains("reactions"));
   EXPECT_FALSE(mechsim_eval("rr --q th1=0.1,th2=0.2 --tau tau1=1").contains("reactions"));
 }
 
 }  // namespace
+
+// ---- mechsim simulate ------------------------------------------------------------------------
+
+namespace {
+
+// The rows of `table` named `prefix` + each of `names`, at row i.
+VectorXd row_values(const csv_support::Table& table, std::size_t i, const std::string& prefix,
+                    std::span<const std::string_view> names) {
+  VectorXd v(static_cast<Eigen::Index>(names.size()));
+  for (std::size_t k = 0; k < names.size(); ++k)
+    v(static_cast<Eigen::Index>(k)) = table.rows[i][table.column(prefix + std::string(names[k]))];
+  return v;
+}
+
+}  // namespace
+
+// Every row of `mechsim simulate five_bar --csv` (a payload the controller does not know, so that
+// the efforts are not the model's): its reaction_ columns are the Lagrange system's multipliers
+// at the row's own q, q' and u. The CSV's 17 digits give back the doubles written, so the two
+// differ by the solves' rounding as above: 1e-12 of the largest multiplier.
+TEST(ReactionsCli, SimulateCsvRowsAgreeWithTheLagrangeSystem) {
+  std::string folder = (std::filesystem::temp_directory_path() / "reactions_csv_XXXXXX").string();
+  ASSERT_NE(mkdtemp(folder.data()), nullptr);
+  const std::filesystem::path csv = std::filesystem::path(folder) / "run.csv";
+  const process_support::RunResult r =
+      process_support::run(MECHSIM_PATH, {"simulate", "five_bar", "--duration", "0.3", "--param", "mP=0",
+                                          "--plant-param", "mP=0.5", "--csv", csv.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const csv_support::Table table = csv_support::read_csv(csv);
+  std::filesystem::remove_all(folder);
+  ASSERT_EQ(table.rows.size(), 301u);
+  auto plant = five_bar(0.5);
+  double largest = 0;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const VectorXd q = row_values(table, i, "", plant->coordinate_names());
+    const VectorXd qd = row_values(table, i, "d_", plant->coordinate_names());
+    const VectorXd u = row_values(table, i, "", plant->actuator_names());
+    const VectorXd lambda = row_values(table, i, "reaction_", plant->constraint_names());
+    expect_close(lambda, lagrange_system(*plant, q, qd, u).lambda, ("row " + std::to_string(i)).c_str());
+    largest = std::max(largest, lambda.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(largest, 1.0);  // the payload's weight alone is 4.9 N
+}

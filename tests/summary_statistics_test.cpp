@@ -3,6 +3,8 @@
 //   * `mechsim simulate ... --csv FILE`: the JSON summary's rms_error, max_error, final_error,
 //     peak_torque and rms_torque are those of FILE's error and effort columns, and FILE's error
 //     column is |q#_d - q#| of its own ref_ and coordinate columns (on a joint-space reference);
+//     on a closed chain (five_bar, delta) peak_reaction is the largest |value| of each of FILE's
+//     reaction_ columns;
 //   * `mechgen_study --out DIR`: every number of its table is that of DIR/study_<case>.csv over the
 //     row's window, to the table's three decimals; and the table shows the study's claim: after
 //     the payload step the re-balanced five-bar needs less peak and RMS torque and tracks better
@@ -12,6 +14,7 @@
 // statistic recomputed here differs from the printed one only by the order of a sum: 1e-12
 // relative. The error column recomputed from q#_d and q# loses the digits the subtraction
 // cancels: 1e-12 of |q#|'s size, absolute. The study's table prints %.3f: half its last digit.
+#include "csv_support.hpp"
 #include "process_support.hpp"
 
 #include <gtest/gtest.h>
@@ -36,39 +39,8 @@ namespace {
 
 constexpr double kRelative = 1e-12;
 
-// A CSV with a header row of column names and rows of numbers.
-struct Table {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-
-  std::size_t column(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(it, names.end()) << "no column " << name;
-    return static_cast<std::size_t>(it - names.begin());
-  }
-  std::vector<double> values(const std::string& name) const {
-    const std::size_t c = column(name);
-    std::vector<double> out;
-    for (const auto& r : rows) out.push_back(r.at(c));
-    return out;
-  }
-};
-
-Table read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in) << "cannot read " << path;
-  Table t;
-  std::string line, cell;
-  std::getline(in, line);
-  for (std::istringstream header(line); std::getline(header, cell, ',');) t.names.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::istringstream cells(line); std::getline(cells, cell, ',');) row.push_back(std::stod(cell));
-    EXPECT_EQ(row.size(), t.names.size()) << path << ": " << line;
-    t.rows.push_back(std::move(row));
-  }
-  return t;
-}
+using csv_support::read_csv;
+using csv_support::Table;
 
 // The statistics of one column, recomputed here.
 struct ColumnStats {
@@ -112,6 +84,24 @@ class SummaryStatistics : public ::testing::Test {
 
 void expect_relative(double actual, double expected, const std::string& what) {
   EXPECT_NEAR(actual, expected, kRelative * std::abs(expected)) << what;
+}
+
+// A closed chain's peak_reaction: per constraint row, the largest |reaction_<row>| of the CSV,
+// with a unit for each row; a serial mechanism has neither the key nor the columns.
+void check_reaction_peaks(const nlohmann::json& summary, const Table& table, const std::string& what) {
+  const bool columns = std::any_of(table.names.begin(), table.names.end(),
+                                   [](const std::string& c) { return c.starts_with("reaction_"); });
+  ASSERT_EQ(summary.contains("peak_reaction"), columns) << what;
+  if (!columns) return;
+  const std::vector<double> t = table.values("t");
+  ASSERT_FALSE(summary["peak_reaction"].empty()) << what;
+  ASSERT_EQ(summary["reaction_unit"].size(), summary["peak_reaction"].size()) << what;
+  for (const auto& [row, peak] : summary["peak_reaction"].items()) {
+    const ColumnStats r = column_stats(t, table.values("reaction_" + row), -INFINITY, INFINITY, true);
+    ASSERT_GT(r.peak, 0.0) << what << ": " << row;
+    expect_relative(peak.get<double>(), r.peak, what + ": peak_reaction." + row);
+    EXPECT_TRUE(summary["reaction_unit"].contains(row)) << what << ": " << row;
+  }
 }
 
 // One mechsim run: its summary against its CSV.
@@ -158,6 +148,7 @@ void check_simulate_summary(const fs::path& dir, const std::vector<std::string>&
     expect_relative(peak.get<double>(), u.peak, what + ": peak_torque." + actuator);
     expect_relative(summary["rms_torque"][actuator].get<double>(), u.rms, what + ": rms_torque." + actuator);
   }
+  check_reaction_peaks(summary, table, what);
 }
 
 TEST_F(SummaryStatistics, SimulateSummaryIsTheStatisticsOfItsCsv) {
@@ -169,6 +160,8 @@ TEST_F(SummaryStatistics, SimulateSummaryIsTheStatisticsOfItsCsv) {
   check_simulate_summary(dir, {"five_bar", "--duration", "0.5", "--param", "mP=0", "--plant-param", "mP=0.5",
                                "--phi", "0.05", "--k", "10"});
   check_simulate_summary(dir, {"rr_balanced", "--duration", "0.5", "--controller", "ctc"});
+  // The Delta's legs close by distances (multipliers in N/m), its effector on its circle.
+  check_simulate_summary(dir, {"delta", "--duration", "0.2"});
 }
 
 // One row of the study's table: a case and a window "A-B s", then six numbers.

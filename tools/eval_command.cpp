@@ -4,6 +4,7 @@
 #include "tools/assignments.hpp"
 #include "tools/built_in_model.hpp"
 #include "tools/model_json.hpp"
+#include "tools/reaction_units.hpp"
 
 #include "runtime/assembly.hpp"
 #include "runtime/dynamics.hpp"
@@ -169,7 +170,10 @@ Json eval_json(const Model& model, const runtime::Workspace& ws, const EvalState
   out["v"] = vector_json(ws.vr);
   out["g"] = vector_json(ws.gr);
   if (s.tau) out["tau"] = named_values_json(model.actuator_names(), *s.tau);
-  if (s.reactions) out["reactions"] = named_values_json(model.constraint_names(), *s.reactions);
+  if (s.reactions) {
+    out["reactions"] = named_values_json(model.constraint_names(), *s.reactions);
+    out["reaction_unit"] = reaction_units_json(model);
+  }
   return out;
 }
 

@@ -39,7 +39,8 @@ std::string quantity(const std::string& key) {
       {"g", "the gravity terms g# are"}, {"tau", "the actuator efforts tau are"},
       {"rms_error", "the RMS tracking error is"}, {"max_error", "the largest tracking error is"},
       {"final_error", "the final tracking error is"}, {"peak_torque", "the peak torques are"},
-      {"rms_torque", "the RMS torques are"}, {"max_constraint_residual", "the constraint residual is"},
+      {"rms_torque", "the RMS torques are"}, {"peak_reaction", "the peak constraint forces are"},
+      {"reactions", "the constraint forces are"}, {"max_constraint_residual", "the constraint residual is"},
       {"energy_drift", "the energy drift is"}, {"realtime_factor", "the realtime factor is"}};
   for (const auto& [k, name] : names)
     if (key == k) return name;

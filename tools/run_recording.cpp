@@ -19,6 +19,7 @@ RunRecording::RunRecording(const runtime::Model& plant, const TrajectoryChoice& 
   // No copies as the series grows; min() keeps the cast defined whatever was asked.
   const double samples = std::min(std::ceil(duration / dt), runtime::max_run_events);
   series.reserve(static_cast<std::size_t>(samples) + 2);
+  if (plant.n_constraints() > 0) reactions.emplace(plant);
   if (csv_path.empty()) return;
   try {
     csv_.emplace(csv_path, plant);
@@ -28,8 +29,9 @@ RunRecording::RunRecording(const runtime::Model& plant, const TrajectoryChoice& 
 }
 
 void RunRecording::add(const runtime::Sample& s) {
-  energy.add(s);
   last_q = s.q;
+  if (reactions) reactions->add(s);
+  energy.add(s);
   series.add(s);
   if (ref_.point) {
     plant_.point_positions(s.q.data(), r_all_.data());
@@ -39,7 +41,7 @@ void RunRecording::add(const runtime::Sample& s) {
   }
   if (!csv_) return;
   try {
-    csv_->add(s, series.error.back());
+    csv_->add(s, series.error.back(), reactions ? reactions->lambda() : no_reactions_);
   } catch (const std::runtime_error& e) {
     throw InputError(std::string("--csv: ") + e.what());
   }

@@ -1,13 +1,17 @@
 // run_recording.hpp — what `mechsim simulate` records at every sample of a run: the tracking
-// series (the summary's statistics, --plot), the energy balance of free motion, where the run
-// last was (for a run that stops early), and the --csv rows.
+// series (the summary's statistics, --plot), the energy balance of free motion, a closed chain's
+// constraint forces (tools/reaction_log.hpp: the summary's peak_reaction, the CSV's reaction_
+// columns), where the run last was (for a run that stops early), and the --csv rows.
 //
 // On a point path (--trajectory point:...) the series' error is the point's position error
 // |r(q) - r_d(t)| (m) instead of |e#|. Every sample's place in the series is taken at once (at most
-// the work bound, runtime/work_bound.hpp, checked before the run).
+// the work bound, runtime/work_bound.hpp, checked before the run). A sample where the constraint
+// forces cannot be computed (A loses its row rank: runtime::SingularPosture) throws before any of
+// it is recorded, except last_q.
 #pragma once
 
 #include "tools/energy_log.hpp"
+#include "tools/reaction_log.hpp"
 #include "tools/sample_csv.hpp"
 #include "tools/trajectory_spec.hpp"
 
@@ -36,6 +40,7 @@ class RunRecording {
 
   runtime::TrackingSeries series;
   EnergyLog energy;
+  std::optional<ReactionLog> reactions;  // closed chains only
   Eigen::VectorXd last_q;  // where the run last was
 
  private:
@@ -43,6 +48,7 @@ class RunRecording {
   const TrajectoryChoice& ref_;
   std::optional<SampleCsv> csv_;
   Eigen::VectorXd r_all_, r_d_, rd_d_, rdd_d_;
+  Eigen::VectorXd no_reactions_;  // empty: the CSV's reactions of a serial mechanism
 };
 
 }  // namespace mechgen::tools

@@ -21,7 +21,9 @@ SampleCsv::SampleCsv(const std::string& path, const runtime::Model& plant) : fil
   for (std::string_view a : plant.actuator_names()) buffer_.append(",").append(a);
   for (int i : plant.independent_indices())
     buffer_.append(",ref_").append(plant.coordinate_names()[static_cast<std::size_t>(i)]);
-  buffer_ += ",error\n";
+  buffer_ += ",error";
+  for (std::string_view c : plant.constraint_names()) buffer_.append(",reaction_").append(c);
+  buffer_ += '\n';
 }
 
 void SampleCsv::number(double v) {
@@ -31,7 +33,7 @@ void SampleCsv::number(double v) {
   buffer_.append(text, end);
 }
 
-void SampleCsv::add(const runtime::Sample& s, double error) {
+void SampleCsv::add(const runtime::Sample& s, double error, const Eigen::VectorXd& reactions) {
   const std::size_t row_start = buffer_.size();
   finite_ = true;
   number(s.t);
@@ -42,6 +44,10 @@ void SampleCsv::add(const runtime::Sample& s, double error) {
     }
   buffer_ += ',';
   number(error);
+  for (Eigen::Index k = 0; k < reactions.size(); ++k) {
+    buffer_ += ',';
+    number(reactions(k));
+  }
   buffer_ += '\n';
   if (!finite_) {
     buffer_.resize(row_start);

@@ -1,7 +1,9 @@
 // sample_csv.hpp — every sample of a run as CSV (mechsim simulate --csv), whole or not at all.
 //
 // Columns: t, every coordinate, d_<coordinate> (its rate), every actuator's effort,
-// ref_<independent coordinate> (q#_d), and the tracking error; 17 significant digits.
+// ref_<independent coordinate> (q#_d), the tracking error, and on a closed chain
+// reaction_<constraint name> (its multiplier, tools/reaction_log.hpp); 17 significant digits
+// (a double read back is the one written). Names hold no comma (they are made of identifiers).
 // The rows go to an AtomicFile (tools/atomic_file.hpp: an exclusive temporary beside the
 // target) in chunks of 64 KiB as the run goes, so that a long run's rows never pile up in memory
 // and a failed write (a full disk) throws at once. commit() renames the temporary over the
@@ -13,6 +15,8 @@
 #include "runtime/model.hpp"
 #include "runtime/simulation.hpp"
 
+#include <Eigen/Core>
+
 #include <string>
 
 namespace mechgen::tools {
@@ -22,8 +26,9 @@ class SampleCsv {
   // Throws std::runtime_error naming the file when it cannot be written (a directory, a device).
   SampleCsv(const std::string& path, const runtime::Model& plant);
 
-  // One row; throws std::runtime_error on a failed write or a number that is not finite.
-  void add(const runtime::Sample& s, double error);
+  // One row; `reactions` one per constraint (empty without). Throws std::runtime_error on a
+  // failed write or a number that is not finite.
+  void add(const runtime::Sample& s, double error, const Eigen::VectorXd& reactions);
   void commit();
 
  private:

@@ -3,6 +3,7 @@
 
 #include "tools/assignments.hpp"
 #include "tools/built_in_model.hpp"
+#include "tools/reaction_units.hpp"
 #include "tools/run_recording.hpp"
 #include "tools/singular_stop.hpp"
 #include "tools/tracking_plot.hpp"
@@ -154,6 +155,10 @@ Json summary_json(const SimulateOptions& opt, const Model& plant, bool controlle
   out["final_error"] = summary.final_error;
   out["peak_torque"] = named_values_json(plant.actuator_names(), summary.peak_effort);
   out["rms_torque"] = named_values_json(plant.actuator_names(), summary.rms_effort);
+  if (rec.reactions) {  // a closed chain: the constraint forces over the same samples
+    out["peak_reaction"] = named_values_json(plant.constraint_names(), rec.reactions->peak());
+    out["reaction_unit"] = reaction_units_json(plant);
+  }
   out["max_constraint_residual"] = run.stats.max_constraint_residual;
   if (!controlled) out["energy_drift"] = rec.energy.drift();
   out["steps"] = run.stats.steps;

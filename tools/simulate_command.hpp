@@ -4,8 +4,10 @@
 //
 // Summary keys: rms_error, max_error, final_error (the norm of e# = q#_d - q#: metres when q# is an
 // effector's x, y or the trajectory a point's path, else radians; error_unit says which),
-// peak_torque and rms_torque (per actuator), max_constraint_residual (max |phi| over every
-// evaluation), energy_drift (only with --controller none: tools/energy_log.hpp), steps,
+// peak_torque and rms_torque (per actuator), on a closed chain peak_reaction (max |lambda| per
+// constraint row over the samples, tools/reaction_log.hpp) and reaction_unit (its unit,
+// tools/reaction_units.hpp), max_constraint_residual (max |phi| over every evaluation),
+// energy_drift (only with --controller none: tools/energy_log.hpp), steps,
 // control_updates, wall_time_s and realtime_factor (duration / wall time of the integration),
 // cpu_time_s (its processor time: what a loaded machine does not inflate). A run that stops at a
 // singular posture (tools/singular_stop.hpp) has "stopped", its statistics cover the samples
