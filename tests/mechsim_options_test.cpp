@@ -3,6 +3,7 @@
 // closed-form error dynamics their law gives with an exact model (runtime/control.hpp), the
 // torque limit and the control rate in the summary and in every CSV row, the quintic against its
 // polynomial, --plot with and without gnuplot on PATH.
+#include "csv_support.hpp"
 #include "file_support.hpp"
 #include "process_support.hpp"
 
@@ -42,20 +43,10 @@ struct Csv {
 };
 
 Csv read_csv(const fs::path& path) {
-  std::istringstream lines(slurp(path));
-  std::string line, cell;
-  std::vector<std::string> names;
-  std::getline(lines, line);
-  for (std::istringstream header(line); std::getline(header, cell, ',');) names.push_back(cell);
+  const csv_support::Table table = csv_support::read_csv(path);
   Csv csv;
-  while (std::getline(lines, line)) {
-    std::istringstream row(line);
-    for (const std::string& name : names) {
-      std::getline(row, cell, ',');
-      csv.columns[name].push_back(std::stod(cell));
-    }
-    ++csv.rows;
-  }
+  for (const std::string& name : table.names) csv.columns[name] = table.values(name);
+  csv.rows = table.rows.size();
   return csv;
 }
 
