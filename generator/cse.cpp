@@ -396,7 +396,18 @@ class StatementWriter {
     return (compound || (n.op == Op::number && negative)) ? "(" + s + ")" : s;
   }
 
-  // The divisor of a product, parenthesised when it has several factors; one division.
+  // A '*' outside parentheses: a power multiplied out (t0*t0) is a product too.
+  static bool top_level_product(const std::string& s) {
+    int depth = 0;
+    for (char c : s) {
+      depth += c == '(' ? 1 : (c == ')' ? -1 : 0);
+      if (c == '*' && depth == 0) return true;
+    }
+    return false;
+  }
+
+  // The divisor of a product, parenthesised when it is a product (several factors, or one power
+  // multiplied out: a/t0*t0 would be a); one division.
   std::string denominator(const std::vector<int>& den) {
     std::string d;
     for (std::size_t i = 0; i < den.size(); ++i) {
@@ -405,7 +416,7 @@ class StatementWriter {
     }
     counts_.mul += static_cast<int>(den.size()) - 1;
     ++counts_.div;
-    if (den.size() == 1) return d;
+    if (!top_level_product(d)) return d;
     std::string grouped = "(";  // built in steps: GCC 12 warns falsely (-Wrestrict) on a + chain
     grouped += d;
     grouped += ')';

@@ -341,6 +341,17 @@ TEST(Emit, PowersAreMultipliedOutUpToFour) {
   expect_counts(c, 2, 6, 0, 0, 1);
 }
 
+// A power in a divisor is multiplied out inside parentheses: l1 / q0^2 is not l1/q[0]*q[0] (= l1).
+TEST(Emit, PowerInADivisorIsParenthesised) {
+  Exam x;
+  OperationCounts c;
+  const Code code = x.emit({{"a", x.l1 / GiNaC::pow(x.q0, 2)}, {"b", x.l2 / GiNaC::pow(x.q0, 3)}}, c);
+  EXPECT_EQ(text_of(code),
+            "a = P.l1/(q[0]*q[0]);\n"
+            "b = P.l2/(q[0]*q[0]*q[0]);\n");
+  expect_counts(c, 0, 3, 2, 0, 0);
+}
+
 // Coefficients are exact rationals, printed as doubles; a negative one is a leading minus, which
 // a sum turns into a subtraction.
 TEST(Emit, NegativeCoefficientsBecomeSubtractions) {
