@@ -23,9 +23,31 @@ AssemblyWorkspace::AssemblyWorkspace(const Model& model)
       tangent(model.n_constraints()) {
   for (Eigen::Index k = 0; k < guess.size(); ++k) guess[k] = model.assembly_guess()[static_cast<std::size_t>(k)];
   const auto n = static_cast<std::size_t>(model.n_coordinates());
+  const auto nc = static_cast<std::size_t>(model.n_constraints());
   free.reserve(n);
   held.reserve(n);
   released.reserve(n);
+  for (auto* v : {&row_loop, &loop_rows, &loop_columns, &loop_end, &modes, &trial_modes}) v->reserve(nc);
+  changed.reserve(nc);
+  for (Eigen::Index k = 0; k <= model.n_constraints(); ++k) {
+    loop_block.emplace_back(k, k);
+    loop_lu.emplace_back(k);
+  }
+  find_pattern(model);
+}
+
+// An entry of A that is zero at three unrelated postures is structurally zero (the kernels write
+// an exact 0 there): the guess, and the guess moved by two sets of uneven offsets.
+void AssemblyWorkspace::find_pattern(const Model& model) {
+  const int nc = model.n_constraints(), nq = model.n_coordinates();
+  pattern.assign(static_cast<std::size_t>(nc) * static_cast<std::size_t>(nq), 0);
+  for (double scale : {0.0, 0.37, -0.61}) {
+    for (int k = 0; k < nq; ++k) trial[k] = guess[k] + scale * (1 + 0.29 * k);
+    model.constraint_jacobian(trial.data(), A.data());
+    for (int i = 0; i < nc; ++i)
+      for (int k = 0; k < nq; ++k)
+        if (A(i, k) != 0) pattern[static_cast<std::size_t>(i * nq + k)] = 1;  // (NaN too)
+  }
 }
 
 namespace {
@@ -197,11 +219,91 @@ constexpr int kStepIterations = 6;
 constexpr double kMinStep = 1e-6;
 constexpr double kMaxMove = 0.25;
 
-// The sign of det A_free at the last factorisation: which way the loops close (the factorisation
-// refuses pivots below 1e-12 of the largest, so the product neither vanishes nor underflows).
-int mode_of(const AssemblyWorkspace& ws) {
-  const double det = ws.lu.determinant();
-  return det > 0 ? 1 : (det < 0 ? -1 : 0);
+// ---- the loops: blocks of A_free and their modes -------------------------------------------
+
+int root_row(const AssemblyWorkspace& ws, int i) {
+  while (ws.row_loop[static_cast<std::size_t>(i)] != i) i = ws.row_loop[static_cast<std::size_t>(i)];
+  return i;
+}
+
+// Every row and free column in one loop: when the structure does not split into square blocks
+// (a structurally singular A_free, which the factorisation then refuses).
+void one_loop(AssemblyWorkspace& ws) {
+  const int n = static_cast<int>(ws.free.size());
+  ws.loop_rows.clear();
+  ws.loop_columns.clear();
+  for (int i = 0; i < n; ++i) {
+    ws.loop_rows.push_back(i);
+    ws.loop_columns.push_back(i);
+  }
+  ws.loop_end.assign(1, n);
+}
+
+// The loops of the current free set (square case): rows joined when they share a free
+// coordinate (union-find on ws.row_loop), then each loop's rows and columns listed in turn.
+void find_loops(const Model& model, AssemblyWorkspace& ws) {
+  const int nc = model.n_constraints(), nq = model.n_coordinates();
+  const auto entry = [&](int i, int k) { return ws.pattern[static_cast<std::size_t>(i * nq + k)] != 0; };
+  ws.row_loop.resize(static_cast<std::size_t>(nc));
+  for (int i = 0; i < nc; ++i) ws.row_loop[static_cast<std::size_t>(i)] = i;
+  for (int k : ws.free) {
+    int first = -1;
+    for (int i = 0; i < nc; ++i) {
+      if (!entry(i, k)) continue;
+      const int root = root_row(ws, i);
+      if (first < 0) first = root;
+      else ws.row_loop[static_cast<std::size_t>(root)] = first;
+    }
+  }
+  ws.loop_rows.clear();
+  ws.loop_columns.clear();
+  ws.loop_end.clear();
+  for (int r = 0; r < nc; ++r) {  // the loops in the order of their first rows
+    if (root_row(ws, r) != r) continue;
+    for (int i = 0; i < nc; ++i)
+      if (root_row(ws, i) == r) ws.loop_rows.push_back(i);
+    for (std::size_t j = 0; j < ws.free.size(); ++j)
+      for (int i = 0; i < nc; ++i)
+        if (entry(i, ws.free[j]) && root_row(ws, i) == r) {
+          ws.loop_columns.push_back(static_cast<int>(j));
+          break;
+        }
+    if (ws.loop_rows.size() != ws.loop_columns.size()) return one_loop(ws);
+    ws.loop_end.push_back(static_cast<int>(ws.loop_rows.size()));
+  }
+  if (ws.loop_columns.size() != ws.free.size()) one_loop(ws);
+}
+
+// signs[L] <- the sign of loop L's block of A_free (at ws.A): which way the loop closes.
+void loop_modes(AssemblyWorkspace& ws, std::vector<int>& signs) {
+  signs.resize(ws.loop_end.size());  // within capacity
+  int begin = 0;
+  for (std::size_t L = 0; L < ws.loop_end.size(); ++L) {
+    const int end = ws.loop_end[L], size = end - begin;
+    Eigen::MatrixXd& block = ws.loop_block[static_cast<std::size_t>(size)];
+    for (int a = 0; a < size; ++a)
+      for (int b = 0; b < size; ++b)
+        block(a, b) = ws.A(ws.loop_rows[static_cast<std::size_t>(begin + a)],
+                           ws.free[static_cast<std::size_t>(ws.loop_columns[static_cast<std::size_t>(begin + b)])]);
+    auto& lu = ws.loop_lu[static_cast<std::size_t>(size)];
+    lu.compute(block);
+    const double det = lu.determinant();
+    signs[L] = det > 0 ? 1 : (det < 0 ? -1 : 0);
+    begin = end;
+  }
+}
+
+// Every loop in the start's mode at the trial step (ws.A); otherwise ws.changed marks the loops
+// that changed.
+bool same_modes(AssemblyWorkspace& ws) {
+  loop_modes(ws, ws.trial_modes);
+  bool same = true;
+  for (std::size_t L = 0; L < ws.modes.size(); ++L) same = same && ws.trial_modes[L] == ws.modes[L];
+  if (!same) {
+    ws.changed.resize(ws.modes.size());
+    for (std::size_t L = 0; L < ws.modes.size(); ++L) ws.changed[L] = ws.trial_modes[L] != ws.modes[L];
+  }
+  return same;
 }
 
 // ws.tangent <- d q_free / d s at the last factorisation: A_free dq_free = -A_fixed dq_fixed.
@@ -250,6 +352,26 @@ std::string fixed_text(const Model& model, const AssemblyWorkspace& ws, const Ei
   return text;
 }
 
+// ", where loop (ph, s) changes mode" / ", where loops (a, b) and (c, d) change mode": the loops
+// ws.changed marks, each by its free coordinates; "" when none does.
+std::string changed_loops_text(const Model& model, const AssemblyWorkspace& ws) {
+  std::string loops;
+  int count = 0, begin = 0;
+  for (std::size_t L = 0; L < ws.changed.size(); begin = ws.loop_end[L], ++L) {
+    if (!ws.changed[L]) continue;
+    if (count++ > 0) loops += " and ";
+    loops += "(";
+    for (int j = begin; j < ws.loop_end[L]; ++j) {
+      if (j > begin) loops += ", ";
+      const int column = ws.free[static_cast<std::size_t>(ws.loop_columns[static_cast<std::size_t>(j)])];
+      loops += model.coordinate_names()[static_cast<std::size_t>(column)];
+    }
+    loops += ")";
+  }
+  if (count == 0) return "";
+  return (count == 1 ? ", where loop " : ", where loops ") + loops + (count == 1 ? " changes mode" : " change mode");
+}
+
 // The path stopped at ws.reached (at s): a singular posture when Newton finds a posture at the
 // request, out of reach otherwise. q <- ws.reached.
 void refuse(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorXd> q, double s,
@@ -271,11 +393,13 @@ void refuse(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::VectorX
   }
   q = ws.reached;
   const std::string where = fixed_text(model, ws, ws.reached);
-  if (exists)
+  if (exists) {
+    std::string reason = "the path from the start meets a singular posture at " + where + " (";
+    reason += number_text(100 * s) + "% of the way to " + fixed_text(model, ws, ws.target) + ")";
+    reason += changed_loops_text(model, ws);
     fail(r, AssemblyStatus::singular,
-         "the path from the start meets a singular posture at " + where + " (" + number_text(100 * s) +
-             "% of the way to " + fixed_text(model, ws, ws.target) +
-             "): the request lies beyond it (in another assembly mode, or across it); refused");
+         reason + ": the request lies beyond it (in another assembly mode, or across it); refused");
+  }
   else
     fail(r, AssemblyStatus::out_of_reach,
          "out of reach: the loops close only up to " + where + " on the way to " + fixed_text(model, ws, ws.target) +
@@ -303,7 +427,8 @@ void continuation(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::V
     q = ws.reached;
     return;
   }
-  const int mode = mode_of(ws);
+  loop_modes(ws, ws.modes);
+  ws.changed.clear();
   update_tangent(ws);
   double path_speed = 0;  // the largest |d q_fixed / d s|
   for (int k : ws.held) path_speed = std::max(path_speed, std::abs(ws.target[k] - ws.origin[k]));
@@ -315,10 +440,11 @@ void continuation(const Model& model, AssemblyWorkspace& ws, Eigen::Ref<Eigen::V
     predict(ws, s, next);
     ws.start = ws.trial;  // the prediction
     const NewtonEnd end = newton_steps(model, ws, ws.trial, tolerance, kStepIterations, r);
-    if (end == NewtonEnd::converged && mode_of(ws) == mode && corrected_within_step(ws)) {
+    if (end == NewtonEnd::converged && same_modes(ws) && corrected_within_step(ws)) {
       ws.reached = ws.trial;
       s = next;
       h *= 2;
+      ws.changed.clear();
       update_tangent(ws);
     } else if ((h *= 0.5) < kMinStep) {
       return refuse(model, ws, q, s, tolerance, max_iterations, r);
@@ -392,6 +518,7 @@ AssemblyResult assemble_from(const Model& model, AssemblyWorkspace& ws, Eigen::R
       return r;
     }
     ws.origin = from;  // before q changes: `from` may be q
+    find_loops(model, ws);
     continuation(model, ws, q, tolerance, max_iterations, r);
     return r;
   }

@@ -11,11 +11,16 @@
 //                       (A_free dq_free = -A_fixed dq_fixed) and corrected by Newton; no
 //                       coordinate moves by more than 0.25 (rad or m) in a step. A step is
 //                       accepted when Newton converges within a few iterations, corrects the
-//                       prediction by less than the step moved, and the sign of
-//                       det A_free (the mode: which way each loop closes, a branch invariant away
-//                       from singular postures) is the start's; otherwise it is halved. Below a
-//                       minimum step the request is refused: the path meets a singular posture
-//                       (named, where), or the request is out of reach (how far short).
+//                       prediction by less than the step moved, and every loop's mode is the
+//                       start's; otherwise it is halved. A loop is a block of A_free: the rows
+//                       coupled through the free coordinates they share (a connected component;
+//                       the five-bar's two legs, the Delta's three rods), and its mode the sign of
+//                       that block's determinant (which way the loop closes, a branch invariant
+//                       away from singular postures). One sign for the whole of A_free would miss
+//                       two loops changing mode in the same step (the product keeps its sign).
+//                       Below a minimum step the request is refused: the path meets a singular
+//                       posture (named, where, and the loops whose mode changed there), or the
+//                       request is out of reach (how far short).
 //                       Angles stay on the start's turn: the path is continuous.
 //       rates:          A_free q'_free = -A_fixed q'_fixed;
 //       accelerations:  A_free q''_free = -(b + A_fixed q''_fixed).
@@ -62,6 +67,23 @@ struct AssemblyWorkspace {
   Eigen::VectorXd guess;     // n_coordinates: the model's assembly_guess
   Eigen::VectorXd origin, target, reached, trial;  // n_coordinates
   Eigen::VectorXd tangent;   // n_constraints
+  // The loops (see the header) of the current free set: loop_rows / loop_columns list the rows
+  // and the positions in `free` of each loop in turn, loop_end[L] where loop L's entries end.
+  // `pattern` (n_constraints x n_coordinates, row-major) marks the entries of A that are not
+  // structurally zero (nonzero at the guess or at two other postures).
+  std::vector<char> pattern;
+  std::vector<int> row_loop;                 // n_constraints: the loop of each row
+  std::vector<int> loop_rows, loop_columns;  // n_constraints each
+  std::vector<int> loop_end;                 // one per loop
+  std::vector<int> modes, trial_modes;       // one sign per loop: the start's, a trial step's
+  std::vector<char> changed;                 // per loop: its mode changed in the last rejected step
+  // Each loop's block and its factorisation, by the block's size (1 ... n_constraints): loops of
+  // one size share them in turn, so that no factorisation allocates.
+  std::vector<Eigen::MatrixXd> loop_block;
+  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> loop_lu;
+
+ private:
+  void find_pattern(const Model& model);
 };
 
 enum class AssemblyStatus {

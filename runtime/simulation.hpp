@@ -4,8 +4,9 @@
 // the work done against gravity (so that T + W is conserved in free motion: an energy check that
 // needs no closed form of Ep). Every evaluation of x' (coordinate projection):
 //   q   the assembly solve phi(q) = 0 with q# held, by continuation from the previous q in its
-//       mode (assemble_from, tolerance `assembly_tolerance`): a stage that would change a loop's
-//       mode (a step across a singular posture) fails the projection and stops the run;
+//       modes (assemble_from, tolerance `assembly_tolerance`; one mode per loop, each block of
+//       A_free): a stage that would change any loop's mode (a step across a singular posture,
+//       two loops at once included) fails the projection and stops the run, naming the loop;
 //   q'  complete_rates: A q' = 0 with q#' held;
 //   q#'' forward_dynamics: M# q#'' = Q u - v# - g#;
 //   x'  = [q#'; q#''; g#^T q#'].

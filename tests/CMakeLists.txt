@@ -153,6 +153,29 @@ target_link_libraries(assembly_mode_test PRIVATE mechgen_runtime_checked mechgen
 target_link_libraries(assembly_mode_test PRIVATE mechgen_warnings)
 gtest_discover_tests(assembly_mode_test)
 
+# Each loop keeps its own mode (runtime/assembly: one sign per block of A_free): an opposed twin
+# slider-crank whose two loops change mode at once (one sign for the whole of A_free would not
+# see it); the Delta and a planar 3-RRR assembled far from their guesses over their workspaces,
+# against closed forms, and a request beyond a singular posture refused where the path met it.
+mechgen_add_model(mechgen_test_model_boxer_twin data/assembly/boxer_twin.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+mechgen_add_model(mechgen_test_model_three_rrr data/assembly/three_rrr.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+add_executable(loop_modes_test loop_modes_test.cpp)
+target_link_libraries(loop_modes_test PRIVATE mechgen_builtin mechgen_test_model_boxer_twin
+                      mechgen_test_model_three_rrr GTest::gtest_main)
+target_link_libraries(loop_modes_test PRIVATE mechgen_warnings)
+gtest_discover_tests(loop_modes_test)
+
+# A simulation stopped where a loop changes mode: the twin slider-crank turning freely reaches
+# the crossing of its branches; the run stops there (SingularPosture, mechsim's singular-posture
+# summary) at the time energy conservation gives, instead of going on in the other mode.
+add_executable(mode_change_stop_test mode_change_stop_test.cpp)
+target_link_libraries(mode_change_stop_test PRIVATE mechgen_tools mechgen_test_model_boxer_twin
+                      GTest::gtest_main)
+target_link_libraries(mode_change_stop_test PRIVATE mechgen_warnings)
+gtest_discover_tests(mode_change_stop_test)
+
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
 
 # The five_bar's kernels against its kinematics (docs/method.md §4.2) and its inverse dynamics against the open

@@ -21,6 +21,8 @@
 #include "runtime/assembly.hpp"
 #include "runtime/registry.hpp"
 
+#include "assembly_support.hpp"
+
 #include "four_bar_test.hpp"
 #include "slider_crank_test.hpp"
 
@@ -48,11 +50,6 @@ constexpr double pi = std::numbers::pi;
 constexpr double kTolerance = 1e-10;  // see the header
 constexpr int kAngles = 72;
 
-// The angle equal to `angle` modulo 2 pi that lies within pi of `near`.
-double on_turn_of(double angle, double near) {
-  return angle - 2 * pi * std::round((angle - near) / (2 * pi));
-}
-
 // q = [th1, th2, th3]; the coupler and rocker joint B where the circles of radius b about the crank
 // pin A and c about the rocker pivot D meet, on the left of A -> D (sigma = +1) or on its right.
 std::array<double, 3> four_bar_closed_form(double th1, double sigma, double a = 0.1, double b = 0.35,
@@ -65,11 +62,8 @@ std::array<double, 3> four_bar_closed_form(double th1, double sigma, double a = 
   return {th1, std::atan2(by - ay, bx - ax), std::atan2(by, bx - d)};
 }
 
-VectorXd guess_of(const mechgen::runtime::Model& model) {
-  VectorXd q(model.n_coordinates());
-  for (int k = 0; k < q.size(); ++k) q(k) = model.assembly_guess()[static_cast<std::size_t>(k)];
-  return q;
-}
+using mechgen::assembly_support::guess_of;
+using mechgen::assembly_support::on_turn_of;
 
 const std::array<bool, 3> crank_fixed{true, false, false};
 
