@@ -1,5 +1,10 @@
 # The GiNaC program: description -> derivation -> CSE -> emitted text (and the derivation report).
 include(${CMAKE_CURRENT_SOURCE_DIR}/loader_sources.cmake)
+# Temporaries that SIGINT, SIGTERM and SIGHUP do not leave behind, for mechgen's outputs and for
+# mechsim's builds of compiled descriptions (tools/module_build.cpp): no GiNaC in it.
+add_library(mechgen_signal_cleanup STATIC remove_on_signal.cpp)
+target_include_directories(mechgen_signal_cleanup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mechgen_signal_cleanup PRIVATE mechgen_warnings)
 add_library(mechgen_core STATIC
   ${MECHGEN_LOADER_SOURCES}
   progress.cpp
@@ -23,13 +28,12 @@ add_library(mechgen_core STATIC
   latex.cpp
   report.cpp
   output_targets.cpp
-  remove_on_signal.cpp
   temporary_file.cpp
   write_files.cpp
   input_files.cpp
   template_dir.cpp)
 target_include_directories(mechgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mechgen_core PUBLIC PkgConfig::GINAC yaml-cpp kainjow_mustache nlohmann_json::nlohmann_json)
+target_link_libraries(mechgen_core PUBLIC mechgen_signal_cleanup PkgConfig::GINAC yaml-cpp kainjow_mustache nlohmann_json::nlohmann_json)
 target_link_libraries(mechgen_core PRIVATE mechgen_warnings)
 target_compile_definitions(mechgen_core PUBLIC MECHGEN_TEMPLATE_DIR="${CMAKE_SOURCE_DIR}/templates")
 # mechgen's default templates: the installed ones (share/mechgen/templates, found relative to the

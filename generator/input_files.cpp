@@ -1,6 +1,8 @@
 #include "input_files.hpp"
 
 #include <algorithm>
+#include <filesystem>
+#include <stdexcept>
 
 namespace mechgen {
 
@@ -20,6 +22,16 @@ std::vector<std::string> input_files(const Description& d) {
     for (const Point& p : s.points) add(p.mark);
   }
   return files;
+}
+
+std::string input_list(const std::vector<std::string>& files) {
+  std::string list;
+  for (const std::string& f : files) {
+    if (f.find('\n') != std::string::npos) throw std::runtime_error("--inputs: a file name holds a newline");
+    list += std::filesystem::absolute(f).lexically_normal().string();
+    list += '\n';
+  }
+  return list;
 }
 
 }  // namespace mechgen

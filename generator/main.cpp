@@ -1,6 +1,6 @@
 // mechgen — derives a mechanism's dynamics from its description and emits C++ kernels.
 //   mechgen DESCRIPTION.yaml [-o DIR] [--report FILE.md] [--check] [--templates DIR] [--stats] [--no-balance]
-//           [--fold-parameters] [--name NAME]
+//           [--fold-parameters] [--name NAME] [--inputs FILE]
 #include "diagnostic.hpp"
 #include "cpp_names.hpp"
 #include "generate.hpp"
@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mechgen: modular Gibbs-Appell dynamics of mechanisms, emitted as C++ kernels"};
   std::string description_path, out_dir = ".", template_dir = mechgen::default_template_dir();
   bool check = false, stats = false, no_balance = false, fold = false;
-  std::string name_override, report_path;
+  std::string name_override, report_path, inputs_path;
   app.add_option("description", description_path, "mechanism description (YAML)")->required();
   app.add_option("-o,--output", out_dir, "folder for <name>.hpp and <name>.cpp");
   app.add_option("--report", report_path,
@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
                "that ignore Params, for a controller whose mechanism is known)");
   CLI::Option* name_option =
       app.add_option("--name", name_override, "mechanism name (namespace and file names) instead of the description's");
+  app.add_option("--inputs", inputs_path,
+                 "also write the files the generation read (description, parts, templates), one absolute path a line");
   CLI11_PARSE(app, argc, argv);
 
   using clock = std::chrono::steady_clock;
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
         {(std::filesystem::path(out_dir) / k.header_name).string(), k.header},
         {(std::filesystem::path(out_dir) / k.source_name).string(), k.source}};
     if (g.report) files.push_back({report_path, *g.report});
+    // What was read: the description, its parts, the templates (whatever their folder, kept by a
+    // cache of compiled kernels, e.g. mechsim's, to know when they are stale).
+    std::vector<std::string> inputs = mechgen::input_files(d);
+    for (const char* t : {"kernel.hpp.mustache", "kernel.cpp.mustache"}) inputs.push_back(template_dir + "/" + t);
+    if (!inputs_path.empty()) files.push_back({inputs_path, mechgen::input_list(inputs)});
     if (stats) {
       auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
       std::cerr << "mechgen: " << d.name << ": load " << ms(t0, t1) << " ms, derive " << g.derive_ms
@@ -75,10 +82,7 @@ int main(int argc, char** argv) {
       for (const auto& path : stale) std::cerr << path << ": stale (regenerate with mechgen)\n";
       return stale.empty() ? 0 : 1;
     }
-    // No output may replace what was read: the description, its parts, the templates.
-    std::vector<std::string> inputs = mechgen::input_files(d);
-    for (const char* t : {"kernel.hpp.mustache", "kernel.cpp.mustache"}) inputs.push_back(template_dir + "/" + t);
-    mechgen::write_files(files, inputs);
+    mechgen::write_files(files, inputs);  // no output may replace what was read
   } catch (const mechgen::DescriptionError& e) {
     std::cerr << e.formatted() << "\n";
     return 1;

@@ -22,10 +22,28 @@ list(REMOVE_ITEM MECHGEN_CORE_SOURCES ${MECHGEN_BUILTIN_SOURCES})
 # The headers of the installed library (registry.hpp belongs to mechgen_builtin).
 file(GLOB MECHGEN_RUNTIME_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 list(REMOVE_ITEM MECHGEN_RUNTIME_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/registry.hpp)
+# The identity of the Model interface (model_abi.hpp.in): the version and a hash of the headers a
+# loadable model module shares with its loader (model_module.hpp). Configured, so an edit of either
+# header reconfigures.
+set(abi_text "")
+foreach(header IN ITEMS model.hpp model_module.hpp)
+  file(SHA256 ${CMAKE_CURRENT_SOURCE_DIR}/${header} header_hash)
+  string(APPEND abi_text "${header_hash}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${header})
+endforeach()
+string(SHA256 abi_hash "${abi_text}")
+string(SUBSTRING "${abi_hash}" 0 16 abi_hash)
+set(MECHGEN_MODEL_ABI "mechgen ${PROJECT_VERSION} ${abi_hash}")
+set(MECHGEN_ABI_INCLUDE_ROOT ${CMAKE_CURRENT_BINARY_DIR}/abi_include)
+configure_file(model_abi.hpp.in ${MECHGEN_ABI_INCLUDE_ROOT}/runtime/model_abi.hpp @ONLY)
+list(APPEND MECHGEN_RUNTIME_HEADERS ${MECHGEN_ABI_INCLUDE_ROOT}/runtime/model_abi.hpp)
 set(MECHGEN_RUNTIME_HEADERS ${MECHGEN_RUNTIME_HEADERS} PARENT_SCOPE)
+# For mechsim's compiled descriptions in this tree (tools/): the include folders of a module.
+set(MECHGEN_MODULE_INCLUDE_DIRS ${MECHGEN_RUNTIME_INCLUDE_ROOT} ${MECHGEN_ABI_INCLUDE_ROOT} PARENT_SCOPE)
 
 add_library(mechgen_runtime STATIC ${MECHGEN_CORE_SOURCES})
 target_include_directories(mechgen_runtime PUBLIC $<BUILD_INTERFACE:${MECHGEN_RUNTIME_INCLUDE_ROOT}>
+                                                  $<BUILD_INTERFACE:${MECHGEN_ABI_INCLUDE_ROOT}>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mechgen>)
 target_link_libraries(mechgen_runtime PUBLIC Eigen3::Eigen PRIVATE Boost::headers)
 target_compile_features(mechgen_runtime PUBLIC cxx_std_20)
@@ -65,7 +83,7 @@ target_link_libraries(mechgen_builtin PUBLIC mechgen_runtime mechgen_models PRIV
 # as mechgen_add_model's do, so it comes last on a test's link line; every symbol it defines is
 # found in this library first, so none of its members is linked.)
 add_library(mechgen_runtime_checked STATIC EXCLUDE_FROM_ALL ${MECHGEN_RUNTIME_SOURCES})
-target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT}
+target_include_directories(mechgen_runtime_checked PUBLIC ${MECHGEN_RUNTIME_INCLUDE_ROOT} ${MECHGEN_ABI_INCLUDE_ROOT}
                            PRIVATE ${MECHGEN_REGISTRY_INCLUDE_ROOT})
 target_link_libraries(mechgen_runtime_checked PUBLIC Eigen3::Eigen mechgen_models PRIVATE Boost::headers mechgen_warnings)
 target_compile_features(mechgen_runtime_checked PUBLIC cxx_std_20)

@@ -44,6 +44,17 @@ target_link_libraries(mechsim_cli_test PRIVATE mechgen_warnings)
 add_dependencies(mechsim_cli_test mechsim)
 gtest_discover_tests(mechsim_cli_test)
 
+# mechsim given a description's path: generated, compiled into a module, cached, loaded (each
+# test with a cache folder of its own; most compile a small description once or twice).
+add_executable(compiled_description_test compiled_description_test.cpp)
+target_link_libraries(compiled_description_test PRIVATE mechgen_tools nlohmann_json::nlohmann_json GTest::gtest_main
+                      mechgen_warnings)
+target_compile_definitions(compiled_description_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>"
+                           MECHGEN_PATH="$<TARGET_FILE:mechgen>" MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(compiled_description_test mechsim mechgen)
+gtest_discover_tests(compiled_description_test PROPERTIES TIMEOUT 600)
+
 # ---- generator tests (filled by the lead) ------------------------------------------------
 
 

@@ -62,6 +62,30 @@ foreach(header IN LISTS installed_headers)
   endif()
 endforeach()
 
+# The installed mechsim runs a description by its path with the prefix's own mechgen and headers:
+# generated and compiled on the first call into a cache folder of this test's, found there by the
+# second (docs/cli.md, "A description by its path").
+foreach(f model_module.hpp model_abi.hpp)
+  if(NOT EXISTS ${prefix}/include/mechgen/runtime/${f})
+    message(FATAL_ERROR "check_install_example: the install has no include/mechgen/runtime/${f}")
+  endif()
+endforeach()
+set(description ${SOURCE_DIR}/examples/three_link_balanced/three_link_balanced.yaml)
+foreach(call first second)
+  run("the installed mechsim on ${description} (${call} call)"
+      COMMAND ${CMAKE_COMMAND} -E env MECHGEN_CACHE_DIR=${WORK}/module_cache ${prefix}/bin/mechsim --verbose
+              eval ${description} --q th1=0.3,th2=0.2,th3=-0.4 OUTPUT out)
+  if(call STREQUAL "first")
+    set(expected "generating \\(${prefix}/bin/mechgen\\) and compiling")
+  else()
+    set(expected "compiled kernels from the cache")
+  endif()
+  if(NOT out MATCHES "${expected}" OR NOT out MATCHES "\"mechanism\": \"three_link_balanced\"")
+    message(FATAL_ERROR "check_install_example: the ${call} call of the installed mechsim on a description's "
+                        "path did not say '${expected}' or give its model:\n${out}")
+  endif()
+endforeach()
+
 # mechgen finds the templates beside it by default, wherever the prefix is moved: a copy of the
 # prefix's bin/mechgen and templates, one template marked, must emit the mark.
 set(moved ${WORK}/moved)

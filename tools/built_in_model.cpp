@@ -1,11 +1,14 @@
 // built_in_model.cpp — see built_in_model.hpp.
 #include "tools/built_in_model.hpp"
 
+#include "tools/compiled_model.hpp"
+
 #include "runtime/registry.hpp"
 
 namespace mechgen::tools {
 
 std::unique_ptr<runtime::Model> find_model(const std::string& name) {
+  if (is_description_path(name)) return compiled_model(name);
   auto model = runtime::make_model(name);
   if (!model)
     throw InputError("unknown mechanism '" + name + "' (mechanisms: " + join(runtime::model_names()) + ")");

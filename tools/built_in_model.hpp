@@ -1,5 +1,6 @@
-// built_in_model.hpp — a built-in mechanism (runtime/registry.hpp) by its name on the command
-// line, with the parameters the command line sets.
+// built_in_model.hpp — the mechanism named on the command line: a built-in one
+// (runtime/registry.hpp) by its name, or any description by its path (tools/compiled_model.hpp),
+// with the parameters the command line sets.
 #pragma once
 
 #include "tools/assignments.hpp"
@@ -13,7 +14,9 @@
 
 namespace mechgen::tools {
 
-// A new model with its default parameters; InputError listing the mechanisms when unknown.
+// A new model with its default parameters: of the description at `name` when it is a path
+// (is_description_path), else of the built-in mechanism; InputError listing the built-in
+// mechanisms when the name is unknown.
 std::unique_ptr<runtime::Model> find_model(const std::string& name);
 
 // Sets each named parameter; InputError for an unknown one, or one the model's balancing solves

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 extern char** environ;
 
@@ -62,6 +63,38 @@ int wait_for(pid_t pid) {
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 1;
 }
 
+// posix_spawn_file_actions_t, destroyed on every way out.
+struct FileActions {
+  posix_spawn_file_actions_t actions;
+  FileActions() { posix_spawn_file_actions_init(&actions); }
+  ~FileActions() { posix_spawn_file_actions_destroy(&actions); }
+  FileActions(const FileActions&) = delete;
+  FileActions& operator=(const FileActions&) = delete;
+};
+
+// Starts `program` with `args` after argv[0]; throws naming the program when it cannot.
+pid_t spawn(const std::string& program, const std::vector<std::string>& args, const FileActions& files) {
+  if (program.empty()) throw std::runtime_error("program not found on PATH");
+  std::vector<std::string> words{program};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  // The child starts with no signal blocked, whatever this process blocks meanwhile (a build that
+  // holds SIGINT until its temporaries are gone must not make its compiler deaf to Ctrl-C).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t none;
+  sigemptyset(&none);
+  posix_spawnattr_setsigmask(&attributes, &none);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK);
+  pid_t pid = 0;
+  const int spawned = posix_spawn(&pid, program.c_str(), &files.actions, &attributes, argv.data(), environ);
+  posix_spawnattr_destroy(&attributes);
+  if (spawned != 0) throw std::runtime_error("cannot start " + program + ": " + std::strerror(spawned));
+  return pid;
+}
+
 }  // namespace
 
 int run_with_input(const std::string& program, std::string_view input, int output) {
@@ -69,24 +102,32 @@ int run_with_input(const std::string& program, std::string_view input, int outpu
   int to_child[2];
   if (::pipe2(to_child, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, to_child[0], STDIN_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, output, STDOUT_FILENO);
-  std::string argv0 = program;
-  char* argv[] = {argv0.data(), nullptr};
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(to_child[0]);
-  if (spawned != 0) {
-    ::close(to_child[1]);
-    throw std::runtime_error("cannot start " + program + ": " + std::strerror(spawned));
+  {
+    FileActions files;
+    posix_spawn_file_actions_adddup2(&files.actions, to_child[0], STDIN_FILENO);
+    posix_spawn_file_actions_adddup2(&files.actions, output, STDOUT_FILENO);
+    try {
+      pid = spawn(program, {}, files);
+    } catch (...) {
+      ::close(to_child[0]);
+      ::close(to_child[1]);
+      throw;
+    }
   }
+  ::close(to_child[0]);
   const bool written = write_all(to_child[1], input);
   ::close(to_child[1]);
   const int status = wait_for(pid);
   return written || status != 0 ? status : 1;
+}
+
+int run_program(const std::string& program, const std::vector<std::string>& args, int output) {
+  FileActions files;
+  posix_spawn_file_actions_addopen(&files.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&files.actions, output, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&files.actions, output, STDERR_FILENO);
+  return wait_for(spawn(program, args, files));
 }
 
 }  // namespace mechgen::tools

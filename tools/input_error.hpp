@@ -12,4 +12,17 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Bad input whose message names files (a description given by its path, the cache folder, a
+// compiler's log): printed with its control characters escaped but nothing cut short, since a
+// path cut short is of no use.
+struct FileInputError : InputError {
+  using InputError::InputError;
+};
+
+// mechgen's own line about a bad description (`FILE:LINE:COL: error: …`), printed as mechgen
+// printed it.
+struct PassedThroughError : InputError {
+  using InputError::InputError;
+};
+
 }  // namespace mechgen::tools

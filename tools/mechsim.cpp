@@ -1,4 +1,5 @@
-// mechsim — the built-in mechanisms from the command line: CLI11 wiring over the commands.
+// mechsim — the built-in mechanisms, or any description by its path (tools/compiled_model), from
+// the command line: CLI11 wiring over the commands.
 //
 //   mechsim list                     one mechanism name per line
 //   mechsim info NAME                JSON: names of coordinates, independent coordinates,
@@ -15,6 +16,9 @@
 //                                    tools/simulate_command (the summary's keys), SPEC:
 //                                    tools/trajectory_spec
 //
+// NAME is a built-in's name or a description's path. mechsim --verbose COMMAND says on stderr
+// whether a description's compiled kernels came from the cache or were built.
+//
 // JSON goes to stdout, diagnostics to stderr. Exit 0 on success; 1 on bad input, with a
 // one-line reason ("mechsim: error: ...": report_error), on a result with a number that is not
 // finite (tools/result_json: NaN and inf are never printed), and on a run stopped at a singular
@@ -24,6 +28,7 @@
 #include "tools/message_text.hpp"
 #include "tools/model_json.hpp"
 #include "tools/built_in_model.hpp"
+#include "tools/compiled_model.hpp"
 #include "tools/result_json.hpp"
 #include "tools/simulate_command.hpp"
 
@@ -49,6 +54,11 @@ int report_error(std::string_view message, std::span<const std::string_view> com
   return 1;
 }
 
+// NAME, in every command: a built-in mechanism or a description's path (tools/compiled_model.hpp).
+constexpr const char* name_help =
+    "Mechanism: a built-in's name (see `mechsim list`), or a description's path (holding a / or ending in "
+    ".yaml or .yml: generated and compiled once, then taken from the cache)";
+
 // A K=V list option of `command`: repeatable, all occurrences kept (parse_assignments joins them).
 CLI::Option* add_assignments(CLI::App& command, const char* flag, std::vector<std::string>& target, const char* help) {
   return command.add_option(flag, target, help)->type_name("K=V[,K=V...]")->expected(1)
@@ -58,7 +68,7 @@ CLI::Option* add_assignments(CLI::App& command, const char* flag, std::vector<st
 CLI::App* add_eval(CLI::App& app, EvalOptions& opt) {
   auto* cmd = app.add_subcommand(
       "eval", "Reduced model M#, v#, g# at a state, with inverse (--qdd) or forward (--tau) dynamics (JSON)");
-  cmd->add_option("NAME", opt.mechanism, "Mechanism name (see `mechsim list`)")->required();
+  cmd->add_option("NAME", opt.mechanism, name_help)->required();
   add_assignments(*cmd, "--param", opt.param, "Parameter values (others keep their defaults)");
   add_assignments(*cmd, "--q", opt.q,
                   "Coordinates: every one (serial), or any set fixing the posture (closed chains; the rest "
@@ -77,7 +87,7 @@ CLI::App* add_eval(CLI::App& app, EvalOptions& opt) {
 CLI::App* add_simulate(CLI::App& app, SimulateOptions& opt) {
   auto* cmd = app.add_subcommand(
       "simulate", "Simulate a mechanism under a controller tracking a trajectory (JSON summary)");
-  cmd->add_option("NAME", opt.mechanism, "Mechanism name (see `mechsim list`)")->required();
+  cmd->add_option("NAME", opt.mechanism, name_help)->required();
   add_assignments(*cmd, "--param", opt.param, "Parameters of the plant and of the controller's model");
   add_assignments(*cmd, "--plant-param", opt.plant_param,
                   "Parameters of the plant only, after --param (model errors of the controller)");
@@ -118,12 +128,15 @@ CLI::App* add_simulate(CLI::App& app, SimulateOptions& opt) {
 int main(int argc, char** argv) {
   CLI::App app{"mechsim: evaluate the built-in mechanism models (generated kernels)"};
   app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose,
+               "Say on stderr whether a description's compiled kernels came from the cache or were built");
 
   auto* list_cmd = app.add_subcommand("list", "Print the built-in mechanisms, one per line");
 
   std::string info_name;
   auto* info_cmd = app.add_subcommand("info", "Names and default parameters of a mechanism (JSON)");
-  info_cmd->add_option("NAME", info_name, "Mechanism name (see `mechsim list`)")->required();
+  info_cmd->add_option("NAME", info_name, name_help)->required();
 
   EvalOptions eval_opt;
   auto* eval_cmd = add_eval(app, eval_opt);
@@ -133,6 +146,7 @@ int main(int argc, char** argv) {
   const std::vector<std::string_view> command_line(argv, argv + argc);
   try {
     app.parse(argc, argv);
+    if (verbose) set_module_notes(&std::cerr);
     if (*list_cmd) {
       for (std::string_view name : mechgen::runtime::model_names()) std::cout << name << '\n';
     } else if (*info_cmd) {
@@ -150,6 +164,12 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     return report_error(e.what(), command_line);
+  } catch (const PassedThroughError& e) {  // mechgen's own FILE:LINE:COL line, as it wrote it
+    std::cerr << e.what() << '\n';
+    return 1;
+  } catch (const FileInputError& e) {  // paths in full
+    std::cerr << "mechsim: error: " << escape_control_characters(e.what()) << '\n';
+    return 1;
   } catch (const InputError& e) {
     return report_error(e.what(), command_line);
   }
