@@ -32,12 +32,12 @@ variable_watch(MECHGEN_WARNINGS mechgen_warnings_variable_is_gone)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle>=3)  # SHA-256: mechsim's cache of compiled descriptions
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256: mechsim's cache of compiled descriptions
 find_path(KAINJOW_MUSTACHE_INCLUDE_DIR kainjow/mustache.hpp REQUIRED)
 add_library(kainjow_mustache INTERFACE)
 target_include_directories(kainjow_mustache SYSTEM INTERFACE ${KAINJOW_MUSTACHE_INCLUDE_DIR})

@@ -12,7 +12,7 @@ packages=(
   libcli11-dev                     # command lines
   nlohmann-json3-dev               # JSON output
   libboost-dev                     # Boost.Odeint (header-only)
-  libssl-dev                       # SHA-256 (mechsim's cache of compiled descriptions)
+  nettle-dev                       # SHA-256 (mechsim's cache of compiled descriptions)
   libgtest-dev libgmock-dev        # tests
   libbenchmark-dev                 # benchmarks
   jq                               # the benchmark table (scripts/bench.sh)

@@ -51,7 +51,8 @@ target_link_libraries(compiled_description_test PRIVATE mechgen_tools nlohmann_j
                       mechgen_warnings)
 target_compile_definitions(compiled_description_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>"
                            MECHGEN_PATH="$<TARGET_FILE:mechgen>" MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                           MECHGEN_TEST_CXX="${CMAKE_CXX_COMPILER}")
 add_dependencies(compiled_description_test mechsim mechgen)
 gtest_discover_tests(compiled_description_test PROPERTIES TIMEOUT 600)
 

@@ -232,6 +232,21 @@ TEST(CompiledDescription, TheFiveBarByPathIsTheBuiltIn) {
   EXPECT_TRUE(a.contains("reactions"));
 }
 
+// A module in the cache made against another Model interface is refused at load, naming both.
+TEST(CompiledDescription, AModuleOfAnotherRuntimeIsRefused) {
+  const Sandbox s;
+  ASSERT_EQ(s.mechsim({"info", s.description.string()}).exit_code, 0);
+  ASSERT_EQ(s.modules().size(), 1u);
+  put(s.root / "other.cpp",
+      "extern \"C\" const char* mechgen_model_abi() { return \"mechgen 0.0.0 other\"; }\n"
+      "extern \"C\" void* mechgen_make_model() { return nullptr; }\n");
+  const RunResult cc = process_support::run(
+      MECHGEN_TEST_CXX, {"-shared", "-fPIC", (s.root / "other.cpp").string(), "-o", s.modules()[0].string()});
+  ASSERT_EQ(cc.exit_code, 0) << cc.err;
+  expect_one_line_error(s.mechsim({"info", s.description.string()}),
+                        "were built for the runtime 'mechgen 0.0.0 other', this mechsim is 'mechgen ");
+}
+
 TEST(CompiledDescription, AMissingCompilerIsOneLine) {
   const Sandbox s;
   for (const std::string compiler : {"/nonexistent/c++", "no-such-compiler-anywhere"}) {

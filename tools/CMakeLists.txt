@@ -20,7 +20,7 @@ list(REMOVE_ITEM MECHGEN_TOOLS_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/mechsim.cpp
 add_library(mechgen_tools STATIC ${MECHGEN_TOOLS_SOURCES})
 target_include_directories(mechgen_tools PUBLIC ${MECHGEN_TOOLS_INCLUDE_ROOT})
 target_link_libraries(mechgen_tools PUBLIC mechgen_builtin nlohmann_json::nlohmann_json
-                      PRIVATE mechgen_signal_cleanup OpenSSL::Crypto ${CMAKE_DL_LIBS} mechgen_warnings)
+                      PRIVATE mechgen_signal_cleanup PkgConfig::NETTLE ${CMAKE_DL_LIBS} mechgen_warnings)
 # Where a description's module is built from (module_toolchain.cpp): this tree's mechgen and the
 # runtime's headers, or, installed, those beside the program (bin/ to include/mechgen).
 file(RELATIVE_PATH MECHGEN_INSTALLED_INCLUDE_DIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_INCLUDEDIR}/mechgen)

@@ -4,49 +4,45 @@
 #include "tools/atomic_file.hpp"
 #include "tools/input_error.hpp"
 
-#include <openssl/evp.h>
+#include <nettle/sha2.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <sstream>
 #include <system_error>
 
 namespace mechgen::tools {
 namespace {
 
-// SHA-256 through OpenSSL's EVP interface, fed piece by piece.
+// SHA-256 (Nettle: plain functions, nothing to initialise at start-up), fed piece by piece.
 class Sha256 {
  public:
-  Sha256() : context_(EVP_MD_CTX_new(), EVP_MD_CTX_free) {
-    if (!context_ || EVP_DigestInit_ex(context_.get(), EVP_sha256(), nullptr) != 1)
-      throw std::runtime_error("SHA-256 is not available");
-  }
+  Sha256() { sha256_init(&context_); }
   // Each piece with its length first, so that no two sequences of pieces hash alike.
   Sha256& add(std::string_view piece) {
     const std::string length = std::to_string(piece.size()) + ":";
-    EVP_DigestUpdate(context_.get(), length.data(), length.size());
-    EVP_DigestUpdate(context_.get(), piece.data(), piece.size());
+    sha256_update(&context_, length.size(), reinterpret_cast<const std::uint8_t*>(length.data()));
+    sha256_update(&context_, piece.size(), reinterpret_cast<const std::uint8_t*>(piece.data()));
     return *this;
   }
   std::string hex() {
-    unsigned char digest[EVP_MAX_MD_SIZE];
-    unsigned int size = 0;
-    EVP_DigestFinal_ex(context_.get(), digest, &size);
+    std::uint8_t digest[SHA256_DIGEST_SIZE];
+    sha256_digest(&context_, SHA256_DIGEST_SIZE, digest);
     static constexpr char digits[] = "0123456789abcdef";
     std::string text;
-    for (unsigned int i = 0; i < size; ++i) {
-      text += digits[digest[i] >> 4];
-      text += digits[digest[i] & 15];
+    for (const std::uint8_t byte : digest) {
+      text += digits[byte >> 4];
+      text += digits[byte & 15];
     }
     return text;
   }
 
  private:
-  std::unique_ptr<EVP_MD_CTX, void (*)(EVP_MD_CTX*)> context_;
+  sha256_ctx context_;
 };
 
 // An environment variable that is set to an absolute path, else "".
