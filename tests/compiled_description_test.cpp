@@ -274,6 +274,24 @@ TEST(CompiledDescription, ACompilerErrorIsOneLineWithTheLog) {
   EXPECT_EQ(s.leftovers(), std::vector<std::string>{});
 }
 
+// SIGTERM to mechsim and its compiler (as Ctrl-C reaches a terminal's foreground job) during a
+// build: mechsim ends by that signal, after removing its work folder; no module, no log.
+TEST(CompiledDescription, AnInterruptedBuildLeavesNothing) {
+  const Sandbox s;
+  const fs::path fake = s.root / "slow-c++", started = s.root / "started";
+  put(fake, "#!/bin/sh\ntouch " + quoted(started.string()) + "\nsleep 30\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::string script = "MECHGEN_CXX=" + quoted(fake.string()) + " MECHGEN_CACHE_DIR=" + quoted(s.cache.string()) +
+                             " setsid " + quoted(MECHSIM_PATH) + " info " + quoted(s.description.string()) +
+                             " & pid=$!; while [ ! -e " + quoted(started.string()) +
+                             " ]; do sleep 0.05; done; kill -TERM -$pid; wait $pid; echo $?";
+  const RunResult r = process_support::run("/bin/sh", {"-c", script}, "", 120);
+  EXPECT_EQ(r.out, "143\n") << r.err;  // 128 + SIGTERM: ended by the signal, not by an error
+  EXPECT_EQ(s.modules().size(), 0u);
+  EXPECT_EQ(s.leftovers(), std::vector<std::string>{});
+  for (const auto& e : fs::directory_iterator(s.cache)) ADD_FAILURE() << "left in the cache: " << e.path();
+}
+
 // A bad description, or a bad part: mechgen's own FILE:LINE:COL line, as mechgen prints it.
 TEST(CompiledDescription, ABadDescriptionGivesMechgensLine) {
   const Sandbox s;

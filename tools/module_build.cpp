@@ -109,6 +109,9 @@ void compile(const ModuleToolchain& t, const ModuleCache& cache, const WorkFolde
   args.insert(args.end(), {work.file("module.cpp"), "-o", work.file("module.so")});
   const int status = run_logged(t.compiler, args, work.file("compile.log"));
   if (status == 0) return;
+  if (status > 128)  // stopped by a signal (Ctrl-C reaches it first): its output is no diagnosis
+    throw FileInputError("the C++ compiler " + t.compiler + " was stopped (signal " + std::to_string(status - 128) +
+                         ") while compiling the kernels of " + path);
   const std::string log = cache.log_path(key);
   const bool kept = std::rename(work.file("compile.log").c_str(), log.c_str()) == 0;
   throw FileInputError("the C++ compiler " + t.compiler + " failed on the kernels of " + path + " (exit status " +
