@@ -126,7 +126,7 @@ CLI::App* add_simulate(CLI::App& app, SimulateOptions& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mechsim: evaluate the built-in mechanism models (generated kernels)"};
+  CLI::App app{"mechsim: evaluate and simulate the built-in mechanisms, or any description given by its path"};
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose,
