@@ -32,6 +32,7 @@ variable_watch(MECHGEN_WARNINGS mechgen_warnings_variable_is_gone)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle>=3)  # SHA-256: mechsim's cache of compiled descriptions
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(yaml-cpp REQUIRED)
