@@ -110,6 +110,36 @@ struct Point {
   Mark mark;
 };
 
+// Forces beyond gravity (docs/format.md, Forces). Springs are conservative: their potential
+// energy joins gravity's. A spring of one subsystem names that subsystem's points and
+// coordinates; one of the whole mechanism (between subsystems) names points "subsystem.point".
+// Linear spring between two points: Ep = 1/2 k (|a - b| - L0)^2 (L0 = 0: 1/2 k |a - b|^2).
+struct Spring {
+  std::string name;
+  std::string point_a, point_b;
+  Expr stiffness;    // k, parameters only
+  Expr free_length;  // L0, parameters only; 0 when not written
+  Mark mark;
+};
+
+// Torsion spring on a coordinate, or between two (the angle is the second minus the first):
+// Ep = 1/2 k (angle - rest_angle)^2.
+struct TorsionSpring {
+  std::string name;
+  std::vector<std::string> coordinates;  // one or two; the mechanism's names
+  Expr angle;                            // q, or q2 - q1
+  Expr stiffness;
+  Expr rest_angle;
+  Mark mark;
+};
+
+// One list per kind: the derivation treats each kind its own way (springs: potential energy).
+struct Forces {
+  std::vector<Spring> springs;
+  std::vector<TorsionSpring> torsion_springs;
+  bool empty() const { return springs.empty() && torsion_springs.empty(); }
+};
+
 struct Subsystem {
   std::string name;
   std::vector<Coordinate> coordinates;
@@ -118,6 +148,7 @@ struct Subsystem {
   std::vector<RigidBody> bodies;
   std::vector<PointMass> masses;
   std::vector<Point> points;
+  Forces forces;  // those acting within this subsystem only (its own points and coordinates)
   Mark mark;
 };
 
@@ -170,6 +201,9 @@ struct Description {
   std::vector<Distance> distances;
   std::vector<Expr> constraints;         // free-form phi_j(q) = 0
   std::optional<Balance> balance;
+  // Forces between subsystems (points "subsystem.point"); forces written at the top level within
+  // one subsystem are moved to it.
+  Forces forces;
   // Assembly guess for closed chains: coordinate -> number (exact when rational, else
   // evaluated), with the parameters at their defaults. Coordinates not listed have no guess.
   std::map<std::string, Expr> assembly;

@@ -183,8 +183,31 @@ class Reader {
   void read_balance_fixes(const Entry& fix, const ExpressionParser& parser, Balance& b);
   void read_balanced_subsystems(const Entry& only, Balance& b);
 
+  // ---- read_forces.cpp ----
+  // Whose forces: a subsystem's (its points; its coordinates by the names the section is written
+  // in, a part's own names for a part) or, with no subsystem, the whole mechanism's.
+  struct ForceScope {
+    Subsystem* subsystem = nullptr;
+    std::vector<std::string> written_coordinates;
+  };
+  void read_forces(const Entry& e, const ForceScope& scope, const ExpressionParser& parser);
+  std::string force_type(const Entry& entry);
+  Expr force_value(const Fields& k, const std::string& key, const std::string& what,
+                   const Mark& where, const ExpressionParser& parser, bool signed_ok);
+  Spring read_spring(const Entry& entry, const ForceScope& scope, const ExpressionParser& parser);
+  std::string force_point(const YAML::Node& item, const Mark& where, const ForceScope& scope,
+                          const std::string& owner);
+  TorsionSpring read_torsion_spring(const Entry& entry, const ForceScope& scope,
+                                    const ExpressionParser& parser);
+  const Coordinate& force_coordinate(const YAML::Node& item, const Mark& where,
+                                     const ForceScope& scope, const std::string& owner);
+  void place_spring(Spring s, const ForceScope& scope);
+  void place_torsion_spring(TorsionSpring t, const ForceScope& scope);
+  void check_not_negative(const Expr& e, const YAML::Node& n, const std::string& what);
+
   std::string file_;
   std::string source_;
+  std::vector<std::string> force_names_;  // every force's, qualified: one namespace
   Description d_;
   std::map<std::string, Declared> symbols_;      // parameters, coordinates, speeds: one namespace
   std::map<std::string, std::string> owner_of_;  // coordinate -> subsystem

@@ -25,7 +25,7 @@ Description Reader::read(const YAML::Node& root) {
   Fields f(*this, root, top, "the description",
            {"mechanism", "summary", "dimensions", "parameters", "gravity", "parts", "subsystems",
             "actuators", "independent", "couplings", "distances", "constraints", "assembly",
-            "balance"},
+            "balance", "forces"},
            {"mechanism", "subsystems"});
   read_header(f);
   // Pass 1: the names expressions may use.
@@ -107,7 +107,7 @@ std::vector<Reader::Source> Reader::declare_subsystems(const Entry& subsystems) 
       sources[i].fields.emplace(
           *this, e.value, e.mark, owner,
           std::vector<std::string>{"coordinates", "speeds", "frames", "bodies", "masses",
-                                   "points"},
+                                   "points", "forces"},
           std::vector<std::string>{"coordinates"});
       read_coordinates(*sources[i].fields, s);
     }
@@ -128,6 +128,11 @@ void Reader::read_subsystem_values(std::vector<Source>& sources, const Expressio
     read_speeds(*sources[i].fields, s, parser);
     read_frames(*sources[i].fields, s, parser);
     read_elements(*sources[i].fields, s, parser);
+    if (const Entry* e = sources[i].fields->find("forces")) {
+      ForceScope scope{&s, {}};
+      for (const Coordinate& c : s.coordinates) scope.written_coordinates.push_back(c.name);
+      read_forces(*e, scope, parser);
+    }
   }
 }
 
@@ -146,6 +151,7 @@ void Reader::read_joining_sections(const Fields& f, const Mark& top, const Expre
   if (const Entry* e = f.find("constraints")) read_constraints(*e, everywhere);
   if (const Entry* e = f.find("assembly")) read_assembly(*e, everywhere);
   require_assembly_guess(f, top);
+  if (const Entry* e = f.find("forces")) read_forces(*e, {}, everywhere);
   if (const Entry* e = f.find("balance")) read_balance(*e, everywhere);
 }
 

@@ -12,6 +12,7 @@ set(MECHGEN_LOADER_SOURCES
     read_parts.cpp
     read_joining.cpp
     read_balance.cpp
+    read_forces.cpp
     read_elements.cpp
     expression_parser.cpp
     expansion_bound.cpp)

@@ -41,7 +41,7 @@ Reader::Part Reader::read_part(const Entry& entry) {
   refuse_nested_parts(body, body_mark, owner);
   part.fields.emplace(*this, body, body_mark, owner,
                       std::vector<std::string>{"coordinates", "speeds", "frames", "bodies",
-                                               "masses", "points"},
+                                               "masses", "points", "forces"},
                       std::vector<std::string>{"coordinates"});
   read_part_coordinates(part, owner);
   return part;
@@ -155,6 +155,8 @@ void Reader::read_instance(Source& src, Subsystem& s, const ExpressionParser& ev
     read_speeds(*part.fields, s, parser, s.name + "_");
     read_frames(*part.fields, s, parser);
     read_elements(*part.fields, s, parser);
+    if (const Entry* e = part.fields->find("forces"))
+      read_forces(*e, {&s, src.part_coordinates}, parser);
   }
   if (const Entry* b = f.find("base")) place_on_base(*b, part, s, everywhere);
   // points: and masses: extra points and point masses of this instance, on the part's frames
