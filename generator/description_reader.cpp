@@ -151,6 +151,15 @@ Vec3 Reader::unit_vector(const Entry& e, const std::string& what, const Expressi
 // A mass or an inertia that is a plain number must be positive; one written with parameters
 // must not be negative at their defaults (a default of -1 for a mass made M indefinite).
 void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::string& what) {
+  check_sign(e, n, what, true);
+}
+
+// A spring's stiffness or free length: the same, but 0 is accepted (a zero free length).
+void Reader::check_not_negative(const Expr& e, const YAML::Node& n, const std::string& what) {
+  check_sign(e, n, what, false);
+}
+
+void Reader::check_sign(const Expr& e, const YAML::Node& n, const std::string& what, bool strict) {
   if (!is_constant(e.value)) {
     auto v = finite_value(e.value.subs(defaults_));
     if (v && v->is_negative())
@@ -160,7 +169,8 @@ void Reader::check_positive(const Expr& e, const YAML::Node& n, const std::strin
   }
   auto v = finite_value(e.value);
   if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
-  if (*v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
+  if (strict && *v <= 0) fail(e.mark, what + " must be positive, got " + quote(n.Scalar()));
+  if (v->is_negative()) fail(e.mark, what + " must not be negative, got " + quote(n.Scalar()));
 }
 
 std::string Reader::where(const Mark& m) const {

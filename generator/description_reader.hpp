@@ -82,6 +82,8 @@ class Reader {
   Vec3 vector(const Entry* e, const Mark& where, const std::string& what, Allowed allowed,
               const ExpressionParser& parser);
   void check_positive(const Expr& e, const YAML::Node& n, const std::string& what);
+  void check_not_negative(const Expr& e, const YAML::Node& n, const std::string& what);
+  void check_sign(const Expr& e, const YAML::Node& n, const std::string& what, bool strict);
   Vec3 unit_vector(const Entry& e, const std::string& what, const ExpressionParser& parser);
 
   // ---- load_description.cpp: the steps of read() ----
@@ -203,7 +205,6 @@ class Reader {
                                      const ForceScope& scope, const std::string& owner);
   void place_spring(Spring s, const ForceScope& scope);
   void place_torsion_spring(TorsionSpring t, const ForceScope& scope);
-  void check_not_negative(const Expr& e, const YAML::Node& n, const std::string& what);
 
   std::string file_;
   std::string source_;

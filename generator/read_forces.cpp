@@ -189,16 +189,15 @@ void Reader::place_spring(Spring s, const ForceScope& scope) {
     scope.subsystem->forces.springs.push_back(std::move(s));
     return;
   }
-  const auto [sub_a, point_a] = split_point(s.point_a);
-  const auto [sub_b, point_b] = split_point(s.point_b);
-  if (sub_a != sub_b) {
+  const std::pair<std::string, std::string> a = split_point(s.point_a), b = split_point(s.point_b);
+  if (a.first != b.first) {
     d_.forces.springs.push_back(std::move(s));
     return;
   }
   auto sub = std::find_if(d_.subsystems.begin(), d_.subsystems.end(),
-                          [&](const Subsystem& x) { return x.name == sub_a; });
-  s.point_a = point_a;
-  s.point_b = point_b;
+                          [&](const Subsystem& x) { return x.name == a.first; });
+  s.point_a = a.second;
+  s.point_b = b.second;
   sub->forces.springs.push_back(std::move(s));
 }
 
@@ -210,21 +209,6 @@ void Reader::place_torsion_spring(TorsionSpring t, const ForceScope& scope) {
   Subsystem* first = subsystem_of_coordinate(d_.subsystems, t.coordinates.front());
   Subsystem* last = subsystem_of_coordinate(d_.subsystems, t.coordinates.back());
   (first == last ? first->forces : d_.forces).torsion_springs.push_back(std::move(t));
-}
-
-// A stiffness or a length: a plain number must not be negative, nor one written with parameters
-// at their defaults (a negative stiffness makes the equilibrium unstable).
-void Reader::check_not_negative(const Expr& e, const YAML::Node& n, const std::string& what) {
-  if (!is_constant(e.value)) {
-    auto v = finite_value(e.value.subs(defaults_));
-    if (v && v->is_negative())
-      fail(e.mark, what + " must not be negative, but is " + number_text(*v) +
-                       " at the parameters' defaults");
-    return;
-  }
-  auto v = finite_value(e.value);
-  if (!v) fail(e.mark, what + " must be a finite real number, got " + quote(n.Scalar()));
-  if (v->is_negative()) fail(e.mark, what + " must not be negative, got " + quote(n.Scalar()));
 }
 
 }  // namespace mechgen::loader
