@@ -55,22 +55,26 @@ add_subdirectory(generator)
 # when the committed copy (or a description's derivation report, generated/<name>.md) differs,
 # and `cmake --build build --target regenerate` refreshes both.
 set(MECHGEN_MECHANISMS delta delta_balanced delta_rods five_bar five_bar_balanced point_mass rr rr_balanced rr_masses
-    spatial_arm)
+    spatial_arm spring_arm_balanced five_bar_springs)
 # Kernel sets: every mechanism, plus variants of a description generated with other options.
 # five_bar_counter_masses: the balanced five-bar's description with its counter-masses as free
 # parameters (--no-balance), a plant whose counter-masses stay put when its payload changes.
 # rr_folded, five_bar_folded: the kernels with the parameters folded in (--fold-parameters), for
 # the benchmarks (docs/performance.md); not registered with the runtime by name.
-set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses rr_folded five_bar_folded)
+# spring_arm: the spring-balanced arm's description with its stiffness free (--no-balance), a plant
+# whose spring does work.
+set(MECHGEN_KERNELS ${MECHGEN_MECHANISMS} five_bar_counter_masses spring_arm rr_folded five_bar_folded)
 # The kernel sets the runtime's registry knows by name (`mechsim list`): the one list of them, which
 # runtime/CMakeLists.txt writes into the header runtime/registry.cpp includes.
-set(MECHGEN_REGISTERED ${MECHGEN_MECHANISMS} five_bar_counter_masses)
+set(MECHGEN_REGISTERED ${MECHGEN_MECHANISMS} five_bar_counter_masses spring_arm)
 foreach(name IN LISTS MECHGEN_MECHANISMS)
   set(MECHGEN_KERNEL_${name}_DESCRIPTION ${name})
   set(MECHGEN_KERNEL_${name}_OPTIONS "")
 endforeach()
 set(MECHGEN_KERNEL_five_bar_counter_masses_DESCRIPTION five_bar_balanced)
 set(MECHGEN_KERNEL_five_bar_counter_masses_OPTIONS --no-balance --name five_bar_counter_masses)
+set(MECHGEN_KERNEL_spring_arm_DESCRIPTION spring_arm_balanced)
+set(MECHGEN_KERNEL_spring_arm_OPTIONS --no-balance --name spring_arm)
 set(MECHGEN_KERNEL_rr_folded_DESCRIPTION rr)
 set(MECHGEN_KERNEL_rr_folded_OPTIONS --fold-parameters --name rr_folded)
 set(MECHGEN_KERNEL_five_bar_folded_DESCRIPTION five_bar)

@@ -152,6 +152,25 @@ bool balances(const BalanceSolution& s, const std::string& name) {
   return s.subsystems.empty() || std::find(s.subsystems.begin(), s.subsystems.end(), name) != s.subsystems.end();
 }
 
+// A force between subsystems counts when every subsystem whose coordinates it involves is balanced.
+ex balanced_potential_energy(const MechanismModel& m, const BalanceSolution& s) {
+  ex F = 0;
+  for (const SubsystemModel& sub : m.subsystems)
+    if (balances(s, sub.name)) F += sub.Ep_joint;
+  for (const ex& spring : m.Ep_between) {
+    bool counted = true;
+    for (const ModelCoordinate& c : m.coordinates)
+      if (spring.has(c.symbol) && !balances(s, m.subsystems[c.subsystem].name)) counted = false;
+    if (counted) F += spring;
+  }
+  return F;
+}
+
+bool has_springs(const MechanismModel& m) {
+  return !m.Ep_between.empty() ||
+         std::any_of(m.subsystems.begin(), m.subsystems.end(), [](const SubsystemModel& s) { return !s.Ep_springs.is_zero(); });
+}
+
 namespace {
 
 // What solve_balance works on, built up step by step.
@@ -178,9 +197,7 @@ ex balanced_energy(BalanceProblem& p) {
     p.unknowns.push_back(it->symbol);
   }
   p.out.subsystems = p.balance.subsystems;
-  ex F = 0;
-  for (const SubsystemModel& s : p.m.subsystems)
-    if (balances(p.out, s.name)) F += s.Ep_joint;
+  ex F = balanced_potential_energy(p.m, p.out);
   for (unsigned j = 0; p.out.subsystems.empty() && j < p.m.phi.rows(); ++j) {
     p.multipliers.emplace_back("lambda" + std::to_string(j + 1));
     F -= p.multipliers.back() * p.m.phi(j, 0);

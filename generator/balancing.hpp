@@ -52,6 +52,13 @@ struct BalanceSolution {
 // Whether subsystem `name`'s weight is balanced by s (every subsystem's without balance.subsystems).
 bool balances(const BalanceSolution& s, const std::string& name);
 
+// The potential energy the balancing makes constant: that of the balanced subsystems (gravity's
+// and their own springs') and of the springs between subsystems that involve balanced ones only.
+GiNaC::ex balanced_potential_energy(const MechanismModel& m, const BalanceSolution& s);
+
+// Whether m has springs (their energy is then part of what balancing and g# see).
+bool has_springs(const MechanismModel& m);
+
 // Solves m's balance section (m.balance must be set). Throws DescriptionError (at the balance
 // section) when the unknowns cannot balance the mechanism, naming the condition that cannot be
 // met, or when a family stays free.

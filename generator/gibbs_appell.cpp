@@ -2,6 +2,8 @@
 
 #include "trig.hpp"
 
+#include <algorithm>
+
 namespace mechgen {
 
 using GiNaC::ex;
@@ -244,6 +246,14 @@ void potential_energy(SubsystemModel& m, const Derivation& x, const Vec3& gravit
   };
   for (const RigidBody& b : x.sub.bodies) add_mass(b.mass.value, b.frame, column(b.com));
   for (const PointMass& pm : x.sub.masses) add_mass(pm.mass.value, pm.frame, column(pm.at));
+  // Springs depend on q# only, so the gradient below and g# = dEp_joint/dq# carry their forces.
+  auto point_position = [&](const std::string& name) {
+    const auto pt = std::find_if(x.sub.points.begin(), x.sub.points.end(), [&](const Point& p) { return p.name == name; });
+    return x.kin.position(pt->frame, column(pt->at));
+  };
+  m.Ep_springs = spring_energy(x.sub.forces, point_position, x.angles);
+  m.Ep += m.Ep_springs;
+  m.Ep_joint += m.Ep_springs;
   const unsigned n = static_cast<unsigned>(m.n_independent), nq = m.Gamma.rows();
   matrix grad(nq, 1);
   for (unsigned i = 0; i < n; ++i) grad(i, 0) = m.Ep.diff(x.sub.coordinates[i].symbol);
@@ -277,6 +287,23 @@ void joint_space(SubsystemModel& m, const Derivation& x) {
 }
 
 }  // namespace
+
+ex spring_energy(const Forces& forces, const std::function<matrix(const std::string&)>& position,
+                 const std::vector<symbol>& angles) {
+  ex energy = 0;
+  for (const Spring& s : forces.springs) {
+    const matrix ab = position(s.point_a).sub(position(s.point_b));
+    // |a - b|^2 with products of sines as sums: sin^2 + cos^2 folds, so a zero-free-length
+    // spring's energy is a trigonometric polynomial, as gravity's is (balancing needs that).
+    const ex squared = linearize_trig(dot(ab, ab), angles);
+    const ex& k = s.stiffness.value;
+    const ex& L0 = s.free_length.value;
+    energy += L0.is_zero() ? k * squared / 2 : k * GiNaC::pow(GiNaC::sqrt(squared) - L0, 2) / 2;
+  }
+  for (const TorsionSpring& t : forces.torsion_springs)
+    energy += t.stiffness.value * GiNaC::pow(t.angle.value - t.rest_angle.value, 2) / 2;
+  return energy;
+}
 
 SubsystemModel derive_subsystem(const Subsystem& sub, const Vec3& gravity, bool planar) {
   SubsystemModel m;

@@ -15,6 +15,7 @@
 
 #include <ginac/ginac.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,11 +47,19 @@ struct SubsystemModel {
 
   // Joint space, over the subsystem's coordinates (all independent for a serial subsystem).
   GiNaC::matrix Mr, vr, gr;
-  GiNaC::ex Ep_joint;            // potential energy in q#
+  GiNaC::ex Ep_joint;            // potential energy in q# (gravity's and the springs')
+  GiNaC::ex Ep_springs;          // the springs' part of it (also in Ep: they depend on q# only)
 
   // Named points in ground coordinates (3 x 1 each), in the description's order.
   std::vector<GiNaC::matrix> points;
 };
+
+// The potential energy of springs (description.hpp): 1/2 k (|a - b| - L0)^2, 1/2 k |a - b|^2 when
+// L0 is 0, with a, b given by `position` (a point's name -> its ground coordinates, 3 x 1); and
+// 1/2 k (angle - rest)^2 for the torsion springs. `angles`: the coordinates, for linearizing.
+GiNaC::ex spring_energy(const Forces& forces,
+                        const std::function<GiNaC::matrix(const std::string&)>& position,
+                        const std::vector<GiNaC::symbol>& angles);
 
 SubsystemModel derive_subsystem(const Subsystem& subsystem, const Vec3& gravity, bool planar);
 

@@ -3,6 +3,7 @@
 #include "diagnostic.hpp"
 #include "kinematics.hpp"
 #include "recursive_dynamics.hpp"
+#include "trig.hpp"
 
 #include <algorithm>
 #include <map>
@@ -84,7 +85,9 @@ void stack_subsystems(MechanismModel& m, const Description& d) {
       m.v(offset + i, 0) = s.vr(i, 0);
       m.g(offset + i, 0) = s.gr(i, 0);
       e.v(offset + i, 0) = r ? r->v(i, 0) : s.vr(i, 0);
-      e.g(offset + i, 0) = r ? r->g(i, 0) : s.gr(i, 0);
+      // The recursion computes gravity's forces; the subsystem's springs are added to them.
+      const ex spring_force = s.Ep_springs.diff(d.subsystems[si].coordinates[i].symbol);
+      e.g(offset + i, 0) = r ? r->g(i, 0) + spring_force : s.gr(i, 0);
       for (unsigned j = 0; j < n; ++j) {
         m.M(offset + i, offset + j) = s.Mr(i, j);
         e.M(offset + i, offset + j) = r ? r->M(i, j) : s.Mr(i, j);
@@ -101,6 +104,26 @@ std::map<std::string, matrix> point_positions(const MechanismModel& m, const Des
     for (std::size_t pi = 0; pi < d.subsystems[si].points.size(); ++pi)
       out[d.subsystems[si].name + "." + d.subsystems[si].points[pi].name] = m.subsystems[si].points[pi];
   return out;
+}
+
+// Forces between subsystems: their energies (Ep_between) and their generalised forces dEp/dq,
+// added to g and to its evaluation form.
+void forces_between(MechanismModel& m, const Description& d) {
+  const std::map<std::string, matrix> position = point_positions(m, d);
+  auto point = [&](const std::string& name) { return position.at(name); };
+  std::vector<GiNaC::symbol> angles;
+  for (const ModelCoordinate& c : m.coordinates) angles.push_back(c.symbol);
+  auto add = [&](const Forces& one) {
+    const ex energy = spring_energy(one, point, angles);
+    m.Ep_between.push_back(energy);
+    for (unsigned k = 0; k < m.coordinates.size(); ++k) {
+      const ex force = linearize_trig(energy.diff(m.coordinates[k].symbol), angles);
+      m.g(k, 0) += force;
+      m.evaluation.g(k, 0) += force;
+    }
+  };
+  for (const Spring& s : d.forces.springs) add(Forces{{s}, {}});
+  for (const TorsionSpring& t : d.forces.torsion_springs) add(Forces{{}, {t}});
 }
 
 // The rows of phi (docs/method.md §1.6): each coupling equates two points (one row per dimension),
@@ -328,6 +351,7 @@ MechanismModel derive_mechanism(const Description& d) {
   MechanismModel m;
   copy_description(m, d);
   stack_subsystems(m, d);
+  forces_between(m, d);
   std::map<std::string, int> index;
   for (unsigned i = 0; i < m.coordinates.size(); ++i) index[m.coordinates[i].name] = static_cast<int>(i);
   // Without constraints every coordinate is independent.

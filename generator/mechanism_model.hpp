@@ -43,6 +43,9 @@ struct MechanismModel {
   std::vector<std::string> point_names;        // "tip", or "leg1.tip" when subsystems share names
   std::vector<ConstraintRow> constraints;       // the rows of phi, in order
   std::optional<Balance> balance;               // the description's balance: section, as written
+  // The potential energy of each force between subsystems (the description's own forces:, in
+  // its order, springs then torsion springs), in q; a subsystem's own springs are in its Ep.
+  std::vector<GiNaC::ex> Ep_between;
 
   // M q'' + v + g = E u;  phi = 0, A q'' + b = 0;  q' = C q#', q'' = C q#'' + D
   GiNaC::matrix M, v, g;

@@ -39,7 +39,7 @@ std::vector<ModelActuator> model_actuators(const Description& d, const std::vect
 }
 
 SubsystemParts subsystem_parts(const Subsystem& s) {
-  SubsystemParts out{{}, s.bodies, s.masses, s.points};
+  SubsystemParts out{{}, s.bodies, s.masses, s.points, s.forces};
   for (const Frame& f : s.frames) out.frames.push_back(f.name);
   return out;
 }

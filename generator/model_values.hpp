@@ -40,6 +40,7 @@ struct SubsystemParts {
   std::vector<RigidBody> bodies;
   std::vector<PointMass> masses;
   std::vector<Point> points;
+  Forces forces;
 };
 
 std::vector<ModelParameter> model_parameters(const Description& d);

@@ -385,7 +385,7 @@ class Report {
 
   void heading(const std::string& title) { out_ << "### " << section_ << "." << ++part_ << " " << title << "\n\n"; }
 
-  // The bodies, point masses and points of a subsystem, one item each.
+  // The bodies, point masses, points and springs of a subsystem, one item each.
   void parts(const SubsystemParts& sub) {
     std::vector<std::string> items;
     for (const RigidBody& b : sub.bodies) {
@@ -409,6 +409,18 @@ class Report {
                       inline_math(expr(pm.mass.value)) + " at " + inline_math(pair(pm.at)) + " in the frame");
     for (const Point& pt : sub.points)
       items.push_back("point " + code(pt.name) + " on frame " + code(pt.frame) + " at " + inline_math(pair(pt.at)));
+    for (const Spring& sp : sub.forces.springs) {
+      std::string item = "spring " + code(sp.name) + " between points " + code(sp.point_a) + " and " + code(sp.point_b);
+      item += ": stiffness " + inline_math(expr(sp.stiffness.value)) + ", free length " +
+              inline_math(expr(sp.free_length.value));
+      items.push_back(item);
+    }
+    for (const TorsionSpring& t : sub.forces.torsion_springs) {
+      std::string item = "torsion spring " + code(t.name) + " on " + inline_math(expr(t.angle.value));
+      item += ": stiffness " + inline_math(expr(t.stiffness.value)) + ", rest angle " +
+              inline_math(expr(t.rest_angle.value));
+      items.push_back(item);
+    }
     if (!items.empty()) line(bullets(items));
   }
 
@@ -560,16 +572,14 @@ class Report {
     std::string unknowns;
     for (std::size_t i = 0; i < b.unknowns.size(); ++i) unknowns += (i ? ", " : "") + name(b.unknowns[i].name);
     const bool whole = b.subsystems.empty();
-    ex Ep = 0;
+    const ex Ep = balanced_potential_energy(m_, b);
     std::string listed;
     for (const SubsystemModel& s : m_.subsystems)
-      if (balances(b, s.name)) {
-        Ep += s.Ep_joint;
-        listed += (listed.empty() ? "" : ", ") + code(s.name);
-      }
+      if (balances(b, s.name)) listed += (listed.empty() ? "" : ", ") + code(s.name);
+    const std::string doers = has_springs(m_) ? "gravity and the springs do" : "gravity does";
     if (whole)
-      line("Unknowns " + inline_math(unknowns) +
-           ". The mechanism is balanced when gravity does no work in any posture: $E_p - \\sum_j \\lambda_j "
+      line("Unknowns " + inline_math(unknowns) + ". The mechanism is balanced when " + doers +
+           " no work in any posture: $E_p - \\sum_j \\lambda_j "
            "\\phi_j$ is constant for constant multipliers $\\lambda_j$, one per constraint equation. The "
            "potential energy in the coordinates:");
     else
@@ -595,7 +605,7 @@ class Report {
       return !x ? question + " is not decided symbolically (the model depends on the dependent coordinates)"
                 : *x ? yes : no;
     };
-    const std::string gravity = whole ? "With it $g^{\\#} = 0$ exactly (gravity does no work); "
+    const std::string gravity = whole ? "With it $g^{\\#} = 0$ exactly (" + doers + " no work); "
                                       : "With it the listed subsystems' entries of $g$ vanish and $g^{\\#} = C^T g$ "
                                         "is the others' weight alone; ";
     line(gravity +

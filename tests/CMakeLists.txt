@@ -66,6 +66,8 @@ mechgen_generator_test(exam_paper_five_bar)
 mechgen_generator_test(exam_paper_balancing)
 mechgen_generator_test(recursive_dynamics_test)
 mechgen_generator_test(spatial_derivation_test)
+# Springs: the forces: section, their forces against their energy's gradient, balancing with them.
+mechgen_generator_test(springs_test)
 
 # Every committed kernel and derivation report equals a fresh generation (generated/ is never
 # stale), and two generations in separate processes are byte-identical.
@@ -321,6 +323,11 @@ add_executable(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
 target_link_libraries(simulation_test PRIVATE mechgen_warnings)
 gtest_discover_tests(simulation_test)
+# The spring-held arm at run time: statics and free motion against hand formulas, balancing.
+add_executable(spring_runtime_test spring_runtime_test.cpp)
+target_link_libraries(spring_runtime_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
+target_link_libraries(spring_runtime_test PRIVATE mechgen_warnings)
+gtest_discover_tests(spring_runtime_test)
 
 # ---- the adaptive-balancing study (tools/study, runtime/tracking) ---------------------------
 

@@ -57,7 +57,7 @@ void expect_rejected(const std::vector<std::string>& args, const std::string& re
 TEST(MechsimCli, ListsTheBuiltInMechanisms) {
   const RunResult r = mechsim({"list"});
   EXPECT_EQ(r.exit_code, 0);
-  EXPECT_EQ(r.out, "delta\ndelta_balanced\ndelta_rods\nfive_bar\nfive_bar_balanced\nfive_bar_counter_masses\npoint_mass\nrr\nrr_balanced\nrr_masses\nspatial_arm\n");
+  EXPECT_EQ(r.out, "delta\ndelta_balanced\ndelta_rods\nfive_bar\nfive_bar_balanced\nfive_bar_counter_masses\nfive_bar_springs\npoint_mass\nrr\nrr_balanced\nrr_masses\nspatial_arm\nspring_arm\nspring_arm_balanced\n");
   EXPECT_EQ(r.err, "");
 }
 
@@ -140,7 +140,7 @@ TEST(MechsimCli, BadInputExitsOneWithOneLine) {
   };
   expect_rejected({}, "subcommand");
   expect_rejected({"info"}, "NAME");
-  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: delta, delta_balanced, delta_rods, five_bar, five_bar_balanced, five_bar_counter_masses, point_mass, rr, rr_balanced, rr_masses, spatial_arm)");
+  expect_rejected({"info", "nope"}, "unknown mechanism 'nope' (mechanisms: delta, delta_balanced, delta_rods, five_bar, five_bar_balanced, five_bar_counter_masses, five_bar_springs, point_mass, rr, rr_balanced, rr_masses, spatial_arm, spring_arm, spring_arm_balanced)");
   expect_rejected({"eval", "nope", "--q", "x=1"}, "unknown mechanism 'nope'");
   expect_rejected({"eval", "rr"}, "--q");
   expect_rejected({"eval", "rr", "--q", "th1=0.3,th3=1"},
