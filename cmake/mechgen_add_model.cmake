@@ -13,7 +13,7 @@
 #            description's `mechanism:` key.
 #   DEBUG_KERNELS  compile the kernels with the consumer's own flags only (see below), e.g. to
 #            step into them in a debugger.
-#   OPTIONS  further mechgen options, e.g. --no-balance (not -o, --check or --name). With
+#   OPTIONS  further mechgen options, e.g. --no-balance or --regressor (not -o, --check or --name). With
 #            --templates DIR, the templates in DIR instead of mechgen_TEMPLATE_DIR's.
 #
 # The kernels are compiled optimised (-O2, GCC and Clang) whatever the consumer's build type:

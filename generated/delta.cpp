@@ -7,7 +7,7 @@
 namespace mechgen::delta {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0xce76a136ec09d9cbull,
+static_assert(generation_stamp == 0xacf27cf5d734364eull,
               "delta.hpp and delta.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 11;
 inline constexpr int n_points = 6;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 10;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xce76a136ec09d9cbull;
+inline constexpr unsigned long long generation_stamp = 0xacf27cf5d734364eull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -150,6 +153,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = delta::actuator_coordinates;
   static constexpr const auto& parameter_names = delta::parameter_names;
   static constexpr const auto& point_names = delta::point_names;
+  static constexpr bool has_regressor = delta::has_regressor;
   static constexpr int n_base_parameters = delta::n_base_parameters;
   static constexpr const auto& base_parameter_names = delta::base_parameter_names;
   static constexpr const auto& assembly_guess = delta::assembly_guess;

@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 15;
 inline constexpr int n_points = 6;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 10;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x79dfc4a2061a1672ull;
+inline constexpr unsigned long long generation_stamp = 0x2a7116c2a9706028ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -154,6 +157,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = delta_balanced::actuator_coordinates;
   static constexpr const auto& parameter_names = delta_balanced::parameter_names;
   static constexpr const auto& point_names = delta_balanced::point_names;
+  static constexpr bool has_regressor = delta_balanced::has_regressor;
   static constexpr int n_base_parameters = delta_balanced::n_base_parameters;
   static constexpr const auto& base_parameter_names = delta_balanced::base_parameter_names;
   static constexpr const auto& assembly_guess = delta_balanced::assembly_guess;

@@ -7,7 +7,7 @@
 namespace mechgen::delta_rods {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x6e7b029f145e332cull,
+static_assert(generation_stamp == 0x02fa78edf5e91d6eull,
               "delta_rods.hpp and delta_rods.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

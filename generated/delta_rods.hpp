@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 12;
 inline constexpr int n_points = 12;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 40;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x6e7b029f145e332cull;
+inline constexpr unsigned long long generation_stamp = 0x02fa78edf5e91d6eull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "z", "th1", "th2", "th3", "ex1", "ey1", "ez1", "a1", "b1", "ex2", "ey2", "ez2", "a2", "b2", "ex3", "ey3", "ez3", "a3", "b3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -151,6 +154,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = delta_rods::actuator_coordinates;
   static constexpr const auto& parameter_names = delta_rods::parameter_names;
   static constexpr const auto& point_names = delta_rods::point_names;
+  static constexpr bool has_regressor = delta_rods::has_regressor;
   static constexpr int n_base_parameters = delta_rods::n_base_parameters;
   static constexpr const auto& base_parameter_names = delta_rods::base_parameter_names;
   static constexpr const auto& assembly_guess = delta_rods::assembly_guess;

@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 11;
 inline constexpr int n_points = 3;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 13;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x1caa4f40229a2facull;
+inline constexpr unsigned long long generation_stamp = 0x9374a0cf6fb0ad48ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y", "th11", "th12", "th21", "th22" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -150,6 +153,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = five_bar_folded::actuator_coordinates;
   static constexpr const auto& parameter_names = five_bar_folded::parameter_names;
   static constexpr const auto& point_names = five_bar_folded::point_names;
+  static constexpr bool has_regressor = five_bar_folded::has_regressor;
   static constexpr int n_base_parameters = five_bar_folded::n_base_parameters;
   static constexpr const auto& base_parameter_names = five_bar_folded::base_parameter_names;
   static constexpr const auto& assembly_guess = five_bar_folded::assembly_guess;

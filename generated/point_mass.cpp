@@ -7,7 +7,7 @@
 namespace mechgen::point_mass {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x378ab26f4127c24aull,
+static_assert(generation_stamp == 0xf93a31fb1fbda98aull,
               "point_mass.hpp and point_mass.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 2;
 inline constexpr int n_points = 0;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 1;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x378ab26f4127c24aull;
+inline constexpr unsigned long long generation_stamp = 0xf93a31fb1fbda98aull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "x", "y" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -141,6 +144,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = point_mass::actuator_coordinates;
   static constexpr const auto& parameter_names = point_mass::parameter_names;
   static constexpr const auto& point_names = point_mass::point_names;
+  static constexpr bool has_regressor = point_mass::has_regressor;
   static constexpr int n_base_parameters = point_mass::n_base_parameters;
   static constexpr const auto& base_parameter_names = point_mass::base_parameter_names;
   static constexpr const auto& assembly_guess = point_mass::assembly_guess;

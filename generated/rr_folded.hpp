@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 9;
 inline constexpr int n_points = 1;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 6;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xdc6c466fb35b0a05ull;
+inline constexpr unsigned long long generation_stamp = 0x6205d5d000253b81ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -148,6 +151,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = rr_folded::actuator_coordinates;
   static constexpr const auto& parameter_names = rr_folded::parameter_names;
   static constexpr const auto& point_names = rr_folded::point_names;
+  static constexpr bool has_regressor = rr_folded::has_regressor;
   static constexpr int n_base_parameters = rr_folded::n_base_parameters;
   static constexpr const auto& base_parameter_names = rr_folded::base_parameter_names;
   static constexpr const auto& assembly_guess = rr_folded::assembly_guess;

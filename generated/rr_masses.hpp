@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 2;
 inline constexpr int n_parameters = 13;
 inline constexpr int n_points = 5;
 inline constexpr int n_dimensions = 2;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 8;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0xb569c57388d6b172ull;
+inline constexpr unsigned long long generation_stamp = 0xa7ecc45c67c27852ull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "x1", "y1", "x2", "y2" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -152,6 +155,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = rr_masses::actuator_coordinates;
   static constexpr const auto& parameter_names = rr_masses::parameter_names;
   static constexpr const auto& point_names = rr_masses::point_names;
+  static constexpr bool has_regressor = rr_masses::has_regressor;
   static constexpr int n_base_parameters = rr_masses::n_base_parameters;
   static constexpr const auto& base_parameter_names = rr_masses::base_parameter_names;
   static constexpr const auto& assembly_guess = rr_masses::assembly_guess;

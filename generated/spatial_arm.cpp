@@ -7,7 +7,7 @@
 namespace mechgen::spatial_arm {
 
 // mechgen writes this file and the header one at a time: an interrupted run must not compile.
-static_assert(generation_stamp == 0x709c0a1c320c8579ull,
+static_assert(generation_stamp == 0x1ed19c21de49a02bull,
               "spatial_arm.hpp and spatial_arm.cpp are from different runs of mechgen: regenerate both");
 
 double get_parameter([[maybe_unused]] const Params& P, int index) noexcept {

@@ -27,11 +27,14 @@ inline constexpr int n_actuators = 3;
 inline constexpr int n_parameters = 33;
 inline constexpr int n_points = 1;
 inline constexpr int n_dimensions = 3;  // 2: planar (x, y); 3: spatial
+// Whether mechgen was run with --regressor: only then are regressor(), base_parameters(),
+// n_base_parameters and base_parameter_names defined (docs/method.md §9), here and in Kernels.
+inline constexpr bool has_regressor = true;
 inline constexpr int n_base_parameters = 15;  // columns of regressor(), entries of base_parameters()
 
 // A hash of this header and its source, checked by the source: a header and a source of
 // different runs of mechgen do not compile together.
-inline constexpr unsigned long long generation_stamp = 0x709c0a1c320c8579ull;
+inline constexpr unsigned long long generation_stamp = 0x1ed19c21de49a02bull;
 
 inline constexpr std::array<std::string_view, n_coordinates> coordinate_names{ "th1", "th2", "th3" };
 // Each coordinate's unit, from how the kinematics use it: "rad" (an angle), "m" (a length), or ""
@@ -172,6 +175,7 @@ struct Kernels {
   static constexpr const auto& actuator_coordinates = spatial_arm::actuator_coordinates;
   static constexpr const auto& parameter_names = spatial_arm::parameter_names;
   static constexpr const auto& point_names = spatial_arm::point_names;
+  static constexpr bool has_regressor = spatial_arm::has_regressor;
   static constexpr int n_base_parameters = spatial_arm::n_base_parameters;
   static constexpr const auto& base_parameter_names = spatial_arm::base_parameter_names;
   static constexpr const auto& assembly_guess = spatial_arm::assembly_guess;

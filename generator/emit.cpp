@@ -112,6 +112,8 @@ void describe_mechanism(data& ctx, const MechanismModel& m, const EmitOptions& o
   ctx.set("parameter_names", quoted_list(names));
   ctx.set("parameters", params);
   ctx.set("point_names", quoted_list(m.point_names));
+  ctx.set("has_regressor", m.has_regressor ? "true" : "false");
+  ctx.set("regressor", data{m.has_regressor});
   ctx.set("n_base_parameters", std::to_string(m.base_parameter_names.size()));
   ctx.set("base_parameter_names", quoted_list(m.base_parameter_names));
   names.clear();
@@ -301,10 +303,11 @@ data function_data(const KernelCode& k, const std::vector<KernelCode>& kernels) 
 }
 
 // Each kernel's signature and body, and its operation counts (a calling kernel's are its callee's).
-data emit_functions(const ExpressionGraph& graph, const std::map<std::string_view, const matrix*>& form,
+data emit_functions(const MechanismModel& m, const ExpressionGraph& graph, const std::map<std::string_view, const matrix*>& form,
                     const std::map<const matrix*, std::vector<int>>& nodes, std::vector<FunctionStats>& stats) {
   std::vector<KernelCode> kernels;
-  for (const KernelSpec& s : kernel_specs()) kernels.push_back(own_code(s, graph, form, nodes));
+  for (const KernelSpec& s : kernel_specs())
+    if (emitted(s, m)) kernels.push_back(own_code(s, graph, form, nodes));
   choose_callees(kernels);
   data functions{data::type::list};
   for (const KernelCode& k : kernels) {
@@ -453,11 +456,12 @@ std::map<std::string_view, const matrix*> chosen_forms(const MechanismModel& m, 
 
 // Every matrix the kernels name, in the order they first name it, entered into the graph: the
 // node of each entry, row-major.
-std::map<const matrix*, std::vector<int>> output_nodes(KernelGraph& kernels,
+std::map<const matrix*, std::vector<int>> output_nodes(const MechanismModel& m, KernelGraph& kernels,
                                                        const std::map<std::string_view, const matrix*>& form) {
   std::vector<const matrix*> matrices;
   for (const KernelSpec& s : kernel_specs())
-    for (std::string_view array : s.arrays)
+    if (emitted(s, m))
+      for (std::string_view array : s.arrays)
       if (std::find(matrices.begin(), matrices.end(), form.at(array)) == matrices.end())
         matrices.push_back(form.at(array));
   const std::vector<ex> entries = kernels.prepare(KernelGraph::entries_of(matrices));
@@ -488,14 +492,14 @@ EmittedKernels emit_kernels(const MechanismModel& m, const EmitOptions& options,
   check_kernel_specs();
   KernelGraph kernels(m);
   const std::map<std::string_view, const matrix*> form = chosen_forms(m, kernels);
-  const std::map<const matrix*, std::vector<int>> nodes = output_nodes(kernels, form);
+  const std::map<const matrix*, std::vector<int>> nodes = output_nodes(m, kernels, form);
 
   EmittedKernels out;
   out.header_name = m.name + ".hpp";
   out.source_name = m.name + ".cpp";
   data ctx;
   describe_mechanism(ctx, m, options);
-  ctx.set("functions", emit_functions(kernels.graph, form, nodes, out.stats));
+  ctx.set("functions", emit_functions(m, kernels.graph, form, nodes, out.stats));
   describe_balance(ctx, kernels.graph, m, options, balance);
 
   const auto rendering = std::chrono::steady_clock::now();

@@ -13,6 +13,7 @@ void fold_parameters(MechanismModel& model) {
       for (unsigned j = 0; j < m.cols(); ++j) m(i, j) = substitute_shared(m(i, j), values);
   };
   for (const ModelOutput& o : model_outputs()) {
+    if (!derived(o, model)) continue;
     fold(model.*o.exact);
     if (o.nested) fold(model.evaluation.*o.nested);
   }

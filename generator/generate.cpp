@@ -4,6 +4,7 @@
 #include "balancing.hpp"
 #include "fold_parameters.hpp"
 #include "mechanism_model.hpp"
+#include "regressor.hpp"
 #include "report.hpp"
 
 #include <chrono>
@@ -23,6 +24,7 @@ Generated generate(const Description& d, const GenerateOptions& options, const S
   const auto started = std::chrono::steady_clock::now();
   if (on_step) on_step("derive");
   MechanismModel model = derive_mechanism(d);
+  if (options.regressor) derive_regressor(model, d);
   const double derive_ms = ms_since(started);
   Generated out = generate(std::move(model), options, on_step);
   out.derive_ms += derive_ms;

@@ -19,6 +19,7 @@ struct GenerateOptions {
   bool balance = true;      // false: ignore a balance: section (--no-balance)
   bool fold_parameters = false;
   bool report = false;
+  bool regressor = false;   // also derive and emit the regressor in base parameters (--regressor)
 };
 
 // Called with each step's name as it starts: "derive", "balance", "report", "fold", "emit".
@@ -33,7 +34,8 @@ struct Generated {
 // Throws DescriptionError for an error the derivation or the balancing finds.
 Generated generate(const Description& description, const GenerateOptions& options,
                    const StepObserver& on_step = {});
-// The same from a derived model, which needs its description no more.
+// The same from a derived model, which needs its description no more (options.regressor is then
+// ignored: the model has its regressor when derive_regressor was called on it).
 Generated generate(MechanismModel model, const GenerateOptions& options, const StepObserver& on_step = {});
 
 }  // namespace mechgen

@@ -43,6 +43,9 @@ struct MechanismModel {
   std::vector<std::string> point_names;        // "tip", or "leg1.tip" when subsystems share names
   std::vector<ConstraintRow> constraints;       // the rows of phi, in order
   std::optional<Balance> balance;               // the description's balance: section, as written
+  // The potential energy of each force between subsystems (the description's own forces:, in
+  // its order, springs then torsion springs), in q; a subsystem's own springs are in its Ep.
+  std::vector<GiNaC::ex> Ep_between;
 
   // M q'' + v + g = E u;  phi = 0, A q'' + b = 0;  q' = C q#', q'' = C q#'' + D
   GiNaC::matrix M, v, g;
@@ -57,8 +60,10 @@ struct MechanismModel {
   // The inverse dynamics linear in the base inertial parameters (regressor.hpp):
   // M# q#'' + v# + g# = Y(q, q', q#'') theta_b, Y n_independent x n_base, theta_b n_base x 1 in
   // the parameters, each base parameter named after the standard one it leads ("leg1.link2.Izz").
+  // Derived only when asked (mechgen --regressor: derive_regressor): has_regressor says so.
   GiNaC::matrix regressor, base_parameters;
   std::vector<std::string> base_parameter_names;
+  bool has_regressor = false;
   unsigned dimensions = 2;
   bool planar() const { return dimensions == 2; }
 

@@ -30,11 +30,12 @@ const std::vector<ModelOutput>& model_outputs() {
       {"r", &MM::points, nullptr, BalanceRule::substitute},
       {"J", &MM::point_jacobian, nullptr, BalanceRule::substitute},
       {"c", &MM::point_bias, nullptr, BalanceRule::substitute},
-      {"Y", &MM::regressor, nullptr, BalanceRule::substitute},
+      {"Y", &MM::regressor, nullptr, BalanceRule::substitute, ReportPlace::none, {}, {}, Needs::regressor},
       {"theta_b", &MM::base_parameters, nullptr, BalanceRule::substitute, ReportPlace::reduced, "\\theta_b",
        "Linear in the base inertial parameters, $M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = "
        "Y(q, \\dot{q}, \\ddot{q}^{\\#}) \\, \\theta_b$, with the base parameters (in the order of "
-       "`base_parameter_names`):"},
+       "`base_parameter_names`):",
+       Needs::regressor},
   };
   return outputs;
 }
@@ -45,6 +46,18 @@ const ModelOutput& model_output(std::string_view array) {
   throw std::logic_error("no model output named '" + std::string(array) + "'");
 }
 
+bool derived(const ModelOutput& output, const MechanismModel& m) {
+  switch (output.needs) {
+    case Needs::nothing: return true;
+    case Needs::regressor: return m.has_regressor;
+  }
+  return false;
+}
+
+bool emitted(const KernelSpec& kernel, const MechanismModel& m) {
+  return std::all_of(kernel.arrays.begin(), kernel.arrays.end(),
+                     [&](std::string_view array) { return derived(model_output(array), m); });
+}
 
 // Every emitted function, in the order of the files. An output alone has its own kernel; the
 // combined kernels compute several outputs with their shared subexpressions once.

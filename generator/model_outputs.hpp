@@ -34,6 +34,12 @@ enum class ReportPlace {
   reduced,   // the reduced model (and the balanced one)
 };
 
+// What an output needs besides the derivation every generation does.
+enum class Needs {
+  nothing,
+  regressor,  // derive_regressor (mechgen --regressor): absent from the model, the files and the report otherwise
+};
+
 struct ModelOutput {
   std::string_view array;  // its name in the kernels: "M", "vr", "point_jacobian" as "J"
   GiNaC::matrix MechanismModel::*exact;
@@ -42,9 +48,13 @@ struct ModelOutput {
   ReportPlace report = ReportPlace::none;
   std::string_view tex = {};           // its symbol in the report
   std::string_view report_intro = {};  // the sentence the report puts before it, if any
+  Needs needs = Needs::nothing;
 };
 
 const std::vector<ModelOutput>& model_outputs();
+
+// Whether m has this output (an output that needs the regressor is there only after derive_regressor).
+bool derived(const ModelOutput& output, const MechanismModel& m);
 
 // The output named `array` (std::logic_error when there is none: a kernel naming an output
 // that is not in the list).
@@ -63,6 +73,9 @@ struct KernelSpec {
 // Every emitted function, in the order of the files. An output alone has its own kernel; the
 // combined kernels compute several outputs with their shared subexpressions once.
 const std::vector<KernelSpec>& kernel_specs();
+
+// Whether m has every output of the kernel: the kernels emitted for m.
+bool emitted(const KernelSpec& kernel, const MechanismModel& m);
 
 // Outputs whose evaluation form is chosen together (one choice per group: the combined kernels
 // compute the group's members from one form).

@@ -444,6 +444,7 @@ void derive_regressor(MechanismModel& m, const Description& d) {
     m.base_parameters(j, 0) = theta[j];
   }
   m.regressor = reduced(m, Y);
+  m.has_regressor = true;
 }
 
 }  // namespace mechgen

@@ -15,7 +15,8 @@
 
 namespace mechgen {
 
-// Fills m.regressor, m.base_parameters and m.base_parameter_names; needs m's complement (C, D).
+// Fills m.regressor, m.base_parameters and m.base_parameter_names and sets m.has_regressor; needs
+// m's complement (C, D). Costly (the regrouping): generate() calls it only for --regressor.
 void derive_regressor(MechanismModel& m, const Description& d);
 
 }  // namespace mechgen

@@ -44,6 +44,18 @@ target_link_libraries(mechsim_cli_test PRIVATE mechgen_warnings)
 add_dependencies(mechsim_cli_test mechsim)
 gtest_discover_tests(mechsim_cli_test)
 
+# mechsim given a description's path: generated, compiled into a module, cached, loaded (each
+# test with a cache folder of its own; most compile a small description once or twice).
+add_executable(compiled_description_test compiled_description_test.cpp)
+target_link_libraries(compiled_description_test PRIVATE mechgen_tools nlohmann_json::nlohmann_json GTest::gtest_main
+                      mechgen_warnings)
+target_compile_definitions(compiled_description_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>"
+                           MECHGEN_PATH="$<TARGET_FILE:mechgen>" MECHGEN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           MECHGEN_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                           MECHGEN_TEST_CXX="${CMAKE_CXX_COMPILER}")
+add_dependencies(compiled_description_test mechsim mechgen)
+gtest_discover_tests(compiled_description_test PROPERTIES TIMEOUT 600)
+
 # ---- generator tests (filled by the lead) ------------------------------------------------
 
 
@@ -66,6 +78,8 @@ mechgen_generator_test(exam_paper_five_bar)
 mechgen_generator_test(exam_paper_balancing)
 mechgen_generator_test(recursive_dynamics_test)
 mechgen_generator_test(spatial_derivation_test)
+# Springs: the forces: section, their forces against their energy's gradient, balancing with them.
+mechgen_generator_test(springs_test)
 
 # Every committed kernel and derivation report equals a fresh generation (generated/ is never
 # stale), and two generations in separate processes are byte-identical.
@@ -152,6 +166,29 @@ target_link_libraries(assembly_mode_test PRIVATE mechgen_runtime_checked mechgen
                       mechgen_test_model_slider_crank GTest::gtest_main)
 target_link_libraries(assembly_mode_test PRIVATE mechgen_warnings)
 gtest_discover_tests(assembly_mode_test)
+
+# Each loop keeps its own mode (runtime/assembly: one sign per block of A_free): an opposed twin
+# slider-crank whose two loops change mode at once (one sign for the whole of A_free would not
+# see it); the Delta and a planar 3-RRR assembled far from their guesses over their workspaces,
+# against closed forms, and a request beyond a singular posture refused where the path met it.
+mechgen_add_model(mechgen_test_model_boxer_twin data/assembly/boxer_twin.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+mechgen_add_model(mechgen_test_model_three_rrr data/assembly/three_rrr.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+add_executable(loop_modes_test loop_modes_test.cpp)
+target_link_libraries(loop_modes_test PRIVATE mechgen_builtin mechgen_test_model_boxer_twin
+                      mechgen_test_model_three_rrr GTest::gtest_main)
+target_link_libraries(loop_modes_test PRIVATE mechgen_warnings)
+gtest_discover_tests(loop_modes_test)
+
+# A simulation stopped where a loop changes mode: the twin slider-crank turning freely reaches
+# the crossing of its branches; the run stops there (SingularPosture, mechsim's singular-posture
+# summary) at the time energy conservation gives, instead of going on in the other mode.
+add_executable(mode_change_stop_test mode_change_stop_test.cpp)
+target_link_libraries(mode_change_stop_test PRIVATE mechgen_tools mechgen_test_model_boxer_twin
+                      GTest::gtest_main)
+target_link_libraries(mode_change_stop_test PRIVATE mechgen_warnings)
+gtest_discover_tests(mode_change_stop_test)
 
 # ---- five_bar dynamics (runtime/dynamics) -------------------------------------------------
 
@@ -321,6 +358,11 @@ add_executable(simulation_test simulation_test.cpp)
 target_link_libraries(simulation_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
 target_link_libraries(simulation_test PRIVATE mechgen_warnings)
 gtest_discover_tests(simulation_test)
+# The spring-held arm at run time: statics and free motion against hand formulas, balancing.
+add_executable(spring_runtime_test spring_runtime_test.cpp)
+target_link_libraries(spring_runtime_test PRIVATE mechgen_runtime_checked GTest::gtest_main)
+target_link_libraries(spring_runtime_test PRIVATE mechgen_warnings)
+gtest_discover_tests(spring_runtime_test)
 
 # ---- the adaptive-balancing study (tools/study, runtime/tracking) ---------------------------
 
@@ -477,10 +519,24 @@ target_link_libraries(work_free_terms_test PRIVATE Eigen3::Eigen)
 mechgen_generator_test(coordinate_units_test)
 
 # ---- constraint forces (runtime/reactions.hpp, mechsim eval's reactions) ---------------------
-add_executable(reactions_test reactions_test.cpp)
+# A loop closed by free-form constraint rows (tests/data/reactions/): test-only kernels.
+mechgen_add_model(mechgen_test_model_four_bar_free_form data/reactions/four_bar_free_form.yaml
+                  OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+# mechsim simulate's ReactionLog and the units, compiled here against the checked runtime (the
+# log's add() must not allocate).
+add_executable(reactions_test reactions_test.cpp ${PROJECT_SOURCE_DIR}/tools/reaction_log.cpp
+                              ${PROJECT_SOURCE_DIR}/tools/reaction_units.cpp)
 target_link_libraries(reactions_test PRIVATE mechgen_runtime_checked mechgen_test_model_four_bar
-                      mechgen_test_model_slider_crank nlohmann_json::nlohmann_json GTest::gtest_main)
+                      mechgen_test_model_slider_crank mechgen_test_model_four_bar_free_form
+                      nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(reactions_test PRIVATE MECHSIM_PATH="$<TARGET_FILE:mechsim>")
 target_link_libraries(reactions_test PRIVATE mechgen_warnings)
 add_dependencies(reactions_test mechsim)
 gtest_discover_tests(reactions_test)
+
+# The regressor is opt-in: rr generated in-process with and without --regressor, and a kernel set
+# of rr made without it (rr_plain, test-only) checked at compile time.
+mechgen_add_model(mechgen_test_model_rr_plain ${PROJECT_SOURCE_DIR}/mechanisms/rr.yaml
+                  NAME rr_plain OPTIONS --templates ${PROJECT_SOURCE_DIR}/templates)
+mechgen_generator_test(regressor_option_test)
+target_link_libraries(regressor_option_test PRIVATE mechgen_test_model_rr_plain)

@@ -2,7 +2,8 @@
 // every entry of its outputs (an output needs no clearing, even where most entries are always 0 and
 // are written by std::fill_n runs), and the functions that compute the same output agree, whichever
 // of them calls which. Checked on every built-in kernel set at assembled random postures: each
-// output array starts as NaN, so an entry a kernel skips stays NaN.
+// output array starts as NaN, so an entry a kernel skips stays NaN. Every built-in set has the
+// regressor (--regressor): regressor() and base_parameters() are held to the same.
 //
 // The agreement is to 1e-14 relative to the array's largest entry: every function evaluates the
 // same expression graph (one form per output, docs/method.md §8), so only the order in which a
@@ -17,12 +18,16 @@
 #include "five_bar_balanced.hpp"
 #include "five_bar_counter_masses.hpp"
 #include "five_bar_folded.hpp"
+#include "five_bar_springs.hpp"
+#include "five_bar_springs_free.hpp"
 #include "point_mass.hpp"
 #include "rr.hpp"
 #include "rr_balanced.hpp"
 #include "rr_folded.hpp"
 #include "rr_masses.hpp"
 #include "spatial_arm.hpp"
+#include "spring_arm.hpp"
+#include "spring_arm_balanced.hpp"
 
 #include <gtest/gtest.h>
 
@@ -121,6 +126,14 @@ void check_kernels() {
     K::point_jacobian(P, qp, J.data());
     K::point_bias(P, qp, qdp, c.data());
     for (const auto& [name, out] : {std::pair{"r", &r}, {"J", &J}, {"c", &c}}) expect_all_written(name, *out);
+
+    static_assert(K::has_regressor, "the built-in kernel sets are generated with --regressor");
+    std::vector<double> qdd(static_cast<std::size_t>(ni));
+    for (double& x : qdd) x = rate(rng);
+    Output Y(ni * K::n_base_parameters), theta(K::n_base_parameters);
+    K::regressor(P, qp, qdp, qdd.data(), Y.data());
+    K::base_parameters(P, theta.data());
+    for (const auto& [name, out] : {std::pair{"Y", &Y}, {"theta_b", &theta}}) expect_all_written(name, *out);
   }
 }
 
@@ -131,11 +144,15 @@ TEST(KernelContract, FiveBar) { check_kernels<mechgen::five_bar::Kernels>(); }
 TEST(KernelContract, FiveBarBalanced) { check_kernels<mechgen::five_bar_balanced::Kernels>(); }
 TEST(KernelContract, FiveBarCounterMasses) { check_kernels<mechgen::five_bar_counter_masses::Kernels>(); }
 TEST(KernelContract, FiveBarFolded) { check_kernels<mechgen::five_bar_folded::Kernels>(); }
+TEST(KernelContract, FiveBarSprings) { check_kernels<mechgen::five_bar_springs::Kernels>(); }
+TEST(KernelContract, FiveBarSpringsFree) { check_kernels<mechgen::five_bar_springs_free::Kernels>(); }
 TEST(KernelContract, PointMass) { check_kernels<mechgen::point_mass::Kernels>(); }
 TEST(KernelContract, Rr) { check_kernels<mechgen::rr::Kernels>(); }
 TEST(KernelContract, RrBalanced) { check_kernels<mechgen::rr_balanced::Kernels>(); }
 TEST(KernelContract, RrFolded) { check_kernels<mechgen::rr_folded::Kernels>(); }
 TEST(KernelContract, RrMasses) { check_kernels<mechgen::rr_masses::Kernels>(); }
 TEST(KernelContract, SpatialArm) { check_kernels<mechgen::spatial_arm::Kernels>(); }
+TEST(KernelContract, SpringArm) { check_kernels<mechgen::spring_arm::Kernels>(); }
+TEST(KernelContract, SpringArmBalanced) { check_kernels<mechgen::spring_arm_balanced::Kernels>(); }
 
 }  // namespace
