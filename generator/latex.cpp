@@ -79,6 +79,7 @@ struct Signed {
   bool negative = false;
   std::string text;  // without the sign
   std::string key;   // the text without its numeric coefficient: the sort key of a sum's terms
+  ex value = 0;      // the term (text is that of -value when negative)
 };
 
 struct Factor {
@@ -92,6 +93,14 @@ struct Factor {
 class Render {
  public:
   explicit Render(const LatexPrinter& p) : p_(p) {}
+
+  std::vector<std::string> lines(const ex& e, double width) const {
+    const std::string whole = text(e);
+    if (latex_width(whole) <= width) return {whole};
+    if (is_a<GiNaC::add>(e)) return sum_lines(terms(e), false, width);
+    if (is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e)) return product_lines(e, width);
+    return {whole};
+  }
 
   std::string text(const ex& e) const {
     if (is_a<GiNaC::add>(e)) return join(terms(e), false);
@@ -113,14 +122,19 @@ class Render {
   }
 
   Signed signed_term(const ex& e) const {
+    Signed s;
     if (is_a<numeric>(e)) {
       const numeric n = ex_to<numeric>(e);
-      if (n.is_real() && n.is_negative()) return {true, leaf(-n), ""};
-      return {false, leaf(n), ""};
+      if (n.is_real() && n.is_negative()) s = {true, leaf(-n), ""};
+      else s = {false, leaf(n), ""};
+    } else if (is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e)) {
+      s = product(e);
+    } else {
+      const std::string t = text(e);
+      s = {false, t, t};
     }
-    if (is_a<GiNaC::mul>(e) || is_a<GiNaC::power>(e)) return product(e);
-    const std::string t = text(e);
-    return {false, t, t};
+    s.value = e;
+    return s;
   }
 
   std::vector<Signed> terms(const ex& sum) const {
@@ -130,6 +144,92 @@ class Render {
       return std::tie(a.key, a.text, a.negative) < std::tie(b.key, b.text, b.negative);
     });
     return t;
+  }
+
+  // The terms packed greedily into lines; a term too wide alone is broken itself.
+  std::vector<std::string> sum_lines(const std::vector<Signed>& t, bool flip, double width) const {
+    std::vector<std::string> out;
+    std::string line;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const bool negative = t[i].negative != flip;
+      const std::string sign = i == 0 ? (negative ? "-" : "") : (negative ? "- " : "+ ");
+      const std::string piece = sign + t[i].text;
+      if (latex_width(piece) > width) {
+        if (!line.empty()) out.push_back(line);
+        std::vector<std::string> inner = lines(t[i].negative ? -t[i].value : t[i].value, width - latex_width(sign));
+        inner.front() = sign + inner.front();
+        out.insert(out.end(), inner.begin(), inner.end());
+        line.clear();
+      } else if (!line.empty() && latex_width(line) + 1 + latex_width(piece) > width) {
+        out.push_back(line);
+        line = piece;
+      } else {
+        line += (line.empty() ? "" : " ") + piece;
+      }
+    }
+    if (!line.empty()) out.push_back(line);
+    return out;
+  }
+
+  // A fraction as 1/denominator times its numerator broken; a product around its widest sum.
+  std::vector<std::string> product_lines(const ex& e, double width) const {
+    const std::string whole = text(e);
+    ex den = 1;
+    const ex factors = is_a<GiNaC::mul>(e) ? e : GiNaC::lst{e};
+    for (std::size_t i = 0; i < factors.nops(); ++i) {
+      const ex& x = factors.op(i);
+      if (is_a<numeric>(x)) den *= ex_to<numeric>(x).denom();
+      if (is_a<GiNaC::power>(x) && is_a<numeric>(x.op(1)) && ex_to<numeric>(x.op(1)).is_real() &&
+          ex_to<numeric>(x.op(1)).is_negative())
+        den *= GiNaC::pow(x.op(0), -x.op(1));
+    }
+    if (!den.is_equal(1)) return fraction_lines(e, den, width);
+    ex widest = 0;
+    ex exponent = 1;
+    double widest_width = -1;
+    for (std::size_t i = 0; i < factors.nops(); ++i) {
+      const ex& x = factors.op(i);
+      const ex base = is_a<GiNaC::power>(x) ? x.op(0) : x;
+      const ex k = is_a<GiNaC::power>(x) ? x.op(1) : ex(1);
+      if (!is_a<GiNaC::add>(base) || !is_a<numeric>(k) || !ex_to<numeric>(k).is_pos_integer()) continue;
+      const double w = latex_width(text(base));
+      if (w > widest_width) {
+        widest_width = w;
+        widest = base;
+        exponent = k;
+      }
+    }
+    if (widest_width < 0) return {whole};
+    const std::vector<Signed> t = terms(widest);
+    const bool flip = t.front().negative;
+    ex rest = e / GiNaC::pow(widest, exponent);
+    if (flip && ex_to<numeric>(exponent).is_odd()) rest = -rest;
+    std::string prefix = rest.is_equal(1) ? "" : rest.is_equal(-1) ? "-" : text(rest) + " ";
+    std::vector<std::string> inner = sum_lines(t, flip, width - latex_width(prefix) - 1);
+    inner.front() = prefix + "\\bigl(" + inner.front();
+    inner.back() += " \\bigr)" + (exponent.is_equal(1) ? std::string() : "^{" + text(exponent) + "}");
+    return inner;
+  }
+
+  std::vector<std::string> fraction_lines(const ex& e, ex den, double width) const {
+    if (text(den).front() == '-') den = -den;
+    const std::string d = text(den);
+    const ex num = e * den;
+    const std::string prefix = "\\frac{1}{" + d + "} \\Bigl(";
+    if (latex_width(prefix) <= width / 2) {
+      std::vector<std::string> n = lines(num, width - latex_width(prefix));
+      if (n.size() == 1) return {text(e)};
+      n.front() = prefix + n.front();
+      n.back() += " \\Bigr)";
+      return n;
+    }
+    std::vector<std::string> n = lines(num, width - 2), dl = lines(den, width - 4);
+    n.front() = "\\Bigl(" + n.front();
+    n.back() += " \\Bigr)";
+    dl.front() = "\\Bigm/ \\Bigl(" + dl.front();
+    dl.back() += " \\Bigr)";
+    n.insert(n.end(), dl.begin(), dl.end());
+    return n;
   }
 
   static std::string join(const std::vector<Signed>& t, bool flip) {
@@ -268,6 +368,93 @@ std::string latex_name(const std::string& name) {
   if (primes > 2) p.head += "^{(" + std::to_string(primes) + ")}";
   return latex_of(p);
 }
+
+std::vector<std::string> LatexPrinter::lines(const ex& e, double width) const {
+  register_print_functions();
+  return Render(*this).lines(e, width);
+}
+
+namespace {
+
+// latex_width's reader: one pass over the text, a brace group read as its width.
+class WidthReader {
+ public:
+  explicit WidthReader(const std::string& s) : s_(s) {}
+
+  double all() {
+    double w = 0;
+    while (i_ < s_.size()) {
+      w += sequence();
+      if (i_ < s_.size()) ++i_;  // an unmatched }
+    }
+    return w;
+  }
+
+ private:
+  double sequence() {
+    double w = 0;
+    while (i_ < s_.size() && s_[i_] != '}') w += token();
+    return w;
+  }
+
+  double argument() {
+    while (i_ < s_.size() && s_[i_] == ' ') ++i_;
+    if (i_ >= s_.size()) return 0;
+    if (s_[i_] != '{') return token();
+    ++i_;
+    const double w = sequence();
+    if (i_ < s_.size()) ++i_;
+    return w;
+  }
+
+  std::string command() {
+    const std::size_t begin = ++i_;
+    while (i_ < s_.size() && std::isalpha(static_cast<unsigned char>(s_[i_]))) ++i_;
+    if (i_ == begin && i_ < s_.size()) ++i_;  // \\, \#, \,
+    return s_.substr(begin, i_ - begin);
+  }
+
+  double command_width(const std::string& c) {
+    static const std::set<std::string> accents{"dot", "ddot", "mathbf", "mathrm", "text", "hat", "bar", "tilde"};
+    static const std::set<std::string> sized{"left", "right", "bigl", "bigr", "Bigl", "Bigr", "Bigm", "big", "Big"};
+    if (c == "frac") {
+      const double a = argument();
+      return std::max(a, argument()) + 0.4;
+    }
+    if (c == "sqrt") return argument() + 1.2;
+    if (accents.count(c)) return argument();
+    if (sized.count(c)) return argument();
+    if (c == "begin" || c == "end") {
+      argument();
+      if (c == "begin" && i_ < s_.size() && s_[i_] == '{') argument();  // array's column spec
+      return 0;
+    }
+    if (c == "quad") return 2;
+    if (c == "qquad") return 4;
+    if (c == "," || c == ";" || c == "\\") return 0.3;
+    if (c == "sin" || c == "cos" || c == "tan") return 2.4;
+    return 1;  // a Greek letter, a symbol
+  }
+
+  double token() {
+    const char c = s_[i_];
+    if (c == '\\') return command_width(command());
+    if (c == '{') return argument();
+    ++i_;
+    if (c == '_' || c == '^') return 0.7 * argument();
+    if (c == ' ' || c == '&') return 0;
+    if (c == '+' || c == '-' || c == '=' || c == '<' || c == '>') return 2;  // with the spaces around
+    if (c == ',' || c == ':' || c == ';' || c == '.') return 0.7;
+    return 1;
+  }
+
+  const std::string& s_;
+  std::size_t i_ = 0;
+};
+
+}  // namespace
+
+double latex_width(const std::string& tex) { return WidthReader(tex).all(); }
 
 void LatexPrinter::bind(const GiNaC::symbol& s, std::string latex) { names_[s] = std::move(latex); }
 

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 namespace mechgen {
 
@@ -19,11 +20,21 @@ namespace mechgen {
 // th1' -> \dot{\theta}_{1}, an acceleration th1'' -> \ddot{\theta}_{1}; other names \mathrm{name}.
 std::string latex_name(const std::string& name);
 
+// The width of LaTeX math as typeset, roughly, in letters (an italic letter is 1, a binary
+// operator with its spaces 2, a subscript 0.7 of its text, a fraction its wider part): enough
+// to decide where to break a line, not to measure it.
+double latex_width(const std::string& tex);
+
 class LatexPrinter {
  public:
   // How a symbol is spelled; unbound symbols are spelled latex_name(their name).
   void bind(const GiNaC::symbol& s, std::string latex);
   std::string operator()(const GiNaC::ex& e) const;
+  // e over lines no wider than `width` (latex_width): a sum breaks before its + and - signs, a
+  // product around its widest sum (a \bigl( on one line, its \bigr) on a later one), a fraction
+  // as 1/denominator times its broken numerator. Continuation lines start with their sign; a
+  // part that cannot be broken stays whole on its line.
+  std::vector<std::string> lines(const GiNaC::ex& e, double width) const;
   // The spelling of a symbol (bound or by latex_name).
   std::string name(const GiNaC::symbol& s) const;
 

@@ -7,6 +7,7 @@
 #include "trig.hpp"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 
 namespace mechgen {
@@ -18,8 +19,8 @@ using GiNaC::matrix;
 
 namespace {
 
-// Rows of a bmatrix wider than this (LaTeX source characters) make the matrix a list of entries.
-constexpr std::size_t max_row_chars = 200;
+constexpr double line_width = report_line_width;
+constexpr std::size_t max_block_chars = report_max_math_chars;
 // Sines and cosines of sums of more coordinates than this are not expanded (see Report::expr).
 constexpr std::size_t max_trig_width = 3;
 // Fractions whose denominators multiply more posture-dependent factors are not reduced.
@@ -83,6 +84,14 @@ std::string roman(const std::string& s) {
   return "\\mathrm{" + out + "}";
 }
 
+// One displayed relation `lhs rel rhs`, its right side over lines. With no rhs, the row is a
+// part of a long chain of names (`A_{1,4} = A_{2,5} =`) continued on the next row.
+struct Equation {
+  std::string lhs;
+  std::vector<std::string> rhs;
+  std::string rel = "=";
+};
+
 class Report {
  public:
   Report(const MechanismModel& m, const BalanceSolution* balance, const MechanismModel* balanced,
@@ -139,16 +148,32 @@ class Report {
   // sines and cosines of sums expanded (the paper's M#11 has cos(th2) where C^T M C has
   // sin(th1) sin(th1 + th2) + cos(th1) cos(th1 + th2)); its term count when too large.
   std::string expr(const ex& e) {
+    const std::vector<std::string> l = expr_lines(e, 1e9);
+    return l.front();
+  }
+
+  // e (its shortest form) over lines no wider than `width`, or its number of terms.
+  std::vector<std::string> expr_lines(const ex& e, double width) {
     const std::size_t n = term_count(e);
-    if (n > report_max_terms) return "\\text{(" + std::to_string(n) + " terms)}";
+    if (n > report_max_terms) return {"\\text{(" + std::to_string(n) + " terms)}"};
+    auto known = forms_.find(e);
+    if (known == forms_.end()) known = forms_.emplace(e, form(e)).first;
+    return tex_.lines(known->second, width);
+  }
+
+  ex form(const ex& e) {
     // A spatial fraction in the coordinates as derived: C and D are canonical fractions
     // (mechanism_model.cpp), the rest sums and products of them; normalising again would factor
     // them differently from run to run, and costs seconds of polynomial gcds for a Delta.
-    if (!m_.planar() && posture_denominator(e, basis_.angles)) return tex_(e);
-    std::string best = tex_(e);
+    if (!m_.planar() && posture_denominator(e, basis_.angles)) return e;
+    ex best = e;
+    std::size_t best_size = tex_(e).size();
     auto consider = [&](const ex& form) {
-      const std::string t = tex_(form);
-      if (t.size() < best.size()) best = t;
+      const std::size_t size = tex_(form).size();
+      if (size < best_size) {
+        best = form;
+        best_size = size;
+      }
     };
     consider(fold_squares(e.expand()));
     // Reduced forms of sines and cosines of long sums (a chain's) only grow: not tried.
@@ -192,51 +217,54 @@ class Report {
   // Sines and cosines of sums expanded, reduced modulo sin^2 + cos^2 = 1, back in sin and cos.
   ex reduced(const ex& e) const { return trig_reduce(e, basis_).subs(back_, GiNaC::subs_options::no_pattern); }
 
-  std::string bmatrix(const std::vector<std::vector<std::string>>& cells) const {
-    std::string s = "\\begin{bmatrix}";
+  // A matrix as an array with its columns counted (amsmath's matrix stops at 10 columns).
+  static std::string array(const std::vector<std::vector<std::string>>& cells) {
+    std::string s = "\\left[\\begin{array}{" + std::string(cells.front().size(), 'c') + "}";
     for (std::size_t i = 0; i < cells.size(); ++i) {
       s += i ? " \\\\ " : " ";
       for (std::size_t j = 0; j < cells[i].size(); ++j) s += (j ? " & " : "") + cells[i][j];
     }
-    return s + " \\end{bmatrix}";
+    return s + " \\end{array}\\right]";
   }
 
-  std::string column(const std::vector<std::string>& entries) const {
-    std::vector<std::vector<std::string>> cells;
-    for (const std::string& e : entries) cells.push_back({e});
-    return bmatrix(cells);
+  static double array_width(const std::vector<std::vector<std::string>>& cells) {
+    std::vector<double> columns(cells.front().size(), 0);
+    for (const auto& row : cells)
+      for (std::size_t j = 0; j < row.size(); ++j) columns[j] = std::max(columns[j], latex_width(row[j]));
+    double w = 2;
+    for (double c : columns) w += c + 2;
+    return w;
   }
 
-  std::string row_transposed(const std::vector<std::string>& entries) const {
-    return bmatrix({entries}) + "^T";
-  }
-
-  // `lhs = M` as one display: a bmatrix when its rows are short, else a list of the entries
-  // (equal entries together, zeros summarised), as the paper lists M#11, M#12 = M#21, ...
-  void show(const std::string& lhs, const matrix& m) {
-    if (m.rows() == 0 || m.cols() == 0) {
-      line("$" + lhs + "$ is empty.");
-      return;
+  // A list of names (coordinates) as a transposed tuple over lines.
+  static std::vector<std::string> tuple_lines(const std::vector<std::string>& items, double width) {
+    std::vector<std::string> out{"("};
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string piece = items[i] + (i + 1 < items.size() ? "," : ")^T");
+      if (out.back() != "(" && latex_width(out.back()) + 1 + latex_width(piece) > width)
+        out.push_back(piece);
+      else
+        out.back() += (out.back() == "(" ? "" : " ") + piece;
     }
+    return out;
+  }
+
+  // `lhs = m`: one array when it fits the line, else its entries one by one (equal entries
+  // together, zeros summarised), as the paper lists M#11, M#12 = M#21, ...
+  std::vector<Equation> matrix_equations(const std::string& lhs, const matrix& m) {
     std::vector<std::vector<std::string>> cells(m.rows());
-    std::size_t widest = 0;
-    for (unsigned i = 0; i < m.rows(); ++i) {
-      std::size_t width = 0;
-      for (unsigned j = 0; j < m.cols(); ++j) {
-        cells[i].push_back(expr(m(i, j)));
-        width += cells[i].back().size() + 3;
-      }
-      widest = std::max(widest, width);
-    }
-    if (widest <= max_row_chars) {
-      math(lhs + " = " + bmatrix(cells));
-      return;
-    }
+    for (unsigned i = 0; i < m.rows(); ++i)
+      for (unsigned j = 0; j < m.cols(); ++j) cells[i].push_back(expr(m(i, j)));
+    const std::string whole = array(cells);
+    if (latex_width(lhs) + 2 + array_width(cells) <= line_width && whole.size() + 60 <= max_block_chars)
+      return {{lhs, {whole}}};
+    // An entry's index; a name with a subscript of its own is parenthesised: (R_{B1})_{1,2}.
+    const std::string base = lhs.find('_') == std::string::npos ? lhs : "(" + lhs + ")";
     auto index = [&](unsigned i, unsigned j) {
       const std::string row = std::to_string(i + 1);
-      return lhs + "_{" + (m.cols() == 1 ? row : row + "," + std::to_string(j + 1)) + "}";
+      return base + "_{" + (m.cols() == 1 ? row : row + "," + std::to_string(j + 1)) + "}";
     };
-    std::vector<std::pair<std::string, std::string>> rows;  // names, value
+    std::vector<Equation> out;
     bool zeros = false;
     std::vector<std::vector<bool>> done(m.rows(), std::vector<bool>(m.cols(), false));
     for (unsigned i = 0; i < m.rows(); ++i)
@@ -246,33 +274,98 @@ class Report {
           zeros = true;
           continue;
         }
-        std::string names = index(i, j);
+        std::vector<std::string> names{index(i, j)};
         for (unsigned k = i; k < m.rows(); ++k)
           for (unsigned l = 0; l < m.cols(); ++l)
             if ((k > i || l > j) && !done[k][l] && cells[k][l] == cells[i][j]) {
-              names += " = " + index(k, l);
+              names.push_back(index(k, l));
               done[k][l] = true;
             }
-        rows.emplace_back(names, cells[i][j]);
+        const std::vector<Equation> chain = name_chain(names);
+        out.insert(out.end(), chain.begin(), chain.end() - 1);
+        out.push_back({chain.back().lhs, expr_lines(m(i, j), line_width - latex_width(chain.back().lhs) - 2)});
       }
-    if (zeros) rows.emplace_back("\\text{other entries of } " + lhs, "0");
-    std::string s = "\\begin{aligned}\n";
-    for (const auto& [names, value] : rows) s += names + " &= " + value + " \\\\\n";
-    math(s + "\\end{aligned}");
+    if (zeros) out.push_back({"\\text{other entries of } " + lhs, {"0"}});
+    return out;
+  }
+
+  // Equal names as rows of a chain a third of a line wide at most; the last row's rhs is empty
+  // for the caller to fill.
+  static std::vector<Equation> name_chain(const std::vector<std::string>& names) {
+    std::vector<Equation> out{{names.front(), {}}};
+    for (std::size_t k = 1; k < names.size(); ++k) {
+      if (latex_width(out.back().lhs) + 2 + latex_width(names[k]) > line_width / 3)
+        out.push_back({names[k], {}});
+      else
+        out.back().lhs += " = " + names[k];
+    }
+    return out;
+  }
+
+  Equation equation(const std::string& lhs, const ex& value) {
+    return {lhs, expr_lines(value, line_width - latex_width(lhs) - 2)};
+  }
+
+  void show(const std::string& lhs, const matrix& m) {
+    if (m.rows() == 0 || m.cols() == 0) {
+      line("$" + lhs + "$ is empty.");
+      return;
+    }
+    display(matrix_equations(lhs, m));
+  }
+
+  // Equations as numbered displays: one line when it is one, else aligned rows, split into
+  // displays of at most max_block_chars.
+  void display(const std::vector<Equation>& eqs) {
+    if (eqs.size() == 1 && eqs[0].rhs.size() == 1) {
+      math(eqs[0].lhs + " " + eqs[0].rel + " " + eqs[0].rhs[0]);
+      return;
+    }
+    std::vector<std::string> rows;
+    for (const Equation& e : eqs) {
+      if (e.rhs.empty()) {
+        rows.push_back(e.lhs + " " + e.rel);
+        continue;
+      }
+      rows.push_back(e.lhs + " &" + e.rel + " " + e.rhs.front());
+      for (std::size_t k = 1; k < e.rhs.size(); ++k) rows.push_back("&\\quad " + e.rhs[k]);
+    }
+    std::string block;
+    for (const std::string& row : rows) {
+      if (!block.empty() && block.size() + row.size() + 60 > max_block_chars) {
+        math("\\begin{aligned}\n" + block + "\n\\end{aligned}");
+        block.clear();
+      }
+      block += (block.empty() ? "" : " \\\\\n") + row;
+    }
+    math("\\begin{aligned}\n" + block + "\n\\end{aligned}");
   }
 
   // ---- output ---------------------------------------------------------------------------
 
   void line(const std::string& s) { out_ << s << "\n\n"; }
-  void math(const std::string& s) { out_ << "$$\n" << s << "\n$$\n\n"; }
+  void math(const std::string& s) { out_ << "$$\n" << s << " \\tag{" << ++equation_ << "}\n$$\n\n"; }
   std::string inline_math(const std::string& s) const { return "$" + s + "$"; }
   std::string name(const std::string& s) const { return latex_name(s); }
+  static std::string join_names(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  }
 
-  // The coordinates at `indices` (into q), as a transposed row.
-  std::string coordinate_list(const std::vector<int>& indices) const {
+  // `lhs = (coordinates at indices into q)^T`, over lines.
+  Equation coordinate_list(const std::string& lhs, const std::vector<int>& indices) const {
     std::vector<std::string> names;
     for (int k : indices) names.push_back(name(m_.coordinates[static_cast<std::size_t>(k)].name));
-    return row_transposed(names);
+    return {lhs, tuple_lines(names, line_width - latex_width(lhs) - 2)};
+  }
+
+  // The coordinates at `indices`, each in its own inline math (text can break between them).
+  std::string inline_coordinates(const std::vector<int>& indices) const {
+    std::string out;
+    for (int k : indices)
+      out += (out.empty() ? "" : ", ") + inline_math(name(m_.coordinates[static_cast<std::size_t>(k)].name));
+    return out;
   }
 
   // The indices into q of subsystem k's coordinates.
@@ -290,17 +383,15 @@ class Report {
     return s + ")";
   }
 
-  std::string matrix_tex(const matrix& m) {
-    std::vector<std::vector<std::string>> cells(m.rows());
-    for (unsigned i = 0; i < m.rows(); ++i)
-      for (unsigned j = 0; j < m.cols(); ++j) cells[i].push_back(expr(m(i, j)));
-    return bmatrix(cells);
+  // A position or velocity column: its first m_.dimensions entries.
+  std::vector<Equation> vec(const std::string& lhs, const matrix& v) {
+    matrix e(std::min<unsigned>(m_.dimensions, v.rows()), 1);
+    for (unsigned i = 0; i < e.rows(); ++i) e(i, 0) = v(i, 0);
+    return matrix_equations(lhs, e);
   }
 
-  std::string vec(const matrix& v) {
-    std::vector<std::string> e;
-    for (unsigned i = 0; i < m_.dimensions && i < v.rows(); ++i) e.push_back(expr(v(i, 0)));
-    return column(e);
+  static void append(std::vector<Equation>& to, const std::vector<Equation>& more) {
+    to.insert(to.end(), more.begin(), more.end());
   }
 
   // ---- sections -------------------------------------------------------------------------
@@ -334,13 +425,10 @@ class Report {
            << c_literal(p.default_value.to_double()) << " |\n";
     out_ << "\n";
     line("Gravity:");
-    math("\\mathbf{g} = " + vec(m_.gravity));
+    display(vec("\\mathbf{g}", m_.gravity));
     std::vector<std::string> subs;
-    for (std::size_t k = 0; k < m_.subsystems.size(); ++k) {
-      std::string q;
-      for (int i : coordinates_of(k)) q += (q.empty() ? "" : ", ") + name(m_.coordinates[static_cast<std::size_t>(i)].name);
-      subs.push_back(code(m_.subsystems[k].name) + ": coordinates " + inline_math(q));
-    }
+    for (std::size_t k = 0; k < m_.subsystems.size(); ++k)
+      subs.push_back(code(m_.subsystems[k].name) + ": coordinates " + inline_coordinates(coordinates_of(k)));
     line("Subsystems:\n\n" + bullets(subs));
     if (!m_.actuators.empty()) {
       std::vector<std::string> acts;
@@ -352,7 +440,7 @@ class Report {
     std::vector<int> all(m_.coordinates.size());
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     line("Coordinates and independent coordinates:");
-    math("q = " + coordinate_list(all) + ", \\quad q^{\\#} = " + coordinate_list(m_.independent));
+    display({coordinate_list("q", all), coordinate_list("q^{\\#}", m_.independent)});
   }
 
   // Subsystem k: its parts, then the steps of its derivation, each under its own heading.
@@ -377,7 +465,7 @@ class Report {
     heading("Joint space");
     line("$M^{\\#} = \\Psi^T C^T M C \\Psi$, $v^{\\#} = \\Psi^T C^T (M (C \\dot{\\Psi} \\dot{q}^{\\#} + D) + v)$ "
          "with $D = [0; b]$, and $g^{\\#} = \\partial E_p / \\partial q^{\\#}$ "
-         "($M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = $ the efforts conjugate to $\\dot{q}^{\\#}$):");
+         "($M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#}$ equals the efforts conjugate to $\\dot{q}^{\\#}$):");
     show("M^{\\#}", s.Mr);
     show("v^{\\#}", s.vr);
     show("g^{\\#}", s.gr);
@@ -392,10 +480,11 @@ class Report {
       std::string inertia = "central moment of inertia " + inline_math(expr(b.inertia.value));
       if (!m_.planar()) {
         const InertiaTensor& t = b.tensor;
-        inertia = "central inertia tensor " +
-                  inline_math("(I_{xx}, I_{yy}, I_{zz}, I_{xy}, I_{xz}, I_{yz}) = (" + expr(t.xx.value) + ", " +
-                              expr(t.yy.value) + ", " + expr(t.zz.value) + ", " + expr(t.xy.value) + ", " +
-                              expr(t.xz.value) + ", " + expr(t.yz.value) + ")");
+        // One inline math per component: the text can break between them.
+        inertia = "central inertia tensor " + inline_math("I_{xx} = " + expr(t.xx.value)) + ", " +
+                  inline_math("I_{yy} = " + expr(t.yy.value)) + ", " + inline_math("I_{zz} = " + expr(t.zz.value)) +
+                  ", " + inline_math("I_{xy} = " + expr(t.xy.value)) + ", " +
+                  inline_math("I_{xz} = " + expr(t.xz.value)) + ", " + inline_math("I_{yz} = " + expr(t.yz.value));
         if (!b.orientation_angle.value.is_zero())
           inertia += " in the frame's axes turned by " + inline_math(expr(b.orientation_angle.value)) + " about " +
                      inline_math(pair(b.orientation_axis));
@@ -414,18 +503,15 @@ class Report {
 
   // q# and p# of the subsystem (its coordinates are q at `q`), and Psi when speeds are given.
   void speeds(const SubsystemModel& s, const std::vector<int>& q) {
-    std::vector<std::string> p_sharp, p_sharp_def;
-    for (std::size_t i = 0; i < s.n_independent; ++i) {
-      p_sharp.push_back(tex_(s.p[i].p));
-      p_sharp_def.push_back(expr(s.p[i].definition));
-    }
     if (!s.speeds_given) {
       line("No `speeds`: the quasi-velocities $p^{\\#}$ are the coordinate rates, $\\Psi = I$.");
-      math("q^{\\#} = " + coordinate_list(q) + ", \\quad p^{\\#} = \\dot{q}^{\\#}");
+      display({coordinate_list("q^{\\#}", q), {"p^{\\#}", {"\\dot{q}^{\\#}"}}});
       return;
     }
     line("The description's `speeds`, $p^{\\#} = \\Psi \\dot{q}^{\\#}$:");
-    math("q^{\\#} = " + coordinate_list(q) + ", \\quad p^{\\#} = " + column(p_sharp) + " = " + column(p_sharp_def));
+    std::vector<Equation> eqs{coordinate_list("q^{\\#}", q)};
+    for (std::size_t i = 0; i < s.n_independent; ++i) eqs.push_back(equation(tex_(s.p[i].p), s.p[i].definition));
+    display(eqs);
     show("\\Psi", s.Psi);
     show("\\Psi^{-1}", s.Psi_inv);
   }
@@ -444,34 +530,37 @@ class Report {
     for (const std::string& frame : s.parts.frames) {
       const FrameState& st = kin.frames.at(frame);
       const std::string fn = roman(frame);
-      const std::string orientation =
-          m_.planar() ? "\\theta_{" + fn + "} = " + expr(st.angle) : "R_{" + fn + "} = " + matrix_tex(st.R);
-      const std::string omega = m_.planar() ? expr(st.omega(2, 0)) : vec(st.omega);
-      math(fn + ":\\quad " + orientation + ", \\quad \\mathbf{r}_{" + fn + "} = " + vec(st.r) + ", \\quad \\omega_{" +
-           fn + "} = " + omega + ", \\quad [\\mathbf{v}_{" + fn + "}]_{" + fn + "} = " + vec(st.v));
+      std::vector<Equation> eqs;
+      if (m_.planar()) {
+        eqs.push_back(equation("\\theta_{" + fn + "}", st.angle));
+        append(eqs, vec("\\mathbf{r}_{" + fn + "}", st.r));
+        eqs.push_back(equation("\\omega_{" + fn + "}", st.omega(2, 0)));
+      } else {
+        append(eqs, matrix_equations("R_{" + fn + "}", st.R));
+        append(eqs, vec("\\mathbf{r}_{" + fn + "}", st.r));
+        append(eqs, vec("\\omega_{" + fn + "}", st.omega));
+      }
+      append(eqs, vec("[\\mathbf{v}_{" + fn + "}]_{" + fn + "}", st.v));
+      display(eqs);
     }
     if (!s.q_dependent.empty()) {
       line("Centres of mass in ground coordinates, the dependent coordinates $q^{\\circ}$:");
-      std::vector<std::string> names, values;
+      std::vector<Equation> eqs;
       std::size_t k = 0;
       auto add = [&](const std::string& frame, const Vec3& at) {
         const matrix r = kin.position(frame, mechgen::column(at));
-        for (unsigned i = 0; i < m_.dimensions; ++i) {
-          names.push_back(tex_(s.q_dependent[k++]));
-          values.push_back(expr(r(i, 0)));
-        }
+        for (unsigned i = 0; i < m_.dimensions; ++i) eqs.push_back(equation(tex_(s.q_dependent[k++]), r(i, 0)));
       };
       for (const RigidBody& b : s.parts.bodies) add(b.frame, b.com);
       for (const PointMass& pm : s.parts.masses) add(pm.frame, pm.at);
-      math(column(names) + " = " + column(values));
+      display(eqs);
     }
     if (!s.points.empty()) {
       line("Points in ground coordinates:");
-      std::string eqs;
+      std::vector<Equation> eqs;
       for (std::size_t i = 0; i < s.points.size(); ++i)
-        eqs += std::string(i ? ", \\quad " : "") + "\\mathbf{r}_{" + roman(s.parts.points[i].name) + "} = " +
-               vec(s.points[i]);
-      math(eqs);
+        append(eqs, vec("\\mathbf{r}_{" + roman(s.parts.points[i].name) + "}", s.points[i]));
+      display(eqs);
     }
   }
 
@@ -485,12 +574,9 @@ class Report {
       line("The components of the bodies' absolute velocities that are not in $p^{\\#}$ (angular "
            "velocities and centre-of-mass velocities in body bases, point masses' in ground "
            "coordinates) are $p^{\\circ} = \\Upsilon \\dot{q}^{\\#}$:");
-      std::vector<std::string> names, defs;
-      for (std::size_t i = n; i < np; ++i) {
-        names.push_back(tex_(s.p[i].p));
-        defs.push_back(expr(s.p[i].definition));
-      }
-      math("p^{\\circ} = " + column(names) + " = " + column(defs));
+      std::vector<Equation> eqs;
+      for (std::size_t i = n; i < np; ++i) eqs.push_back(equation(tex_(s.p[i].p), s.p[i].definition));
+      display(eqs);
       show("\\Upsilon", s.Upsilon);
       line("Velocity constraints $A p = 0$ with $A = [\\Upsilon \\Psi^{-1}, -I]$, their bias "
            "($A \\dot{p} + b = 0$) and the orthogonal complement $C = [I; \\Upsilon \\Psi^{-1}]$ "
@@ -502,13 +588,14 @@ class Report {
     std::vector<std::string> qall;
     for (int k : q) qall.push_back(name(m_.coordinates[static_cast<std::size_t>(k)].name));
     for (const GiNaC::symbol& x : s.q_dependent) qall.push_back(tex_(x));
-    line("The coordinate rates through $p$, $\\dot{q} = \\Gamma p$, with $q = " + row_transposed(qall) + "$:");
+    line("The coordinate rates through $p$, $\\dot{q} = \\Gamma p$, with");
+    display({{"q", tuple_lines(qall, line_width - 3)}});
     show("\\Gamma", s.Gamma);
   }
 
   void scalar(const std::string& lhs, const ex& e, const std::string& intro) {
     line(intro);
-    math(lhs + " = " + expr(e));
+    display({equation(lhs, e)});
   }
 
   void coupling() {
@@ -549,7 +636,7 @@ class Report {
     for (const ModelActuator& a : m_.actuators) u.push_back(name(a.name));
     line("$M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = Q u$ with $M^{\\#} = C^T M C$, "
          "$v^{\\#} = C^T (M D + v)$, $g^{\\#} = C^T g$ and $Q = C^T E$ ($E$ puts each actuator on its "
-         "coordinate)" + (u.empty() ? std::string(".") : ", $u = " + row_transposed(u) + "$:"));
+         "coordinate)" + (u.empty() ? std::string(".") : ", $u = (" + join_names(u) + ")^T$:"));
     outputs(ReportPlace::reduced, m);
   }
 
@@ -558,7 +645,8 @@ class Report {
     ++section_;
     out_ << "## " << section_ << ". Static balancing\n\n";
     std::string unknowns;
-    for (std::size_t i = 0; i < b.unknowns.size(); ++i) unknowns += (i ? ", " : "") + name(b.unknowns[i].name);
+    for (std::size_t i = 0; i < b.unknowns.size(); ++i)
+      unknowns += (i ? ", " : "") + inline_math(name(b.unknowns[i].name));
     const bool whole = b.subsystems.empty();
     ex Ep = 0;
     std::string listed;
@@ -568,28 +656,33 @@ class Report {
         listed += (listed.empty() ? "" : ", ") + code(s.name);
       }
     if (whole)
-      line("Unknowns " + inline_math(unknowns) +
+      line("Unknowns " + unknowns +
            ". The mechanism is balanced when gravity does no work in any posture: $E_p - \\sum_j \\lambda_j "
            "\\phi_j$ is constant for constant multipliers $\\lambda_j$, one per constraint equation. The "
            "potential energy in the coordinates:");
     else
-      line("Unknowns " + inline_math(unknowns) + ". Only the weight of " + listed +
+      line("Unknowns " + unknowns + ". Only the weight of " + listed +
            " is balanced (`balance.subsystems`): their potential energy must be constant in all their "
            "coordinates, with no multipliers; the other subsystems' weight stays in $g^{\\#}$. Their "
            "potential energy:");
-    math("E_p = " + expr(Ep));
+    display({equation("E_p", Ep)});
     line("With the sines and cosines of sums expanded and $\\sin^2 = 1 - \\cos^2$, the coefficient of "
          "every monomial must vanish (in the order solved):");
-    std::string s = "\\begin{aligned}\n";
-    for (const auto& c : b.conditions) s += expr(c.monomial) + ":\\quad & " + expr(c.coefficient) + " = 0 \\\\\n";
-    for (const Expr& f : m_.balance->fix) s += "\\text{fix}:\\quad & " + expr(f.value) + " = 0 \\\\\n";
-    math(s + "\\end{aligned}");
+    std::vector<Equation> conditions;
+    auto condition = [&](const std::string& label, const ex& value) {
+      Equation e = equation(label + ":", value);
+      e.rel = "\\quad";
+      e.rhs.back() += " = 0";
+      conditions.push_back(e);
+    };
+    for (const auto& c : b.conditions) condition(expr(c.monomial), c.coefficient);
+    for (const Expr& f : m_.balance->fix) condition("\\text{fix}", f.value);
+    display(conditions);
     for (const std::string& f : b.fixed_by) line("How the family of solutions was fixed: " + f + ".");
     line("The solution:");
-    std::string sol = "\\begin{aligned}\n";
-    for (std::size_t i = 0; i < b.unknowns.size(); ++i)
-      sol += name(b.unknowns[i].name) + " &= " + expr(b.closed_forms[i]) + " \\\\\n";
-    math(sol + "\\end{aligned}");
+    std::vector<Equation> solution;
+    for (std::size_t i = 0; i < b.unknowns.size(); ++i) solution.push_back(equation(name(b.unknowns[i].name), b.closed_forms[i]));
+    display(solution);
     auto decided = [](const std::optional<bool>& x, const std::string& yes, const std::string& no,
                       const std::string& question) {
       return !x ? question + " is not decided symbolically (the model depends on the dependent coordinates)"
@@ -618,6 +711,8 @@ class Report {
   std::ostringstream out_;
   int section_ = 0;
   int part_ = 0;  // the subsection within a subsystem's section
+  int equation_ = 0;  // the displays' numbers
+  std::map<ex, ex, GiNaC::ex_is_less> forms_;  // each expression's shortest form, once
 };
 
 }  // namespace

@@ -18,6 +18,8 @@ packages=(
   libmujoco-dev                    # independent engine, tests only
   gnuplot-nox                      # plots of mechsim simulate --plot and the study
   clang-14 libclang-rt-14-dev      # libFuzzer harnesses (scripts/fuzz.sh)
+  pandoc texlive-latex-base texlive-latex-recommended texlive-fonts-recommended lmodern
+                                   # the derivation reports converted to PDF and HTML (tests)
 )
 
 missing=()

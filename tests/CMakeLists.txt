@@ -100,6 +100,21 @@ add_test(NAME emitted_text_cannot_inject_code
 # The derivation report (mechgen --report): the paper's quantities in its LaTeX, deterministic.
 mechgen_generator_test(report_test)
 
+# Every committed report converted as a reader converts it (pandoc to PDF on A4 with 2 cm margins,
+# and to HTML with MathJax): no LaTeX error, no line past the margin, no raw LaTeX in the HTML.
+# One test per report, so that they run in parallel; pandoc and TeX Live come from the bootstrap
+# (without them the tests fail, saying so, rather than pass unchecked).
+find_program(MECHGEN_PANDOC pandoc)
+find_program(MECHGEN_PDFLATEX pdflatex)
+foreach(name IN LISTS MECHGEN_MECHANISMS)
+  add_test(NAME report_pdf.${name}
+           COMMAND ${CMAKE_COMMAND} -DPANDOC=${MECHGEN_PANDOC} -DPDFLATEX=${MECHGEN_PDFLATEX}
+                   -DREPORT=${CMAKE_SOURCE_DIR}/generated/${name}.md
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report_pdf/${name}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report_pdf.cmake)
+  set_tests_properties(report_pdf.${name} PROPERTIES LABELS report_pdf TIMEOUT 120)
+endforeach()
+
 # The derived model needs no description: kernels and report from it alone, byte-identical.
 mechgen_generator_test(model_value_test)
 

@@ -10,10 +10,13 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <vector>
 #include <string>
 
 namespace mechgen {
 namespace {
+
+using GiNaC::ex;
 
 std::string report_of(const std::string& file) {
   const Description d = load_description(MECHGEN_SOURCE_DIR "/mechanisms/" + file);
@@ -41,12 +44,12 @@ TEST(Report, RRReducedMassMatrixIsTheSeeds) {
                           "l_{g1}^{2} m_{1} + l_{g2}^{2} m_{2}";
   const std::string m12 = "J_{z2} + l_{1} l_{g2} m_{2} \\cos(\\theta_{2}) + l_{g2}^{2} m_{2}";
   const std::string m22 = "J_{z2} + l_{g2}^{2} m_{2}";
-  EXPECT_NE(reduced.find("M^{\\#} = \\begin{bmatrix} " + m11 + " & " + m12 + " \\\\ " + m12 + " & " + m22 +
-                         " \\end{bmatrix}"),
+  EXPECT_NE(reduced.find("M^{\\#} = \\left[\\begin{array}{cc} " + m11 + " & " + m12 + " \\\\ " + m12 + " & " + m22 +
+                         " \\end{array}\\right]"),
             std::string::npos)
       << reduced;
   // v#2 = m2 l1 lg2 s2 th1'^2, with the rates as dotted thetas.
-  EXPECT_NE(reduced.find("\\\\ l_{1} l_{g2} m_{2} \\sin(\\theta_{2}) \\dot{\\theta}_{1}^{2} \\end{bmatrix}"),
+  EXPECT_NE(reduced.find("\\\\ l_{1} l_{g2} m_{2} \\sin(\\theta_{2}) \\dot{\\theta}_{1}^{2} \\end{array}\\right]"),
             std::string::npos)
       << reduced;
 }
@@ -60,7 +63,7 @@ TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
       << balancing;
   EXPECT_NE(balancing.find("L_{2} &= -\\frac{l_{g2} m_{2}}{M_{2}}"), std::string::npos) << balancing;
   // One of the conditions solved: the coefficient of y1 fixes the multiplier of cm1's y coupling.
-  EXPECT_NE(balancing.find("y_{1}:\\quad & M_{1} g + \\lambda_{2} = 0"), std::string::npos) << balancing;
+  EXPECT_NE(balancing.find("y_{1}: &\\quad M_{1} g + \\lambda_{2} = 0"), std::string::npos) << balancing;
   EXPECT_NE(balancing.find("the mass matrix is constant; the velocity terms vanish"), std::string::npos);
   // (59): M#12 = M#21 = M#22 = Jz2 + m2 (M2 + m2) lg2^2 / M2, and v# = g# = 0 (60)-(63).
   const std::string balanced = section(report, ". Balanced reduced model");
@@ -68,19 +71,20 @@ TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
                           "J_{z2} + \\frac{l_{g2}^{2} m_{2}^{2}}{M_{2}} + l_{g2}^{2} m_{2}"),
             std::string::npos)
       << balanced;
-  EXPECT_NE(balanced.find("v^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\end{bmatrix}"), std::string::npos) << balanced;
-  EXPECT_NE(balanced.find("g^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\end{bmatrix}"), std::string::npos) << balanced;
+  EXPECT_NE(balanced.find("v^{\\#} = \\left[\\begin{array}{c} 0 \\\\ 0 \\end{array}\\right]"), std::string::npos) << balanced;
+  EXPECT_NE(balanced.find("g^{\\#} = \\left[\\begin{array}{c} 0 \\\\ 0 \\end{array}\\right]"), std::string::npos) << balanced;
 }
 
 TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) {
   const std::string report = report_of("five_bar.yaml");
   // docs/method.md §4.2: C = [I; J1^-1; J2^-1], J1^-1 = 1/(l1 l2 s12) [[l2 c112, l2 s112], ...].
-  EXPECT_NE(report.find("C_{3,1} &= \\frac{\\cos(\\theta_{11} + \\theta_{12})}{l_{1} \\sin(\\theta_{12})}"),
+  EXPECT_NE(report.find("\\\\ \\frac{\\cos(\\theta_{11} + \\theta_{12})}{l_{1} \\sin(\\theta_{12})} & "
+                        "\\frac{\\sin(\\theta_{11} + \\theta_{12})}{l_{1} \\sin(\\theta_{12})} \\\\"),
             std::string::npos);
   // v# has hundreds of terms: given by its count, which is above the threshold.
   const std::string reduced = section(report, ". Reduced model");
   std::smatch match;
-  const std::regex counted(R"(v\^\{\\#\} = \\begin\{bmatrix\} \\text\{\((\d+) terms\)\})");
+  const std::regex counted(R"(v\^\{\\#\} = \\left\[\\begin\{array\}\{c\} \\text\{\((\d+) terms\)\})");
   ASSERT_TRUE(std::regex_search(reduced, match, counted)) << reduced;
   EXPECT_GT(std::stoul(match[1].str()), report_max_terms);
 }
@@ -89,7 +93,7 @@ TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) 
 // alone, its g# the platform's weight.
 TEST(Report, SpatialFramesTensorsAndTheDeltasLegsBalancedAlone) {
   const std::string arm = report_of("spatial_arm.yaml");
-  EXPECT_NE(arm.find("R_{\\mathrm{upper}} = \\begin{bmatrix} \\cos(\\theta_{1}) \\cos(\\theta_{2}) & -\\sin(\\theta_{1}) & "
+  EXPECT_NE(arm.find("R_{\\mathrm{upper}} &= \\left[\\begin{array}{ccc} \\cos(\\theta_{1}) \\cos(\\theta_{2}) & -\\sin(\\theta_{1}) & "
                      "\\cos(\\theta_{1}) \\sin(\\theta_{2})"),
             std::string::npos);
   EXPECT_EQ(arm.find("\\theta_{\\mathrm{upper}}"), std::string::npos);  // no planar absolute angle
@@ -99,7 +103,7 @@ TEST(Report, SpatialFramesTensorsAndTheDeltasLegsBalancedAlone) {
   EXPECT_NE(balancing.find("Only the weight of `leg1`, `leg2`, `leg3` is balanced"), std::string::npos) << balancing;
   EXPECT_NE(balancing.find("L_{c1} &= -\\frac{2 \\mathrm{lga} m_{a} + l_{a} m_{b}}{2 m_{c}}"), std::string::npos) << balancing;
   const std::string balanced = section(delta, ". Balanced reduced model");
-  EXPECT_NE(balanced.find("g^{\\#} = \\begin{bmatrix} 0 \\\\ 0 \\\\ \\frac{3}{2} g m_{b} + g m_{p} \\end{bmatrix}"),
+  EXPECT_NE(balanced.find("g^{\\#} = \\left[\\begin{array}{c} 0 \\\\ 0 \\\\ \\frac{3}{2} g m_{b} + g m_{p} \\end{array}\\right]"),
             std::string::npos);
 }
 
@@ -107,6 +111,83 @@ TEST(Report, SameTextWhateverTheSymbolOrder) {
   // Every load makes new symbols, which changes GiNaC's operand order; not the report's.
   EXPECT_EQ(report_of("rr_masses.yaml"), report_of("rr_masses.yaml"));
   EXPECT_EQ(report_of("five_bar.yaml"), report_of("five_bar.yaml"));
+}
+
+// The math displays of a report (the text between $$ lines).
+std::vector<std::string> displays(const std::string& report) {
+  std::vector<std::string> out;
+  for (std::size_t at = report.find("$$\n"); at != std::string::npos;) {
+    const std::size_t end = report.find("\n$$", at + 3);
+    out.push_back(report.substr(at + 3, end - at - 3));
+    at = report.find("$$\n", end + 3);
+  }
+  return out;
+}
+
+// Every display of the Delta's reduced model (entries of hundreds of terms, fractions of long
+// sums) is numbered in order, shorter than the forges' limit, and made of lines that fit.
+TEST(Report, DisplaysAreNumberedShortAndBrokenIntoLinesThatFit) {
+  const std::string report = report_of("delta_balanced.yaml");
+  const std::vector<std::string> shown = displays(report);
+  ASSERT_GT(shown.size(), 50u);
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const std::string& d = shown[k];
+    EXPECT_LE(d.size(), report_max_math_chars) << d;
+    std::string tag = " \\tag{";
+    tag += std::to_string(k + 1);
+    tag += "}";
+    EXPECT_EQ(d.substr(d.size() - std::min(d.size(), tag.size())), tag);
+    std::size_t start = 0;
+    for (std::size_t end; start < d.size(); start = end + 1) {
+      end = std::min(d.find('\n', start), d.size());
+      const std::string row = d.substr(start, end - start);
+      // An array's width is its widest row's, which latex_width does not measure (the report
+      // does, cell by cell; the report_pdf tests see the typeset result).
+      if (row.rfind("\\begin{aligned}", 0) == 0 || row.rfind("\\end{aligned}", 0) == 0 ||
+          row.find("\\begin{array}") != std::string::npos)
+        continue;
+      EXPECT_LE(latex_width(row), report_line_width + 4) << row;  // + the "&" row's "\\"
+    }
+  }
+  // The sentence before the subsystems' joint-space model closes its math ("= $" would not).
+  EXPECT_EQ(report.find("= $ "), std::string::npos);
+}
+
+TEST(Latex, WidthCountsWhatIsTypeset) {
+  EXPECT_DOUBLE_EQ(latex_width("a b"), 2);
+  EXPECT_DOUBLE_EQ(latex_width("a + b"), 4);
+  EXPECT_DOUBLE_EQ(latex_width("l_{g2}"), 1 + 0.7 * 2);
+  EXPECT_DOUBLE_EQ(latex_width("\\frac{a b c}{d}"), 3.4);
+  EXPECT_DOUBLE_EQ(latex_width("\\dot{\\theta}_{1}"), 1.7);
+  EXPECT_DOUBLE_EQ(latex_width("\\left[\\begin{array}{cc} a & b \\end{array}\\right]"), 4);
+}
+
+TEST(Latex, LongSumsAndProductsBreakAtTheirSignsWithinTheWidth) {
+  ex sum = 0;
+  for (int i = 0; i < 30; ++i) {
+    std::string name = "x";
+    name += std::to_string(i);
+    sum += GiNaC::symbol(name);
+  }
+  const GiNaC::symbol a("a"), b("b");
+  LatexPrinter tex;
+  for (const ex& e : {sum, a * sum, sum / (a + b)}) {
+    const std::vector<std::string> lines = tex.lines(e, 30);
+    ASSERT_GT(lines.size(), 2u) << e;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      EXPECT_LE(latex_width(lines[k]), 30 + 12) << lines[k];  // + a \frac{1}{a + b} \Bigl( in front
+      if (k > 0) {
+        EXPECT_TRUE(lines[k].rfind("+ ", 0) == 0 || lines[k].rfind("- ", 0) == 0) << lines[k];
+      }
+    }
+  }
+  // Broken or not, the terms are the same, in the same order.
+  std::string joined;
+  for (const std::string& l : tex.lines(sum, 30)) joined += (joined.empty() ? "" : " ") + l;
+  EXPECT_EQ(joined, tex(sum));
+  EXPECT_EQ(tex.lines(a * sum, 30).front().rfind("a \\bigl(x_{0} + ", 0), 0u);
+  EXPECT_EQ(tex.lines(sum / (a + b), 30).front().rfind("\\frac{1}{a + b} \\Bigl(x_{0} + ", 0), 0u);
+  EXPECT_EQ(tex.lines(a + b, 30), std::vector<std::string>{"a + b"});
 }
 
 TEST(Latex, NamesFollowTheSeedsNotation) {
