@@ -14,4 +14,13 @@ namespace mechgen {
 // in constraints).
 std::string coordinate_unit(const Subsystem& subsystem, const GiNaC::symbol& coordinate);
 
+// A parameter's unit (SI), read from the roles the description gives it: "kg" for a mass, "kg m^2"
+// for a moment or product of inertia, "m" for a length (in an origin, an offset, a centre of mass,
+// a point or a distance, outside sines and cosines), "rad" for an angle (a rotation, or inside a
+// sine or cosine), "m/s^2" for gravity. A role counts only where the parameter is a term on its
+// own (times numbers, and in a position times sines and cosines): l1 in [l1 + lg cos(a), 0] is a
+// length, rho in rho*L is nothing. "" when it has no such role, two different ones, or is used
+// otherwise as well (a product of parameters, a power).
+std::string parameter_unit(const Description& description, const GiNaC::symbol& parameter);
+
 }  // namespace mechgen

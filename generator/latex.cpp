@@ -50,12 +50,14 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
-Pieces pieces(const std::string& name) {
+// `index_short`: a short name is a letter with an index (not in the tail after an underscore,
+// a label: m_leg -> m_{\mathrm{leg}}).
+Pieces pieces(const std::string& name, bool index_short = true) {
   // head_tail: the tail becomes (part of) the subscript, x_link1 -> x_{\mathrm{link1}}.
   const std::size_t us = name.find('_');
   if (us != std::string::npos && us > 0 && us + 1 < name.size()) {
     Pieces p = pieces(name.substr(0, us));
-    const std::string tail = latex_name(name.substr(us + 1));
+    const std::string tail = latex_of(pieces(name.substr(us + 1), false));
     p.sub = p.sub.empty() ? tail : p.sub + "," + tail;
     return p;
   }
@@ -72,6 +74,11 @@ Pieces pieces(const std::string& name) {
     if (letters.size() == 1) return {letters, digits};
     if (letters.size() == 2) return {letters.substr(0, 1), letters.substr(1) + digits};  // lg1, Jz1, mP
   }
+  // A short name of a letter, then letters and digits: the letter with the rest as its index
+  // (c2x -> c_{2x}, I3xy -> I_{3xy}, lga -> l_{ga}, Jax -> J_{ax}); longer names are words, upright.
+  const bool indexed = index_short && name.size() <= 4 && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                       std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0; });
+  if (indexed) return {name.substr(0, 1), name.substr(1)};
   return {"\\mathrm{" + escaped(name) + "}", ""};
 }
 

@@ -16,7 +16,9 @@
 namespace mechgen {
 
 // A deterministic LaTeX spelling of a description's name: th1 -> \theta_{1}, lg1 -> l_{g1},
-// Jz1 -> J_{z1}, M1 -> M_{1}, lambda2 -> \lambda_{2}, x_link1 -> x_{\mathrm{link1}}; a rate
+// Jz1 -> J_{z1}, M1 -> M_{1}, lambda2 -> \lambda_{2}, x_link1 -> x_{\mathrm{link1}}; a name of at
+// most 4 characters, a letter then letters and digits, is the letter indexed by the rest (c2x ->
+// c_{2x}, I3xy -> I_{3xy}, lga -> l_{ga}); a rate
 // th1' -> \dot{\theta}_{1}, an acceleration th1'' -> \ddot{\theta}_{1}; other names \mathrm{name}.
 std::string latex_name(const std::string& name);
 

@@ -9,7 +9,7 @@ namespace mechgen {
 
 std::vector<ModelParameter> model_parameters(const Description& d) {
   std::vector<ModelParameter> out;
-  for (const Parameter& p : d.parameters) out.push_back({p.name, p.symbol, p.default_value});
+  for (const Parameter& p : d.parameters) out.push_back({p.name, p.symbol, p.default_value, parameter_unit(d, p.symbol)});
   return out;
 }
 

@@ -18,6 +18,7 @@ struct ModelParameter {
   std::string name;
   GiNaC::symbol symbol;
   GiNaC::numeric default_value;  // exact
+  std::string unit;  // "kg", "m", "rad", ... or "" (parameter_unit, coordinate_units.hpp)
 };
 
 struct ModelCoordinate {

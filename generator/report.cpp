@@ -7,7 +7,9 @@
 #include "trig.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace mechgen {
@@ -87,9 +89,14 @@ std::string roman(const std::string& s) {
 // One displayed relation `lhs rel rhs`, its right side over lines. With no rhs, the row is a
 // part of a long chain of names (`A_{1,4} = A_{2,5} =`) continued on the next row.
 struct Equation {
+  Equation(std::string l, std::vector<std::string> r) : lhs(std::move(l)), rhs(std::move(r)) {}
   std::string lhs;
   std::vector<std::string> rhs;
   std::string rel = "=";
+  // The expression rhs shows, broken again by display() for the widest lhs beside it (an aligned
+  // display's right column starts after its widest left side), and text after its last line.
+  std::optional<GiNaC::ex> value;
+  std::string suffix;
 };
 
 class Report {
@@ -132,6 +139,9 @@ class Report {
   }
 
   std::string text() {
+    out_ << "# " << code(m_.name) << ": derivation\n\n";
+    if (!m_.summary.empty()) line(m_.summary);
+    summary();
     header();
     mechanism();
     for (std::size_t k = 0; k < m_.subsystems.size(); ++k) subsystem(k);
@@ -283,7 +293,7 @@ class Report {
             }
         const std::vector<Equation> chain = name_chain(names);
         out.insert(out.end(), chain.begin(), chain.end() - 1);
-        out.push_back({chain.back().lhs, expr_lines(m(i, j), line_width - latex_width(chain.back().lhs) - 2)});
+        out.push_back(equation(chain.back().lhs, m(i, j)));
       }
     if (zeros) out.push_back({"\\text{other entries of } " + lhs, {"0"}});
     return out;
@@ -303,7 +313,9 @@ class Report {
   }
 
   Equation equation(const std::string& lhs, const ex& value) {
-    return {lhs, expr_lines(value, line_width - latex_width(lhs) - 2)};
+    Equation e(lhs, expr_lines(value, line_width - latex_width(lhs) - 2));
+    e.value = value;
+    return e;
   }
 
   void show(const std::string& lhs, const matrix& m) {
@@ -316,7 +328,13 @@ class Report {
 
   // Equations as numbered displays: one line when it is one, else aligned rows, split into
   // displays of at most max_block_chars.
-  void display(const std::vector<Equation>& eqs) {
+  void display(std::vector<Equation> eqs) {
+    double lhs_width = 0;
+    for (const Equation& e : eqs) lhs_width = std::max(lhs_width, latex_width(e.lhs));
+    for (Equation& e : eqs) {
+      if (e.value) e.rhs = expr_lines(*e.value, line_width - lhs_width - 2 - latex_width(e.suffix));
+      if (!e.rhs.empty()) e.rhs.back() += e.suffix;
+    }
     if (eqs.size() == 1 && eqs[0].rhs.size() == 1) {
       math(eqs[0].lhs + " " + eqs[0].rel + " " + eqs[0].rhs[0]);
       return;
@@ -397,8 +415,6 @@ class Report {
   // ---- sections -------------------------------------------------------------------------
 
   void header() {
-    out_ << "# " << code(m_.name) << ": derivation\n\n";
-    if (!m_.summary.empty()) line(m_.summary);
     line("Derived by mechgen from " + code(source_) +
          " with the modular Gibbs–Appell method: per subsystem the quasi-velocities $p$, the maps "
          "$\\Psi$, $\\Upsilon$, $A$, $C$, $\\Gamma$, the acceleration energy $S$ and "
@@ -419,10 +435,23 @@ class Report {
   void mechanism() {
     ++section_;
     out_ << "## " << section_ << ". Mechanism\n\n";
-    out_ << "| parameter | symbol | default |\n|---|---|---|\n";
-    for (const ModelParameter& p : m_.parameters)
-      out_ << "| " << code(p.name) << " | " << inline_math(name(p.name)) << " | "
-           << c_literal(p.default_value.to_double()) << " |\n";
+    line("Units are read from the roles the description gives a parameter: a mass (kg), a moment of "
+         "inertia (kg m²), a length in a position (m), an angle (rad), gravity (m/s²); none is given "
+         "for one with no such role or with two." +
+         std::string(balance_ ? " The balancing unknowns are marked; the kernels use their balanced "
+                                "values, not the defaults."
+                              : ""));
+    out_ << "| parameter | symbol | unit | default |" << (balance_ ? " balancing |" : "") << "\n|---|---|---|---|"
+         << (balance_ ? "---|" : "") << "\n";
+    for (const ModelParameter& p : m_.parameters) {
+      out_ << "| " << code(p.name) << " | " << inline_math(name(p.name)) << " | " << unit_tex(p.unit) << " | "
+           << c_literal(p.default_value.to_double()) << " |";
+      if (balance_) {
+        const int k = unknown_index(p.symbol);
+        out_ << (k < 0 ? std::string(" |") : " **unknown**, balanced " + balanced_value(static_cast<std::size_t>(k)) + " |");
+      }
+      out_ << "\n";
+    }
     out_ << "\n";
     line("Gravity:");
     display(vec("\\mathbf{g}", m_.gravity));
@@ -441,6 +470,92 @@ class Report {
     for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     line("Coordinates and independent coordinates:");
     display({coordinate_list("q", all), coordinate_list("q^{\\#}", m_.independent)});
+  }
+
+  // A unit as inline math ("" when unknown).
+  static std::string unit_tex(const std::string& unit) {
+    if (unit.empty()) return "";
+    if (unit == "kg m^2") return "$\\mathrm{kg\\,m^{2}}$";
+    if (unit == "m/s^2") return "$\\mathrm{m/s^{2}}$";
+    return "$\\mathrm{" + unit + "}$";
+  }
+
+  int unknown_index(const GiNaC::symbol& p) const {
+    for (std::size_t i = 0; balance_ && i < balance_->unknowns.size(); ++i)
+      if (balance_->unknowns[i].symbol.is_equal(p)) return static_cast<int>(i);
+    return -1;
+  }
+
+  // Unknown k's closed form with the other parameters at their defaults ("" if not a number).
+  std::string balanced_value(std::size_t k) const {
+    GiNaC::exmap defaults;
+    for (const ModelParameter& p : m_.parameters) defaults[p.symbol] = p.default_value;
+    const ex v = balance_->closed_forms[k].subs(defaults).evalf();
+    if (!is_a<GiNaC::numeric>(v) || !ex_to<GiNaC::numeric>(v).is_real()) return "";
+    std::ostringstream text;
+    text << std::setprecision(6) << ex_to<GiNaC::numeric>(v).to_double();  // six digits: a designer's figure
+    return text.str();
+  }
+
+  // Where the result is, before how it was derived: the mechanism, its coordinates, the shape of
+  // the reduced model and the balancing solution.
+  void summary() {
+    out_ << "## Summary\n\n";
+    const std::size_t n = m_.independent.size(), subsystems = m_.subsystems.size();
+    const std::size_t coupling = subsystems + 2, reduced_at = coupling + 1;
+    std::vector<std::string> items;
+    std::string subs;
+    for (const SubsystemModel& s : m_.subsystems) subs += (subs.empty() ? "" : ", ") + code(s.name);
+    items.push_back(std::string(m_.planar() ? "Planar" : "Spatial") + ", " + std::to_string(subsystems) +
+                    (subsystems == 1 ? " subsystem (" : " subsystems (") + subs + "), " +
+                    std::to_string(m_.actuators.size()) + " actuators.");
+    std::string independent;
+    for (int k : m_.independent) {
+      const ModelCoordinate& c = m_.coordinates[static_cast<std::size_t>(k)];
+      independent += (independent.empty() ? "" : ", ") + inline_math(name(c.name)) + (c.unit.empty() ? "" : " (" + c.unit + ")");
+    }
+    items.push_back(std::to_string(m_.coordinates.size()) + " coordinates, " + std::to_string(m_.phi.rows()) +
+                    " constraint equations (section " + std::to_string(coupling) + "), " + std::to_string(n) +
+                    " independent: " + independent + ".");
+    std::string shape = "The reduced model (section " + std::to_string(reduced_at) +
+                        "): $M^{\\#} \\ddot{q}^{\\#} + v^{\\#} + g^{\\#} = Q u$, $M^{\\#}$ " +
+                        std::to_string(n) + " × " + std::to_string(n) + ", $v^{\\#}$ and $g^{\\#}$ " +
+                        std::to_string(n) + " × 1";
+    if (!m_.actuators.empty()) shape += ", $Q$ " + std::to_string(n) + " × " + std::to_string(m_.actuators.size());
+    items.push_back(shape + ".");
+    if (balance_)
+      items.push_back("Statically balanced (section " + std::to_string(reduced_at + 1) + "): " + consequences() +
+                      ". The solution, and its value with the other parameters at their defaults:");
+    line(bullets(items));
+    if (!balance_) return;
+    std::vector<Equation> solution;
+    for (std::size_t i = 0; i < balance_->unknowns.size(); ++i) {
+      Equation e = equation(name(balance_->unknowns[i].name), balance_->closed_forms[i]);
+      const std::string value = balanced_value(i);
+      if (!value.empty()) e.suffix = " \\approx " + value;
+      solution.push_back(e);
+    }
+    display(solution);
+  }
+
+  // What the balancing solution does to the model, in words.
+  std::string consequences() const {
+    const BalanceSolution& b = *balance_;
+    auto decided = [](const std::optional<bool>& x, const std::string& yes, const std::string& no,
+                      const std::string& question) {
+      return !x ? question + " is not decided symbolically (the model depends on the dependent coordinates)"
+                : *x ? yes : no;
+    };
+    const std::string gravity = b.subsystems.empty()
+                                    ? "with it $g^{\\#} = 0$ exactly (gravity does no work); "
+                                    : "with it the listed subsystems' entries of $g$ vanish and $g^{\\#} = C^T g$ "
+                                      "is the others' weight alone; ";
+    return gravity +
+           decided(b.mass_matrix_constant, "the mass matrix is constant", "the mass matrix depends on the posture",
+                   "whether the mass matrix is constant") +
+           "; " +
+           decided(b.velocity_terms_vanish, "the velocity terms vanish", "the velocity terms remain",
+                   "whether the velocity terms vanish");
   }
 
   // Subsystem k: its parts, then the steps of its derivation, each under its own heading.
@@ -672,7 +787,7 @@ class Report {
     auto condition = [&](const std::string& label, const ex& value) {
       Equation e = equation(label + ":", value);
       e.rel = "\\quad";
-      e.rhs.back() += " = 0";
+      e.suffix = " = 0";
       conditions.push_back(e);
     };
     for (const auto& c : b.conditions) condition(expr(c.monomial), c.coefficient);
@@ -683,21 +798,9 @@ class Report {
     std::vector<Equation> solution;
     for (std::size_t i = 0; i < b.unknowns.size(); ++i) solution.push_back(equation(name(b.unknowns[i].name), b.closed_forms[i]));
     display(solution);
-    auto decided = [](const std::optional<bool>& x, const std::string& yes, const std::string& no,
-                      const std::string& question) {
-      return !x ? question + " is not decided symbolically (the model depends on the dependent coordinates)"
-                : *x ? yes : no;
-    };
-    const std::string gravity = whole ? "With it $g^{\\#} = 0$ exactly (gravity does no work); "
-                                      : "With it the listed subsystems' entries of $g$ vanish and $g^{\\#} = C^T g$ "
-                                        "is the others' weight alone; ";
-    line(gravity +
-         decided(b.mass_matrix_constant, "the mass matrix is constant", "the mass matrix depends on the posture",
-                 "whether the mass matrix is constant") +
-         "; " +
-         decided(b.velocity_terms_vanish, "the velocity terms vanish", "the velocity terms remain",
-                 "whether the velocity terms vanish") +
-         ".");
+    std::string consequence = consequences();
+    consequence[0] = 'W';
+    line(consequence + ".");
     reduced("Balanced reduced model", *balanced_, "The model with the solution put in, as the kernels compute it:");
   }
 

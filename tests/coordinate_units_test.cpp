@@ -54,5 +54,45 @@ TEST(CoordinateUnits, FollowTheKinematicsNotTheNames) {
   EXPECT_EQ(unit_of(d, "k"), "");     // only in a constraint
 }
 
+// Parameters named against their roles: `a` is a mass, `b` a length, `c` an inertia, `d` an
+// angle, `gz` gravity; `f` a length in sqrt(3)/2 f; `rho` and `L` only in a product; `k` a mass
+// and a length; `n` a squared length; `u` in no role.
+const char* const kRoles = R"(mechanism: roles
+parameters: {a: 1, b: 1, c: 1, d: 1, gz: 9.81, f: 1, rho: 1, L: 1, k: 1, n: 1, u: 1}
+gravity: [0, -gz]
+subsystems:
+  arm:
+    coordinates: [th]
+    frames:
+      B1: {parent: ground, angle: th + d}
+      B2: {parent: B1, origin: [2*b + sqrt(3)/2*f*cos(th), k]}
+    bodies:
+      link: {frame: B1, mass: a, com: [b, n^2], inertia: c}
+      rod: {frame: B2, mass: rho*L + k, com: [0, 0], inertia: c}
+actuators: {t: th}
+balance: {unknowns: [u], fix: [u - 1]}
+)";
+
+TEST(ParameterUnits, FollowTheirRolesAndAreLeftOutWhenAmbiguous) {
+  const Description d = parse_description(kRoles, "roles.yaml");
+  auto unit = [&](const std::string& name) {
+    for (const Parameter& p : d.parameters)
+      if (p.name == name) return parameter_unit(d, p.symbol);
+    ADD_FAILURE() << "no parameter " << name;
+    return std::string("?");
+  };
+  EXPECT_EQ(unit("a"), "kg");
+  EXPECT_EQ(unit("b"), "m");
+  EXPECT_EQ(unit("c"), "kg m^2");
+  EXPECT_EQ(unit("d"), "rad");
+  EXPECT_EQ(unit("gz"), "m/s^2");
+  EXPECT_EQ(unit("f"), "m");  // times a constant and a cosine
+  EXPECT_EQ(unit("rho"), "");
+  EXPECT_EQ(unit("L"), "");
+  EXPECT_EQ(unit("k"), "");  // a mass and a length
+  EXPECT_EQ(unit("n"), "");
+  EXPECT_EQ(unit("u"), "");
+}
+
 }  // namespace
 }  // namespace mechgen

@@ -75,6 +75,32 @@ TEST(Report, BalancedRRGivesTheCorrectedSolution57AndConstantMassMatrix59) {
   EXPECT_NE(balanced.find("g^{\\#} = \\left[\\begin{array}{c} 0 \\\\ 0 \\end{array}\\right]"), std::string::npos) << balanced;
 }
 
+// The result first: a summary before section 1 with the model's shape and the balancing
+// solution at the defaults; the parameter table with units and the unknowns marked.
+TEST(Report, BalancedRRSummaryComesFirstAndTheTableMarksTheUnknowns) {
+  const std::string report = report_of("rr_balanced.yaml");
+  const std::size_t summary = report.find("\n## Summary\n"), first = report.find("\n## 1. Mechanism\n");
+  ASSERT_NE(summary, std::string::npos);
+  ASSERT_LT(summary, first);
+  const std::string head = report.substr(summary, first - summary);
+  EXPECT_NE(head.find("6 coordinates, 4 constraint equations (section 5), 2 independent: $\\theta_{1}$ (rad), "
+                      "$\\theta_{2}$ (rad)"),
+            std::string::npos)
+      << head;
+  EXPECT_NE(head.find("$M^{\\#}$ 2 × 2, $v^{\\#}$ and $g^{\\#}$ 2 × 1, $Q$ 2 × 2"), std::string::npos) << head;
+  EXPECT_NE(head.find("with it $g^{\\#} = 0$ exactly"), std::string::npos) << head;
+  // (57) at the defaults: L1 = -(1.2 * 0.25 + 0.25 * 0.8 + 0.1 * 1.0) / 2.5 = -0.24, L2 = -0.12 * 0.8 / 1.2 = -0.08.
+  EXPECT_NE(head.find("L_{1} &= -\\frac{M_{2} l_{1} + l_{1} m_{2} + l_{g1} m_{1}}{M_{1}} \\approx -0.24"), std::string::npos)
+      << head;
+  EXPECT_NE(head.find("L_{2} &= -\\frac{l_{g2} m_{2}}{M_{2}} \\approx -0.08"), std::string::npos) << head;
+  const std::string table = section(report, ". Mechanism");
+  EXPECT_NE(table.find("| `L1` | $L_{1}$ | $\\mathrm{m}$ | -0.15 | **unknown**, balanced -0.24 |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| `M1` | $M_{1}$ | $\\mathrm{kg}$ | 2.5 | |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `Jz1` | $J_{z1}$ | $\\mathrm{kg\\,m^{2}}$ | 0.006 | |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| `g` | $g$ | $\\mathrm{m/s^{2}}$ | 9.81 | |"), std::string::npos) << table;
+}
+
 TEST(Report, FiveBarComplementIsTheInverseLegJacobianAndLargeEntriesAreCounted) {
   const std::string report = report_of("five_bar.yaml");
   // docs/method.md §4.2: C = [I; J1^-1; J2^-1], J1^-1 = 1/(l1 l2 s12) [[l2 c112, l2 s112], ...].
@@ -101,7 +127,7 @@ TEST(Report, SpatialFramesTensorsAndTheDeltasLegsBalancedAlone) {
   const std::string delta = report_of("delta_balanced.yaml");
   const std::string balancing = section(delta, ". Static balancing");
   EXPECT_NE(balancing.find("Only the weight of `leg1`, `leg2`, `leg3` is balanced"), std::string::npos) << balancing;
-  EXPECT_NE(balancing.find("L_{c1} &= -\\frac{2 \\mathrm{lga} m_{a} + l_{a} m_{b}}{2 m_{c}}"), std::string::npos) << balancing;
+  EXPECT_NE(balancing.find("L_{c1} &= -\\frac{l_{a} m_{b} + 2 l_{ga} m_{a}}{2 m_{c}}"), std::string::npos) << balancing;
   const std::string balanced = section(delta, ". Balanced reduced model");
   EXPECT_NE(balanced.find("g^{\\#} = \\left[\\begin{array}{c} 0 \\\\ 0 \\\\ \\frac{3}{2} g m_{b} + g m_{p} \\end{array}\\right]"),
             std::string::npos);
@@ -202,6 +228,12 @@ TEST(Latex, NamesFollowTheSeedsNotation) {
   EXPECT_EQ(latex_name("m_leg"), "m_{\\mathrm{leg}}");
   EXPECT_EQ(latex_name("g"), "g");
   EXPECT_EQ(latex_name("length"), "\\mathrm{length}");
+  // Short names: the first letter indexed by the rest.
+  EXPECT_EQ(latex_name("c2x"), "c_{2x}");
+  EXPECT_EQ(latex_name("I3xy"), "I_{3xy}");
+  EXPECT_EQ(latex_name("lga"), "l_{ga}");
+  EXPECT_EQ(latex_name("Jax"), "J_{ax}");
+  EXPECT_EQ(latex_name("links"), "\\mathrm{links}");  // five characters: a word
 }
 
 TEST(Latex, EqualExpressionsPrintAlike) {
