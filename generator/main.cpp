@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     }
     if (check) {
       const auto stale = mechgen::stale_files(files);
-      for (const auto& path : stale) std::cerr << path << ": stale (regenerate with mechgen)\n";
+      for (const auto& path : stale) std::cerr << path << ": stale (differs from what these options give; regenerate with mechgen)\n";
       return stale.empty() ? 0 : 1;
     }
     mechgen::write_files(files, inputs);  // no output may replace what was read
